@@ -393,6 +393,20 @@ def noisy_mask(
     return out.astype(np.float32)
 
 
+def noisy_masks(
+    masks: np.ndarray,
+    seg: np.ndarray,
+    depth: np.ndarray,
+    seeds: tuple[int, ...] | list[int],
+    config: NoiseConfig = NoiseConfig(),
+) -> np.ndarray:
+    """:func:`noisy_mask` per camera: masks, seg, depth (K, H, W) and K seeds -> (K, H, W) float32."""
+    masks = np.asarray(masks)
+    if masks.ndim != 3 or len(seeds) != masks.shape[0]:
+        raise ValueError(f"need masks (K, H, W) and K seeds, got {masks.shape} and {len(seeds)}")
+    return np.stack([noisy_mask(masks[k], seg[k], depth[k], seeds[k], config) for k in range(masks.shape[0])])
+
+
 def frame_seed(episode_seed: int, episode: int, frame: int, camera: int) -> int:
     """The seed of f for one camera image: a deterministic mix of four non-negative integers.
 

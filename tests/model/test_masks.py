@@ -347,3 +347,12 @@ def test_attention_target_all_zero_guard_and_batch():
     assert not target[1, :18].any()
     with pytest.raises(ValueError):
         mm.attention_target(np.zeros((6, 6)), (3, 3))
+
+
+def test_noisy_masks_per_camera_seeds():
+    seg, depth, mask = scene()
+    stack = mm.noisy_masks(np.stack([mask, mask]), np.stack([seg, seg]), np.stack([depth, depth]), [5, 6])
+    np.testing.assert_array_equal(stack[0], mm.noisy_mask(mask, seg, depth, 5))
+    np.testing.assert_array_equal(stack[1], mm.noisy_mask(mask, seg, depth, 6))
+    with pytest.raises(ValueError):
+        mm.noisy_masks(np.stack([mask, mask]), np.stack([seg, seg]), np.stack([depth, depth]), [5])
