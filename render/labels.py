@@ -64,3 +64,30 @@ CARLA_PALETTE = np.array(
     dtype=np.uint8,
 )
 CARLA_PALETTE.setflags(write=False)
+
+#: Label ID -> CARLA 0.9.13 class name.
+LABEL_NAMES: dict[int, str] = {
+    UNLABELED: "Unlabeled",
+    BUILDING: "Building",
+    FENCE: "Fence",
+    OTHER: "Other",
+    PEDESTRIAN: "Pedestrian",
+    POLE: "Pole",
+    ROAD_LINE: "RoadLine",
+    ROAD: "Road",
+    SIDEWALK: "Sidewalk",
+    VEGETATION: "Vegetation",
+    VEHICLE: "Vehicle",
+    WALL: "Wall",
+    TRAFFIC_SIGN: "TrafficSign",
+    SKY: "Sky",
+    GROUND: "Ground",
+    BRIDGE: "Bridge",
+    RAIL_TRACK: "RailTrack",
+    GUARD_RAIL: "GuardRail",
+    TRAFFIC_LIGHT: "TrafficLight",
+    STATIC: "Static",
+    DYNAMIC: "Dynamic",
+    WATER: "Water",
+    TERRAIN: "Terrain",
+}
