@@ -1,0 +1,229 @@
+"""Background traffic: seeded vehicles and pedestrians kept at a constant count.
+
+Vehicles pick a new random destination before they arrive (like autopilot traffic); pedestrians
+walk sidewalks and cross at crossings, always with a next walk queued. Both obey the lights
+(SUMO's own models). Every draw comes from the generator handed in by the World. The libsumo
+module is handed in too: only ``harness/world`` imports it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from harness.mapinfo import LANE_DRIVE, LANE_SIDEWALK, MapInfo
+
+# sumodrive type -> (probability, colours to pick from)
+VEHICLE_MIX = {
+    "car": (0.62, ((200, 200, 205), (30, 30, 35), (150, 20, 25), (20, 50, 130), (235, 235, 230),
+                   (90, 95, 100), (160, 130, 60), (30, 90, 50))),
+    "van": (0.10, ((240, 240, 240), (200, 200, 195), (40, 60, 120))),
+    "truck": (0.06, ((210, 90, 30), (230, 230, 225), (60, 70, 80))),
+    "bus": (0.04, ((230, 180, 30), (200, 40, 40))),
+    "motorcycle": (0.10, ((20, 20, 20), (180, 20, 20), (30, 60, 160))),
+    "bicycle": (0.08, ((40, 120, 200), (200, 60, 40), (60, 60, 60))),
+}  # fmt: skip
+TYPE_SIZE = {  # length, width, height [m] — as in sumo_scenarios/vtypes.add.xml
+    "car": (4.6, 1.85, 1.5),
+    "van": (5.4, 2.0, 2.2),
+    "truck": (8.5, 2.45, 3.3),
+    "bus": (11.0, 2.5, 3.1),
+    "motorcycle": (2.2, 0.8, 1.5),
+    "bicycle": (1.8, 0.65, 1.7),
+    "ego": (4.9, 2.1, 1.5),
+}
+PEDESTRIAN_SIZE = (0.5, 0.6, 1.75)
+SPAWN_GAP_M = 14.0  # [m] minimum distance between spawned vehicles on one lane
+RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
+
+
+class Traffic:
+    def __init__(self, sumo, mapinfo: MapInfo, rng: np.random.Generator, keep_clear=None):
+        self._sumo = sumo
+        self._map = mapinfo
+        self._rng = rng
+        self._keep_clear = keep_clear
+        self._drive = [ln for ln in mapinfo.drivable_lanes() if ln.length_m > 12.0]
+        self._drive_edges = sorted({ln.edge for ln in self._drive})
+        self._walk = [
+            ln for ln in mapinfo.lanes if ln.kind == LANE_SIDEWALK and not ln.internal and ln.length_m > 6
+        ]
+        self._walk_edges = sorted({ln.edge for ln in self._walk})
+        self._vehicles: list[str] = []
+        self._vtype: dict[str, str] = {}
+        self._vcolor: dict[str, tuple[int, int, int]] = {}
+        self._route_len: dict[str, int] = {}
+        self._persons: list[str] = []
+        self._steps = 0
+        self._scripted: set[str] = set()
+
+    # ------------------------------------------------------------------ spawning
+    def spawn(self, n_vehicles: int, n_pedestrians: int) -> None:
+        names = list(VEHICLE_MIX)
+        probs = np.array([VEHICLE_MIX[n][0] for n in names])
+        probs /= probs.sum()
+        taken: dict[str, list[float]] = {}
+        lengths = np.array([ln.length_m for ln in self._drive])
+        weights = lengths / lengths.sum()
+        attempts = 0
+        while len(self._vehicles) < n_vehicles:
+            attempts += 1
+            if attempts > 200 * max(n_vehicles, 1):
+                raise RuntimeError(f"could not place {n_vehicles} vehicles in {self._map.town}")
+            lane = self._drive[int(self._rng.choice(len(self._drive), p=weights))]
+            pos = float(self._rng.uniform(8.0, lane.length_m - 2.0))
+            if any(abs(pos - p) < SPAWN_GAP_M for p in taken.get(lane.id, [])):
+                continue
+            if self._keep_clear is not None and self._near_clear(lane, pos):
+                continue
+            vtype = names[int(self._rng.choice(len(names), p=probs))]
+            edges = self._random_route(lane.edge, vtype)
+            if edges is None:
+                continue
+            taken.setdefault(lane.id, []).append(pos)
+            vid = f"v{len(self._vehicles):03d}"
+            colors = VEHICLE_MIX[vtype][1]
+            color = colors[int(self._rng.integers(len(colors)))]
+            self._add_vehicle(vid, edges, lane.index, pos, vtype, color)
+        for k in range(n_pedestrians):
+            lane = self._walk[int(self._rng.integers(len(self._walk)))]
+            pos = float(self._rng.uniform(1.0, lane.length_m - 1.0))
+            pid = f"p{k:03d}"
+            self._sumo.person.add(pid, lane.edge, pos, depart=-3, typeID="pedestrian")
+            self._append_walk(pid, lane.edge)
+            self._append_walk(pid, None)
+            self._sumo.person.subscribe(pid, _PERSON_VARS)
+            self._persons.append(pid)
+
+    def _near_clear(self, lane, pos) -> bool:
+        x, y, r = self._keep_clear
+        d = np.r_[0.0, np.cumsum(np.hypot(*np.diff(lane.shape, axis=0).T))]
+        px, py = np.interp(pos, d, lane.shape[:, 0]), np.interp(pos, d, lane.shape[:, 1])
+        return bool(np.hypot(px - x, py - y) < r)
+
+    def _random_route(self, from_edge: str, vtype: str, min_edges: int = 2):
+        for _ in range(20):
+            to_edge = self._drive_edges[int(self._rng.integers(len(self._drive_edges)))]
+            if to_edge == from_edge:
+                continue
+            r = self._sumo.simulation.findRoute(from_edge, to_edge, vType=vtype)
+            if len(r.edges) >= min_edges:
+                return list(r.edges)
+        return None
+
+    def _add_vehicle(self, vid, edges, lane_index, pos, vtype, color, speed=0.0) -> None:
+        sumo = self._sumo
+        sumo.route.add(f"r_{vid}", edges)
+        sumo.vehicle.add(
+            vid, f"r_{vid}", typeID=vtype, depart="now", departLane=str(lane_index),
+            departPos=f"{pos:.2f}", departSpeed=f"{speed:.2f}",
+        )  # fmt: skip
+        sumo.vehicle.setColor(vid, (*color, 255))
+        sumo.vehicle.subscribe(vid, _VEHICLE_VARS)
+        self._vehicles.append(vid)
+        self._vtype[vid] = vtype
+        self._vcolor[vid] = color
+        self._route_len[vid] = len(edges)
+
+    def add_scripted_vehicle(self, vid, edges, lane_index, pos, vtype="car", speed=0.0) -> None:
+        self._add_vehicle(vid, edges, lane_index, pos, vtype, (120, 120, 120), speed)
+        self._scripted.add(vid)
+
+    def _append_walk(self, pid: str, from_edge: str | None) -> None:
+        sumo = self._sumo
+        if from_edge is None:
+            stages = sumo.person.getStage(pid, sumo.person.getRemainingStages(pid) - 1)
+            from_edge = stages.edges[-1]
+        for _ in range(20):
+            to_edge = self._walk_edges[int(self._rng.integers(len(self._walk_edges)))]
+            if to_edge == from_edge:
+                continue
+            stages = sumo.simulation.findIntermodalRoute(from_edge, to_edge, modes="", pType="pedestrian")
+            if stages and all(len(s.edges) > 0 for s in stages):
+                length = self._map.lane(f"{to_edge}_0").length_m
+                arrival = float(self._rng.uniform(0.5, max(length - 0.5, 0.6)))
+                sumo.person.appendWalkingStage(pid, list(stages[0].edges), arrival)
+                return
+
+    # ------------------------------------------------------------------ each step
+    def after_step(self) -> None:
+        self._steps += 1
+        if self._steps % RECHECK_STEPS:
+            return
+        sumo = self._sumo
+        results = sumo.vehicle.getAllSubscriptionResults()
+        for vid in self._vehicles:
+            r = results.get(vid)
+            if r is None or vid in self._scripted:
+                continue
+            if r[_ROUTE_INDEX] >= self._route_len[vid] - 2:
+                target = self._drive_edges[int(self._rng.integers(len(self._drive_edges)))]
+                try:
+                    sumo.vehicle.changeTarget(vid, target)
+                except sumo.TraCIException:
+                    continue  # unreachable from here, or inside a junction: retry at the next check
+                self._route_len[vid] = len(sumo.vehicle.getRoute(vid))
+                sumo.vehicle.subscribe(vid, _VEHICLE_VARS)
+        for pid in self._persons:
+            if sumo.person.getRemainingStages(pid) < 2:
+                self._append_walk(pid, None)
+
+    # ------------------------------------------------------------------ arrays
+    def vehicle_arrays(self):
+        results = self._sumo.vehicle.getAllSubscriptionResults()
+        ids = [v for v in self._vehicles if v in results]
+        n = len(ids)
+        xyz = np.zeros((n, 3))
+        heading = np.zeros(n)
+        speed = np.zeros(n)
+        size = np.zeros((n, 3))
+        color = np.zeros((n, 3), np.uint8)
+        types = []
+        for i, vid in enumerate(ids):
+            r = results[vid]
+            t = self._vtype[vid]
+            types.append(t)
+            length, width, height = TYPE_SIZE[t]
+            h = np.radians(90.0 - r[_ANGLE])
+            fx, fy = r[_POSITION]
+            xyz[i, 0] = fx - np.cos(h) * length / 2.0
+            xyz[i, 1] = fy - np.sin(h) * length / 2.0
+            heading[i] = h
+            speed[i] = r[_SPEED]
+            size[i] = (length, width, height)
+            color[i] = self._vcolor[vid]
+        heading = (heading + np.pi) % (2 * np.pi) - np.pi
+        return (
+            np.asarray(ids, dtype=object),
+            np.asarray(types, dtype=object),
+            xyz,
+            heading,
+            size,
+            speed,
+            color,
+        )
+
+    def pedestrian_arrays(self):
+        results = self._sumo.person.getAllSubscriptionResults()
+        ids = [p for p in self._persons if p in results]
+        n = len(ids)
+        xyz = np.zeros((n, 3))
+        heading = np.zeros(n)
+        speed = np.zeros(n)
+        for i, pid in enumerate(ids):
+            r = results[pid]
+            xyz[i, 0], xyz[i, 1] = r[_POSITION]
+            heading[i] = np.radians(90.0 - r[_ANGLE])
+            speed[i] = r[_SPEED]
+        heading = (heading + np.pi) % (2 * np.pi) - np.pi
+        size = np.tile(np.asarray(PEDESTRIAN_SIZE), (n, 1))
+        return (np.asarray(ids, dtype=object), xyz, heading, speed, size)
+
+    def pedestrian_lanes(self) -> list[str]:
+        return [self._sumo.person.getLaneID(p) for p in self._persons]
+
+
+# libsumo variable ids (constants of the TraCI protocol)
+_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX = 0x42, 0x43, 0x40, 0x69
+_VEHICLE_VARS = (_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX)
+_PERSON_VARS = (_POSITION, _ANGLE, _SPEED)
+LANE_KINDS = (LANE_DRIVE, LANE_SIDEWALK)

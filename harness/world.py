@@ -1,0 +1,273 @@
+"""The World: one SUMO simulation (through libsumo) seen and moved through plain arrays.
+
+This is the only module that imports libsumo. A World is created without side effects; ``start()``
+launches SUMO for (town, density, seed), spawns background traffic, and ``step()`` advances it by
+``step_s`` and returns a ``Snapshot``. The ego vehicle is added with ``add_ego`` and moved from
+outside every step with ``set_ego_pose`` so that the traffic reacts to it. libsumo is a
+process-wide singleton: one running World per process.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+import numpy as np
+
+from harness.config import density_counts
+from harness.errors import SumodriveError
+from harness.mapinfo import MapInfo, Route, load_map
+from harness.towns import net_file
+from harness.traffic import Traffic
+from harness.types import Snapshot
+from sumo_scenarios import ROOT as SCENARIO_ROOT
+
+log = logging.getLogger(__name__)
+
+EGO_ID = "ego"
+EGO_LENGTH_M, EGO_WIDTH_M, EGO_HEIGHT_M = 4.9, 2.1, 1.5
+_ACTIVE: list[World] = []  # the World currently owning libsumo in this process
+
+
+def _libsumo():
+    import libsumo
+
+    return libsumo
+
+
+class World:
+    """A running SUMO town. Use as a context manager or call ``start()`` / ``close()``.
+
+    Args:
+        town: town name (``sumodrive towns``).
+        density: named density (empty, regular, dense, busy) or ``(vehicles, pedestrians)``.
+        seed: the episode seed.
+        stream: a second seed component (the route id): traffic is seeded from (seed, stream).
+        step_s: simulation step [s].
+        keep_clear: (x, y, radius_m) where no background vehicle spawns (the ego's start).
+    """
+
+    def __init__(
+        self,
+        town: str,
+        density: str | tuple[int, int] = "empty",
+        seed: int = 0,
+        stream: int = 0,
+        step_s: float = 0.1,
+        keep_clear: tuple[float, float, float] | None = None,
+    ):
+        self.town = town
+        if isinstance(density, str):
+            self.n_vehicles, self.n_pedestrians = density_counts(town, density)
+        else:
+            self.n_vehicles, self.n_pedestrians = (int(density[0]), int(density[1]))
+        self.density = density
+        self.seed = int(seed)
+        self.stream = int(stream)
+        self.step_s = float(step_s)
+        self.keep_clear = keep_clear
+        self._sumo = None
+        self._traffic: Traffic | None = None
+        self._ego_added = False
+        self._tls: list[tuple[str, list[tuple[int, str, np.ndarray]]]] = []
+        self._light_static = None
+
+    # ------------------------------------------------------------------ lifecycle
+    @property
+    def map(self) -> MapInfo:
+        return load_map(self.town)
+
+    def start(self) -> World:
+        if _ACTIVE:
+            raise SumodriveError(
+                "a World is already running in this process; close it first (one SUMO per process)"
+            )
+        sumo = _libsumo()
+        rng = np.random.default_rng([self.seed, self.stream])
+        sumo_seed = int(rng.integers(0, 2**31 - 1))
+        args = [
+            "sumo",
+            "-n", str(net_file(self.town)),
+            "-a", str(SCENARIO_ROOT / "vtypes.add.xml"),
+            "--step-length", f"{self.step_s}",
+            "--seed", str(sumo_seed),
+            "--begin", "0",
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--collision.action", "warn",
+            "--intermodal-collision.action", "warn",
+            "--collision.check-junctions", "true",
+            "--collision.mingap-factor", "0",
+            "--time-to-teleport", "-1",
+            "--pedestrian.model", "striping",
+            "--threads", "1",
+            "--duration-log.disable", "true",
+        ]  # fmt: skip
+        sumo.start(args)
+        self._sumo = sumo
+        _ACTIVE.append(self)
+        self._read_lights()
+        self._traffic = Traffic(sumo, self.map, rng, keep_clear=self.keep_clear)
+        self._traffic.spawn(self.n_vehicles, self.n_pedestrians)
+        return self
+
+    def close(self) -> None:
+        if self._sumo is not None:
+            try:
+                self._sumo.close()
+            finally:
+                self._sumo = None
+                if self in _ACTIVE:
+                    _ACTIVE.remove(self)
+
+    def __enter__(self) -> World:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def _require(self):
+        if self._sumo is None:
+            raise SumodriveError("the World is not running; call start() first")
+        return self._sumo
+
+    # ------------------------------------------------------------------ stepping
+    @property
+    def time_s(self) -> float:
+        return float(self._require().simulation.getTime())
+
+    def step(self) -> Snapshot:
+        """Advance the simulation by one step and return the new snapshot."""
+        sumo = self._require()
+        sumo.simulationStep()
+        self._traffic.after_step()
+        return self.snapshot()
+
+    def snapshot(self) -> Snapshot:
+        sumo = self._require()
+        tr = self._traffic
+        veh = tr.vehicle_arrays()
+        ped = tr.pedestrian_arrays()
+        tls_ids, link_idx, in_lanes, stop_lines = self._light_static
+        states = []
+        for tls, links in self._tls:
+            s = sumo.trafficlight.getRedYellowGreenState(tls)
+            states.extend(s[i] for i, _lane, _seg in links)
+        collisions = tuple((c.collider, c.victim, c.type) for c in sumo.simulation.getCollisions())
+        return Snapshot(
+            time_s=float(sumo.simulation.getTime()),
+            vehicle_ids=veh[0],
+            vehicle_types=veh[1],
+            vehicle_xyz=veh[2],
+            vehicle_heading=veh[3],
+            vehicle_size=veh[4],
+            vehicle_speed=veh[5],
+            vehicle_color=veh[6],
+            pedestrian_ids=ped[0],
+            pedestrian_xyz=ped[1],
+            pedestrian_heading=ped[2],
+            pedestrian_speed=ped[3],
+            pedestrian_size=ped[4],
+            light_tls=tls_ids,
+            light_link_index=link_idx,
+            light_in_lane=in_lanes,
+            light_state=np.asarray(states, dtype="<U1"),
+            light_stop_line=stop_lines,
+            collisions=collisions,
+        )
+
+    def _read_lights(self) -> None:
+        sumo = self._sumo
+        stop = {sl.lane: sl.segment for sl in self.map.stop_lines}
+        self._tls = []
+        tls_col, idx_col, lane_col, seg_col = [], [], [], []
+        for tls in sorted(sumo.trafficlight.getIDList()):
+            links = []
+            for i, group in enumerate(sumo.trafficlight.getControlledLinks(tls)):
+                if not group:
+                    continue
+                in_lane = group[0][0]
+                if in_lane not in stop:  # crosswalk signals have no vehicle stop line
+                    continue
+                links.append((i, in_lane, stop[in_lane]))
+                tls_col.append(tls)
+                idx_col.append(i)
+                lane_col.append(in_lane)
+                seg_col.append(stop[in_lane])
+            self._tls.append((tls, links))
+        self._light_static = (
+            np.asarray(tls_col, dtype=object),
+            np.asarray(idx_col, dtype=np.int32),
+            np.asarray(lane_col, dtype=object),
+            np.asarray(seg_col, dtype=float).reshape(-1, 2, 2),
+        )
+
+    # ------------------------------------------------------------------ ego
+    def add_ego(self, route: Route, start_lane: str, start_pos_m: float) -> None:
+        """Insert the ego (4.9 m x 2.1 m sedan) at the start of ``route``; it appears after one step."""
+        sumo = self._require()
+        sumo.route.add("ego_route", list(route.edges))
+        lane_index = int(start_lane.rsplit("_", 1)[1])
+        front = min(start_pos_m + EGO_LENGTH_M / 2.0, self.map.lane(start_lane).length_m)
+        sumo.vehicle.add(
+            EGO_ID, "ego_route", typeID="ego", depart="now", departLane=str(lane_index),
+            departPos=f"{front:.2f}", departSpeed="0",
+        )  # fmt: skip
+        sumo.vehicle.setSpeedMode(EGO_ID, 32)
+        sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self._ego_added = True
+
+    def ego_present(self) -> bool:
+        return self._ego_added and EGO_ID in self._require().vehicle.getIDList()
+
+    def set_ego_pose(self, x_m: float, y_m: float, heading_rad: float, speed_mps: float) -> None:
+        """Place the ego's centre at (x, y) with a heading; SUMO sees it there from the next step."""
+        sumo = self._require()
+        fx = x_m + math.cos(heading_rad) * EGO_LENGTH_M / 2.0
+        fy = y_m + math.sin(heading_rad) * EGO_LENGTH_M / 2.0
+        angle = (90.0 - math.degrees(heading_rad)) % 360.0
+        sumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2)
+        sumo.vehicle.setSpeed(EGO_ID, max(float(speed_mps), 0.0))
+
+    def ego_lane(self) -> tuple[str, float]:
+        """The lane SUMO maps the ego onto and its position along it (front bumper)."""
+        sumo = self._require()
+        return sumo.vehicle.getLaneID(EGO_ID), float(sumo.vehicle.getLanePosition(EGO_ID))
+
+    def ego_next_tls(self) -> list[tuple[str, int, float, str]]:
+        """SUMO's next traffic lights for the ego: (tls id, link index, distance m, state)."""
+        return [tuple(x) for x in self._require().vehicle.getNextTLS(EGO_ID)]
+
+    def ego_next_links(self) -> list[tuple]:
+        """SUMO's upcoming links for the ego: (lane, via, hasPriority, isOpen, hasFoe, length, state,
+        direction)."""
+        return [tuple(x) for x in self._require().vehicle.getNextLinks(EGO_ID)]
+
+    def ego_collisions(self, snapshot: Snapshot) -> list[tuple[str, str]]:
+        """SUMO's collision events involving the ego in this step: (other id, SUMO type)."""
+        out = []
+        for collider, victim, kind in snapshot.collisions:
+            if collider == EGO_ID:
+                out.append((victim, kind))
+            elif victim == EGO_ID:
+                out.append((collider, kind))
+        return out
+
+    # ------------------------------------------------------------------ helpers for tests and tools
+    def add_vehicle(self, vid: str, edges: list[str], lane_index: int, pos_m: float, type_id: str = "car",
+                    speed_mps: float = 0.0) -> None:  # fmt: skip
+        """Insert one extra vehicle with a fixed route (scripted scenes and tests)."""
+        self._traffic.add_scripted_vehicle(vid, edges, lane_index, pos_m, type_id, speed_mps)
+
+    def vehicle_speed(self, vid: str) -> float:
+        return float(self._require().vehicle.getSpeed(vid))
+
+    def stop_vehicle(self, vid: str) -> None:
+        """Hold a vehicle still where it is (parked obstacles in tests)."""
+        sumo = self._require()
+        sumo.vehicle.setSpeedMode(vid, 0)
+        sumo.vehicle.setSpeed(vid, 0.0)
+
+    @staticmethod
+    def sumo_version() -> str:
+        return _libsumo().getVersion()[1]

@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<nodes>
+    <node id="j00" x="0.00" y="0.00" type="traffic_light"/>
+    <node id="j01" x="0.00" y="160.00" type="traffic_light"/>
+    <node id="j02" x="0.00" y="320.00" type="traffic_light"/>
+    <node id="j10" x="160.00" y="0.00" type="traffic_light"/>
+    <node id="j11" x="160.00" y="160.00" type="traffic_light"/>
+    <node id="j12" x="160.00" y="320.00" type="traffic_light"/>
+    <node id="j20" x="320.00" y="0.00" type="traffic_light"/>
+    <node id="j21" x="320.00" y="160.00" type="traffic_light"/>
+    <node id="j22" x="320.00" y="320.00" type="traffic_light"/>
+    <node id="j30" x="480.00" y="0.00" type="traffic_light"/>
+    <node id="j31" x="480.00" y="160.00" type="traffic_light"/>
+    <node id="j32" x="480.00" y="320.00" type="traffic_light"/>
+    <node id="rc_ne" x="610.00" y="450.00" type="priority"/>
+    <node id="rc_nw" x="-130.00" y="450.00" type="priority"/>
+    <node id="rc_se" x="610.00" y="-130.00" type="priority"/>
+    <node id="rc_sw" x="-130.00" y="-130.00" type="priority"/>
+    <node id="rej30off" x="610.00" y="50.00" type="priority"/>
+    <node id="rej30on" x="610.00" y="-50.00" type="priority"/>
+    <node id="rej31off" x="610.00" y="210.00" type="priority"/>
+    <node id="rej31on" x="610.00" y="110.00" type="priority"/>
+    <node id="rej32off" x="610.00" y="370.00" type="priority"/>
+    <node id="rej32on" x="610.00" y="270.00" type="priority"/>
+    <node id="rnj12off" x="110.00" y="450.00" type="priority"/>
+    <node id="rnj12on" x="210.00" y="450.00" type="priority"/>
+    <node id="rnj22off" x="270.00" y="450.00" type="priority"/>
+    <node id="rnj22on" x="370.00" y="450.00" type="priority"/>
+    <node id="rsj10off" x="210.00" y="-130.00" type="priority"/>
+    <node id="rsj10on" x="110.00" y="-130.00" type="priority"/>
+    <node id="rsj20off" x="370.00" y="-130.00" type="priority"/>
+    <node id="rsj20on" x="270.00" y="-130.00" type="priority"/>
+    <node id="rwj00off" x="-130.00" y="-50.00" type="priority"/>
+    <node id="rwj00on" x="-130.00" y="50.00" type="priority"/>
+    <node id="rwj01off" x="-130.00" y="110.00" type="priority"/>
+    <node id="rwj01on" x="-130.00" y="210.00" type="priority"/>
+    <node id="rwj02off" x="-130.00" y="270.00" type="priority"/>
+    <node id="rwj02on" x="-130.00" y="370.00" type="priority"/>
+</nodes>
