@@ -1,0 +1,77 @@
+"""Training losses of CIL++ with attention guidance.
+
+* :func:`action_loss` — L1 on (steer, acceleration), weighted 0.5 / 0.5, batch mean.
+* :func:`attention_loss` — KL(target ‖ attention) between a saliency distribution over the N
+  tokens and a layer's attention averaged over heads (done by the model) and query rows (here).
+* :func:`attention_target` — saliency masks (B, K, H, W) → that target distribution (B, N), in the
+  model's camera-major token order.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+#: Weights of |Δsteer| and |Δacceleration| in the action loss (paper: λ_s = λ_acc = 0.5).
+ACTION_WEIGHTS = (0.5, 0.5)
+
+
+def action_loss(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Mean over the batch of 0.5·|Δsteer| + 0.5·|Δacc|.
+
+    pred, target: (B, 2) with columns (steer, acceleration). Returns a scalar.
+    """
+    if pred.ndim != 2 or pred.shape[1] != 2 or pred.shape != target.shape:
+        raise ValueError(
+            f"pred and target must both be (B, 2) (steer, acceleration); got {tuple(pred.shape)} "
+            f"and {tuple(target.shape)}"
+        )
+    diff = (pred - target).abs()  # (B, 2)
+    return (ACTION_WEIGHTS[0] * diff[:, 0] + ACTION_WEIGHTS[1] * diff[:, 1]).mean()
+
+
+def attention_loss(
+    attention: torch.Tensor, target: torch.Tensor, eps: float = 1e-12, check_target: bool = True
+) -> torch.Tensor:
+    """KL(target ‖ a), batch mean, where a = the attention averaged over query rows.
+
+    attention: (B, N, N) head-averaged attention of one layer (rows = queries sum to 1).
+    target: (B, N) a distribution over the N tokens per sample (sums to 1), or all zeros for a
+      sample with nothing salient (it then contributes 0, but still counts in the batch mean).
+    Returns Σ_b Σ_j t_bj (log t_bj − log(a_bj + eps)) / B with 0·log 0 = 0, which equals
+    ``F.kl_div(torch.log(a + eps), t, reduction="batchmean")``.
+    ``check_target`` verifies the target's sums (one device sync); pass False in hot loops.
+    """
+    if attention.ndim != 3 or attention.shape[1] != attention.shape[2]:
+        raise ValueError(f"attention must be (B, N, N), got {tuple(attention.shape)}")
+    b, n, _ = attention.shape
+    if tuple(target.shape) != (b, n):
+        raise ValueError(f"target must be (B, N) = ({b}, {n}), got {tuple(target.shape)}")
+    if check_target:
+        sums = target.sum(dim=1)
+        ok = (torch.isclose(sums, torch.ones_like(sums), atol=1e-3) | (sums == 0)) & (target >= 0).all(dim=1)
+        if not bool(ok.all()):
+            raise ValueError(
+                "each target row must be non-negative and sum to 1 (or be all zero); normalise the "
+                "masks with attention_target()"
+            )
+    a = attention.mean(dim=1)  # (B, N): mean over query rows
+    return F.kl_div(torch.log(a + eps), target, reduction="batchmean")
+
+
+def attention_target(masks: torch.Tensor, grid: tuple[int, int]) -> torch.Tensor:
+    """Saliency masks (B, K, H, W) in [0, 1] -> target distributions (B, K*h*w).
+
+    Each mask is resized to the (h, w) token grid by area interpolation (each cell holds the
+    fraction of salient pixels it covers), flattened camera-major (index k*h*w + r*w + c, the
+    order of :func:`model.cilpp.flatten_camera_major`), and divided by its sum over all cameras.
+    A sample with no salient pixel gives an all-zero row.
+    """
+    if masks.ndim != 4:
+        raise ValueError(f"masks must be (B, K, H, W), got {tuple(masks.shape)}")
+    cells = F.interpolate(masks.float(), size=tuple(grid), mode="area")  # (B, K, h, w)
+    flat = cells.reshape(cells.shape[0], -1)  # (B, K*h*w), camera-major
+    total = flat.sum(dim=1, keepdim=True)  # (B, 1)
+    return torch.where(
+        total > 0, flat / total.clamp_min(torch.finfo(flat.dtype).tiny), torch.zeros_like(flat)
+    )

@@ -1,0 +1,149 @@
+"""Named architecture + training presets for CIL++.
+
+* ``paper``: the paper's setting (CIL++ public code): 3 cameras at 300x300, ResNet-34 cut after
+  layer4 (10x10 tokens per camera, d = 512), 80 epochs, LR 1e-4 halved at epochs 30, 50, 65
+  (floor 1e-5), batch 120, λ_att = 10.
+* ``cpu``: a small network meant to learn to drive from about 1 h of demonstrations in 30-60 min
+  on 2 CPU cores (see :data:`CPU` for the choice and its measurement).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from model.cilpp import CILppConfig, token_grid
+
+
+@dataclass(frozen=True)
+class TrainPreset:
+    """A model architecture plus the training hyper-parameters that go with it.
+
+    epochs: passes over the (subsampled) training frames.
+    lr: initial AdamW learning rate; multiplied by ``lr_gamma`` at each epoch in ``lr_milestones``
+      (epochs counted from 0, the change applies from that epoch on), never below ``lr_floor``.
+    batch_size: samples per optimiser step.
+    weight_decay: AdamW decoupled weight decay (0 = plain Adam, as in the public CIL++ code).
+    grad_clip_norm: max global gradient L2 norm.
+    frame_stride: keep every n-th frame of the 10 FPS recordings (1 = all frames).
+    attention_loss_weight: λ_att (used only by the attention-loss method); λ_act is 1.
+    attention_layer: index into the encoder's layers whose attention the loss guides (-1 = last).
+    """
+
+    name: str
+    model: CILppConfig
+    epochs: int
+    lr: float
+    lr_milestones: tuple[int, ...]
+    batch_size: int
+    weight_decay: float
+    lr_gamma: float = 0.5
+    lr_floor: float = 1e-5
+    grad_clip_norm: float = 1.0
+    frame_stride: int = 1
+    attention_loss_weight: float = 10.0
+    attention_layer: int = -1
+
+    def __post_init__(self) -> None:
+        if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
+            raise ValueError("epochs, batch_size and frame_stride must be positive")
+        if self.lr <= 0 or self.lr_floor < 0 or not 0 < self.lr_gamma <= 1:
+            raise ValueError("need lr > 0, lr_floor >= 0 and 0 < lr_gamma <= 1")
+        if list(self.lr_milestones) != sorted(set(self.lr_milestones)) or any(
+            not 0 < m < self.epochs for m in self.lr_milestones
+        ):
+            raise ValueError(
+                f"lr_milestones must be increasing epochs in (0, {self.epochs}), got {self.lr_milestones}"
+            )
+        if not -self.model.n_layers <= self.attention_layer < self.model.n_layers:
+            raise ValueError(
+                f"attention_layer {self.attention_layer} is outside the {self.model.n_layers} layers"
+            )
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        """(H, W) pixels of the network's camera images."""
+        return self.model.image_size
+
+    @property
+    def token_grid(self) -> tuple[int, int]:
+        """(h, w) tokens per camera."""
+        return token_grid(self.model)
+
+    def lr_at_epoch(self, epoch: int) -> float:
+        """Learning rate used during ``epoch`` (0-based)."""
+        n_halvings = sum(1 for m in self.lr_milestones if epoch >= m)
+        return max(self.lr * self.lr_gamma**n_halvings, self.lr_floor)
+
+
+#: The paper's setting.
+PAPER = TrainPreset(
+    name="paper",
+    model=CILppConfig(
+        backbone_depth=34,
+        backbone_width=64,
+        backbone_cut="layer4",
+        image_size=(300, 300),
+        n_cameras=3,
+        n_commands=4,
+        d_model=512,
+        n_layers=4,
+        n_heads=4,
+        ffn_dim=2048,
+        mlp_dims=(512, 256),
+    ),
+    epochs=80,
+    lr=1e-4,
+    lr_milestones=(30, 50, 65),
+    batch_size=120,
+    weight_decay=0.0,
+    frame_stride=1,
+)
+
+#: The 2-core CPU setting. Choice: ResNet-18 of base width 16 cut after layer3 (64 channels) at
+#: 96x96 px (6x6 tokens per camera, N = 108), projected to a 128-wide encoder (FFN 512, 4 layers,
+#: 4 heads), head 128→256→256→2, 1.09 M parameters; trained from scratch.
+#: Measured with ``benchmarks/model_bench.py --candidates --steps 5`` on the 2 shared CPU cores
+#: (torch 2.13, batch 16, 3 cameras, forward + losses + backward + clip + AdamW), samples/s:
+#:   this preset                                          123-132   (batch-1 inference 5 ms)
+#:   width 32, same cut/size/encoder (6x6)                 80
+#:   width 16, cut layer4, 192 px, d 256 (6x6)             38
+#:   width 64, cut layer4, 96 px, d 512 (3x3: too coarse)  23
+#:   paper preset (ResNet-34, 300 px, 10x10, d 512)         1.0  (inference 215 ms)
+#: Budget: 1 h of 10 FPS data with frame_stride 2 is 18 000 samples, ~2.5 min per epoch at
+#: ~125 samples/s, so 16 epochs take ~40 min of compute (data loading comes on top).
+#: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.
+CPU = TrainPreset(
+    name="cpu",
+    model=CILppConfig(
+        backbone_depth=18,
+        backbone_width=16,
+        backbone_cut="layer3",
+        image_size=(96, 96),
+        n_cameras=3,
+        n_commands=4,
+        d_model=128,
+        n_layers=4,
+        n_heads=4,
+        ffn_dim=512,
+        mlp_dims=(256, 256),
+    ),
+    epochs=16,
+    lr=3e-4,
+    lr_milestones=(6, 10, 13),
+    batch_size=32,
+    weight_decay=0.01,
+    frame_stride=2,
+)
+
+PRESETS: dict[str, TrainPreset] = {p.name: p for p in (PAPER, CPU)}
+
+
+def get_preset(name: str, n_commands: int | None = None) -> TrainPreset:
+    """A preset by name, optionally with another command-set size (4 or 6)."""
+    if name not in PRESETS:
+        raise ValueError(f"unknown preset {name!r}; choose one of {sorted(PRESETS)}")
+    preset = PRESETS[name]
+    if n_commands is None or n_commands == preset.model.n_commands:
+        return preset
+
+    return replace(preset, model=replace(preset.model, n_commands=n_commands))
