@@ -23,6 +23,38 @@ from torch import nn
 from model.resnet import CUTS, ResNet, feature_size, output_channels, resnet
 
 MASK_MODES = ("none", "soft", "hard")
+#: ImageNet channel statistics (RGB) applied after scaling pixels to [0, 1].
+IMAGENET_MEAN = (0.485, 0.456, 0.406)
+IMAGENET_STD = (0.229, 0.224, 0.225)
+#: Speed normalisation of CIL++: (speed_mps + SPEED_OFFSET_MPS) / SPEED_SCALE_MPS maps [-1, 11] m/s to [0, 1].
+SPEED_OFFSET_MPS = 1.0
+SPEED_SCALE_MPS = 12.0
+
+
+def normalise_images(rgb_u8: torch.Tensor) -> torch.Tensor:
+    """Camera images (B, K, H, W, 3) uint8 RGB -> (B, K, 3, H, W) float32, ImageNet-normalised."""
+    if rgb_u8.ndim != 5 or rgb_u8.shape[-1] != 3 or rgb_u8.dtype != torch.uint8:
+        raise ValueError(f"expected uint8 images (B, K, H, W, 3), got {rgb_u8.dtype} {tuple(rgb_u8.shape)}")
+    mean = torch.tensor(IMAGENET_MEAN, device=rgb_u8.device).view(1, 1, 3, 1, 1)
+    std = torch.tensor(IMAGENET_STD, device=rgb_u8.device).view(1, 1, 3, 1, 1)
+    x = rgb_u8.permute(0, 1, 4, 2, 3).float() / 255.0  # (B, K, 3, H, W)
+    return (x - mean) / std
+
+
+def normalise_speed(speed_mps: torch.Tensor) -> torch.Tensor:
+    """Forward speed (B,) m/s -> (B,) network input (speed + 1) / 12."""
+    return (speed_mps.float() + SPEED_OFFSET_MPS) / SPEED_SCALE_MPS
+
+
+def command_onehot(commands: torch.Tensor, n_commands: int) -> torch.Tensor:
+    """CIL++ command codes (B,) in 1..n_commands -> (B, n_commands) float one-hot (code 1 = column 0)."""
+    commands = commands.long()
+    if commands.numel() and (commands.min() < 1 or commands.max() > n_commands):
+        raise ValueError(
+            f"command codes must be in 1..{n_commands} (CIL++ codes, harness.types), got "
+            f"{sorted(set(commands.tolist()))}"
+        )
+    return torch.nn.functional.one_hot(commands - 1, n_commands).float()
 
 
 @dataclass(frozen=True)

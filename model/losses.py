@@ -3,8 +3,9 @@
 * :func:`action_loss` — L1 on (steer, acceleration), weighted 0.5 / 0.5, batch mean.
 * :func:`attention_loss` — KL(target ‖ attention) between a saliency distribution over the N
   tokens and a layer's attention averaged over heads (done by the model) and query rows (here).
-* :func:`attention_target` — saliency masks (B, K, H, W) → that target distribution (B, N), in the
-  model's camera-major token order.
+
+The target itself comes from :func:`model.masks.attention_target` (masks → token grid → camera-major
+distribution), in the same token order as :func:`model.cilpp.flatten_camera_major`.
 """
 
 from __future__ import annotations
@@ -52,26 +53,8 @@ def attention_loss(
         ok = (torch.isclose(sums, torch.ones_like(sums), atol=1e-3) | (sums == 0)) & (target >= 0).all(dim=1)
         if not bool(ok.all()):
             raise ValueError(
-                "each target row must be non-negative and sum to 1 (or be all zero); normalise the "
-                "masks with attention_target()"
+                "each target row must be non-negative and sum to 1 (or be all zero); build it with "
+                "model.masks.attention_target"
             )
     a = attention.mean(dim=1)  # (B, N): mean over query rows
     return F.kl_div(torch.log(a + eps), target, reduction="batchmean")
-
-
-def attention_target(masks: torch.Tensor, grid: tuple[int, int]) -> torch.Tensor:
-    """Saliency masks (B, K, H, W) in [0, 1] -> target distributions (B, K*h*w).
-
-    Each mask is resized to the (h, w) token grid by area interpolation (each cell holds the
-    fraction of salient pixels it covers), flattened camera-major (index k*h*w + r*w + c, the
-    order of :func:`model.cilpp.flatten_camera_major`), and divided by its sum over all cameras.
-    A sample with no salient pixel gives an all-zero row.
-    """
-    if masks.ndim != 4:
-        raise ValueError(f"masks must be (B, K, H, W), got {tuple(masks.shape)}")
-    cells = F.interpolate(masks.float(), size=tuple(grid), mode="area")  # (B, K, h, w)
-    flat = cells.reshape(cells.shape[0], -1)  # (B, K*h*w), camera-major
-    total = flat.sum(dim=1, keepdim=True)  # (B, 1)
-    return torch.where(
-        total > 0, flat / total.clamp_min(torch.finfo(flat.dtype).tiny), torch.zeros_like(flat)
-    )

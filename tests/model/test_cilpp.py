@@ -8,7 +8,15 @@ from dataclasses import replace
 import pytest
 import torch
 
-from model.cilpp import CILpp, CILppConfig, flatten_camera_major, token_grid
+from model.cilpp import (
+    CILpp,
+    CILppConfig,
+    command_onehot,
+    flatten_camera_major,
+    normalise_images,
+    normalise_speed,
+    token_grid,
+)
 from model.presets import PRESETS, get_preset
 
 torch.set_num_threads(1)
@@ -207,3 +215,21 @@ def test_presets():
     assert get_preset("cpu", n_commands=6).model.n_commands == 6
     with pytest.raises(ValueError, match="unknown preset"):
         get_preset("gpu")
+
+
+def test_preprocessing_helpers():
+    rgb = torch.zeros(1, 2, 1, 1, 3, dtype=torch.uint8)
+    rgb[0, 1, 0, 0] = torch.tensor([255, 0, 51], dtype=torch.uint8)
+    x = normalise_images(rgb)
+    assert x.shape == (1, 2, 3, 1, 1)
+    # (1 - 0.485) / 0.229 = 2.2489; (0 - 0.456) / 0.224 = -2.0357; (0.2 - 0.406) / 0.225 = -0.9156
+    torch.testing.assert_close(x[0, 1, :, 0, 0], torch.tensor([2.2489, -2.0357, -0.9156]), atol=1e-4, rtol=0)
+    torch.testing.assert_close(
+        normalise_speed(torch.tensor([-1.0, 5.0, 11.0])), torch.tensor([0.0, 0.5, 1.0])
+    )
+    assert command_onehot(torch.tensor([1, 4]), 4).tolist() == [[1, 0, 0, 0], [0, 0, 0, 1]]
+    assert command_onehot(torch.tensor([6]), 6).tolist() == [[0, 0, 0, 0, 0, 1]]
+    with pytest.raises(ValueError, match="1..4"):
+        command_onehot(torch.tensor([5]), 4)
+    with pytest.raises(ValueError, match="uint8"):
+        normalise_images(torch.zeros(1, 2, 1, 1, 3))

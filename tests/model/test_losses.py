@@ -10,7 +10,8 @@ import torch
 import torch.nn.functional as F
 
 from model.cilpp import CILpp, CILppConfig, flatten_camera_major, token_grid
-from model.losses import action_loss, attention_loss, attention_target
+from model.losses import action_loss, attention_loss
+from model.masks import area_resize, attention_target
 
 torch.set_num_threads(1)
 
@@ -77,23 +78,14 @@ def test_attention_loss_input_errors():
         attention_loss(torch.full((1, 2, 3), 0.5), torch.tensor([[1.0, 0.0]]))
 
 
-def test_attention_target_hand_case():
-    masks = torch.zeros(2, 2, 4, 4)
-    masks[0, 0, 0:2, 2:4] = 1.0  # camera 0, cell (0, 1) fully salient -> 1.0
-    masks[0, 1, 3, 0] = 1.0  # camera 1, one pixel of cell (1, 0) -> 0.25
-    t = attention_target(masks, (2, 2))
-    expected = torch.zeros(2, 8)
-    expected[0, 0 * 4 + 0 * 2 + 1] = 1.0 / 1.25  # 0.8
-    expected[0, 1 * 4 + 1 * 2 + 0] = 0.25 / 1.25  # 0.2
-    torch.testing.assert_close(t, expected)  # sample 1: nothing salient -> all zero
-
-
-def test_attention_target_uses_model_token_order():
+def test_mask_target_uses_model_token_order():
+    # model.masks builds the target; it must flatten cells exactly as the model flattens tokens.
     g = torch.Generator().manual_seed(0)
     masks = torch.rand(2, 3, 8, 12, generator=g)
-    cells = F.interpolate(masks, size=(2, 3), mode="area")  # (B, K, h, w)
+    cells = torch.from_numpy(area_resize(masks.numpy(), (2, 3))).float()  # (B, K, h, w)
     tokens = flatten_camera_major(cells[:, :, None])[..., 0]  # (B, N), the model's flattening
-    torch.testing.assert_close(attention_target(masks, (2, 3)), tokens / tokens.sum(dim=1, keepdim=True))
+    target = torch.from_numpy(attention_target(masks.numpy(), (2, 3)))
+    torch.testing.assert_close(target, tokens / tokens.sum(dim=1, keepdim=True))
 
 
 def test_attention_target_picks_changed_camera_tokens():
@@ -103,7 +95,7 @@ def test_attention_target_picks_changed_camera_tokens():
     h, w = token_grid(cfg)
     masks = torch.zeros(1, 3, 64, 64)
     masks[0, 2, :16, -16:] = 1.0
-    t = attention_target(masks, (h, w))[0]
+    t = torch.from_numpy(attention_target(masks.numpy(), (h, w)))[0]
     assert t.nonzero().flatten().tolist() == [2 * h * w + 0 * w + (w - 1)]
     torch.manual_seed(0)
     model = CILpp(cfg).eval()
@@ -138,7 +130,7 @@ def test_adamw_steps_lower_both_losses():
     commands = torch.eye(4)[torch.tensor([0, 1, 2, 3])]
     actions = torch.rand(4, 2, generator=g) * 2 - 1
     masks = (torch.rand(4, 3, 64, 64, generator=g) > 0.7).float()
-    target = attention_target(masks, token_grid(SMALL))
+    target = torch.from_numpy(attention_target(masks.numpy(), token_grid(SMALL)))
     opt = torch.optim.AdamW(model.parameters(), lr=1e-3)
     history = []
     for _ in range(25):
