@@ -335,6 +335,46 @@ def collision_type(kind: str) -> str:
     return "collision_layout"
 
 
+_NO_BOXES, _NO_POINTS, _NO_RADII = np.zeros((0, 5)), np.zeros((0, 2)), np.zeros(0)
+
+
+def ego_contacts(
+    ego_box: np.ndarray,
+    vehicle_boxes: np.ndarray = _NO_BOXES,
+    vehicle_ids: Sequence[str] = (),
+    vehicle_kinds: Sequence[str] = (),
+    pedestrian_boxes: np.ndarray = _NO_BOXES,
+    pedestrian_ids: Sequence[str] = (),
+    buildings: PolygonSet | None = None,
+    pole_centres: np.ndarray = _NO_POINTS,
+    pole_radii: np.ndarray = _NO_RADII,
+    pole_ids: Sequence[str] = (),
+) -> list[tuple[str, str]]:
+    """Everything the ego box (5,) touches this step, as (other_id, kind) pairs for
+    ``CollisionTracker.update``: vehicles (V, 5) with their kinds, pedestrians (P, 5), buildings
+    (kind ``building``) and poles/trees as circles (K, 2)/(K,) (kind ``pole``)."""
+    contacts: list[tuple[str, str]] = []
+    vb = np.asarray(vehicle_boxes, dtype=float).reshape(-1, 5)
+    if len(vb):
+        for i in np.nonzero(oriented_boxes_overlap(ego_box, vb))[0]:
+            contacts.append((str(vehicle_ids[i]), str(vehicle_kinds[i])))
+    pb = np.asarray(pedestrian_boxes, dtype=float).reshape(-1, 5)
+    if len(pb):
+        contacts += [
+            (str(pedestrian_ids[i]), "pedestrian") for i in np.nonzero(oriented_boxes_overlap(ego_box, pb))[0]
+        ]
+    if buildings is not None and len(buildings):
+        contacts += [
+            (buildings.ids[k], "building") for k in np.nonzero(box_hits_polygons(ego_box, buildings))[0]
+        ]
+    pc = np.asarray(pole_centres, dtype=float).reshape(-1, 2)
+    if len(pc):
+        contacts += [
+            (str(pole_ids[k]), "pole") for k in np.nonzero(box_hits_circles(ego_box, pc, pole_radii))[0]
+        ]
+    return contacts
+
+
 # ---------------------------------------------------------------------------------------------
 # Collisions with duplicate suppression
 # ---------------------------------------------------------------------------------------------

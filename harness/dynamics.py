@@ -90,6 +90,12 @@ class EgoState:
     def pose(self) -> Pose:
         return Pose(self.x_m, self.y_m, self.heading_rad)
 
+    def box(self, params: VehicleParams | None = None) -> tuple[float, float, float, float, float]:
+        """Footprint as ``(x_m, y_m, heading_rad, length_m, width_m)``, the box format of
+        ``harness.criteria``."""
+        p = params or VehicleParams()
+        return (self.x_m, self.y_m, self.heading_rad, p.length_m, p.width_m)
+
 
 def wrap_angle(angle_rad: float) -> float:
     """Wrap an angle to [-pi, pi)."""

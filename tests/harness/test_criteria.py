@@ -356,3 +356,26 @@ def test_route_timeouts():
     assert route_timeout_s("lb2", 1000.0) == pytest.approx(300.0)
     with pytest.raises(ValueError):
         route_timeout_s("carla", 1.0)
+
+
+def test_ego_contacts_lists_everything_touched():
+    from harness.criteria import ego_contacts
+
+    ego = np.array([0.0, 0.0, 0.0, 4.9, 2.1])
+    vehicles = np.array([[4.5, 0.0, 0.0, 4.5, 1.8], [5.0, 0.0, 0.0, 4.5, 1.8]])  # 4.5 < 4.7 <= 5.0
+    peds = np.array([[0.0, 1.3, 0.0, 0.5, 0.5], [0.0, 1.4, 0.0, 0.5, 0.5]])  # 1.3 < 1.05 + 0.25 <= 1.4
+    buildings = PolygonSet.from_polygons([np.array([[-3, -5], [3, -5], [3, -1], [-3, -1]], float)], ["house"])
+    contacts = ego_contacts(
+        ego,
+        vehicles,
+        ["v0", "v1"],
+        ["bicycle", "car"],
+        peds,
+        ["p0", "p1"],
+        buildings,
+        np.array([[-2.6, 0.0], [-3.0, 0.0]]),
+        np.array([0.3, 0.3]),
+        ["pole0", "pole1"],
+    )
+    assert contacts == [("v0", "bicycle"), ("p0", "pedestrian"), ("house", "building"), ("pole0", "pole")]
+    assert ego_contacts(np.array([0.0, 10.0, 0.0, 4.9, 2.1]), vehicles, ["v0", "v1"], ["car", "car"]) == []

@@ -149,3 +149,7 @@ def test_state_from_pose_round_trip():
     s = EgoState.at(Pose(1.0, 2.0, 4.0), speed_mps=-3.0)
     assert s.speed_mps == 0.0
     assert s.pose == Pose(1.0, 2.0, 4.0 - 2 * math.pi)
+
+
+def test_state_box_is_the_footprint():
+    assert EgoState(1.0, 2.0, 0.5).box() == (1.0, 2.0, 0.5, 4.9, 2.1)
