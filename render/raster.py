@@ -60,8 +60,27 @@ def transform_points(vertices_world: np.ndarray, world_to_camera: np.ndarray) ->
 
 
 @njit(cache=True)
+def _inside(x, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2):
+    """Exact coverage test of pixel column ``x`` in a row (top-left rule)."""
+    px = x + 0.5
+    e0 = s0 * (r0 - dy0 * (px - ax0))
+    if e0 < 0.0 or (e0 == 0.0 and not own0):
+        return False
+    e1 = s1 * (r1 - dy1 * (px - ax1))
+    if e1 < 0.0 or (e1 == 0.0 and not own1):
+        return False
+    e2 = s2 * (r2 - dy2 * (px - ax2))
+    return e2 > 0.0 or (e2 == 0.0 and own2)
+
+
+@njit(cache=True)
 def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
-    """Scan-convert one screen triangle (pixel coordinates, inverse depths) into the buffers."""
+    """Scan-convert one screen triangle (pixel coordinates, inverse depths) into the buffers.
+
+    Each edge function is monotone along a row, so a row's covered pixels form one interval: its
+    two ends are found with exact edge tests, starting a pixel outside a float estimate of the
+    span, and the pixels between them need no test.
+    """
     height, width = depth.shape
     area = (u1 - u0) * (v2 - v0) - (v1 - v0) * (u2 - u0)
     if area == 0.0 or not math.isfinite(area):
@@ -88,33 +107,40 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
     ax0, ay0, dx0, dy0, s0, own0 = _edge(u1, v1, u2, v2)
     ax1, ay1, dx1, dy1, s1, own1 = _edge(u2, v2, u0, v0)
     ax2, ay2, dx2, dy2, s2, own2 = _edge(u0, v0, u1, v1)
-    inv_area = 1.0 / area
+    rdy0 = 1.0 / dy0 if dy0 != 0.0 else 0.0
+    rdy1 = 1.0 / dy1 if dy1 != 0.0 else 0.0
+    rdy2 = 1.0 / dy2 if dy2 != 0.0 else 0.0
+    # 1/z is affine in screen space: iz = iz0 + gx (px - u0) + gy (py - v0).
+    gx = ((iz1 - iz0) * (v2 - v0) - (v1 - v0) * (iz2 - iz0)) / area
+    gy = ((u1 - u0) * (iz2 - iz0) - (iz1 - iz0) * (u2 - u0)) / area
 
     for y in range(y_lo, y_hi + 1):
         py = y + 0.5
         r0 = dx0 * (py - ay0)
         r1 = dx1 * (py - ay1)
         r2 = dx2 * (py - ay2)
-        # Conservative span of the row (exact tests below decide coverage).
+        # Float estimate of the row's span; the exact tests below decide coverage.
         lo = -np.inf
         hi = np.inf
         empty = False
-        for k in range(3):
-            if k == 0:
-                r, ax, dy, s = r0, ax0, dy0, s0
-            elif k == 1:
-                r, ax, dy, s = r1, ax1, dy1, s1
-            else:
-                r, ax, dy, s = r2, ax2, dy2, s2
-            if dy == 0.0:
-                if s * r < 0.0:
-                    empty = True
-            else:
-                cross = ax + r / dy
-                if s * dy < 0.0:
-                    lo = max(lo, cross)
-                else:
-                    hi = min(hi, cross)
+        if dy0 == 0.0:
+            empty = empty or s0 * r0 < 0.0
+        elif s0 * dy0 < 0.0:
+            lo = max(lo, ax0 + r0 * rdy0)
+        else:
+            hi = min(hi, ax0 + r0 * rdy0)
+        if dy1 == 0.0:
+            empty = empty or s1 * r1 < 0.0
+        elif s1 * dy1 < 0.0:
+            lo = max(lo, ax1 + r1 * rdy1)
+        else:
+            hi = min(hi, ax1 + r1 * rdy1)
+        if dy2 == 0.0:
+            empty = empty or s2 * r2 < 0.0
+        elif s2 * dy2 < 0.0:
+            lo = max(lo, ax2 + r2 * rdy2)
+        else:
+            hi = min(hi, ax2 + r2 * rdy2)
         if empty:
             continue
         lo_f = max(lo - 1.5, x_lo)
@@ -123,22 +149,26 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
             continue
         xs = int(math.floor(lo_f))
         xe = int(math.ceil(hi_f))
+        while xs <= xe and not _inside(
+            xs, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2
+        ):
+            xs += 1
+        while xe > xs and not _inside(
+            xe, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2
+        ):
+            xe -= 1
+        if xs > xe:
+            continue
+        iz_row = iz0 + gy * (py - v0) - gx * u0
         for x in range(xs, xe + 1):
-            px = x + 0.5
-            e0 = s0 * (r0 - dy0 * (px - ax0))
-            if e0 < 0.0 or (e0 == 0.0 and not own0):
-                continue
-            e1 = s1 * (r1 - dy1 * (px - ax1))
-            if e1 < 0.0 or (e1 == 0.0 and not own1):
-                continue
-            e2 = s2 * (r2 - dy2 * (px - ax2))
-            if e2 < 0.0 or (e2 == 0.0 and not own2):
-                continue
-            iz = (e0 * iz0 + e1 * iz1 + e2 * iz2) * inv_area
-            d = np.float32(1.0 / iz)
-            if d < depth[y, x]:
-                depth[y, x] = d
-                fidx[y, x] = face_id
+            iz = iz_row + gx * (x + 0.5)
+            old = depth[y, x]
+            # iz * old > 1 is implied by float32(1 / iz) < old; it spares most divisions.
+            if iz * old > 0.9999999:
+                d = np.float32(1.0 / iz)
+                if d < old:
+                    depth[y, x] = d
+                    fidx[y, x] = face_id
 
 
 @njit(cache=True)
@@ -158,10 +188,11 @@ def _edge(ua, va, ub, vb):
 
 
 @njit(cache=True)
-def _clip_point(p, q, near):
+def _clip_point(verts, ip, iq, near):
     """Point where segment p (inside, z >= near) -> q (outside) meets z = near: (x, y)."""
-    t = (near - p[2]) / (q[2] - p[2])
-    return p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])
+    px, py, pz = verts[ip, 0], verts[ip, 1], verts[ip, 2]
+    t = (near - pz) / (verts[iq, 2] - pz)
+    return px + t * (verts[iq, 0] - px), py + t * (verts[iq, 1] - py)
 
 
 @njit(cache=True)
@@ -183,19 +214,17 @@ def _raster_kernel(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth,
     inv_near = 1.0 / near
     for f in range(faces.shape[0]):
         i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        a = verts[i0]
-        b = verts[i1]
-        c = verts[i2]
-        in0, in1, in2 = a[2] >= near, b[2] >= near, c[2] >= near
+        in0, in1, in2 = verts[i0, 2] >= near, verts[i1, 2] >= near, verts[i2, 2] >= near
         if not (in0 or in1 or in2):
             continue
         if cull:
-            e1x, e1y, e1z = b[0] - a[0], b[1] - a[1], b[2] - a[2]
-            e2x, e2y, e2z = c[0] - a[0], c[1] - a[1], c[2] - a[2]
+            ax, ay, az = verts[i0, 0], verts[i0, 1], verts[i0, 2]
+            e1x, e1y, e1z = verts[i1, 0] - ax, verts[i1, 1] - ay, verts[i1, 2] - az
+            e2x, e2y, e2z = verts[i2, 0] - ax, verts[i2, 1] - ay, verts[i2, 2] - az
             nx = e1y * e2z - e1z * e2y
             ny = e1z * e2x - e1x * e2z
             nz = e1x * e2y - e1y * e2x
-            if nx * a[0] + ny * a[1] + nz * a[2] >= 0.0:
+            if nx * ax + ny * ay + nz * az >= 0.0:
                 continue
         fid = face_offset + f
         if in0 and in1 and in2:
@@ -213,20 +242,20 @@ def _raster_kernel(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth,
         n = 0
         for k in range(3):
             if k == 0:
-                ip, p, q, pin, qin = i0, a, b, in0, in1
+                ip, iq, pin, qin = i0, i1, in0, in1
             elif k == 1:
-                ip, p, q, pin, qin = i1, b, c, in1, in2
+                ip, iq, pin, qin = i1, i2, in1, in2
             else:
-                ip, p, q, pin, qin = i2, c, a, in2, in0
+                ip, iq, pin, qin = i2, i0, in2, in0
             if pin:
                 pu[n], pv[n], piz[n] = su[ip], sv[ip], siz[ip]
                 n += 1
                 if not qin:
-                    x, y = _clip_point(p, q, near)
+                    x, y = _clip_point(verts, ip, iq, near)
                     pu[n], pv[n], piz[n] = fx * x / near + cx, fy * y / near + cy, inv_near
                     n += 1
             elif qin:
-                x, y = _clip_point(q, p, near)
+                x, y = _clip_point(verts, iq, ip, near)
                 pu[n], pv[n], piz[n] = fx * x / near + cx, fy * y / near + cy, inv_near
                 n += 1
         for t in range(1, n - 1):
