@@ -68,11 +68,20 @@ def build_scene(seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     return verts, faces
 
 
-def raster_frame(verts, faces, mats, Ks, w, h):
+def raster_frame(verts, faces, mats, Ks, w, h, cull=False):
     out = []
     for m, K in zip(mats, Ks, strict=True):
-        out.append(rasterize(transform_points(verts, m), faces, K, w, h))
+        out.append(rasterize(transform_points(verts, m), faces, K, w, h, cull_backfaces=cull))
     return out
+
+
+def _median_ms(fn, repeats: int) -> float:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return 1e3 * float(np.median(times))
 
 
 def raycast_frame(intersector, mats, Ks, w, h):
@@ -104,28 +113,22 @@ def main() -> None:
     Ks = [intrinsics(spec) for spec in rig]
     w, h = rig[0].width_px, rig[0].height_px
 
-    raster_frame(verts, faces, mats, Ks, w, h)  # compile / warm up
-    times = []
-    for _ in range(args.repeats):
-        t0 = time.perf_counter()
-        frames = raster_frame(verts, faces, mats, Ks, w, h)
-        times.append(time.perf_counter() - t0)
-    raster_ms = 1e3 * float(np.median(times))
+    frames = raster_frame(verts, faces, mats, Ks, w, h)  # compile / warm up
+    raster_ms = _median_ms(lambda: raster_frame(verts, faces, mats, Ks, w, h), args.repeats)
+    culled = raster_frame(verts, faces, mats, Ks, w, h, cull=True)
+    cull_ms = _median_ms(lambda: raster_frame(verts, faces, mats, Ks, w, h, cull=True), args.repeats)
+    same_culled = float(np.mean([np.mean(a[1] == b[1]) for a, b in zip(frames, culled, strict=True)]))
 
     mesh = trimesh.Trimesh(verts, faces, process=False)
     intersector = RayMeshIntersector(mesh)
-    raycast_frame(intersector, mats, Ks, w, h)  # build the BVH
-    rtimes = []
-    for _ in range(args.raycast_repeats):
-        t0 = time.perf_counter()
-        hits = raycast_frame(intersector, mats, Ks, w, h)
-        rtimes.append(time.perf_counter() - t0)
-    ray_ms = 1e3 * float(np.median(rtimes))
+    hits = raycast_frame(intersector, mats, Ks, w, h)  # builds the BVH
+    ray_ms = _median_ms(lambda: raycast_frame(intersector, mats, Ks, w, h), args.raycast_repeats)
 
     agree = float(np.mean([np.mean(f == r) for (_, f), r in zip(frames, hits, strict=True)]))
     coverage = float(np.mean([np.mean(f >= 0) for _, f in frames]))
     print(f"scene: {len(faces)} triangles, {len(verts)} vertices; 3 cameras {w}x{h}")
     print(f"numba raster: {raster_ms:.2f} ms / 3-camera frame (median of {args.repeats})")
+    print(f"numba raster, back faces culled: {cull_ms:.2f} ms (same pixels as unculled: {same_culled:.4f})")
     print(f"embree raycast: {ray_ms:.2f} ms / 3-camera frame (median of {args.raycast_repeats})")
     print(f"front-face agreement with ray casting: {agree:.4f}; pixel coverage {coverage:.3f}")
     result = {
@@ -134,6 +137,7 @@ def main() -> None:
         "unit": "ms",
         "baseline": round(ray_ms, 3),
         "ratio": round(ray_ms / raster_ms, 2),
+        "value_backface_culled": round(cull_ms, 3),
         "triangles": int(len(faces)),
         "face_agreement": round(agree, 4),
     }

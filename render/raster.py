@@ -160,15 +160,15 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
         if xs > xe:
             continue
         iz_row = iz0 + gy * (py - v0) - gx * u0
+        drow = depth[y]
+        frow = fidx[y]
+        # Branch-free so that the loop vectorises: every pixel of the interval takes the division.
         for x in range(xs, xe + 1):
-            iz = iz_row + gx * (x + 0.5)
-            old = depth[y, x]
-            # iz * old > 1 is implied by float32(1 / iz) < old; it spares most divisions.
-            if iz * old > 0.9999999:
-                d = np.float32(1.0 / iz)
-                if d < old:
-                    depth[y, x] = d
-                    fidx[y, x] = face_id
+            d = np.float32(1.0 / (iz_row + gx * (x + 0.5)))
+            old = drow[x]
+            take = d < old
+            drow[x] = d if take else old
+            frow[x] = face_id if take else frow[x]
 
 
 @njit(cache=True)
