@@ -400,7 +400,9 @@ def rasterize_reference(
     face_offset: int = 0,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Slow numpy version of :func:`rasterize` with the same conventions: every pixel centre of the
-    image is tested against every (clipped) triangle by its barycentric coordinates."""
+    image is tested against every (clipped) triangle by its barycentric coordinates (the same
+    canonical edge functions, so coverage is bit-identical). Depth comes from the barycentric
+    weights, where the kernel evaluates the affine 1/z plane: equal to ~1e-7 relative."""
     v, f, k, w, h, depth, fidx = _check_inputs(
         vertices_cam, faces, K, width_px, height_px, near_m, depth_out, face_out, face_offset
     )
