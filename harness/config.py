@@ -217,7 +217,7 @@ def parse_suite(path: Path) -> Suite:
                 and v["pos_m"] >= 0
             ):
                 raise SumodriveError(
-                    f"{rw}.{end} must be {{lane: <lane id>, pos_m: <metres >= 0>}}, got {v!r}"
+                    f"{where}: field 'routes[{i}].{end}' must be {{lane: <lane id>, pos_m: <metres >= 0>}}, got {v!r}"
                 )
         routes.append(
             RouteSpec(

@@ -1,0 +1,64 @@
+"""Weathers and suites load, and malformed files are refused with a message naming the problem."""
+
+import pytest
+
+from harness.config import NEW_WEATHERS, TRAINING_WEATHERS, load_suite, load_weathers
+from harness.errors import SumodriveError
+
+
+def test_six_weathers_split_as_in_the_paper():
+    w = load_weathers()
+    assert set(w) == set(TRAINING_WEATHERS) | set(NEW_WEATHERS)
+    assert {n for n, x in w.items() if x.split == "new"} == set(NEW_WEATHERS)
+    assert (
+        w["HardRainNoon"].rain_intensity > w["SoftRainSunset"].rain_intensity > w["ClearNoon"].rain_intensity
+    )
+    assert w["ClearSunset"].sun_elevation_deg < 15 < w["ClearNoon"].sun_elevation_deg
+
+
+def _suite(tmp_path, text):
+    p = tmp_path / "bad.yaml"
+    p.write_text(text)
+    return p
+
+
+GOOD = """
+protocol: nocrash
+town: town02
+density: busy
+weathers: [WetSunset]
+routes:
+  - start: {lane: j00_j10_1, pos_m: 10}
+    goal: {lane: j10_j20_1, pos_m: 20}
+"""
+
+
+def test_a_good_suite_file_loads(tmp_path):
+    s = load_suite(_suite(tmp_path, GOOD))
+    assert s.seeds == (0, 1, 2) and s.timeout == "nocrash" and s.routes[0].goal_pos_m == 20.0
+
+
+@pytest.mark.parametrize(
+    "change, words",
+    [
+        (("town: town02", "town: town99"), ["bad.yaml", "'town'", "town99"]),
+        (("density: busy", "density: jammed"), ["'density'", "jammed"]),
+        (("[WetSunset]", "[Fog]"), ["'weathers'", "Fog"]),
+        (("pos_m: 20", "pos_m: -3"), ["routes[0].goal", "pos_m"]),
+        (("protocol: nocrash", "protocol: carla"), ["'protocol'", "carla"]),
+        (("density: busy", "density: busy\ncolour: red"), ["unknown field", "colour"]),
+        (("weathers: [WetSunset]", "weathers: [WetSunset"), ["not valid YAML"]),
+    ],
+)
+def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
+    with pytest.raises(SumodriveError) as e:
+        load_suite(_suite(tmp_path, GOOD.replace(*change)))
+    msg = str(e.value)
+    assert "\n" not in msg
+    for w in words:
+        assert w in msg
+
+
+def test_unknown_suite_lists_valid_names():
+    with pytest.raises(SumodriveError, match="valid suites: .*quickstart"):
+        load_suite("no-such-suite")

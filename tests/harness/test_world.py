@@ -1,0 +1,116 @@
+"""The World on real SUMO runs: towns load, counts hold, determinism, crossings, lights, the ego."""
+
+import numpy as np
+import pytest
+
+from harness.config import DENSITIES
+from harness.mapinfo import LANE_CROSSING, load_map, plan_route
+from harness.world import World
+
+
+@pytest.mark.parametrize("town", ["town01", "town02", "town05"])
+def test_town_loads_and_counts_hold_for_1000_steps(town):
+    n_veh, n_ped = DENSITIES[town]["busy"]
+    with World(town, "busy", seed=3) as w:
+        counts = []
+        for i in range(1000):
+            snap = w.step()
+            if i % 50 == 49:
+                counts.append((len(snap.vehicle_ids), len(snap.pedestrian_ids)))
+        assert counts and all(c == (n_veh, n_ped) for c in counts), counts
+        # traffic moves: vehicles are not all standing
+        assert snap.vehicle_speed.max() > 2.0
+        assert len(set(snap.vehicle_types)) >= 4
+        # positions lie on the map
+        x0, y0, x1, y1 = w.map.bounds
+        assert np.all((snap.vehicle_xyz[:, 0] > x0) & (snap.vehicle_xyz[:, 0] < x1))
+        assert np.all((snap.pedestrian_xyz[:, 1] > y0) & (snap.pedestrian_xyz[:, 1] < y1))
+
+
+def _snapshots(seed, steps=500):
+    out = []
+    with World("town01", "regular", seed=seed) as w:
+        for _ in range(steps):
+            s = w.step()
+            out.append(np.concatenate([s.vehicle_xyz.ravel(), s.vehicle_speed, s.pedestrian_xyz.ravel()]))
+    return out
+
+
+def test_same_seed_same_snapshots_other_seed_differs():
+    a, b, c = _snapshots(7), _snapshots(7), _snapshots(8)
+    assert all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
+    assert not all(x.shape == y.shape and np.array_equal(x, y) for x, y in zip(a, c, strict=True))
+
+
+def test_pedestrians_use_crossings():
+    m = load_map("town02")
+    crossings = [ln for ln in m.lanes if ln.kind == LANE_CROSSING]
+    a = np.vstack([ln.shape[:-1] for ln in crossings])
+    b = np.vstack([ln.shape[1:] for ln in crossings])
+    half = np.concatenate([np.full(len(ln.shape) - 1, ln.width_m / 2.0) for ln in crossings])
+    from harness.mapinfo import point_segment_distance
+
+    on_crossing = set()
+    with World("town02", "dense", seed=1) as w:
+        for i in range(1500):
+            s = w.step()
+            if i % 10:
+                continue
+            for pid, p in zip(s.pedestrian_ids, s.pedestrian_xyz, strict=True):
+                if np.any(point_segment_distance(p[:2], a, b) < half * 0.9):
+                    on_crossing.add(pid)
+    assert len(on_crossing) >= 5
+
+
+def test_lights_cycle():
+    with World("town01", "empty", seed=0) as w:
+        history = []
+        for _ in range(1200):
+            s = w.step()
+            history.append(s.light_state.copy())
+    h = np.stack(history)  # (steps, links)
+    assert h.shape[1] > 0
+    # every vehicle link shows red and green at some point, and yellow appears
+    has_red = (h == "r").any(axis=0)
+    has_green = np.isin(h, ["G", "g"]).any(axis=0)
+    assert has_red.all() and has_green.all()
+    assert (h == "y").any()
+    # stop lines are real segments across the lanes, about a lane wide
+    widths = np.linalg.norm(s.light_stop_line[:, 1] - s.light_stop_line[:, 0], axis=1)
+    assert np.allclose(widths, 3.5, atol=0.3)
+
+
+def _follower_min_gap(with_ego: bool):
+    town, lane, ego_pos = "town01", "j00_j10_1", 70.0
+    route = plan_route(town, lane, ego_pos, "j00_j10_1", 90.0)
+    with World(town, "empty", seed=0) as w:
+        m = w.map
+        shape = m.lane(lane).shape
+        u = (shape[-1] - shape[0]) / np.linalg.norm(shape[-1] - shape[0])
+        centre = shape[0] + u * ego_pos
+        heading = float(np.arctan2(u[1], u[0]))
+        if with_ego:
+            w.add_ego(route, lane, ego_pos)
+        w.add_vehicle("follower", ["j00_j10", "j10_j20"], 1, 10.0, "car", speed_mps=8.0)
+        speeds, gaps = [], []
+        for _ in range(150):
+            if with_ego and w.ego_present():
+                w.set_ego_pose(centre[0], centre[1], heading, 0.0)
+            s = w.step()
+            i = list(s.vehicle_ids).index("follower") if "follower" in s.vehicle_ids else None
+            if i is None:
+                continue
+            speeds.append(s.vehicle_speed[i])
+            gaps.append(float(np.dot(centre - s.vehicle_xyz[i, :2], u)))
+        return np.array(speeds), np.array(gaps)
+
+
+def test_ego_moved_from_outside_is_seen_by_the_vehicle_behind():
+    speeds, gaps = _follower_min_gap(with_ego=True)
+    # the follower slows down and stops behind the ego without driving into it
+    assert speeds[-1] < 0.2
+    assert gaps.min() > (4.9 + 4.6) / 2.0
+    free_speeds, free_gaps = _follower_min_gap(with_ego=False)
+    # without the ego it drives through the same place at speed
+    assert free_gaps.min() < 0.0
+    assert free_speeds.max() > 6.0
