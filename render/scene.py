@@ -1,0 +1,618 @@
+"""The static scene of a town: one triangle soup with per-face attributes, chunked spatially.
+
+Built once per town from ``MapInfo`` (lanes, markings, junctions) and its scenery (buildings, trees,
+poles, signs, traffic-light poles), cached in-process (``load_scene``) and on disk in the user's
+cache folder (keyed by town, ``GEOMETRY_VERSION`` and the town's source files).
+
+Heights (world z, metres): terrain -0.02, road 0, paint 0.02 above the surface it lies on,
+sidewalks 0.15 with curb side faces. Faces are grouped by the ``CHUNK_M`` grid cell holding their
+centroid; each chunk's vertices and faces are contiguous and its faces index its own vertices
+(chunk-local indices), so a camera can skip whole chunks outside its frustum.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import os
+import zlib
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import mapbox_earcut
+import numpy as np
+
+from harness.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
+from render import labels as L
+
+log = logging.getLogger(__name__)
+
+#: Bumped whenever the static geometry changes (invalidates the disk cache).
+GEOMETRY_VERSION = 1
+CHUNK_M = 50.0  # [m] side of a chunk's grid cell
+MAX_SEGMENT_M = 8.0  # [m] long polylines are split so that faces stay inside one chunk
+
+TERRAIN_Z_M = -0.02
+ROAD_Z_M = 0.0
+PAINT_DZ_M = 0.02
+SIDEWALK_Z_M = 0.15
+DASH_ON_M, DASH_OFF_M = 3.0, 3.0
+
+# Material ids (the shading picks a procedural texture by material).
+MAT_ASPHALT, MAT_PAINT, MAT_CONCRETE, MAT_CURB, MAT_GRASS, MAT_BARK, MAT_LEAVES, MAT_METAL = range(8)
+MAT_ROOF, MAT_GLASS, MAT_LAMP, MAT_CAR_PAINT, MAT_TIRE, MAT_CLOTH, MAT_SKIN, MAT_SIGN = range(8, 16)
+MAT_FACADE0 = 16  # facade style k has material MAT_FACADE0 + k
+N_FACADE_STYLES = 6
+N_MATERIALS = MAT_FACADE0 + N_FACADE_STYLES
+
+FACADE_COLORS = np.array(
+    [(196, 180, 150), (150, 80, 60), (150, 150, 148), (215, 212, 200), (135, 110, 85), (120, 140, 160)],
+    dtype=np.uint8,
+)
+ASPHALT_RGB = (72, 72, 75)
+CONCRETE_RGB = (172, 168, 160)
+CURB_RGB = (150, 148, 144)
+GRASS_RGB = (92, 122, 58)
+WHITE_PAINT_RGB = (228, 228, 222)
+YELLOW_PAINT_RGB = (225, 185, 40)
+BARK_RGB = (88, 64, 44)
+METAL_RGB = (95, 98, 102)
+HOUSING_RGB = (35, 38, 36)
+SIGN_RED_RGB = (190, 25, 30)
+
+#: Lamp slots of a traffic-light head, top to bottom.
+LAMP_RED, LAMP_YELLOW, LAMP_GREEN = 0, 1, 2
+
+
+@dataclass(frozen=True)
+class StaticScene:
+    """A town's static triangles, grouped into ``C`` chunks.
+
+    vertices (V, 3) float64 world metres; faces (F, 3) int32 chunk-local vertex indices (add
+    ``chunk_vert_start[chunk]``); chunk ``c`` owns vertices ``chunk_vert_start[c]:[c + 1]`` and faces
+    ``chunk_face_start[c]:[c + 1]`` (both (C + 1,) int64); chunk_aabb (C, 2, 3) min / max corner.
+    Per face: label (F,) uint8 CARLA id, color (F, 3) uint8 base RGB, material (F,) uint8,
+    normal (F, 3) float32 unit right-handed normal, lamp (F,) int32 index into the lamp table or -1.
+    Lamps (N,): lamp_tls str, lamp_lane str (the lane the head controls), lamp_slot int8 (0 red,
+    1 yellow, 2 green).
+    """
+
+    town: str
+    vertices: np.ndarray
+    faces: np.ndarray
+    chunk_vert_start: np.ndarray
+    chunk_face_start: np.ndarray
+    chunk_aabb: np.ndarray
+    label: np.ndarray
+    color: np.ndarray
+    material: np.ndarray
+    normal: np.ndarray
+    lamp: np.ndarray
+    lamp_tls: np.ndarray
+    lamp_lane: np.ndarray
+    lamp_slot: np.ndarray
+
+    @property
+    def n_faces(self) -> int:
+        return int(self.faces.shape[0])
+
+    @property
+    def n_chunks(self) -> int:
+        return int(self.chunk_aabb.shape[0])
+
+    def global_faces(self) -> np.ndarray:
+        """(F, 3) int64 faces indexing ``vertices`` directly."""
+        counts = np.diff(self.chunk_face_start)
+        offs = np.repeat(self.chunk_vert_start[:-1], counts)
+        return self.faces.astype(np.int64) + offs[:, None]
+
+
+# ----------------------------------------------------------------------------------- mesh pieces
+
+
+class MeshBuilder:
+    """Accumulates mesh parts with per-face attributes; ``arrays()`` concatenates them."""
+
+    def __init__(self) -> None:
+        self._verts: list[np.ndarray] = []
+        self._faces: list[np.ndarray] = []
+        self._label: list[np.ndarray] = []
+        self._color: list[np.ndarray] = []
+        self._mat: list[np.ndarray] = []
+        self._lamp: list[np.ndarray] = []
+        self._n = 0
+
+    def add(self, verts, faces, label, color, material, lamp=-1) -> None:
+        """Add ``verts (n, 3)`` and local ``faces (m, 3)``; attributes scalar or per face (m, ...)."""
+        verts = np.asarray(verts, dtype=np.float64).reshape(-1, 3)
+        faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+        m = faces.shape[0]
+        if m == 0:
+            return
+        self._verts.append(verts)
+        self._faces.append(faces + self._n)
+        self._n += verts.shape[0]
+        self._label.append(np.broadcast_to(np.asarray(label, np.uint8), (m,)))
+        self._color.append(np.broadcast_to(np.asarray(color, np.uint8), (m, 3)))
+        self._mat.append(np.broadcast_to(np.asarray(material, np.uint8), (m,)))
+        self._lamp.append(np.broadcast_to(np.asarray(lamp, np.int32), (m,)))
+
+    def arrays(self):
+        """vertices (V, 3), faces (F, 3) int64, label (F,), color (F, 3), material (F,), lamp (F,)."""
+        if not self._faces:
+            return (np.zeros((0, 3)), np.zeros((0, 3), np.int64), np.zeros(0, np.uint8),
+                    np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), np.zeros(0, np.int32))  # fmt: skip
+        return (
+            np.concatenate(self._verts),
+            np.concatenate(self._faces),
+            np.concatenate(self._label),
+            np.concatenate(self._color),
+            np.concatenate(self._mat),
+            np.concatenate(self._lamp),
+        )
+
+
+def densify(polyline: np.ndarray, max_seg_m: float = MAX_SEGMENT_M) -> np.ndarray:
+    """Insert points so that no segment of ``polyline (n, 2)`` is longer than ``max_seg_m``."""
+    p = np.asarray(polyline, dtype=np.float64)
+    keep = np.r_[True, np.hypot(*np.diff(p, axis=0).T) > 1e-6]
+    p = p[keep]
+    if len(p) < 2:
+        return p
+    out = [p[:1]]
+    for a, b in zip(p[:-1], p[1:], strict=True):
+        k = max(1, int(np.ceil(np.hypot(*(b - a)) / max_seg_m)))
+        t = (np.arange(1, k + 1) / k)[:, None]
+        out.append(a + (b - a) * t)
+    return np.concatenate(out)
+
+
+def _vertex_normals(p: np.ndarray) -> np.ndarray:
+    """Left normals (n, 2) at each vertex of a polyline, mitred (scaled by 1 / cos of half angle)."""
+    d = np.diff(p, axis=0)
+    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-12)
+    seg_n = np.stack([-d[:, 1], d[:, 0]], axis=1)  # (n-1, 2)
+    vn = np.zeros_like(p)
+    vn[:-1] += seg_n
+    vn[1:] += seg_n
+    vn /= np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+    # mitre: project onto the adjacent segment normal
+    adj = np.vstack([seg_n[:1], seg_n])  # normal of the segment ending at each vertex
+    cos = np.clip(np.einsum("ij,ij->i", vn, adj), 0.5, 1.0)
+    return vn / cos[:, None]
+
+
+def strip(polyline: np.ndarray, width_m: float, z_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Flat quad strip of ``width_m`` centred on ``polyline (n, 2)`` at height ``z_m``.
+
+    Returns vertices (2n, 3) (left edge then right edge per point) and faces (2(n-1), 3)."""
+    p = np.asarray(polyline, dtype=np.float64)
+    n = len(p)
+    nrm = _vertex_normals(p) * (width_m / 2.0)
+    left, right = p + nrm, p - nrm
+    v = np.empty((2 * n, 3))
+    v[0::2, :2], v[1::2, :2] = left, right
+    v[:, 2] = z_m
+    i = 2 * np.arange(n - 1)
+    faces = np.concatenate([np.stack([i, i + 1, i + 3], 1), np.stack([i, i + 3, i + 2], 1)])
+    return v, faces
+
+
+def wall(polyline: np.ndarray, z0_m: float, z1_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Vertical quads along ``polyline (n, 2)`` from ``z0_m`` to ``z1_m``: (2n, 3), (2(n-1), 3)."""
+    p = np.asarray(polyline, dtype=np.float64)
+    n = len(p)
+    v = np.empty((2 * n, 3))
+    v[0::2, :2], v[1::2, :2] = p, p
+    v[0::2, 2], v[1::2, 2] = z0_m, z1_m
+    i = 2 * np.arange(n - 1)
+    faces = np.concatenate([np.stack([i, i + 2, i + 3], 1), np.stack([i, i + 3, i + 1], 1)])
+    return v, faces
+
+
+def polygon(poly: np.ndarray, z_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """Triangulated simple polygon ``poly (n, 2)`` (earcut) at height ``z_m``."""
+    p = np.asarray(poly, dtype=np.float64)
+    if len(p) > 3 and np.allclose(p[0], p[-1]):
+        p = p[:-1]
+    if len(p) < 3:
+        return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
+    idx = mapbox_earcut.triangulate_float64(p, np.array([len(p)], dtype=np.uint32))
+    v = np.column_stack([p, np.full(len(p), z_m)])
+    return v, np.asarray(idx, dtype=np.int64).reshape(-1, 3)
+
+
+def prism(poly: np.ndarray, z0_m: float, z1_m: float, bottom: bool = False):
+    """Closed extrusion of ``poly (n, 2)``: side walls plus top (and bottom) caps.
+
+    Returns (vertices, faces, is_side (m,) bool)."""
+    p = np.asarray(poly, dtype=np.float64)
+    ring = np.vstack([p, p[:1]])
+    wv, wf = wall(ring, z0_m, z1_m)
+    tv, tf = polygon(p, z1_m)
+    parts_v, parts_f, side = [wv, tv], [wf, tf + len(wv)], [np.ones(len(wf), bool), np.zeros(len(tf), bool)]
+    if bottom:
+        bv, bf = polygon(p, z0_m)
+        parts_v.append(bv)
+        parts_f.append(bf + len(wv) + len(tv))
+        side.append(np.zeros(len(bf), bool))
+    return np.concatenate(parts_v), np.concatenate(parts_f), np.concatenate(side)
+
+
+def circle(n: int, radius_m: float) -> np.ndarray:
+    """(n, 2) regular polygon of circumradius ``radius_m`` around the origin, CCW."""
+    a = 2.0 * np.pi * (np.arange(n) + 0.5) / n
+    return radius_m * np.stack([np.cos(a), np.sin(a)], axis=1)
+
+
+def box_mesh(center, size, yaw_rad: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Closed box: ``center (3,)`` of its bottom face, ``size (3,)`` (length along yaw, width, height)."""
+    cx, cy, cz = center
+    lx, ly, lz = size
+    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
+    corners = np.array([[-lx, -ly], [lx, -ly], [lx, ly], [-lx, ly]]) / 2.0
+    rot = corners @ np.array([[c, s], [-s, c]]) + (cx, cy)
+    v, f, _ = prism(rot, cz, cz + lz, bottom=True)
+    return v, f
+
+
+@lru_cache(maxsize=4)
+def icosphere(subdivisions: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    """Unit icosphere: vertices (V, 3), faces (F, 3) (20 * 4**subdivisions faces)."""
+    t = (1.0 + 5.0**0.5) / 2.0
+    v = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
+         (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]  # fmt: skip
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+         (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
+         (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]  # fmt: skip
+    verts = [np.array(p, float) / np.linalg.norm(p) for p in v]
+    faces = list(f)
+    for _ in range(subdivisions):
+        mid: dict[tuple[int, int], int] = {}
+
+        def midpoint(a: int, b: int, mid: dict = mid) -> int:
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                m = verts[a] + verts[b]
+                verts.append(m / np.linalg.norm(m))
+                mid[key] = len(verts) - 1
+            return mid[key]
+
+        new = []
+        for a, b, c in faces:
+            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
+            new += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = new
+    return np.array(verts), np.array(faces, dtype=np.int64)
+
+
+def face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(F, 3) float32 unit normals ``(b - a) x (c - a)`` (zero for degenerate faces)."""
+    a, b, c = (vertices[faces[:, k]] for k in range(3))
+    n = np.cross(b - a, c - a)
+    return (n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)).astype(np.float32)
+
+
+def dashes(polyline: np.ndarray, on_m: float, off_m: float, phase_m: float = 0.0) -> list[np.ndarray]:
+    """Pieces of ``polyline (n, 2)`` that are painted in an on/off dash pattern."""
+    p = np.asarray(polyline, dtype=np.float64)
+    d = np.r_[0.0, np.cumsum(np.hypot(*np.diff(p, axis=0).T))]
+    out = []
+    s = phase_m
+    while s < d[-1]:
+        e = min(s + on_m, d[-1])
+        if e - s > 0.2:
+            inner = p[(d > s) & (d < e)]
+            a = np.array([np.interp(s, d, p[:, 0]), np.interp(s, d, p[:, 1])])
+            b = np.array([np.interp(e, d, p[:, 0]), np.interp(e, d, p[:, 1])])
+            out.append(np.vstack([a, inner, b]))
+        s += on_m + off_m
+    return out
+
+
+# ----------------------------------------------------------------------------------- the town
+
+
+def _add_roads(mb: MeshBuilder, m: MapInfo) -> None:
+    for ln in m.lanes:
+        if ln.kind == LANE_DRIVE:
+            v, f = strip(densify(ln.shape), ln.width_m, ROAD_Z_M)
+            mb.add(v, f, L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
+    for j in m.junctions:
+        if len(j.polygon) >= 3:
+            v, f = polygon(j.polygon, ROAD_Z_M)
+            mb.add(v, f, L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
+
+
+def _add_sidewalks(mb: MeshBuilder, m: MapInfo) -> None:
+    for ln in m.lanes:
+        if ln.kind == LANE_SIDEWALK:
+            p = densify(ln.shape)
+            v, f = strip(p, ln.width_m, SIDEWALK_Z_M)
+            mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
+            for edge in (v[0::2, :2], v[1::2, :2]):
+                wv, wf = wall(edge, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
+                mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
+        elif ln.kind == LANE_WALKINGAREA and len(ln.shape) >= 3:
+            v, f = polygon(ln.shape, SIDEWALK_Z_M)
+            mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
+            ring = densify(np.vstack([ln.shape, ln.shape[:1]]))
+            wv, wf = wall(ring, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
+            mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
+
+
+def _add_markings(mb: MeshBuilder, m: MapInfo) -> None:
+    z = ROAD_Z_M + PAINT_DZ_M
+    for mk in m.markings:
+        color = YELLOW_PAINT_RGB if mk.kind == "solid_yellow" else WHITE_PAINT_RGB
+        pieces = dashes(mk.polyline, DASH_ON_M, DASH_OFF_M) if mk.kind == "dashed_white" else [mk.polyline]
+        for piece in pieces:
+            v, f = strip(densify(piece), mk.width_m, z)
+            mb.add(v, f, L.ROAD_LINE, color, MAT_PAINT)
+    for ln in m.lanes:  # zebra crossings: bars along the traffic, repeated along the walk
+        if ln.kind == LANE_CROSSING:
+            for piece in dashes(ln.shape, 0.5, 0.55, phase_m=0.6):
+                v, f = strip(piece, ln.width_m * 0.8, z)
+                mb.add(v, f, L.ROAD_LINE, WHITE_PAINT_RGB, MAT_PAINT)
+
+
+def _add_terrain(mb: MeshBuilder, m: MapInfo) -> None:
+    x0, y0, x1, y1 = m.bounds
+    xs = np.r_[np.arange(x0, x1, CHUNK_M), x1]
+    ys = np.r_[np.arange(y0, y1, CHUNK_M), y1]
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    v = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, TERRAIN_Z_M)])
+    nx, ny = len(xs), len(ys)
+    i, j = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1), indexing="ij")
+    a = (i * ny + j).ravel()
+    f = np.concatenate([np.stack([a, a + ny, a + ny + 1], 1), np.stack([a, a + ny + 1, a + 1], 1)])
+    mb.add(v, f, L.TERRAIN, GRASS_RGB, MAT_GRASS)
+
+
+def _add_buildings(mb: MeshBuilder, m: MapInfo) -> None:
+    for footprint, height_m, style in m.scenery.buildings:
+        style = int(style) % N_FACADE_STYLES
+        v, f, side = prism(footprint, TERRAIN_Z_M, height_m)
+        col = FACADE_COLORS[style]
+        roof = (np.asarray(col, float) * 0.55 + 40).astype(np.uint8)
+        colors = np.where(side[:, None], col[None, :], roof[None, :])
+        mats = np.where(side, MAT_FACADE0 + style, MAT_ROOF)
+        mb.add(v, f, L.BUILDING, colors, mats)
+
+
+def _add_trees(mb: MeshBuilder, m: MapInfo, rng: np.random.Generator) -> None:
+    trees = m.scenery.trees
+    if not len(trees):
+        return
+    sv, sf = icosphere(1)
+    ring = circle(6, 1.0)
+    for x, y, h, crown, trunk in trees:
+        cz = h - crown * 0.95
+        v, f, _ = prism(ring * trunk + (x, y), TERRAIN_Z_M, cz)
+        mb.add(v, f, L.VEGETATION, BARK_RGB, MAT_BARK)
+        jitter = 1.0 + 0.12 * rng.uniform(-1.0, 1.0, (len(sv), 1))
+        cv = sv * jitter * (crown, crown, crown * 1.1) + (x, y, cz)
+        shade = rng.uniform(0.8, 1.15)
+        green = np.clip(np.array([62, 98, 40]) * shade, 0, 255).astype(np.uint8)
+        mb.add(cv, sf, L.VEGETATION, green, MAT_LEAVES)
+
+
+def _nearest_road_dir(m: MapInfo, xy: np.ndarray) -> np.ndarray:
+    """(P, 2) unit vectors from each point of ``xy (P, 2)`` to the nearest drivable centreline."""
+    a, b = m.seg_a, m.seg_b
+    ab = b - a
+    t = np.einsum("psk,sk->ps", xy[:, None, :] - a[None], ab) / np.maximum(np.einsum("sk,sk->s", ab, ab), 1e-12)
+    proj = a[None] + ab[None] * np.clip(t, 0.0, 1.0)[..., None]  # (P, S, 2)
+    d = np.linalg.norm(proj - xy[:, None, :], axis=2)
+    k = np.argmin(d, axis=1)
+    vec = proj[np.arange(len(xy)), k] - xy
+    return vec / np.maximum(np.linalg.norm(vec, axis=1, keepdims=True), 1e-9)
+
+
+def _add_poles(mb: MeshBuilder, m: MapInfo) -> None:
+    poles = m.scenery.poles
+    if not len(poles):
+        return
+    dirs = _nearest_road_dir(m, poles[:, :2])
+    ring = circle(6, 1.0)
+    for (x, y, h, r), (dx, dy) in zip(poles, dirs, strict=True):
+        v, f, _ = prism(ring * r + (x, y), TERRAIN_Z_M, h)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        yaw = float(np.arctan2(dy, dx))
+        arm = 1.8
+        v, f = box_mesh((x + dx * arm / 2, y + dy * arm / 2, h - 0.25), (arm, 0.1, 0.1), yaw)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        v, f = box_mesh((x + dx * arm, y + dy * arm, h - 0.4), (0.6, 0.3, 0.18), yaw)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+
+
+def _light_head(mb: MeshBuilder, base_xyz, heading_rad: float, lamp0: int) -> None:
+    """A traffic-light housing whose front faces traffic arriving along ``heading_rad``, with three
+    lamp faces ``lamp0 .. lamp0 + 2`` (red, yellow, green, top to bottom) on its front."""
+    x, y, z = base_xyz
+    v, f = box_mesh((x, y, z), (0.3, 0.4, 1.0), heading_rad)
+    mb.add(v, f, L.TRAFFIC_LIGHT, HOUSING_RGB, MAT_METAL)
+    c, s = np.cos(heading_rad), np.sin(heading_rad)
+    fwd = np.array([c, s])  # the traffic's direction; the front looks back at it
+    left = np.array([-s, c])
+    front = np.array([x, y]) - fwd * 0.16
+    half = 0.12
+    for slot in range(3):
+        zc = z + 0.8 - 0.3 * slot
+        corners = [front + left * du for du in (-half, half, half, -half)]
+        zs = (zc - half, zc - half, zc + half, zc + half)
+        v = np.array([[p[0], p[1], zz] for p, zz in zip(corners, zs, strict=True)])
+        mb.add(v, [(0, 1, 2), (0, 2, 3)], L.TRAFFIC_LIGHT, (40, 40, 40), MAT_LAMP, lamp=lamp0 + slot)
+
+
+def _add_traffic_lights(mb: MeshBuilder, m: MapInfo):
+    """Poles with an arm over the lanes and one head per controlled lane; returns the lamp table."""
+    lamp_tls, lamp_lane, lamp_slot = [], [], []
+    ring = circle(8, 0.13)
+    arm_z = 5.6
+    for lp in m.scenery.light_poles:
+        x, y, h = float(lp["x"]), float(lp["y"]), float(lp["heading_rad"])
+        c, s = np.cos(h), np.sin(h)
+        left = np.array([-s, c])
+        v, f, _ = prism(ring + (x, y), TERRAIN_Z_M, arm_z + 0.2)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        arm = float(lp["arm_m"]) + 0.4
+        mid = np.array([x, y]) + left * arm / 2
+        v, f = box_mesh((mid[0], mid[1], arm_z), (arm, 0.14, 0.14), h + np.pi / 2)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        heads = []
+        for lane_id in lp["lanes"]:
+            end = m.lane(lane_id).shape[-1]
+            along = float(np.dot(end - (x, y), left))
+            p = np.array([x, y]) + left * along
+            heads.append(((p[0], p[1], arm_z - 1.05), lane_id))
+        if lp["lanes"]:  # a second head on the post, at eye height, for the nearest lane
+            heads.append(((x - c * 0.05, y - s * 0.05, 2.4), lp["lanes"][0]))
+        for xyz, lane_id in heads:
+            lamp0 = len(lamp_tls)
+            _light_head(mb, xyz, h, lamp0)
+            for slot in (LAMP_RED, LAMP_YELLOW, LAMP_GREEN):
+                lamp_tls.append(str(lp["tls"]))
+                lamp_lane.append(lane_id)
+                lamp_slot.append(slot)
+    return (
+        np.asarray(lamp_tls, dtype=str).reshape(-1),
+        np.asarray(lamp_lane, dtype=str).reshape(-1),
+        np.asarray(lamp_slot, dtype=np.int8).reshape(-1),
+    )
+
+
+def _add_signs(mb: MeshBuilder, m: MapInfo) -> None:
+    oct_ = circle(8, 0.4)
+    for x, y, h in m.scenery.signs:
+        v, f, _ = prism(circle(6, 0.04) + (x, y), TERRAIN_Z_M, 2.45)
+        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        c, s = np.cos(h), np.sin(h)
+        fwd, left = np.array([c, s]), np.array([-s, c])
+        centre = np.array([x, y]) - fwd * 0.06
+        # plate in the vertical plane facing the arriving traffic: (left, up) coordinates
+        pts = [(centre + left * a, 2.1 + b) for a, b in oct_]
+        front = np.array([[p[0], p[1], z] for p, z in pts])
+        back = front + np.r_[fwd * 0.03, 0.0]
+        fan = np.array([(0, k, k + 1) for k in range(1, 7)])
+        v = np.vstack([front, back])
+        n = len(front)
+        sides = []
+        for k in range(n):
+            k2 = (k + 1) % n
+            sides += [(k, k2, n + k2), (k, n + k2, n + k)]
+        faces = np.vstack([fan, fan[:, ::-1] + n, np.array(sides)])
+        mb.add(v, faces, L.TRAFFIC_SIGN, SIGN_RED_RGB, MAT_SIGN)
+
+
+def chunk_soup(verts, faces, chunk_m: float = CHUNK_M, origin=(0.0, 0.0)):
+    """Group faces by the grid cell of their centroid.
+
+    Returns (order (F,) the face permutation, vertices (V', 3), local faces (F, 3) int32,
+    chunk_vert_start (C + 1,), chunk_face_start (C + 1,), chunk_aabb (C, 2, 3))."""
+    cen = verts[faces].mean(axis=1)
+    cell = np.floor((cen[:, :2] - np.asarray(origin)) / chunk_m).astype(np.int64)
+    cell -= cell.min(axis=0)
+    key = cell[:, 0] * (cell[:, 1].max() + 1) + cell[:, 1]
+    order = np.argsort(key, kind="stable")
+    key, faces = key[order], faces[order]
+    uniq, chunk_of_face = np.unique(key, return_inverse=True)
+    n_v = verts.shape[0]
+    vkey = chunk_of_face[:, None].astype(np.int64) * n_v + faces  # (F, 3) sorted by chunk
+    ukey, inv = np.unique(vkey.ravel(), return_inverse=True)
+    new_verts = verts[ukey % n_v]
+    vchunk = ukey // n_v
+    n_c = len(uniq)
+    vstart = np.searchsorted(vchunk, np.arange(n_c + 1))
+    fstart = np.searchsorted(chunk_of_face, np.arange(n_c + 1))
+    local = inv.reshape(-1, 3) - vstart[chunk_of_face][:, None]
+    aabb = np.empty((n_c, 2, 3))
+    for c in range(n_c):
+        pv = new_verts[vstart[c] : vstart[c + 1]]
+        aabb[c, 0], aabb[c, 1] = pv.min(axis=0), pv.max(axis=0)
+    return order, new_verts, local.astype(np.int32), vstart.astype(np.int64), fstart.astype(np.int64), aabb
+
+
+def build_scene(m: MapInfo) -> StaticScene:
+    """Build the static scene of a town (deterministic: its only randomness is seeded by the town)."""
+    rng = np.random.default_rng(zlib.crc32(m.town.encode()))
+    mb = MeshBuilder()
+    _add_terrain(mb, m)
+    _add_roads(mb, m)
+    _add_sidewalks(mb, m)
+    _add_markings(mb, m)
+    _add_buildings(mb, m)
+    _add_trees(mb, m, rng)
+    _add_poles(mb, m)
+    lamps = _add_traffic_lights(mb, m)
+    _add_signs(mb, m)
+    verts, faces, label, color, mat, lamp = mb.arrays()
+    normal = face_normals(verts, faces)
+    good = np.linalg.norm(normal, axis=1) > 0.5
+    faces, label, color, mat, lamp, normal = faces[good], label[good], color[good], mat[good], lamp[good], normal[good]
+    order, v2, local, vstart, fstart, aabb = chunk_soup(verts, faces, origin=m.bounds[:2])
+    return StaticScene(
+        town=m.town,
+        vertices=v2,
+        faces=local,
+        chunk_vert_start=vstart,
+        chunk_face_start=fstart,
+        chunk_aabb=aabb,
+        label=np.ascontiguousarray(label[order]),
+        color=np.ascontiguousarray(color[order]),
+        material=np.ascontiguousarray(mat[order]),
+        normal=np.ascontiguousarray(normal[order]),
+        lamp=np.ascontiguousarray(lamp[order]),
+        lamp_tls=lamps[0],
+        lamp_lane=lamps[1],
+        lamp_slot=lamps[2],
+    )
+
+
+# ----------------------------------------------------------------------------------- caching
+
+_FIELDS = ("vertices", "faces", "chunk_vert_start", "chunk_face_start", "chunk_aabb", "label", "color",
+           "material", "normal", "lamp", "lamp_tls", "lamp_lane", "lamp_slot")  # fmt: skip
+
+
+def cache_dir() -> Path:
+    """The user cache folder for scenes (``$SUMODRIVE_CACHE`` or ``$XDG_CACHE_HOME/sumodrive``)."""
+    env = os.environ.get("SUMODRIVE_CACHE")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "sumodrive"
+
+
+def _source_digest(town: str) -> str:
+    from harness.towns import net_file, scenery_file
+
+    h = hashlib.sha256()
+    for p in (net_file(town), scenery_file(town)):
+        h.update(p.read_bytes() if p.exists() else b"")
+    return h.hexdigest()[:16]
+
+
+@lru_cache(maxsize=4)
+def load_scene(town: str, use_disk_cache: bool = True) -> StaticScene:
+    """The static scene of ``town``, from the in-process cache, the disk cache, or built."""
+    m = load_map(town)
+    if not use_disk_cache:
+        return build_scene(m)
+    path = cache_dir() / f"scene-{town}-g{GEOMETRY_VERSION}-{_source_digest(town)}.npz"
+    if path.exists():
+        try:
+            with np.load(path) as z:
+                return StaticScene(town=town, **{k: z[k] for k in _FIELDS})
+        except (OSError, ValueError, KeyError) as exc:
+            log.warning("ignoring unreadable scene cache %s: %s", path, exc)
+    scene = build_scene(m)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
+        np.savez(tmp, **{k: getattr(scene, k) for k in _FIELDS})
+        os.replace(tmp, path)
+    except OSError as exc:
+        log.warning("could not write the scene cache %s: %s", path, exc)
+    return scene
