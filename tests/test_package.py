@@ -1,0 +1,24 @@
+"""A non-editable install carries the scenario data: build the wheel and look inside."""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_wheel_ships_scenarios(tmp_path):
+    r = subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", str(ROOT), "-w", str(tmp_path)],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    wheel = next(tmp_path.glob("sumodrive-*.whl"))
+    names = set(zipfile.ZipFile(wheel).namelist())
+    data = ROOT / "sumo_scenarios"
+    expected = {p.relative_to(ROOT).as_posix() for p in data.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    assert expected and expected <= names, sorted(expected - names)[:5]
+    for pkg in ("harness/world.py", "render/raster.py", "model/cilpp.py"):
+        assert pkg in names
