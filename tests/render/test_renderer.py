@@ -1,0 +1,158 @@
+"""The renderer: classes land in their labels at the expected pixels, determinism, chunk culling,
+modalities, and weathers that look different."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from harness.config import NEW_WEATHERS, TRAINING_WEATHERS, get_weather
+from harness.mapinfo import load_map
+from harness.render_tool import choose_ego_pose
+from harness.types import CameraSpec, Pose, default_rig
+from harness.world import World
+from render import labels as L
+from render.renderer import Renderer
+from render.version import APPEARANCE_VERSION
+from tests.render.test_scene import snapshot
+
+CENTRAL = CameraSpec("central", 300, 300, 60.0, 0.0, 0.0, 0.0, 2.0)
+FOCAL_PX = 150.0 / math.tan(math.radians(30.0))
+
+
+@pytest.fixture(scope="module")
+def town02():
+    return Renderer(load_map("town02"))
+
+
+@pytest.fixture(scope="module")
+def street(town02):
+    """An ego pose on a straight lane of town02 at 40 % of its length, and the lane's heading."""
+    lane = max(town02.map.drivable_lanes(), key=lambda ln: ln.length_m)
+    a, b = lane.shape[0], lane.shape[-1]
+    p = a + 0.4 * (b - a)
+    heading = math.atan2(b[1] - a[1], b[0] - a[0])
+    return Pose(float(p[0]), float(p[1]), heading)
+
+
+@pytest.fixture(scope="module")
+def real_frame():
+    """A busy town01 frame from SUMO and the ego pose the render tool would choose."""
+    with World("town01", "busy", seed=0) as w:
+        for _ in range(30):
+            snap = w.step()
+        m = w.map
+    pose, _ = choose_ego_pose(m, snap, 0)
+    return Renderer(m), snap, pose
+
+
+def ahead(pose: Pose, dist_m: float) -> tuple[float, float]:
+    return pose.x_m + dist_m * math.cos(pose.heading_rad), pose.y_m + dist_m * math.sin(pose.heading_rad)
+
+
+def test_car_ahead_lands_in_its_pixels_at_its_depth(town02, street):
+    x, y = ahead(street, 10.0)
+    snap = snapshot(vehicles=[("c", "car", x, y, street.heading_rad, (4.6, 1.85, 1.5), (200, 30, 30))])
+    out = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,))["central"]
+    # the rear face is 10 - 2.3 = 7.7 m ahead; the ray to z = 0.5 m drops 1.5 m over 7.7 m
+    row = int(150 + FOCAL_PX * 1.5 / 7.7)
+    assert out["seg"][row, 150] == L.VEHICLE
+    assert out["depth"][row, 150] == pytest.approx(7.7, rel=1e-4)
+    # the car is 1.85 m wide: its rear spans +-0.925 m -> +-31 px around the centre at 7.7 m
+    half_px = FOCAL_PX * 0.925 / 7.7
+    assert out["seg"][row, int(150 + half_px - 3)] == L.VEHICLE
+    assert out["seg"][row, int(150 + half_px + 3)] != L.VEHICLE
+    # the same frame without the car: the road
+    empty = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,))["central"]
+    assert empty["seg"][row, 150] == L.ROAD
+    # exclude_vehicle drops it
+    gone = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,), exclude_vehicle="c")["central"]
+    np.testing.assert_array_equal(gone["seg"], empty["seg"])
+
+
+def test_pedestrian_ahead_lands_in_its_pixels(town02, street):
+    x, y = ahead(street, 6.0)
+    snap = snapshot(pedestrians=[("p", x, y, street.heading_rad)])
+    out = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"seg", "depth"}))
+    seg, depth = out["central"]["seg"], out["central"]["depth"]
+    # torso back face 6 - 0.14 m ahead; aim at z = 1.2 m (0.8 m below the camera)
+    row = int(150 + FOCAL_PX * 0.8 / 5.86)
+    assert seg[row, 150] == L.PEDESTRIAN
+    assert depth[row, 150] == pytest.approx(5.86, rel=1e-4)
+    assert seg[row, 150 + 40] != L.PEDESTRIAN
+
+
+def test_sky_and_ground_far_from_everything(town02, street):
+    out = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,))["central"]
+    # the top row looks 30 deg up: sky at 1000 m; the bottom row looks down onto the road
+    assert np.all(out["seg"][0, 100:200] == L.SKY) and np.all(out["depth"][0, 100:200] == 1000.0)
+    # bottom row centre: the ray meets the road 2 m below: depth = 2 / tan(angle) along the axis
+    v = 299.5
+    assert out["seg"][299, 150] == L.ROAD
+    assert out["depth"][299, 150] == pytest.approx(2.0 * FOCAL_PX / (v - 150.0), rel=1e-4)
+    assert out["rgb"].shape == (300, 300, 3) and out["rgb"].dtype == np.uint8
+    assert out["seg"].dtype == np.uint8 and out["depth"].dtype == np.float32
+
+
+def test_a_real_frame_shows_the_town_classes(real_frame):
+    r, snap, pose = real_frame
+    out = r.render(snap, pose, get_weather("ClearNoon"), default_rig(), modalities=frozenset({"seg"}))
+    assert set(out) == {"left", "central", "right"}
+    assert all(set(f) == {"seg"} for f in out.values())
+    seen = set(np.unique(np.concatenate([f["seg"].ravel() for f in out.values()])).tolist())
+    assert {L.ROAD, L.ROAD_LINE, L.SIDEWALK, L.BUILDING, L.VEGETATION, L.SKY, L.VEHICLE} <= seen
+
+
+def test_same_seed_same_pixels_and_chunk_culling_changes_nothing(real_frame):
+    r, snap, pose = real_frame
+    w = get_weather("HardRainNoon")
+    a = r.render(snap, pose, w, default_rig(), seed=5, step=2)
+    b = r.render(snap, pose, w, default_rig(), seed=5, step=2)
+    full = Renderer(r.map, use_chunks=False, scene=r.scene).render(snap, pose, w, default_rig(), seed=5, step=2)
+    other = r.render(snap, pose, w, default_rig(), seed=6, step=2)
+    later = r.render(snap, pose, w, default_rig(), seed=5, step=3)
+    n_chunks = [len(v.chunks) for v in r.frame_geometry(snap, pose, default_rig()).views]
+    assert max(n_chunks) < r.scene.n_chunks  # culling does skip chunks
+    for cam in a:
+        for mod in ("rgb", "seg", "depth"):
+            np.testing.assert_array_equal(a[cam][mod], b[cam][mod])
+            np.testing.assert_array_equal(a[cam][mod], full[cam][mod])
+        # rain comes from (seed, step): another seed or step, other streaks; geometry unchanged
+        assert np.mean(np.any(a[cam]["rgb"] != other[cam]["rgb"], axis=2)) > 0.01
+        assert np.mean(np.any(a[cam]["rgb"] != later[cam]["rgb"], axis=2)) > 0.01
+        np.testing.assert_array_equal(a[cam]["seg"], other[cam]["seg"])
+        np.testing.assert_array_equal(a[cam]["depth"], other[cam]["depth"])
+
+
+def _stats(rgb: np.ndarray) -> np.ndarray:
+    """Mean R, G, B and the luminance standard deviation (contrast)."""
+    f = rgb.reshape(-1, 3).astype(float)
+    lum = f @ [0.299, 0.587, 0.114]
+    return np.r_[f.mean(axis=0), lum.std()]
+
+
+def test_the_six_weathers_look_different(real_frame):
+    r, snap, pose = real_frame
+    names = TRAINING_WEATHERS + NEW_WEATHERS
+    cams = default_rig()[1:2]
+    stats = {n: _stats(r.render(snap, pose, get_weather(n), cams, seed=1)["central"]["rgb"]) for n in names}
+    for i, a in enumerate(names):
+        for b in names[i + 1 :]:
+            d = np.abs(stats[a] - stats[b])
+            assert d[:3].max() > 6.0 or d[3] > 4.0, f"{a} and {b} look alike: {stats[a]} vs {stats[b]}"
+    # sunsets are warm (red over blue), noons are not
+    for n in ("ClearSunset", "WetSunset", "SoftRainSunset"):
+        assert stats[n][0] > stats[n][2]
+    assert stats["ClearNoon"][2] > stats["ClearNoon"][0] - 5.0
+    # rain lowers the contrast against a clear noon
+    assert stats["HardRainNoon"][3] < stats["ClearNoon"][3]
+
+
+def test_modalities_and_version(town02, street):
+    out = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"depth"}))
+    assert set(out["central"]) == {"depth"}
+    with pytest.raises(ValueError):
+        town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"normals"}))
+    assert isinstance(APPEARANCE_VERSION, int) and APPEARANCE_VERSION >= 1
