@@ -1,0 +1,491 @@
+"""The privileged rule-based expert driver.
+
+It sees ground truth (``Sensors(privileged=True)``, no cameras): the snapshot, the planned route and
+the ego's facts (``harness.agents.EgoFacts``). Each step it
+
+1. tracks the route with pure pursuit from the rear axle (the route already blends lane changes);
+2. builds a target speed as the minimum of: the lane speed limit and curvature limit ahead
+   (reachable with comfortable braking), the safe speed behind the vehicle ahead on the route
+   corridor (gap keeping), a stop before pedestrians in or entering the path, a stop at the stop
+   line for red lights and for yellow ones it can stop for comfortably, a full stop at stop signs,
+   and a stop before junctions where it must yield and traffic conflicts;
+3. turns the target speed into throttle / brake with a PI controller on top of the inverse of the
+   ego's longitudinal model.
+
+It never injects noise: its control is the clean label.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from harness.agents import EgoFacts
+from harness.dynamics import GRAVITY_MPS2, VehicleParams
+from harness.mapinfo import MapInfo, Route, load_map
+from harness.types import Control, EpisodeInfo, Observation, Sensors
+
+
+@dataclass(frozen=True)
+class ExpertParams:
+    lookahead_min_m: float = 3.5  # [m] pure-pursuit lookahead at rest
+    lookahead_per_speed_s: float = 0.45  # [s] lookahead grows with speed
+    lateral_accel_mps2: float = 2.2  # [m/s^2] curvature speed limit
+    comfort_decel_mps2: float = 2.5  # [m/s^2] speed-profile and yellow-light braking
+    obstacle_decel_mps2: float = 3.5  # [m/s^2] braking assumed behind obstacles
+    stop_margin_m: float = 1.2  # [m] front bumper stops this far before a stop line
+    min_gap_m: float = 3.0  # [m] standstill gap to the vehicle ahead
+    time_gap_s: float = 1.0  # [s] time gap to the vehicle ahead
+    corridor_half_width_m: float = 1.6  # [m] a vehicle point this close to the route is in the path
+    pedestrian_half_width_m: float = 1.7  # [m] pedestrians: wider corridor
+    pedestrian_horizon_s: float = 3.0  # [s] pedestrian prediction horizon
+    pedestrian_gap_m: float = 3.0  # [m] stop this far before a pedestrian's path point
+    perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
+    yield_horizon_s: float = 4.5  # [s] a foe reaching the junction within this is a conflict
+    yield_look_m: float = 25.0  # [m] junction entries nearer than this are checked for yielding
+    conflict_distance_m: float = 2.5  # [m] a foe this close to the junction path conflicts
+    exit_clear_m: float = 8.0  # [m] the path this far past a junction must be free before entering
+    stop_sign_wait_s: float = 1.0  # [s] standstill time at a stop sign before going
+    kp: float = 2.5  # [1/s] speed controller
+    ki: float = 0.3  # [1/s^2]
+    max_accel_mps2: float = 2.5  # [m/s^2]
+
+
+# ------------------------------------------------------------------ static route facts
+
+
+@lru_cache(maxsize=8)
+def light_link_table(town: str) -> dict[tuple[str, str], tuple[str, int]]:
+    """(incoming lane, first internal lane) -> (traffic light id, link index) of a town."""
+    from harness.mapinfo import _read_net  # the parsed network (cached there)
+
+    table = {}
+    for edge in _read_net(town).getEdges(withInternal=False):
+        for lane in edge.getLanes():
+            for conn in lane.getOutgoing():
+                if conn.getTLSID():
+                    table[(lane.getID(), conn.getViaLaneID())] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
+    return table
+
+
+@dataclass(frozen=True)
+class JunctionCrossing:
+    """Where the route crosses a junction: waypoints ``entry``..``exit`` are internal lanes,
+    ``s_entry_m`` the route distance of the stop line; ``tls``/``link_index`` if signalled."""
+
+    junction: str
+    entry: int
+    exit: int
+    s_entry_m: float
+    in_lane: str
+    via: str
+    tls: str
+    link_index: int
+    stop_sign: bool
+
+
+def junction_of(internal_lane: str) -> str:
+    """``:j10_3_0`` -> ``j10``."""
+    return internal_lane[1:].rsplit("_", 2)[0]
+
+
+def route_crossings(town: str, route: Route) -> tuple[JunctionCrossing, ...]:
+    """Every junction the route crosses, in order."""
+    mapinfo = load_map(town)
+    table = light_link_table(town)
+    stop_sign_lanes = {z.lane for z in mapinfo.stop_zones}
+    lanes = [str(x) for x in route.lane]
+    internal = np.array([x.startswith(":") for x in lanes])
+    cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route.xy, axis=0).T))]
+    out = []
+    i = 1
+    while i < len(lanes):
+        if internal[i] and not internal[i - 1]:
+            j = i
+            while j + 1 < len(lanes) and internal[j + 1]:
+                j += 1
+            in_lane, via = lanes[i - 1], lanes[i]
+            tls, link = table.get((in_lane, via), ("", -1))
+            # the stop line is the end of the incoming lane: halfway between the two waypoints
+            s_entry = 0.5 * (cum[i - 1] + cum[i])
+            out.append(
+                JunctionCrossing(junction_of(via), i, j, s_entry, in_lane, via, tls, link, in_lane in stop_sign_lanes)
+            )
+            i = j + 1
+        else:
+            i += 1
+    return tuple(out)
+
+
+def route_speed_limits(mapinfo: MapInfo, route: Route, lateral_accel_mps2: float) -> np.ndarray:
+    """(N,) allowed speed at each waypoint: the lane's limit and the curvature limit [m/s]."""
+    lane_limit = np.array([mapinfo.lane(str(x)).speed_mps for x in route.lane])
+    h = np.unwrap(route.heading)
+    n = len(h)
+    kappa = np.zeros(n)
+    if n > 4:
+        kappa[2:-2] = np.abs(h[4:] - h[:-4]) / 4.0  # [1/m] heading change over 4 m
+    kappa = np.maximum.reduce([kappa, np.roll(kappa, 1), np.roll(kappa, -1)])
+    curve = np.sqrt(lateral_accel_mps2 / np.maximum(kappa, 1e-6))
+    return np.minimum(lane_limit, curve)
+
+
+# ------------------------------------------------------------------ the expert
+
+
+class ExpertAgent:
+    """Privileged rule-based driver (see the module docstring)."""
+
+    name = "expert"
+
+    def __init__(self, params: ExpertParams | None = None, vehicle: VehicleParams | None = None):
+        self.p = params or ExpertParams()
+        self.vehicle = vehicle or VehicleParams()
+        self._info: EpisodeInfo | None = None
+        self._route: Route | None = None
+
+    def sensors(self) -> Sensors:
+        return Sensors(cameras=(), modalities=frozenset(), privileged=True)
+
+    def reset(self, info: EpisodeInfo) -> None:
+        self._info = info
+        self._route = None
+        self._index = 0
+        self._integral = 0.0
+        self._stop_done: set[str] = set()
+        self._stopped_since: float | None = None
+        self._yellow_go: set[str] = set()
+        self.last_reason = ""
+
+    # -------------------------------------------------------------- per-episode precomputation
+    def _prepare(self, route: Route) -> None:
+        self._route = route
+        self._map = load_map(self._info.town)
+        self._cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route.xy, axis=0).T))]
+        self._vlim = route_speed_limits(self._map, route, self.p.lateral_accel_mps2)
+        self._crossings = route_crossings(self._info.town, route)
+        self._junction_poly = {j.id: j for j in self._map.junctions}
+        self._light_pos: dict[tuple[str, int], int] | None = None
+
+    # -------------------------------------------------------------- act
+    def act(self, obs: Observation) -> Control:
+        route, ego, snap = obs.route, obs.ego, obs.snapshot
+        if route is None or ego is None or snap is None:
+            raise ValueError("the expert is privileged: it needs obs.route, obs.ego and obs.snapshot")
+        if self._route is not route:
+            self._prepare(route)
+        assert isinstance(ego, EgoFacts)
+        xy = np.array([ego.x_m, ego.y_m])
+        self._index = self._nearest_index(xy)
+        u = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        s_centre = self._cum[self._index] + float(np.dot(xy - route.xy[self._index], self._fwd(self._index)))
+        s_front = s_centre + self.vehicle.length_m / 2.0
+
+        steer = self._steer(xy, u, ego.heading_rad, s_centre, ego.speed_mps)
+        v = ego.speed_mps
+        limits = {"route": self._profile_speed(s_front)}
+        limits["vehicle"] = self._vehicle_speed(snap, s_front, v)
+        limits["pedestrian"] = self._pedestrian_speed(snap, s_front)
+        limits["junction"] = self._junction_speed(obs, ego, snap, s_front, s_centre, v)
+        reason = min(limits, key=limits.get)
+        self.last_reason = reason
+        return self._speed_control(limits[reason], v, obs.time_s, steer)
+
+    # -------------------------------------------------------------- geometry helpers
+    def _fwd(self, i: int) -> np.ndarray:
+        h = self._route.heading[i]
+        return np.array([math.cos(h), math.sin(h)])
+
+    def _nearest_index(self, xy: np.ndarray) -> int:
+        lo = max(0, self._index - 3)
+        hi = min(len(self._route.xy), self._index + 20)
+        d = np.hypot(*(self._route.xy[lo:hi] - xy).T)
+        return lo + int(np.argmin(d))
+
+    def _point_at(self, s_m: float) -> np.ndarray:
+        xy = self._route.xy
+        s = float(np.clip(s_m, 0.0, self._cum[-1]))
+        return np.array([np.interp(s, self._cum, xy[:, 0]), np.interp(s, self._cum, xy[:, 1])])
+
+    def _steer(self, xy, u, heading, s_centre, v) -> float:
+        veh = self.vehicle
+        rear = xy - u * veh.rear_axle_to_centre_m
+        lookahead = self.p.lookahead_min_m + self.p.lookahead_per_speed_s * v
+        s_rear = s_centre - veh.rear_axle_to_centre_m
+        target = self._point_at(s_rear + lookahead)
+        if s_rear + lookahead > self._cum[-1]:  # past the end: extend along the last heading
+            target = target + self._fwd(len(self._cum) - 1) * (s_rear + lookahead - self._cum[-1])
+        d = target - rear
+        alpha = math.atan2(d[1], d[0]) - heading
+        alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
+        ld = max(math.hypot(*d), 1e-3)
+        wheel = math.atan2(2.0 * veh.wheelbase_m * math.sin(alpha), ld)  # positive = left
+        return float(np.clip(-wheel / veh.max_steer_rad, -1.0, 1.0))
+
+    def _route_coords(self, pts: np.ndarray, lo: int, hi: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Nearest waypoint in [lo, hi) of each point (K, 2): (index, route distance s, lateral)."""
+        wp = self._route.xy[lo:hi]
+        d = np.hypot(pts[:, None, 0] - wp[None, :, 0], pts[:, None, 1] - wp[None, :, 1])  # (K, W)
+        k = np.argmin(d, axis=1)
+        idx = lo + k
+        h = self._route.heading[idx]
+        rel = pts - self._route.xy[idx]
+        along = rel[:, 0] * np.cos(h) + rel[:, 1] * np.sin(h)
+        lateral = np.abs(-rel[:, 0] * np.sin(h) + rel[:, 1] * np.cos(h))
+        lateral = np.where(np.abs(along) > 1.5, d[np.arange(len(k)), k], lateral)  # beyond the ends
+        return idx, self._cum[idx] + along, lateral
+
+    # -------------------------------------------------------------- speed limits
+    def _profile_speed(self, s_front: float) -> float:
+        """Speed limit and curves ahead, reachable with comfortable braking; a stop at the goal."""
+        b = self.p.comfort_decel_mps2
+        i0 = max(0, self._index - 2)
+        i1 = min(len(self._cum), self._index + 60)
+        ds = np.maximum(self._cum[i0:i1] - s_front, 0.0)
+        allowed = np.sqrt(self._vlim[i0:i1] ** 2 + 2.0 * b * ds)
+        goal_gap = self._cum[-1] + 3.0 - s_front  # drive a little past the goal waypoint
+        return float(min(allowed.min(), math.sqrt(2.0 * b * max(goal_gap, 0.0))))
+
+    def _safe_speed(self, gap_m: float, lead_speed_mps: float, own_speed_mps: float, standstill_m: float,
+                    time_gap_s: float) -> float:  # fmt: skip
+        """Speed from which the ego can still stop behind an obstacle ``gap_m`` ahead that itself
+        brakes to a halt."""
+        b = self.p.obstacle_decel_mps2
+        d = gap_m - standstill_m - time_gap_s * own_speed_mps + lead_speed_mps**2 / (2.0 * b)
+        return math.sqrt(max(0.0, 2.0 * b * d))
+
+    def _vehicle_speed(self, snap, s_front: float, v: float) -> float:
+        if not len(snap.vehicle_ids):
+            return math.inf
+        xy = self._route.xy
+        near = np.hypot(*(snap.vehicle_xyz[:, :2] - xy[self._index]).T) < self.p.perception_m
+        if not near.any():
+            return math.inf
+        lo, hi = max(0, self._index - 3), min(len(xy), self._index + int(self.p.perception_m) + 5)
+        best = math.inf
+        for k in np.nonzero(near)[0]:
+            pts = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
+            idx, s, lat = self._route_coords(pts, lo, hi)
+            inside = (lat < self.p.corridor_half_width_m + snap.vehicle_size[k, 1] * 0.0) & (s > s_front - 3.5)
+            if not inside.any():
+                continue
+            gap = float(np.min(s[inside])) - s_front
+            rel = snap.vehicle_heading[k] - self._route.heading[idx[inside][0]]
+            lead_v = max(0.0, float(snap.vehicle_speed[k]) * math.cos(rel))
+            best = min(best, self._safe_speed(max(gap, 0.0), lead_v, v, self.p.min_gap_m, self.p.time_gap_s))
+        return best
+
+    def _pedestrian_speed(self, snap, s_front: float) -> float:
+        if not len(snap.pedestrian_ids):
+            return math.inf
+        xy = self._route.xy
+        pos = snap.pedestrian_xyz[:, :2]
+        near = np.hypot(*(pos - xy[self._index]).T) < self.p.perception_m
+        if not near.any():
+            return math.inf
+        lo, hi = max(0, self._index - 3), min(len(xy), self._index + int(self.p.perception_m) + 5)
+        times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
+        best = math.inf
+        for k in np.nonzero(near)[0]:
+            h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
+            vel = sp * np.array([math.cos(h), math.sin(h)])
+            pts = pos[k] + times[:, None] * vel
+            _idx, s, lat = self._route_coords(pts, lo, hi)
+            inside = (lat < self.p.pedestrian_half_width_m) & (s > s_front - 2.0)
+            if inside.any():
+                gap = float(np.min(s[inside])) - s_front - self.p.pedestrian_gap_m
+                best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(gap, 0.0)))
+        return best
+
+    def _junction_speed(self, obs, ego: EgoFacts, snap, s_front: float, s_centre: float, v: float) -> float:
+        best = math.inf
+        for c in self._crossings:
+            gap = c.s_entry_m - s_front - self.p.stop_margin_m
+            if s_front > c.s_entry_m + 0.5 or gap > 60.0:
+                continue  # passed, or far away
+            stop = math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(gap, 0.0))
+            key = f"{c.in_lane}>{c.via}"
+            if c.tls:
+                state = self._light_state(snap, c.tls, c.link_index)
+                if state in "rRu":
+                    best = min(best, stop)
+                    continue
+                if state in "yY":
+                    can_stop = v * v / (2.0 * self.p.comfort_decel_mps2) <= gap + 0.5
+                    if key not in self._yellow_go and can_stop:
+                        best = min(best, stop)
+                        continue
+                    self._yellow_go.add(key)
+            if c.stop_sign and key not in self._stop_done:
+                best = min(best, stop)
+                in_zone = 0.0 <= c.s_entry_m - s_centre <= 8.0
+                if in_zone and v < 0.05:
+                    if self._stopped_since is None:
+                        self._stopped_since = obs.time_s
+                    if obs.time_s - self._stopped_since >= self.p.stop_sign_wait_s:
+                        self._stop_done.add(key)
+                        self._stopped_since = None
+                else:
+                    self._stopped_since = None
+                continue
+            if gap < self.p.yield_look_m and (
+                (self._must_yield(c, ego) and self._conflict(c, snap)) or self._exit_blocked(c, snap)
+            ):
+                best = min(best, stop)
+        return best
+
+    def _exit_blocked(self, c: JunctionCrossing, snap) -> bool:
+        """Do not enter a junction that the ego could not leave: a pedestrian on (or about to step
+        onto) the path through it or just after it."""
+        if not len(snap.pedestrian_ids):
+            return False
+        lo, hi = c.entry, min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
+        path = self._route.xy[lo:hi]
+        pos = snap.pedestrian_xyz[:, :2]
+        near = np.hypot(*(pos - path[len(path) // 2]).T) < 30.0
+        times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
+        for k in np.nonzero(near)[0]:
+            h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
+            pts = pos[k] + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
+            d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
+            if d.min() < self.p.pedestrian_half_width_m:
+                return True
+        return False
+
+    def _light_state(self, snap, tls: str, link_index: int) -> str:
+        if self._light_pos is None:
+            self._light_pos = {
+                (str(t), int(i)): n for n, (t, i) in enumerate(zip(snap.light_tls, snap.light_link_index, strict=True))
+            }
+        n = self._light_pos.get((tls, link_index))
+        return "G" if n is None else str(snap.light_state[n])
+
+    def _must_yield(self, c: JunctionCrossing, ego: EgoFacts) -> bool:
+        """SUMO's view of the link where the route enters the junction; without it, the junction type."""
+        if c.stop_sign:
+            return True
+        for link in ego.next_links:
+            if link.via == c.via:
+                return (not link.has_priority) or link.state in "gm"
+        junction = self._junction_poly.get(c.junction)
+        return junction is not None and junction.type != "traffic_light"
+
+    def _conflict(self, c: JunctionCrossing, snap) -> bool:
+        """A vehicle from another direction on, or predicted (constant velocity, within
+        ``yield_horizon_s``) to come near, the route's path through the junction."""
+        if not len(snap.vehicle_ids):
+            return False
+        lo, hi = max(c.entry - 2, 0), min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
+        path = self._route.xy[lo:hi]
+        entry_h = self._route.heading[max(c.entry - 1, 0)]
+        mid = path[len(path) // 2]
+        times = np.arange(0.0, self.p.yield_horizon_s + 1e-9, 0.5)
+        near = np.hypot(*(snap.vehicle_xyz[:, :2] - mid).T) < 60.0
+        for k in np.nonzero(near)[0]:
+            p, h, sp = snap.vehicle_xyz[k, :2], float(snap.vehicle_heading[k]), float(snap.vehicle_speed[k])
+            if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < math.radians(30):
+                continue  # same direction as us: ahead or behind in our lane, gap keeping handles it
+            pts = p + (times if sp > 0.3 else times[:1])[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
+            d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
+            if d.min() < self.p.conflict_distance_m + 0.5 * float(snap.vehicle_size[k, 1]):
+                return True
+        return False
+
+    def _exit_blocked(self, c: JunctionCrossing, snap) -> bool:
+        """Do not enter a junction that the ego could not leave: a pedestrian on (or about to step
+        onto) the path through it or just after it."""
+        if not len(snap.pedestrian_ids):
+            return False
+        lo, hi = c.entry, min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
+        path = self._route.xy[lo:hi]
+        pos = snap.pedestrian_xyz[:, :2]
+        near = np.hypot(*(pos - path[len(path) // 2]).T) < 30.0
+        times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
+        for k in np.nonzero(near)[0]:
+            h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
+            pts = pos[k] + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
+            d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
+            if d.min() < self.p.pedestrian_half_width_m:
+                return True
+        return False
+
+    def _light_state(self, snap, tls: str, link_index: int) -> str:
+        if self._light_pos is None:
+            self._light_pos = {
+                (str(t), int(i)): n for n, (t, i) in enumerate(zip(snap.light_tls, snap.light_link_index, strict=True))
+            }
+        n = self._light_pos.get((tls, link_index))
+        return "G" if n is None else str(snap.light_state[n])
+
+    def _must_yield(self, c: JunctionCrossing, ego: EgoFacts) -> bool:
+        """SUMO's view of the link where the route enters the junction; without it, the junction type."""
+        if c.stop_sign:
+            return True
+        for link in ego.next_links:
+            if link.via == c.via:
+                return (not link.has_priority) or link.state in "gm"
+        junction = self._junction_poly.get(c.junction)
+        return junction is not None and junction.type != "traffic_light"
+
+    def _conflict(self, c: JunctionCrossing, snap) -> bool:
+        """A vehicle inside the junction (moving, or on our path through it) or one predicted to
+        reach it within ``yield_horizon_s``, coming from another direction."""
+        junction = self._junction_poly.get(c.junction)
+        if junction is None or not len(snap.vehicle_ids):
+            return False
+        centre = junction.center
+        radius = float(np.max(np.hypot(*(junction.polygon - centre).T))) if len(junction.polygon) else 10.0
+        entry_h = self._route.heading[max(c.entry - 1, 0)]
+        path = self._route.xy[c.entry : c.exit + 1]
+        for k in range(len(snap.vehicle_ids)):
+            p = snap.vehicle_xyz[k, :2]
+            dist = math.hypot(*(p - centre))
+            if dist > radius + 40.0:
+                continue
+            h = snap.vehicle_heading[k]
+            same_way = abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < math.radians(30)
+            to_centre = centre - p
+            # ahead of us in our own lane, or behind us: handled by gap keeping
+            if same_way and float(np.dot(to_centre, [math.cos(entry_h), math.sin(entry_h)])) > 0 and dist > radius:
+                continue
+            sp = float(snap.vehicle_speed[k])
+            if dist <= radius + 1.0:
+                if same_way:
+                    continue
+                on_path = len(path) and np.min(np.hypot(*(path - p).T)) < 3.0
+                if sp > 0.5 or on_path:
+                    return True
+                continue
+            heading_in = float(np.dot(to_centre / max(dist, 1e-6), [math.cos(h), math.sin(h)]))
+            if sp > 0.5 and heading_in > 0.7 and (dist - radius) / sp < self.p.yield_horizon_s:
+                return True
+        return False
+
+    # -------------------------------------------------------------- control
+    def _speed_control(self, target_mps: float, v: float, time_s: float, steer: float) -> Control:
+        del time_s
+        veh = self.vehicle
+        dt = self._info.step_s if self._info else 0.1
+        err = target_mps - v
+        self._integral = float(np.clip(self._integral + err * dt, -2.0, 2.0))
+        accel = self.p.kp * err + self.p.ki * self._integral
+        accel = float(np.clip(accel, -veh.max_brake_mps2, self.p.max_accel_mps2))
+        if target_mps < 0.05 and v < 0.5:
+            self._integral = 0.0
+            return Control(steer=steer, throttle=0.0, brake=1.0)
+        resist = veh.rolling_resistance * GRAVITY_MPS2 + veh.drag_per_speed2 * v * v
+        engine = veh.max_accel_mps2 * max(0.0, 1.0 - v / veh.top_speed_mps)
+        if accel + resist >= 0.0:
+            return Control(steer=steer, throttle=float(min(1.0, (accel + resist) / engine)), brake=0.0)
+        return Control(steer=steer, throttle=0.0, brake=float(min(1.0, -(accel + resist) / veh.max_brake_mps2)))
+
+
+def _footprint_points(centre: np.ndarray, heading: float, size_lw: np.ndarray) -> np.ndarray:
+    """(9, 2) corners, edge midpoints and centre of a vehicle footprint."""
+    length, width = float(size_lw[0]), float(size_lw[1])
+    c, s = math.cos(heading), math.sin(heading)
+    local = np.array([[a * length / 2, b * width / 2] for a in (-1.0, 0.0, 1.0) for b in (-1.0, 0.0, 1.0)])  # (9, 2)
+    return centre + local @ np.array([[c, s], [-s, c]])
