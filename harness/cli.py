@@ -70,6 +70,30 @@ def _evaluate(args) -> int:
     return 0 if results else 1
 
 
+def _collect(args) -> int:
+    from pathlib import Path
+
+    from harness.collect import CollectConfig, collect
+
+    weathers = tuple(w.strip() for w in args.weathers.split(",") if w.strip())
+    config = CollectConfig(
+        town=args.town, density=args.density, weathers=weathers, hours=args.hours, out=Path(args.out),
+        seed=args.seed, noise_injection=args.noise_injection, workers=args.workers,
+        image_size_px=args.image_size, max_episode_s=args.max_episode_s, progress=not args.no_progress,
+    )  # fmt: skip
+    m = collect(config)
+    print(f"{args.out}: {m['episodes']} episodes, {m['frames']} frames, {m['hours']:.4f} h")
+    return 0
+
+
+def _masks(args) -> int:
+    from model.maskfig import mask_figure
+
+    path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step)
+    print(f"wrote {path}")
+    return 0
+
+
 def _int_list(text: str, flag: str) -> list[int]:
     """Parse '0,1,2' or '0-4,7' into a list of integers."""
     out: list[int] = []
@@ -131,6 +155,27 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--weathers", help="comma-separated weathers (default: the suite's)")
     e.add_argument("--scoring", default="lb1", choices=["lb1", "lb2", "lb21"])
     e.set_defaults(func=_evaluate)
+    co = sub.add_parser("collect", help="record expert demonstrations (images, masks' inputs, measurements)")
+    co.add_argument("--town", default="town01")
+    co.add_argument("--density", default="busy", help="empty, regular, dense or busy")
+    co.add_argument("--weathers", default="ClearNoon", help="comma-separated weathers; hours are split evenly")
+    co.add_argument("--hours", type=float, required=True, help="simulated hours in total (10 frames per second)")
+    co.add_argument("--out", required=True, help="dataset folder (DATA); re-running resumes, other conditions append")
+    co.add_argument("--seed", type=int, default=0)
+    co.add_argument("--noise-injection", type=float, default=0.0, help="perturbation probability per second")
+    co.add_argument("--workers", type=int, default=1, help="episodes in parallel processes (one SUMO each)")
+    co.add_argument("--image-size", type=int, default=96, help="camera width = height in px (cpu preset: 96)")
+    co.add_argument("--max-episode-s", type=float, default=240.0, help="duration cap of one episode (s)")
+    co.add_argument("--no-progress", action="store_true", help="no progress bar")
+    co.set_defaults(func=_collect)
+
+    mk = sub.add_parser("masks", help="figure of RGB | saliency mask M | noisy mask f(M) for a few frames")
+    mk.add_argument("data", help="a dataset folder written by collect")
+    mk.add_argument("--frame", required=True, help="EPISODE:FRAME, e.g. town01_ClearNoon_busy_s0_e0:40")
+    mk.add_argument("--out", required=True, help="output PNG")
+    mk.add_argument("--n-frames", type=int, default=3, help="rows: the frame and the ones after it")
+    mk.add_argument("--step", type=int, default=10, help="frames between rows")
+    mk.set_defaults(func=_masks)
     return p
 
 

@@ -1,0 +1,762 @@
+"""Expert demonstrations for training: ``sumodrive collect``.
+
+The privileged expert (``harness.expert.ExpertAgent``) drives episodes in one town, density and a
+list of weathers; every 0.1 s step (10 FPS) the collector renders the three cameras (RGB,
+segmentation, depth) at the training resolution and writes them with one measurement row. The
+loop mirrors ``harness.episode.run_episode`` (observe, act, step, check, record) with two
+differences: the expert's clean control is the recorded label while the collector may *execute*
+a perturbed one (noise injection, flagged per frame), and an episode ends at the goal, after a
+time cap, when blocked, off the route, or at a SUMO-reported ego collision.
+
+Episodes. Episode ``i`` of the conditions (town, weather, density, seed) drives one route from a
+random start to a random goal on drivable lanes (300 m .. 1.5 km), drawn from a generator seeded by
+(seed, stream) where ``stream`` mixes the episode index with the conditions (:func:`episode_stream`);
+its traffic is seeded by the same pair. Each weather gets ``hours / len(weathers)`` hours, exact to
+the frame: the target is split into rounds of episodes whose frame caps fill the shortfall left by
+the previous rounds (episodes that reach their goal early leave one), so the set of episodes and
+their caps depends only on the command line, never on ``--workers`` or on interruptions.
+
+On-disk format (``DATA/``)::
+
+    manifest.json                       totals (frames, hours) overall and per town / weather /
+                                        density, seeds, code and appearance versions
+    episodes/<town>_<weather>_<density>_s<seed>_e<index>/
+        episode.json                    the episode's conditions, route, frames, end reason
+        frames.csv                      one measurement row per frame (FRAME_COLUMNS)
+        rgb_<cam>_<frame:05d>.png       (H, W, 3) uint8 RGB colour PNG
+        seg_<cam>_<frame:05d>.png       (H, W) uint8 CARLA label ids, 8-bit grey PNG
+        depth_<cam>_<frame:05d>.png     (H, W) uint16 depth in centimetres, 16-bit grey PNG
+
+Why these formats: PNG is lossless, so masks rebuilt from the files equal the ones from the
+renderer's arrays. Label maps are mostly flat regions and compress to ~1 kB. Depth as 16-bit
+centimetres (0 .. 655.34 m, 65535 = farther or sky) keeps 1 cm resolution where the saliency
+threshold acts (20 / 40 m) at a third of CARLA's 24-bit RGB encoding and compresses better than
+float32 ``.npy``. Per-frame files (rather than packed arrays) let a collection be inspected with
+an image viewer and written incrementally; the training loader never reads them per sample: it
+reads the pre-decoded memory-mapped cache of ``model.dataset``.
+
+Atomicity and resume: an episode is written into ``episodes/.tmp-<name>/`` and renamed into place
+once complete; re-running the same command skips complete episodes and redoes an incomplete one;
+other conditions (town, weather, density, seed) append. The manifest is rebuilt from the episode
+folders after each episode. Appending data from another renderer appearance version or another
+image size is refused.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import logging
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import zlib
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+
+from harness.errors import SumodriveError
+
+log = logging.getLogger(__name__)
+
+FPS = 10  # [Hz] recording rate = one frame per simulation step
+STEP_S = 1.0 / FPS  # [s]
+MAX_EPISODE_S = 240.0  # [s] an episode is capped at this duration
+ROUTE_MIN_M, ROUTE_MAX_M = 300.0, 1500.0  # [m] route length range
+BLOCKED_END_S = 60.0  # [s] an episode ends when the ego has stood still this long
+GOAL_RADIUS_M = 10.0  # [m]
+KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
+DEPTH_UNITS_PER_M = 100.0  # depth PNGs hold centimetres
+DEPTH_PNG_MAX = 65535  # uint16 value for "at least 655.35 m" (sky)
+DEFAULT_IMAGE_SIZE_PX = 96  # the cpu preset's image size (model.presets.CPU)
+FORMAT_NAME = "sumodrive-expert-data"
+FORMAT_VERSION = 1
+MODALITIES = ("rgb", "seg", "depth")
+CAMERAS = ("left", "central", "right")
+
+#: Columns of ``frames.csv``, in order. ``steer``/``throttle``/``brake`` are the expert's clean
+#: control (the label), ``acceleration`` = throttle if throttle > 0 else -brake; ``exec_*`` is what
+#: the ego executed (differs from the label only on frames with ``noise`` = 1); x/y/heading are the
+#: ego's centre in the world frame before the control is applied.
+FRAME_COLUMNS = (
+    "town", "weather", "density", "episode", "frame", "time_s", "speed_mps", "command",
+    "steer", "throttle", "brake", "acceleration", "x_m", "y_m", "heading_rad", "noise",
+    "exec_steer", "exec_throttle", "exec_brake",
+)  # fmt: skip
+
+
+# ------------------------------------------------------------------ configuration
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    """One ``sumodrive collect`` invocation.
+
+    hours: total simulated hours, split evenly over ``weathers``.
+    noise_injection: probability per second of starting a perturbation (0 = none).
+    image_size_px: width = height of every camera image [px].
+    max_episode_s: duration cap of one episode [s].
+    """
+
+    town: str
+    density: str
+    weathers: tuple[str, ...]
+    hours: float
+    out: Path
+    seed: int = 0
+    noise_injection: float = 0.0
+    workers: int = 1
+    image_size_px: int = DEFAULT_IMAGE_SIZE_PX
+    max_episode_s: float = MAX_EPISODE_S
+    progress: bool = True
+
+    def target_frames(self) -> int:
+        """Frames per weather."""
+        return int(round(self.hours / len(self.weathers) * 3600.0 * FPS))
+
+
+@dataclass(frozen=True)
+class EpisodePlan:
+    """What one episode must record: its conditions, its index and its frame cap."""
+
+    town: str
+    weather: str
+    density: str
+    seed: int
+    index: int
+    max_frames: int
+    target_frames: int  # the per-weather frame target this plan belongs to
+    noise_injection: float
+    image_size_px: int
+
+    @property
+    def name(self) -> str:
+        return episode_name(self.town, self.weather, self.density, self.seed, self.index)
+
+    @property
+    def stream(self) -> int:
+        return episode_stream(self.town, self.weather, self.density, self.index)
+
+
+def episode_name(town: str, weather: str, density: str, seed: int, index: int) -> str:
+    return f"{town}_{weather}_{density}_s{seed}_e{index}"
+
+
+def episode_stream(town: str, weather: str, density: str, index: int) -> int:
+    """Second seed component of an episode (after the collection seed): mixes the episode index
+    with the conditions, so that each weather and density drives its own routes and traffic."""
+    key = zlib.crc32(f"{town}/{weather}/{density}".encode())
+    state = np.random.SeedSequence([int(index), key]).generate_state(1, np.uint32)
+    return int(state[0] & 0x7FFFFFFF)
+
+
+def validate_config(config: CollectConfig) -> None:
+    """Raise ``SumodriveError`` naming the bad option and its fix."""
+    from harness.config import DENSITY_NAMES, get_weather
+    from harness.towns import TOWN_NAMES
+
+    if config.town not in TOWN_NAMES:
+        raise SumodriveError(f"unknown town {config.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
+    if config.density not in DENSITY_NAMES:
+        raise SumodriveError(f"unknown density {config.density!r}; valid densities: {', '.join(DENSITY_NAMES)}")
+    if not config.weathers:
+        raise SumodriveError("--weathers is empty; give comma-separated weather names, e.g. ClearNoon,WetNoon")
+    if len(set(config.weathers)) != len(config.weathers):
+        raise SumodriveError(f"--weathers repeats a name: {','.join(config.weathers)}")
+    for w in config.weathers:
+        get_weather(w)  # raises with the list of valid names
+    if not (config.hours > 0 and math.isfinite(config.hours)):
+        raise SumodriveError(f"--hours must be a positive number, got {config.hours}")
+    if config.target_frames() < 1:
+        raise SumodriveError(f"--hours {config.hours} is less than one frame per weather; ask for more")
+    if not 0.0 <= config.noise_injection <= 1.0:
+        raise SumodriveError(f"--noise-injection is a probability per second in [0, 1], got {config.noise_injection}")
+    if config.workers < 1:
+        raise SumodriveError(f"--workers must be >= 1, got {config.workers}")
+    if not 16 <= config.image_size_px <= 1024:
+        raise SumodriveError(f"--image-size must be in 16..1024 px, got {config.image_size_px}")
+    if config.seed < 0:
+        raise SumodriveError(f"--seed must be >= 0, got {config.seed}")
+    if config.max_episode_s < STEP_S:
+        raise SumodriveError(f"--max-episode-s must be at least {STEP_S} s, got {config.max_episode_s}")
+
+
+# ------------------------------------------------------------------ planning
+
+
+def split_frames(total: int, cap: int) -> list[int]:
+    """Split ``total`` frames into the fewest episodes of at most ``cap`` frames, evenly."""
+    if total <= 0:
+        return []
+    n = -(-total // cap)
+    base, extra = divmod(total, n)
+    return [base + 1] * extra + [base] * (n - extra)
+
+
+class ConditionPlanner:
+    """The episodes of one (town, weather, density, seed): rounds of plans whose frame caps fill
+    what the previous rounds left short of the target. Deterministic given episode results."""
+
+    def __init__(self, config: CollectConfig, weather: str):
+        self.config = config
+        self.weather = weather
+        self.target = config.target_frames()
+        self.cap = max(1, int(round(config.max_episode_s * FPS)))
+        self.frames: dict[int, int] = {}
+        self.pending: list[EpisodePlan] = []
+        self.next_index = 0
+
+    @property
+    def total_frames(self) -> int:
+        return sum(self.frames.values())
+
+    def next_round(self) -> list[EpisodePlan]:
+        """The next round's plans ([] once the target is reached). Call when a round is done."""
+        c = self.config
+        plans = []
+        for n in split_frames(self.target - self.total_frames, self.cap):
+            plans.append(EpisodePlan(c.town, self.weather, c.density, c.seed, self.next_index, n, self.target,
+                                     c.noise_injection, c.image_size_px))  # fmt: skip
+            self.next_index += 1
+        self.pending = list(plans)
+        return plans
+
+    def done(self, plan: EpisodePlan, frames: int) -> None:
+        self.frames[plan.index] = frames
+        self.pending = [p for p in self.pending if p.index != plan.index]
+
+
+# ------------------------------------------------------------------ routes and noise
+
+
+@dataclass(frozen=True)
+class RouteChoice:
+    start_lane: str
+    start_pos_m: float
+    goal_lane: str
+    goal_pos_m: float
+
+
+def draw_route(town: str, rng: np.random.Generator, min_m: float = ROUTE_MIN_M, max_m: float = ROUTE_MAX_M):
+    """A random route between two drivable-lane positions, ``min_m`` .. ``max_m`` long.
+
+    Returns (RouteChoice, Route)."""
+    from harness.mapinfo import load_map, plan_route
+
+    lanes = [ln for ln in load_map(town).drivable_lanes() if ln.length_m >= 30.0]
+    if not lanes:
+        raise SumodriveError(f"{town} has no drivable lane of 30 m or more to start a route on")
+    for _ in range(2000):
+        a, b = lanes[int(rng.integers(len(lanes)))], lanes[int(rng.integers(len(lanes)))]
+        pa = round(float(rng.uniform(8.0, a.length_m - 12.0)), 1)
+        pb = round(float(rng.uniform(10.0, b.length_m - 8.0)), 1)
+        try:
+            route = plan_route(town, a.id, pa, b.id, pb)
+        except SumodriveError:
+            continue
+        if min_m <= route.length_m <= max_m:
+            return RouteChoice(a.id, pa, b.id, pb), route
+    raise SumodriveError(f"found no route of {min_m:.0f}..{max_m:.0f} m in {town} after 2000 draws")
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """A triangular pulse added to the expert's control: it starts at ``start_step``, lasts
+    ``n_steps`` and peaks halfway at ``steer`` (steering units) and ``accel`` (acceleration units,
+    throttle - brake)."""
+
+    start_step: int
+    n_steps: int
+    steer: float
+    accel: float
+
+    def shape(self, step: int) -> float:
+        """Pulse height in [0, 1] at ``step`` (0 outside the pulse)."""
+        k = step - self.start_step
+        if k < 0 or k >= self.n_steps:
+            return 0.0
+        half = self.n_steps / 2.0
+        return float(1.0 - abs(k + 0.5 - half) / half)
+
+
+class NoiseInjector:
+    """Starts a perturbation with probability ``p_per_s`` per second while none is running:
+    a triangular steering pulse of 0.5-2 s, random sign and amplitude 0.2-0.6, and on half of
+    them an acceleration pulse of +-0.3-0.8. Seeded; the same seed gives the same pulses."""
+
+    def __init__(self, p_per_s: float, rng: np.random.Generator):
+        self.p_step = 1.0 - (1.0 - p_per_s) ** STEP_S if p_per_s < 1.0 else 1.0
+        self.rng = rng
+        self.current: Perturbation | None = None
+
+    def apply(self, step: int, clean) -> tuple[object, bool]:
+        """(executed Control, perturbed?) for the expert's ``clean`` Control at ``step``."""
+        from harness.types import Control
+
+        if self.current is not None and step >= self.current.start_step + self.current.n_steps:
+            self.current = None
+        if self.current is None and self.p_step > 0.0 and self.rng.random() < self.p_step:
+            n = int(self.rng.integers(5, 21))  # 0.5 .. 2 s
+            steer = float(self.rng.choice((-1.0, 1.0)) * self.rng.uniform(0.2, 0.6))
+            accel = float(self.rng.choice((-1.0, 1.0)) * self.rng.uniform(0.3, 0.8)) if self.rng.random() < 0.5 else 0.0
+            self.current = Perturbation(step, n, steer, accel)
+        if self.current is None:
+            return clean, False
+        h = self.current.shape(step)
+        acc = (clean.throttle if clean.throttle > 0 else -clean.brake) + h * self.current.accel
+        executed = Control(clean.steer + h * self.current.steer, max(acc, 0.0), max(-acc, 0.0)).clipped()
+        return executed, True
+
+
+# ------------------------------------------------------------------ file formats
+
+
+def encode_depth_cm(depth_m: np.ndarray) -> np.ndarray:
+    """(H, W) float metres -> (H, W) uint16 centimetres; >= 655.35 m, inf and NaN -> 65535."""
+    d = np.nan_to_num(np.asarray(depth_m, dtype=np.float64), nan=np.inf, posinf=np.inf) * DEPTH_UNITS_PER_M
+    return np.clip(np.rint(d), 0, DEPTH_PNG_MAX).astype(np.uint16)
+
+
+def decode_depth_cm(depth_cm: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`encode_depth_cm`: uint16 centimetres -> float32 metres (65535 -> 1000 m,
+    the renderer's sky depth)."""
+    d = np.asarray(depth_cm).astype(np.float32) / np.float32(DEPTH_UNITS_PER_M)
+    d[np.asarray(depth_cm) == DEPTH_PNG_MAX] = 1000.0
+    return d
+
+
+def frame_file(modality: str, camera: str, frame: int) -> str:
+    return f"{modality}_{camera}_{frame:05d}.png"
+
+
+def _write_png(path: Path, image: np.ndarray) -> None:
+    import cv2
+
+    if not cv2.imwrite(str(path), image):
+        raise OSError(f"cannot write {path}")
+
+
+def write_frame_images(folder: Path, frame: int, frames: dict) -> None:
+    """Write one frame's ``frames[camera][modality]`` arrays (the renderer's output)."""
+    for cam in CAMERAS:
+        f = frames[cam]
+        _write_png(folder / frame_file("rgb", cam, frame), np.ascontiguousarray(f["rgb"][:, :, ::-1]))
+        _write_png(folder / frame_file("seg", cam, frame), np.asarray(f["seg"], dtype=np.uint8))
+        _write_png(folder / frame_file("depth", cam, frame), encode_depth_cm(f["depth"]))
+
+
+def _fmt(x: float) -> str:
+    return repr(float(x))
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def read_episode_meta(folder: Path) -> dict | None:
+    """A complete episode's ``episode.json``, or None if absent."""
+    p = Path(folder) / "episode.json"
+    if not p.is_file():
+        return None
+    return json.loads(p.read_text())
+
+
+# ------------------------------------------------------------------ versions
+
+
+def git_commit() -> str | None:
+    """The checkout's commit (``+dirty`` when tracked files differ), or None outside git."""
+    root = Path(__file__).resolve().parent.parent
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        if out.returncode != 0:
+            return None
+        dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", "harness", "render", "sumo_scenarios"],
+                               cwd=root, capture_output=True, timeout=10)  # fmt: skip
+        return out.stdout.strip() + ("+dirty" if dirty.returncode == 1 else "")
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def sumodrive_version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("sumodrive")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+# ------------------------------------------------------------------ one episode
+
+_RENDERERS: dict[str, object] = {}
+
+
+def _renderer(town: str):
+    if town not in _RENDERERS:
+        from harness.mapinfo import load_map
+        from render.renderer import Renderer
+
+        _RENDERERS[town] = Renderer(load_map(town))
+    return _RENDERERS[town]
+
+
+def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], None] | None = None,
+                   versions: dict | None = None) -> dict:  # fmt: skip
+    """Drive and record one episode into ``data_dir/episodes/<name>/`` (atomically).
+
+    ``on_frame(n)`` is called as frames are written. Returns the episode's metadata."""
+    from harness import criteria as C
+    from harness import dynamics
+    from harness.config import get_weather
+    from harness.episode import _ego_facts, render_seed
+    from harness.expert import ExpertAgent
+    from harness.mapinfo import load_map
+    from harness.types import EpisodeInfo, Observation, default_rig
+    from harness.world import World
+    from model.masks import max_depth_for_town
+    from render.version import APPEARANCE_VERSION
+
+    episodes = Path(data_dir) / "episodes"
+    final = episodes / plan.name
+    tmp = episodes / f".tmp-{plan.name}"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir(parents=True)
+
+    mapinfo = load_map(plan.town)
+    choice, route = draw_route(plan.town, np.random.default_rng([plan.seed, plan.stream, 1]))
+    noise = NoiseInjector(plan.noise_injection, np.random.default_rng([plan.seed, plan.stream, 2]))
+    cameras = default_rig(plan.image_size_px, plan.image_size_px)
+    modalities = frozenset(MODALITIES)
+    renderer = _renderer(plan.town)
+    weather = get_weather(plan.weather)
+    noise_seed = render_seed(plan.seed, plan.stream, plan.weather)
+    n_commands = 6 if mapinfo.multi_lane else 4
+    expert = ExpertAgent()
+    expert.reset(EpisodeInfo("collect", plan.town, plan.index, plan.weather, plan.seed, n_commands, STEP_S, route.xy))
+    progress = C.RouteProgress(route.xy, goal_radius_m=GOAL_RADIUS_M)
+    deviation = C.RouteDeviationTracker(route.xy)
+    blocked = C.AgentBlockedTracker(BLOCKED_END_S)
+
+    rows: list[list[str]] = []
+    start = route.xy[0]
+    end_reason = "max_frames"
+    world = World(plan.town, plan.density, plan.seed, stream=plan.stream, step_s=STEP_S,
+                  keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
+    with world:
+        world.add_ego(route, choice.start_lane, choice.start_pos_m)
+        snapshot = world.step()
+        if not world.ego_present():
+            snapshot = world.step()
+        ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
+        world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, 0.0)
+        frame = 0
+        while frame < plan.max_frames:
+            # observe
+            command = int(route.command[progress.index])
+            frames = renderer.render(snapshot, ego.pose, weather, cameras, modalities, noise_seed, frame)
+            obs = Observation(frame * STEP_S, ego.speed_mps, command, {}, snapshot, route, _ego_facts(world, ego))
+            # act: the expert's clean control is the label; the collector may execute another
+            clean = expert.act(obs).clipped()
+            executed, perturbed = noise.apply(frame, clean)
+            # record
+            write_frame_images(tmp, frame, frames)
+            acc = clean.throttle if clean.throttle > 0 else -clean.brake
+            rows.append([plan.town, plan.weather, plan.density, str(plan.index), str(frame), _fmt(frame * STEP_S),
+                         _fmt(ego.speed_mps), str(command), _fmt(clean.steer), _fmt(clean.throttle),
+                         _fmt(clean.brake), _fmt(acc), _fmt(ego.x_m), _fmt(ego.y_m), _fmt(ego.heading_rad),
+                         str(int(perturbed)), _fmt(executed.steer), _fmt(executed.throttle),
+                         _fmt(executed.brake)])  # fmt: skip
+            if on_frame is not None:
+                on_frame(1)
+            # step
+            ego = dynamics.step(ego, executed, STEP_S)
+            world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps)
+            snapshot = world.step()
+            frame += 1
+            # check
+            t = frame * STEP_S
+            xy = np.array([ego.x_m, ego.y_m])
+            progress.update(xy)
+            if progress.done:
+                end_reason = "goal"
+            elif deviation.update(t, xy):
+                end_reason = "route_deviation"
+            elif blocked.update(t, ego.speed_mps, xy):
+                end_reason = "blocked"
+            elif world.ego_collisions(snapshot):
+                end_reason = "collision"
+            else:
+                continue
+            break
+
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(FRAME_COLUMNS)
+    writer.writerows(rows)
+    (tmp / "frames.csv").write_text(buf.getvalue(), encoding="utf-8")
+    v = versions or {"git_commit": git_commit(), "sumodrive_version": sumodrive_version()}
+    meta = {
+        "name": plan.name,
+        "town": plan.town,
+        "weather": plan.weather,
+        "density": plan.density,
+        "seed": plan.seed,
+        "index": plan.index,
+        "stream": plan.stream,
+        "frames": len(rows),
+        "max_frames": plan.max_frames,
+        "target_frames": plan.target_frames,
+        "noise_injection": plan.noise_injection,
+        "noise_frames": sum(r[15] == "1" for r in rows),
+        "end_reason": end_reason,
+        "route": {**asdict(choice), "length_m": round(float(route.length_m), 3)},
+        "route_completion_pct": round(float(progress.route_completion_pct), 3),
+        "image_size_px": plan.image_size_px,
+        "cameras": list(CAMERAS),
+        "fps": FPS,
+        "n_commands": n_commands,
+        "multi_lane": bool(mapinfo.multi_lane),
+        "mask_max_depth_m": max_depth_for_town(bool(mapinfo.multi_lane)),
+        "render_seed": noise_seed,
+        "appearance_version": APPEARANCE_VERSION,
+        "depth_encoding": "uint16 PNG, centimetres, 65535 = >= 655.35 m or sky",
+        **v,
+    }
+    (tmp / "episode.json").write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    os.replace(tmp, final)
+    return meta
+
+
+# ------------------------------------------------------------------ manifest
+
+
+def scan_episodes(data_dir: Path) -> list[dict]:
+    """Metadata of every complete episode under ``data_dir/episodes``, sorted by name."""
+    root = Path(data_dir) / "episodes"
+    if not root.is_dir():
+        return []
+    out = []
+    for p in sorted(root.iterdir()):
+        if p.is_dir() and not p.name.startswith("."):
+            meta = read_episode_meta(p)
+            if meta is not None:
+                out.append(meta)
+    return out
+
+
+def build_manifest(data_dir: Path) -> dict:
+    """The manifest of ``data_dir`` from its complete episodes."""
+    eps = scan_episodes(data_dir)
+
+    def group(key: str) -> dict:
+        g: dict[str, dict] = {}
+        for e in eps:
+            d = g.setdefault(str(e[key]), {"episodes": 0, "frames": 0})
+            d["episodes"] += 1
+            d["frames"] += e["frames"]
+        for d in g.values():
+            d["hours"] = d["frames"] / FPS / 3600.0
+        return dict(sorted(g.items()))
+
+    frames = sum(e["frames"] for e in eps)
+    appearance = sorted({e["appearance_version"] for e in eps})
+    sizes = sorted({e["image_size_px"] for e in eps})
+    return {
+        "format": FORMAT_NAME,
+        "format_version": FORMAT_VERSION,
+        "fps": FPS,
+        "frames": frames,
+        "hours": frames / FPS / 3600.0,
+        "episodes": len(eps),
+        "noise_frames": sum(e["noise_frames"] for e in eps),
+        "by_town": group("town"),
+        "by_weather": group("weather"),
+        "by_density": group("density"),
+        "seeds": sorted({e["seed"] for e in eps}),
+        "appearance_version": appearance[0] if len(appearance) == 1 else appearance,
+        "image_size_px": sizes[0] if len(sizes) == 1 else sizes,
+        "cameras": list(CAMERAS),
+        "code_versions": sorted({f"{e['sumodrive_version']} {e['git_commit']}" for e in eps}),
+        "depth_encoding": "uint16 PNG, centimetres, 65535 = >= 655.35 m or sky",
+        "columns": list(FRAME_COLUMNS),
+    }
+
+
+def write_manifest(data_dir: Path) -> dict:
+    manifest = build_manifest(data_dir)
+    atomic_write_text(Path(data_dir) / "manifest.json", json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    return manifest
+
+
+def check_appendable(data_dir: Path, image_size_px: int) -> None:
+    """Refuse to add data of another appearance version or image size to ``data_dir``."""
+    from render.version import APPEARANCE_VERSION
+
+    eps = scan_episodes(data_dir)
+    for e in eps:
+        if e["appearance_version"] != APPEARANCE_VERSION:
+            raise SumodriveError(
+                f"{data_dir} holds data of renderer appearance version {e['appearance_version']} but the renderer "
+                f"is at version {APPEARANCE_VERSION}; collect into another --out"
+            )
+        if e["image_size_px"] != image_size_px:
+            raise SumodriveError(
+                f"{data_dir} holds {e['image_size_px']} px images; use --image-size {e['image_size_px']} "
+                f"or another --out"
+            )
+
+
+# ------------------------------------------------------------------ the collection
+
+_PROGRESS_QUEUE = None
+
+
+def _worker_init(queue) -> None:
+    global _PROGRESS_QUEUE
+    _PROGRESS_QUEUE = queue
+
+
+def _worker_frame(n: int) -> None:
+    if _PROGRESS_QUEUE is not None:
+        _PROGRESS_QUEUE.put(n)
+
+
+def _worker_run(plan: EpisodePlan, data_dir: str, versions: dict) -> dict:
+    return record_episode(plan, Path(data_dir), on_frame=_worker_frame, versions=versions)
+
+
+def _existing(plan: EpisodePlan, data_dir: Path) -> dict | None:
+    meta = read_episode_meta(Path(data_dir) / "episodes" / plan.name)
+    if meta is None:
+        return None
+    want = {"max_frames": plan.max_frames, "target_frames": plan.target_frames,
+            "noise_injection": plan.noise_injection, "image_size_px": plan.image_size_px}  # fmt: skip
+    diff = {k: (meta.get(k), v) for k, v in want.items() if meta.get(k) != v}
+    if diff:
+        what = ", ".join(f"{k} {a} (now {b})" for k, (a, b) in diff.items())
+        raise SumodriveError(
+            f"episode {plan.name} in {data_dir} was collected with other settings: {what}; re-run with the same "
+            f"--hours/--weathers/--noise-injection/--image-size, another --seed, or another --out"
+        )
+    return meta
+
+
+def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = None) -> dict:
+    """Run (or resume) a collection; returns the manifest. ``on_episode(meta)`` is called in the
+    main process after each newly recorded episode (tests use it to interrupt a run)."""
+    validate_config(config)
+    data_dir = Path(config.out)
+    (data_dir / "episodes").mkdir(parents=True, exist_ok=True)
+    check_appendable(data_dir, config.image_size_px)
+    versions = {"git_commit": git_commit(), "sumodrive_version": sumodrive_version()}
+    planners = [ConditionPlanner(config, w) for w in config.weathers]
+
+    from tqdm import tqdm
+
+    bar = tqdm(total=config.target_frames() * len(planners), unit="frame", desc="collect", file=sys.stderr,
+               disable=not config.progress, dynamic_ncols=True, smoothing=0.1)  # fmt: skip
+    try:
+        if config.workers == 1:
+            _collect_serial(config, planners, data_dir, versions, bar, on_episode)
+        else:
+            _collect_parallel(config, planners, data_dir, versions, bar, on_episode)
+    finally:
+        bar.close()
+    return write_manifest(data_dir)
+
+
+def _ready_plans(planners: list[ConditionPlanner], data_dir: Path, bar) -> list[tuple[ConditionPlanner, EpisodePlan]]:
+    """Plans to run now; complete episodes on disk are taken as done (resume)."""
+    todo = []
+    progressed = True
+    while progressed:
+        progressed = False
+        for pl in planners:
+            if pl.pending:
+                continue
+            for plan in pl.next_round():
+                meta = _existing(plan, data_dir)
+                if meta is not None:
+                    pl.done(plan, meta["frames"])
+                    bar.update(meta["frames"])
+                    progressed = True
+                else:
+                    todo.append((pl, plan))
+    return todo
+
+
+def _collect_serial(config, planners, data_dir, versions, bar, on_episode) -> None:
+    while True:
+        todo = _ready_plans(planners, data_dir, bar)
+        if not todo:
+            return
+        for pl, plan in todo:
+            meta = record_episode(plan, data_dir, on_frame=bar.update, versions=versions)
+            pl.done(plan, meta["frames"])
+            write_manifest(data_dir)
+            if on_episode is not None:
+                on_episode(meta)
+
+
+def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> None:
+    import multiprocessing as mp
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    ctx = mp.get_context("spawn")
+    queue = ctx.Queue()
+    stop = threading.Event()
+
+    def drain() -> None:
+        import queue as queue_mod
+
+        while not stop.is_set():
+            try:
+                bar.update(queue.get(timeout=0.2))
+            except queue_mod.Empty:
+                continue
+
+    thread = threading.Thread(target=drain, daemon=True)
+    thread.start()
+    try:
+        with ProcessPoolExecutor(config.workers, mp_context=ctx, initializer=_worker_init, initargs=(queue,)) as pool:
+            running: dict = {}
+            while True:
+                for pl, plan in _ready_plans(planners, data_dir, bar):
+                    running[pool.submit(_worker_run, plan, str(data_dir), versions)] = (pl, plan)
+                if not running:
+                    return
+                finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    pl, plan = running.pop(fut)
+                    meta = fut.result()
+                    pl.done(plan, meta["frames"])
+                    write_manifest(data_dir)
+                    if on_episode is not None:
+                        on_episode(meta)
+    finally:
+        stop.set()
+        thread.join(timeout=2.0)
+
+
+def frames_table_sha256(folder: Path) -> str:
+    """SHA-256 of an episode's ``frames.csv`` (tests and tools compare collections with it)."""
+    return hashlib.sha256((Path(folder) / "frames.csv").read_bytes()).hexdigest()
