@@ -170,6 +170,41 @@ class ActorMesh:
         return int(self.faces.shape[0])
 
 
+@cache
+def _template_normals_of(kind: str) -> np.ndarray:
+    t = template(kind)
+    return face_normals(t.vertices, t.faces).astype(np.float64)
+
+
+def _template_normals(t: Template) -> np.ndarray:
+    for kind in ("car", "van", "truck", "bus", "motorcycle", "bicycle", "pedestrian"):
+        if template(kind) is t:
+            return _template_normals_of(kind)
+    return face_normals(t.vertices, t.faces).astype(np.float64)
+
+
+def _place_normals(t: Template, heading: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """Face normals (N, M, 3) float32 of the placed copies: scaled by 1 / size, then turned."""
+    n = _template_normals(t)[None, :, :] / size[:, None, :]  # (N, M, 3)
+    n /= np.linalg.norm(n, axis=2, keepdims=True)
+    c, s = np.cos(heading)[:, None], np.sin(heading)[:, None]
+    out = np.empty_like(n, dtype=np.float32)
+    out[..., 0] = c * n[..., 0] - s * n[..., 1]
+    out[..., 1] = s * n[..., 0] + c * n[..., 1]
+    out[..., 2] = n[..., 2]
+    return out
+
+
+def _place_aabb(xyz: np.ndarray, heading: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """(N, 2, 3) boxes holding the unit box [-0.5, 0.5]^2 x [0, 1] placed like the actors."""
+    c, s = np.abs(np.cos(heading)), np.abs(np.sin(heading))
+    hx = 0.5 * (c * size[:, 0] + s * size[:, 1])
+    hy = 0.5 * (s * size[:, 0] + c * size[:, 1])
+    lo = np.column_stack([xyz[:, 0] - hx, xyz[:, 1] - hy, xyz[:, 2]])
+    hi = np.column_stack([xyz[:, 0] + hx, xyz[:, 1] + hy, xyz[:, 2] + size[:, 2]])
+    return np.stack([lo, hi], axis=1)
+
+
 def _place(t: Template, xyz: np.ndarray, heading: np.ndarray, size: np.ndarray):
     """Template copies for N actors: vertices (N, T, 3)."""
     v = t.vertices[None, :, :] * size[:, None, :]  # (N, T, 3)
@@ -213,13 +248,15 @@ def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> Acto
         skin = SKIN_RGB[(h // 256) % len(SKIN_RGB)]
         groups.append((template("pedestrian"), snapshot.pedestrian_xyz, snapshot.pedestrian_heading,
                        snapshot.pedestrian_size, shirt, L.PEDESTRIAN, (trousers, skin)))  # fmt: skip
-    verts, faces, label, color, mat, actor, aabb = [], [], [], [], [], [], []
+    verts, faces, label, color, mat, actor, aabb, normals = [], [], [], [], [], [], [], []
     nv = na = 0
     for t, xyz, heading, size, paint, label_id, extra in groups:
         xyz = np.asarray(xyz, np.float64).reshape(-1, 3)
         size = np.asarray(size, np.float64).reshape(-1, 3)
         n = len(xyz)
-        v = _place(t, xyz, np.asarray(heading, np.float64).reshape(-1), size)  # (N, T, 3)
+        heading = np.asarray(heading, np.float64).reshape(-1)
+        v = _place(t, xyz, heading, size)  # (N, T, 3)
+        normals.append(_place_normals(t, heading, size).reshape(-1, 3))
         nt, mt = t.vertices.shape[0], t.faces.shape[0]
         verts.append(v.reshape(-1, 3))
         faces.append((t.faces[None] + (nv + nt * np.arange(n))[:, None, None]).reshape(-1, 3))
@@ -234,7 +271,7 @@ def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> Acto
         label.append(np.full(n * mt, label_id, np.uint8))
         mat.append(np.tile(t.material, n))
         actor.append(np.repeat(na + np.arange(n, dtype=np.int32), mt))
-        aabb.append(np.stack([v.min(axis=1), v.max(axis=1)], axis=1))
+        aabb.append(_place_aabb(xyz, heading, size))
         na += n
     if not verts:
         return ActorMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), np.zeros(0, np.uint8),
@@ -242,7 +279,7 @@ def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> Acto
                          np.zeros(0, np.int32), np.zeros((0, 2, 3)))  # fmt: skip
     vv, ff = np.concatenate(verts), np.concatenate(faces)
     return ActorMesh(vv, ff, np.concatenate(label), np.ascontiguousarray(np.concatenate(color)),
-                     np.concatenate(mat), face_normals(vv, ff), np.concatenate(actor),
+                     np.concatenate(mat), np.concatenate(normals), np.concatenate(actor),
                      np.concatenate(aabb))  # fmt: skip
 
 

@@ -97,8 +97,8 @@ def _vnoise2(x, y, seed):
 
 
 @njit(cache=True)
-def _sky(dx, dy, dz, p):
-    """Sky colour (r, g, b) of a world view direction (unit)."""
+def _sky(dx, dy, dz, p, clouds=True):
+    """Sky colour (r, g, b) of a world view direction (unit); ``clouds=False`` for reflections."""
     zen_r, zen_g, zen_b = p[5], p[6], p[7]
     hor_r, hor_g, hor_b = p[8], p[9], p[10]
     cloud = p[11]
@@ -119,7 +119,12 @@ def _sky(dx, dy, dz, p):
     cs = dx * p[18] + dy * p[19] + dz * p[20]
     clear = 1.0 - cloud
     if cs > 0.0:
-        glow = (cs**8) * 0.25 + (cs**64) * 0.45
+        c2 = cs * cs
+        c8 = c2 * c2 * c2 * c2
+        c64 = c8 * c8
+        c64 = c64 * c64
+        c64 = c64 * c64
+        glow = c8 * 0.25 + c64 * 0.45
         g_amt = glow * (0.3 + 0.7 * clear) * p[3]
         r += p[0] * g_amt
         g += p[1] * g_amt
@@ -127,7 +132,7 @@ def _sky(dx, dy, dz, p):
         if cs > 0.99993 and clear > 0.1:
             r, g, b = 1.0, 0.97, 0.9
     # clouds on a plane 1 km up
-    if dz > 0.01 and cloud > 0.0:
+    if clouds and dz > 0.01 and cloud > 0.0:
         u = dx / dz * 1.6
         v = dy / dz * 1.6
         n = 0.55 * _vnoise2(u, v, 7) + 0.3 * _vnoise2(u * 2.7, v * 2.7, 11) + 0.15 * _vnoise2(u * 7.0, v * 7.0, 13)
@@ -158,7 +163,7 @@ _ROOF, _GLASS, _LAMP, _CAR_PAINT, _TIRE, _CLOTH, _SKIN, _SIGN = 8, 9, 10, 11, 12
 _FACADE0 = 16
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def _shade_kernel(fidx, depth, face_map, n_static, s_color, s_mat, s_normal, a_color, a_mat, a_normal,
                   lamp_of_face, lamp_rgb, cam_rot, cam_pos, fx, fy, cx, cy, p, out):  # fmt: skip
     """fidx / depth (H, W) from the rasterizer; face f < n_static is static face face_map[f], else
@@ -220,7 +225,7 @@ def _shade_kernel(fidx, depth, face_map, n_static, s_color, s_mat, s_normal, a_c
                 surface_wet = 0.0
                 emissive = False
                 if mat == _ASPHALT:
-                    tex = 0.82 + 0.3 * _cell(px, py, 0.0, 7.0) + 0.16 * (_vnoise2(px * 0.25, py * 0.25, 3) - 0.5)
+                    tex = 0.88 + 0.18 * _cell(px, py, 0.0, 16.0) + 0.16 * (_vnoise2(px * 0.25, py * 0.25, 3) - 0.5)
                     surface_wet = wet
                 elif mat == _PAINT:
                     tex = 0.92 + 0.1 * _cell(px, py, 0.0, 5.0)
@@ -296,19 +301,26 @@ def _shade_kernel(fidx, depth, face_map, n_static, s_color, s_mat, s_normal, a_c
                     b = cb * (amb_b * hemi + diff * p[2])
                     if spec > 0.0:
                         cos_v = -(dx * nx + dy * ny + dz * nz)
-                        fres = 0.04 + 0.96 * (1.0 - cos_v) ** 5
+                        om = 1.0 - cos_v
+                        fres = 0.04 + 0.96 * om * om * om * om * om
                         # reflected view direction
                         rdx = dx + 2.0 * cos_v * nx
                         rdy = dy + 2.0 * cos_v * ny
                         rdz = dz + 2.0 * cos_v * nz
-                        sr, sg, sb = _sky(rdx, rdy, abs(rdz), p)
+                        sr, sg, sb = _sky(rdx, rdy, abs(rdz), p, False)
                         k = spec * min(1.0, fres * 2.5)
                         r += (sr - r) * k
                         g += (sg - g) * k
                         b += (sb - b) * k
                         hl = rdx * sun_x + rdy * sun_y + rdz * sun_z
                         if hl > 0.0:
-                            gl = spec * sun_k * hl**60 * 1.5
+                            h2 = hl * hl
+                            h8 = h2 * h2
+                            h8 = h8 * h8
+                            h64 = h8 * h8
+                            h64 = h64 * h64
+                            h64 = h64 * h64
+                            gl = spec * sun_k * h64 * 1.5
                             r += gl * p[0]
                             g += gl * p[1]
                             b += gl * p[2]
