@@ -59,15 +59,85 @@ def _render(args) -> int:
 
 
 def _evaluate(args) -> int:
-    from harness.evaluate_basic import evaluate_basic
+    from harness.runner import RunConfig, evaluate
 
-    seeds = _int_list(args.seeds, "--seeds") if args.seeds else None
-    routes = _int_list(args.routes, "--routes") if args.routes else None
-    weathers = args.weathers.split(",") if args.weathers else None
-    results = evaluate_basic(
-        args.suite, args.agent, seeds, routes=routes, weathers=weathers, scoring=args.scoring
+    cfg = RunConfig(
+        suite=args.suite,
+        agent=args.agent,
+        seeds=tuple(_int_list(args.seeds, "--seeds")) if args.seeds else None,
+        routes=tuple(_int_list(args.routes, "--routes")) if args.routes else None,
+        weathers=tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None,
+        workers=args.workers,
+        backend=args.backend,
+        ray_address=args.ray_address,
+        scoring=args.scoring,
+        out=args.out,
+        command=" ".join(["sumodrive", *sys.argv[1:]]),
+        progress=not args.no_progress,
     )
-    return 0 if results else 1
+    report = evaluate(cfg)
+    ep = report.episodes
+    rows = [("route", "weather", "seed", "status", "RC", "IS", "DS", "steps")]
+    for r in ep.itertuples(index=False):
+        rows.append((str(r.route_id), r.weather, str(r.seed), r.status, f"{r.route_completion:.1f}",
+                     f"{r.infraction_score:.3f}", f"{r.driving_score:.1f}", str(r.steps)))  # fmt: skip
+    print(_table(rows))
+    print()
+    srows = [("weather", "seeds", "episodes", "SR", "DS", "RC", "IS")]
+    for r in report.summary.itertuples(index=False):
+        srows.append((r.weather, str(r.n_seeds), str(r.n_episodes), _pm(r.sr_mean, r.sr_std),
+                      _pm(r.ds_mean, r.ds_std), _pm(r.rc_mean, r.rc_std), _pm(r.is_mean, r.is_std, 3)))  # fmt: skip
+    print(_table(srows))
+    print(f"\nresults: {report.out} ({len(report.ran)} run, {len(report.skipped)} already recorded)")
+    if report.failed:
+        names = "; ".join(f"{k} ({status})" for k, status in report.failed)
+        print(f"error: {len(report.failed)} episode(s) failed: {names}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _pm(mean: float, std: float, digits: int = 1) -> str:
+    return f"{mean:.{digits}f}" if std != std else f"{mean:.{digits}f} ± {std:.{digits}f}"
+
+
+def _replay(args) -> int:
+    from harness.replay import replay
+
+    try:
+        from harness.results import EpisodeKey
+
+        key = EpisodeKey.parse(args.episode)
+    except ValueError:
+        raise SumodriveError(
+            f"--episode must be ROUTE:WEATHER:SEED, e.g. 0:ClearNoon:0; got {args.episode!r}"
+        ) from None
+    res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale)
+    print(f"episode {key}: {res.status}, {res.steps} steps")
+    print(f"recorded trajectory_sha256 {res.recorded_sha256}")
+    print(f"replayed trajectory_sha256 {res.replayed_sha256}")
+    if res.log_mismatch_step is not None:
+        print(f"step log differs from the replay at step {res.log_mismatch_step}")
+    for path in (args.video, args.fcd):
+        if path:
+            print(f"wrote {path}")
+    if args.check:
+        if not res.matches:
+            print("check: MISMATCH", file=sys.stderr)
+            return 1
+        print("check: identical")
+    return 0
+
+
+def _rescore(args) -> int:
+    from harness.replay import read_manifest
+    from harness.results import rescore
+
+    manifest = read_manifest(args.run_dir)
+    ep_path, sum_path = rescore(args.run_dir, args.scoring, manifest["weathers"])
+    print(f"wrote {ep_path} and {sum_path}")
+    if args.scoring != manifest["scoring"]:
+        print(f"note: detection settings (lane margin, collision dedup) stay those of {manifest['scoring']}")
+    return 0
 
 
 def _collect(args) -> int:
@@ -105,9 +175,7 @@ def _int_list(text: str, flag: str) -> list[int]:
             elif part.strip():
                 out.append(int(part))
     except ValueError:
-        raise SumodriveError(
-            f"{flag} must be integers like 0,1,2 or ranges like 0-4,7; got {text!r}"
-        ) from None
+        raise SumodriveError(f"{flag} must be integers like 0,1,2 or ranges like 0-4,7; got {text!r}") from None
     return out
 
 
@@ -124,9 +192,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     t = sub.add_parser("towns", help="list the towns, or rebuild their networks and scenery")
-    t.add_argument(
-        "action", nargs="?", choices=["list", "build"], default="list", help="list (default) or build"
-    )
+    t.add_argument("action", nargs="?", choices=["list", "build"], default="list", help="list (default) or build")
     t.add_argument("name", nargs="?", help="town to build (default: all)")
     t.set_defaults(func=_towns)
 
@@ -140,21 +206,37 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--density", default="busy", help="empty, regular, dense or busy")
     r.add_argument("--warmup", type=int, default=100, help="traffic steps before the frame")
     r.add_argument("--out", default="results/runs/render", help="output folder")
-    r.add_argument(
-        "--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles"
-    )
+    r.add_argument("--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles")
     r.set_defaults(func=_render)
 
-    e = sub.add_parser("evaluate", help="evaluate an agent on a suite")
-    e.add_argument("--suite", default="quickstart")
-    e.add_argument(
-        "--agent", default="expert", help="expert, brake, a checkpoint path, or package.module:Class"
-    )
+    e = sub.add_parser("evaluate", help="evaluate an agent on a suite (resumes an interrupted run)")
+    e.add_argument("--suite", default="quickstart", help="suite name or YAML path (default: quickstart)")
+    e.add_argument("--agent", default="expert", help="expert, brake, a checkpoint path, or package.module:Class")
     e.add_argument("--seeds", help="comma-separated seeds (default: the suite's)")
     e.add_argument("--routes", help="route ids, e.g. 0-4,7 (default: all)")
     e.add_argument("--weathers", help="comma-separated weathers (default: the suite's)")
+    e.add_argument("--workers", type=int, default=1, help="parallel episodes (0: in this process)")
+    e.add_argument("--backend", default="local", choices=["local", "ray"])
+    e.add_argument("--ray-address", help="address of an existing Ray cluster (default: a local ray.init())")
     e.add_argument("--scoring", default="lb1", choices=["lb1", "lb2", "lb21"])
+    e.add_argument("--out", help="run folder (default: results/runs/<suite>/<agent>/)")
+    e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
+
+    rp = sub.add_parser("replay", help="re-run one recorded episode: check it, film it, export FCD")
+    rp.add_argument("run_dir", help="a run folder written by evaluate")
+    rp.add_argument("--episode", required=True, help="ROUTE:WEATHER:SEED, e.g. 0:ClearNoon:0")
+    rp.add_argument("--check", action="store_true", help="exit 1 unless the trajectory is bit-identical")
+    rp.add_argument("--video", help="write an MP4: three cameras above a bird's-eye view")
+    rp.add_argument("--fcd", help="write SUMO floating-car-data XML (sumo-gui can play it)")
+    rp.add_argument("--fps", type=float, default=10.0, help="video frames per second (default 10)")
+    rp.add_argument("--scale", type=float, default=0.5, help="video size factor (default 0.5)")
+    rp.set_defaults(func=_replay)
+
+    rs = sub.add_parser("rescore", help="recompute scores of a run with another scoring version")
+    rs.add_argument("run_dir", help="a run folder written by evaluate")
+    rs.add_argument("--scoring", required=True, choices=["lb1", "lb2", "lb21"])
+    rs.set_defaults(func=_rescore)
     co = sub.add_parser("collect", help="record expert demonstrations (images, masks' inputs, measurements)")
     co.add_argument("--town", default="town01")
     co.add_argument("--density", default="busy", help="empty, regular, dense or busy")

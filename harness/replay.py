@@ -1,0 +1,208 @@
+"""Replay one recorded episode from its seed: check it is bit-identical, film it, export it as FCD.
+
+``replay(run_dir, key)`` reads the run's manifest (suite file, agent, scoring), runs the episode
+again through ``harness.episode.run_episode`` and compares the trajectory with the recorded one:
+the ``trajectory_sha256`` of ``episodes.csv`` and the step log ``steps/<tag>.csv.gz``.
+
+To see every step, the agent is wrapped in ``CaptureAgent``: it asks for ground truth
+(privileged observations carry the snapshot and the ego's pose), hands the wrapped agent exactly
+the observation it would have had, and keeps (snapshot, ego pose, command, control) per step.
+Asking for ground truth only reads SUMO, so the episode is unchanged — ``--check`` proves it.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from harness import results as R
+from harness.errors import SumodriveError
+from harness.results import EpisodeKey
+from harness.types import Control, Observation, Sensors
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class StepCapture:
+    """What the agent saw and did at one step: ``time_s`` [s], the ``snapshot``, the ego pose
+    (``x_m``, ``y_m``, ``heading_rad``) and ``speed_mps`` before acting, ``command``, ``control``."""
+
+    step: int
+    time_s: float
+    snapshot: object
+    x_m: float
+    y_m: float
+    heading_rad: float
+    speed_mps: float
+    command: int
+    control: Control
+
+
+class CaptureAgent:
+    """Wraps an agent, records every step (see the module docstring)."""
+
+    def __init__(self, agent) -> None:
+        from harness.agents import agent_name
+
+        self.agent = agent
+        self.name = agent_name(agent)
+        self._inner = agent.sensors()
+        self.steps: list[StepCapture] = []
+        self.info = None
+
+    def sensors(self) -> Sensors:
+        return Sensors(self._inner.cameras, self._inner.modalities, True)
+
+    def reset(self, info) -> None:
+        self.info = info
+        self.steps = []
+        self.agent.reset(info)
+
+    def act(self, obs: Observation) -> Control:
+        inner = obs if self._inner.privileged else Observation(obs.time_s, obs.speed_mps, obs.command, obs.frames)
+        control = self.agent.act(inner)
+        e = obs.ego
+        self.steps.append(StepCapture(len(self.steps), obs.time_s, obs.snapshot, e.x_m, e.y_m, e.heading_rad,
+                                      obs.speed_mps, obs.command, control))  # fmt: skip
+        return control
+
+
+@dataclass(frozen=True)
+class ReplayResult:
+    key: EpisodeKey
+    status: str
+    steps: int
+    recorded_sha256: str
+    replayed_sha256: str
+    log_sha256: str | None  # hash of the trajectory in the step log file (None: no log)
+    log_mismatch_step: int | None  # first step where the log differs from the replay
+
+    @property
+    def matches(self) -> bool:
+        return (
+            self.recorded_sha256 == self.replayed_sha256
+            and self.log_sha256 in (None, self.replayed_sha256)
+            and self.log_mismatch_step is None
+        )
+
+
+def read_manifest(run_dir: Path) -> dict:
+    path = Path(run_dir) / "manifest.json"
+    if not path.exists():
+        raise SumodriveError(f"{run_dir} is not a run folder (no manifest.json); pass the --out of an evaluate run")
+    return json.loads(path.read_text())
+
+
+def replay(
+    run_dir: Path,
+    key: EpisodeKey,
+    video: str | Path | None = None,
+    fcd: str | Path | None = None,
+    fps: float = 10.0,
+    scale: float = 0.5,
+) -> ReplayResult:
+    """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it."""
+    from harness.agents import resolve_agent
+    from harness.config import load_suite
+    from harness.episode import STEP_S, run_episode, trajectory_sha256
+    from harness.runner import _renderer, _single_thread
+
+    run_dir = Path(run_dir)
+    manifest = read_manifest(run_dir)
+    suite = load_suite(manifest["suite"]["path"])
+    if suite.sha256 != manifest["suite"]["sha256"]:
+        raise SumodriveError(f"suite file {suite.path} changed since the run (sha256 differs); it cannot be replayed")
+    episodes = R.read_episodes(run_dir)
+    row = episodes[
+        (episodes.route_id == key.route_id) & (episodes.weather == key.weather) & (episodes.seed == key.seed)
+    ]
+    if row.empty:
+        known = ", ".join(f"{r.route_id}:{r.weather}:{r.seed}" for r in episodes.itertuples())
+        raise SumodriveError(f"no episode {key} in {run_dir}/episodes.csv; recorded: {known}")
+    recorded = str(row.iloc[0]["trajectory_sha256"])
+    agent_spec = manifest["agent"]["spec"]
+    if manifest["agent"].get("sha256"):
+        import hashlib
+
+        if hashlib.sha256(Path(agent_spec).read_bytes()).hexdigest() != manifest["agent"]["sha256"]:
+            raise SumodriveError(f"checkpoint {agent_spec} changed since the run (sha256 differs)")
+    _single_thread()
+    agent = resolve_agent(agent_spec)
+    capture = CaptureAgent(agent) if (video or fcd) else None
+    driver = capture or agent
+    renderer = _renderer(suite.town) if agent.sensors().cameras else None
+    result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
+                         renderer=renderer)  # fmt: skip
+    log_sha, mismatch = _compare_log(R.Journal(run_dir).steps_path(key), result.log, trajectory_sha256)
+    if video:
+        from harness.video import write_replay_video
+
+        write_replay_video(video, suite, key, capture.steps, result.events, capture.info.route_xy, fps=fps,
+                           scale=scale, step_s=STEP_S)  # fmt: skip
+    if fcd:
+        write_fcd(fcd, capture.steps)
+    return ReplayResult(key, result.status, result.steps, recorded, result.trajectory_sha256, log_sha, mismatch)
+
+
+def _compare_log(path: Path, steplog, hash_fn) -> tuple[str | None, int | None]:
+    if not path.exists():
+        return None, None
+    frame = R.read_steps(path)
+    traj = frame[["x_m", "y_m", "heading_rad", "speed_mps"]].to_numpy(np.float64)
+    replayed = steplog.trajectory()
+    if traj.shape != replayed.shape:
+        return hash_fn(traj), min(len(traj), len(replayed))
+    diff = np.nonzero(np.any(traj != replayed, axis=1))[0]
+    return hash_fn(traj), (int(diff[0]) if len(diff) else None)
+
+
+# ------------------------------------------------------------------ FCD export
+
+
+def sumo_angle_deg(heading_rad: float) -> float:
+    """SUMO's angle: degrees clockwise from north, from a heading (radians CCW from east)."""
+    return (90.0 - math.degrees(heading_rad)) % 360.0
+
+
+def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:
+    """SUMO floating-car-data XML: one ``<timestep>`` per step with the ego, every vehicle and
+    every person. Vehicle ``x``/``y`` are the front bumper's centre (SUMO's convention), persons'
+    their centre; ``angle`` in SUMO degrees; ``speed`` m/s."""
+    from harness.world import EGO_LENGTH_M
+
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             '<fcd-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
+             'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/fcd_file.xsd">']  # fmt: skip
+    for s in steps:
+        lines.append(f'    <timestep time="{s.time_s:.2f}">')
+        fx = s.x_m + math.cos(s.heading_rad) * EGO_LENGTH_M / 2
+        fy = s.y_m + math.sin(s.heading_rad) * EGO_LENGTH_M / 2
+        lines.append(f'        <vehicle id="ego" x="{fx:.2f}" y="{fy:.2f}" angle="{sumo_angle_deg(s.heading_rad):.2f}" '
+                     f'type="ego" speed="{s.speed_mps:.2f}"/>')  # fmt: skip
+        snap = s.snapshot
+        for i, vid in enumerate(snap.vehicle_ids):
+            h = float(snap.vehicle_heading[i])
+            half = float(snap.vehicle_size[i, 0]) / 2
+            x = float(snap.vehicle_xyz[i, 0]) + math.cos(h) * half
+            y = float(snap.vehicle_xyz[i, 1]) + math.sin(h) * half
+            lines.append(f'        <vehicle id={quoteattr(str(vid))} x="{x:.2f}" y="{y:.2f}" '
+                         f'angle="{sumo_angle_deg(h):.2f}" type={quoteattr(str(snap.vehicle_types[i]))} '
+                         f'speed="{float(snap.vehicle_speed[i]):.2f}"/>')  # fmt: skip
+        for i, pid in enumerate(snap.pedestrian_ids):
+            h = float(snap.pedestrian_heading[i])
+            lines.append(f'        <person id={quoteattr(str(pid))} x="{float(snap.pedestrian_xyz[i, 0]):.2f}" '
+                         f'y="{float(snap.pedestrian_xyz[i, 1]):.2f}" angle="{sumo_angle_deg(h):.2f}" '
+                         f'type="pedestrian" speed="{float(snap.pedestrian_speed[i]):.2f}"/>')  # fmt: skip
+        lines.append("    </timestep>")
+    lines.append("</fcd-export>")
+    R.atomic_write_text(Path(path), "\n".join(lines) + "\n")
+
+
+__all__ = ["replay", "ReplayResult", "CaptureAgent", "StepCapture", "write_fcd", "read_manifest"]

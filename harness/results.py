@@ -1,0 +1,504 @@
+"""Result files of an evaluation run: the one module that writes rows (schemas in ``docs/results.md``).
+
+A run folder holds a durable journal, ``episodes/<route>_<weather>_<seed>.json`` (one small file
+per finished episode, written atomically), from which every table is rebuilt:
+
+* ``episodes.csv`` one row per (route, weather, seed), ordered by route, suite weather order, seed;
+* ``infractions.csv`` one row per recorded event;
+* ``per_seed.csv`` / ``summary.csv`` the per-seed figures and their mean and sample std;
+* ``simulation_results.json`` the CARLA Leaderboard checkpoint layout;
+* ``steps/<route>_<weather>_<seed>.csv.gz`` the per-step log (floats written with 17 significant
+  digits, so the trajectory and its hash are reproduced exactly from the file).
+
+Every file is written atomically (temporary file in the same folder, then ``os.replace``), so a
+run killed at any moment leaves each file either whole or absent. The aggregation functions are
+pure pandas functions of the episode table.
+"""
+
+from __future__ import annotations
+
+import gzip
+import io
+import json
+import math
+import os
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from harness.criteria import EVENT_TYPES, Event
+from harness.scoring import aggregate_per_seed, infraction_score, infractions_per_km
+
+# ------------------------------------------------------------------ schemas (mirrored in docs/results.md)
+
+#: Event type -> count column of ``episodes.csv`` (``outside_route_lanes`` is a % column instead).
+COUNT_COLUMNS = {
+    "collision_pedestrian": "collisions_pedestrian",
+    "collision_vehicle": "collisions_vehicle",
+    "collision_layout": "collisions_layout",
+    "red_light": "red_light",
+    "stop_sign": "stop_sign",
+    "route_deviation": "route_deviation",
+    "agent_blocked": "agent_blocked",
+    "timeout": "timeout",
+    "min_speed": "min_speed",
+}
+EPISODE_COLUMNS = (
+    "suite", "route_id", "weather", "seed", "agent", "status", "success", "route_completion",
+    "infraction_score", "driving_score", "collisions_pedestrian", "collisions_vehicle", "collisions_layout",
+    "red_light", "stop_sign", "outside_route_lanes", "route_deviation", "agent_blocked", "timeout",
+    "route_length_m", "duration_game_s", "duration_system_s", "steps", "trajectory_sha256",
+)  # fmt: skip
+EPISODE_EXTRA_COLUMNS = ("min_speed", "scoring", "error")
+INFRACTION_COLUMNS = ("route_id", "weather", "seed", "time_s", "type", "x", "y", "other", "value")
+PER_SEED_COLUMNS = ("weather", "seed", "n_episodes", "sr", "ds", "rc", "is")
+SUMMARY_COLUMNS = (
+    "weather", "n_seeds", "n_episodes", "sr_mean", "sr_std", "ds_mean", "ds_std", "rc_mean", "rc_std",
+    "is_mean", "is_std",
+)  # fmt: skip
+STEP_COLUMNS = (
+    "time_s", "x_m", "y_m", "heading_rad", "speed_mps", "steer", "throttle", "brake", "command",
+    "route_completion",
+)  # fmt: skip
+#: Columns that measure the machine, not the driving: left out when runs are compared.
+WALL_CLOCK_COLUMNS = ("duration_system_s",)
+ALL_WEATHERS = "all"
+AGENT_ERROR, SIMULATION_ERROR = "Failed - Agent error", "Failed - Simulation error"
+
+
+@dataclass(frozen=True, order=True)
+class EpisodeKey:
+    """One episode of a run: (route id, weather, seed)."""
+
+    route_id: int
+    weather: str
+    seed: int
+
+    @property
+    def tag(self) -> str:
+        """File stem ``<route>_<weather>_<seed>``."""
+        return f"{self.route_id}_{self.weather}_{self.seed}"
+
+    def __str__(self) -> str:
+        return f"{self.route_id}:{self.weather}:{self.seed}"
+
+    @classmethod
+    def parse(cls, text: str) -> EpisodeKey:
+        """From ``ROUTE:WEATHER:SEED``; raises ``ValueError``."""
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise ValueError(f"expected ROUTE:WEATHER:SEED, got {text!r}")
+        return cls(int(parts[0]), parts[1], int(parts[2]))
+
+
+def is_error_status(status: str) -> bool:
+    """An episode that did not run to a verdict (an exception): it is retried on resume."""
+    return status.startswith((AGENT_ERROR, SIMULATION_ERROR))
+
+
+# ------------------------------------------------------------------ records
+
+
+def episode_record(result) -> dict:
+    """The journal record (JSON-able dict) of a ``harness.episode.EpisodeResult``."""
+    row = {
+        "suite": result.suite,
+        "route_id": int(result.route_id),
+        "weather": result.weather,
+        "seed": int(result.seed),
+        "agent": result.agent,
+        "status": result.status,
+        "success": int(bool(result.success)),
+        "route_completion": float(result.route_completion),
+        "infraction_score": float(result.infraction_score),
+        "driving_score": float(result.driving_score),
+    }
+    for kind, col in COUNT_COLUMNS.items():
+        row[col] = int(result.counts.get(kind, 0))
+    row["outside_route_lanes"] = float(result.outside_route_lanes_pct)
+    row.update(
+        route_length_m=float(result.route_length_m),
+        duration_game_s=float(result.duration_game_s),
+        duration_system_s=float(result.duration_system_s),
+        steps=int(result.steps),
+        trajectory_sha256=result.trajectory_sha256,
+        scoring=result.scoring,
+        error="",
+    )
+    events = [
+        {"time_s": float(e.time_s), "type": e.type, "x": float(e.x_m), "y": float(e.y_m), "other": str(e.other),
+         "value": float(e.value)}
+        for e in result.events
+    ]  # fmt: skip
+    return {"row": row, "events": events}
+
+
+def failed_record(
+    suite: str, key: EpisodeKey, agent: str, status: str, scoring: str, route_length_m: float, duration_system_s: float
+) -> dict:
+    """The record of an episode that raised: no driving happened that can be scored, so RC 0,
+    IS 1, DS 0, no events; ``status`` names the error (``Failed - Agent error: ...``)."""
+    row = {
+        "suite": suite, "route_id": key.route_id, "weather": key.weather, "seed": key.seed, "agent": agent,
+        "status": status, "success": 0, "route_completion": 0.0, "infraction_score": 1.0, "driving_score": 0.0,
+    }  # fmt: skip
+    for col in COUNT_COLUMNS.values():
+        row[col] = 0
+    row.update(outside_route_lanes=0.0, route_length_m=float(route_length_m), duration_game_s=0.0,
+               duration_system_s=float(duration_system_s), steps=0, trajectory_sha256="", scoring=scoring,
+               error=status.split(": ", 1)[-1])  # fmt: skip
+    return {"row": row, "events": []}
+
+
+def record_key(record: Mapping) -> EpisodeKey:
+    r = record["row"]
+    return EpisodeKey(int(r["route_id"]), str(r["weather"]), int(r["seed"]))
+
+
+def record_events(record: Mapping) -> list[Event]:
+    return [Event(e["time_s"], e["type"], e["x"], e["y"], e["other"], e["value"]) for e in record["events"]]
+
+
+# ------------------------------------------------------------------ atomic files
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` via a temporary file in the same folder and ``os.replace``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def atomic_write_json(path: Path, obj) -> None:
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=False, allow_nan=True) + "\n")
+
+
+def write_csv(path: Path, frame: pd.DataFrame) -> None:
+    atomic_write_text(path, frame.to_csv(index=False, lineterminator="\n"))
+
+
+# ------------------------------------------------------------------ journal
+
+
+class Journal:
+    """The durable record of a run folder: ``episodes/<tag>.json`` and ``steps/<tag>.csv.gz``.
+
+    ``add`` writes the step log first and the JSON record last, so a record on disk always has
+    its log; a kill in between leaves at most an orphan log that the next run overwrites."""
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = Path(folder)
+
+    def record_path(self, key: EpisodeKey) -> Path:
+        return self.folder / "episodes" / f"{key.tag}.json"
+
+    def steps_path(self, key: EpisodeKey) -> Path:
+        return self.folder / "steps" / f"{key.tag}.csv.gz"
+
+    def load(self) -> dict[EpisodeKey, dict]:
+        out: dict[EpisodeKey, dict] = {}
+        for p in sorted((self.folder / "episodes").glob("*.json")):
+            rec = json.loads(p.read_text())
+            out[record_key(rec)] = rec
+        return out
+
+    def add(self, record: dict, steps: np.ndarray | None) -> None:
+        key = record_key(record)
+        if steps is not None:
+            atomic_write_bytes(self.steps_path(key), steps_csv_gz(steps))
+        atomic_write_json(self.record_path(key), record)
+
+
+def steps_csv_gz(steps: np.ndarray) -> bytes:
+    """Gzipped CSV of a (T, 10) step array in ``STEP_COLUMNS`` order; deterministic bytes."""
+    frame = pd.DataFrame(np.asarray(steps, float).reshape(-1, len(STEP_COLUMNS)), columns=list(STEP_COLUMNS))
+    frame["command"] = frame["command"].astype(int)
+    text = frame.to_csv(index=False, float_format="%.17g", lineterminator="\n")
+    buf = io.BytesIO()
+    with gzip.GzipFile(fileobj=buf, mode="wb", mtime=0) as f:
+        f.write(text.encode())
+    return buf.getvalue()
+
+
+def read_steps(path: Path) -> pd.DataFrame:
+    return pd.read_csv(path, float_precision="round_trip")
+
+
+def steplog_array(log) -> np.ndarray:
+    """(T, 10) float64 array of a ``StepLog`` in ``STEP_COLUMNS`` order."""
+    return np.column_stack([np.asarray(getattr(log, c), np.float64) for c in STEP_COLUMNS]).reshape(-1, 10)
+
+
+# ------------------------------------------------------------------ tables (pure)
+
+
+def episodes_frame(records: Iterable[Mapping], weather_order: Sequence[str]) -> pd.DataFrame:
+    """``episodes.csv``: one row per record, ordered by route, ``weather_order``, seed."""
+    rows = [dict(r["row"]) for r in records]
+    cols = list(EPISODE_COLUMNS) + list(EPISODE_EXTRA_COLUMNS)
+    frame = pd.DataFrame(rows, columns=cols)
+    rank = {w: i for i, w in enumerate(weather_order)}
+    frame["_w"] = frame["weather"].map(lambda w: rank.get(w, len(rank)))
+    frame = frame.sort_values(["route_id", "_w", "weather", "seed"], kind="stable").drop(columns="_w")
+    return frame.reset_index(drop=True)
+
+
+def infractions_frame(records: Iterable[Mapping], weather_order: Sequence[str]) -> pd.DataFrame:
+    """``infractions.csv``: one row per event, in episode order then time."""
+    rows = []
+    for rec in records:
+        r = rec["row"]
+        for e in rec["events"]:
+            rows.append({"route_id": r["route_id"], "weather": r["weather"], "seed": r["seed"], **e})
+    frame = pd.DataFrame(rows, columns=list(INFRACTION_COLUMNS))
+    rank = {w: i for i, w in enumerate(weather_order)}
+    frame["_w"] = frame["weather"].map(lambda w: rank.get(w, len(rank))) if len(frame) else []
+    frame = frame.sort_values(["route_id", "_w", "weather", "seed", "time_s"], kind="stable").drop(columns="_w")
+    return frame.reset_index(drop=True)
+
+
+def per_seed_frame(episodes: pd.DataFrame, weather_order: Sequence[str]) -> pd.DataFrame:
+    """``per_seed.csv``: per seed, SR (%), mean DS, RC and IS over its episodes; weather ``all``
+    first, then each weather present, in ``weather_order``."""
+    renamed = episodes.rename(
+        columns={"driving_score": "ds", "route_completion": "rc", "infraction_score": "is"}
+    ).astype({"success": float})
+    parts = []
+    present = [w for w in weather_order if w in set(episodes["weather"])]
+    present += sorted(set(episodes["weather"]) - set(present))
+    for weather in [ALL_WEATHERS, *present]:
+        sub = renamed if weather == ALL_WEATHERS else renamed[renamed["weather"] == weather]
+        if sub.empty:
+            continue
+        agg = aggregate_per_seed(sub).reset_index()
+        agg.insert(0, "weather", weather)
+        parts.append(agg)
+    if not parts:
+        return pd.DataFrame(columns=list(PER_SEED_COLUMNS))
+    out = pd.concat(parts, ignore_index=True).rename(columns={"SR": "sr", "DS": "ds", "RC": "rc", "IS": "is"})
+    out["n_episodes"] = out["n_episodes"].astype(int)
+    return out[list(PER_SEED_COLUMNS)]
+
+
+def summary_frame(per_seed: pd.DataFrame) -> pd.DataFrame:
+    """``summary.csv``: mean and sample std (n - 1; empty with one seed) of the per-seed figures."""
+    rows = []
+    for weather, g in per_seed.groupby("weather", sort=False):
+        row = {"weather": weather, "n_seeds": len(g), "n_episodes": int(g["n_episodes"].sum())}
+        for m in ("sr", "ds", "rc", "is"):
+            row[f"{m}_mean"] = float(g[m].mean())
+            row[f"{m}_std"] = float(g[m].std(ddof=1)) if len(g) > 1 else math.nan
+        rows.append(row)
+    return pd.DataFrame(rows, columns=list(SUMMARY_COLUMNS))
+
+
+def rescored_episodes(episodes: pd.DataFrame, infractions: pd.DataFrame, version: str) -> pd.DataFrame:
+    """``episodes.csv`` with IS and DS recomputed by scoring ``version`` from the recorded events.
+
+    Status, success and RC do not depend on the scoring version (detection settings are fixed
+    when the run is made, see ``docs/results.md``); errored episodes keep IS 1, DS 0."""
+    out = episodes.copy()
+    groups = {k: g for k, g in infractions.groupby(["route_id", "weather", "seed"], sort=False)}
+    is_, ds = [], []
+    for r in out.itertuples(index=False):
+        g = groups.get((r.route_id, r.weather, r.seed))
+        events = [] if g is None else [
+            Event(float(e.time_s), str(e.type), float(e.x), float(e.y), "" if pd.isna(e.other) else str(e.other),
+                  float(e.value))
+            for e in g.itertuples(index=False)
+        ]  # fmt: skip
+        if is_error_status(str(r.status)):
+            is_.append(1.0)
+            ds.append(0.0)
+            continue
+        score = infraction_score(events, version)
+        is_.append(score)
+        ds.append(max(float(r.route_completion) * score, 0.0))
+    out["infraction_score"] = is_
+    out["driving_score"] = ds
+    out["scoring"] = version
+    return out
+
+
+# ------------------------------------------------------------------ Leaderboard JSON
+
+#: Our event types -> the Leaderboard's infraction keys.
+LB_INFRACTION_KEYS = {
+    "collision_layout": "collisions_layout",
+    "collision_pedestrian": "collisions_pedestrian",
+    "collision_vehicle": "collisions_vehicle",
+    "outside_route_lanes": "outside_route_lanes",
+    "red_light": "red_light",
+    "route_deviation": "route_dev",
+    "timeout": "route_timeout",
+    "stop_sign": "stop_infraction",
+    "agent_blocked": "vehicle_blocked",
+    "min_speed": "min_speed_infractions",
+}
+LB_LABELS = (
+    "Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",
+    "Collisions with vehicles", "Collisions with layout", "Red lights infractions", "Stop sign infractions",
+    "Off-road infractions", "Route deviations", "Route timeouts", "Agent blocked",
+)  # fmt: skip
+_LB_VALUE_KEYS = (
+    "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
+    "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked",
+)  # fmt: skip
+
+
+def infraction_message(e: Mapping) -> str:
+    """A Leaderboard-style message for one event (``e`` a row of ``infractions.csv``)."""
+    at = f"at (x={float(e['x']):.3f}, y={float(e['y']):.3f}, z=0.000)"
+    kind = e["type"]
+    other = e.get("other", "")
+    if kind.startswith("collision_"):
+        what = {"collision_pedestrian": "walker", "collision_vehicle": "vehicle", "collision_layout": "static"}[kind]
+        return f"Agent collided against object with type={what} and id={other} {at}"
+    if kind == "red_light":
+        return f"Agent ran a red light {other} {at}"
+    if kind == "stop_sign":
+        return f"Agent ran a stop with id={other} {at}"
+    if kind == "outside_route_lanes":
+        return f"Agent went outside its route lanes for {float(e['value']):.3f}% of the completed route {at}"
+    if kind == "route_deviation":
+        return f"Agent deviated from the route {at}"
+    if kind == "timeout":
+        return f"Route timeout (limit {float(e['value']):.1f} s) {at}"
+    if kind == "agent_blocked":
+        return f"Agent got blocked {at}"
+    return f"Agent drove at {float(e['value']):.1f}% of the surrounding traffic's speed {at}"
+
+
+def leaderboard_json(
+    episodes: pd.DataFrame, infractions: pd.DataFrame, total: int, sensors: Sequence[str] = ()
+) -> dict:
+    """``simulation_results.json``: the Leaderboard checkpoint layout, one record per episode (in
+    ``episodes.csv`` order), ``progress`` = [episodes recorded, episodes planned]."""
+    groups = {k: g for k, g in infractions.groupby(["route_id", "weather", "seed"], sort=False)}
+    records = []
+    total_counts = {k: 0 for k in LB_INFRACTION_KEYS.values()}
+    for i, r in enumerate(episodes.to_dict("records")):
+        g = groups.get((r["route_id"], r["weather"], r["seed"]))
+        infra = {k: [] for k in LB_INFRACTION_KEYS.values()}
+        for e in [] if g is None else g.fillna({"other": ""}).to_dict("records"):
+            infra[LB_INFRACTION_KEYS[e["type"]]].append(infraction_message(e))
+        for k, v in infra.items():
+            total_counts[k] += len(v)
+        records.append({
+            "index": i,
+            "route_id": f"RouteScenario_{r['route_id']}",
+            "status": r["status"],
+            "num_infractions": sum(len(v) for v in infra.values()),
+            "infractions": infra,
+            "scores": {"score_route": r["route_completion"], "score_penalty": r["infraction_score"],
+                       "score_composed": r["driving_score"]},
+            "meta": {"route_length": r["route_length_m"], "duration_game": r["duration_game_s"],
+                     "duration_system": r["duration_system_s"], "weather": r["weather"], "seed": r["seed"],
+                     "route_index": r["route_id"]},
+        })  # fmt: skip
+    n = len(records)
+    mean = {k: float(episodes[c].mean()) if n else 0.0 for k, c in _SCORE_COLS.items()}
+    std = {k: float(episodes[c].std(ddof=1)) if n > 1 else 0.0 for k, c in _SCORE_COLS.items()}
+    per_km = infractions_per_km(
+        total_counts, episodes["route_length_m"].tolist(), episodes["route_completion"].tolist()
+    )
+    failed = [f"{r['route_id']}:{r['weather']}:{r['seed']}" for r in episodes.to_dict("records")
+              if is_error_status(r["status"])]  # fmt: skip
+    all_done = n == total
+    global_record = {
+        "index": -1,
+        "route_id": -1,
+        "status": "Completed" if all_done and not failed else "Failed",
+        "infractions": per_km,
+        "scores_mean": mean,
+        "scores_std_dev": std,
+        "scores": mean,
+        "meta": {"exceptions": failed, "total_length": float(episodes["route_length_m"].sum()) if n else 0.0,
+                 "duration_game": float(episodes["duration_game_s"].sum()) if n else 0.0,
+                 "duration_system": float(episodes["duration_system_s"].sum()) if n else 0.0},
+    }  # fmt: skip
+    values = [mean["score_composed"], mean["score_route"], mean["score_penalty"]]
+    values += [per_km[k] for k in _LB_VALUE_KEYS]
+    return {
+        "_checkpoint": {"global_record": global_record, "progress": [n, total], "records": records},
+        "entry_status": "Finished" if all_done and not failed else ("Crashed" if failed else "Started"),
+        "eligible": bool(all_done and not failed),
+        "sensors": list(sensors),
+        "values": [f"{v:.3f}" for v in values],
+        "labels": list(LB_LABELS),
+    }
+
+
+_SCORE_COLS = {
+    "score_route": "route_completion",
+    "score_penalty": "infraction_score",
+    "score_composed": "driving_score",
+}
+
+
+# ------------------------------------------------------------------ the whole folder
+
+
+def write_tables(folder: Path, records: Iterable[Mapping], weather_order: Sequence[str], total: int) -> pd.DataFrame:
+    """Rebuild every table of ``folder`` from ``records``; returns the summary frame."""
+    folder = Path(folder)
+    records = list(records)
+    episodes = episodes_frame(records, weather_order)
+    infractions = infractions_frame(records, weather_order)
+    per_seed = per_seed_frame(episodes, weather_order)
+    summary = summary_frame(per_seed)
+    write_csv(folder / "episodes.csv", episodes)
+    write_csv(folder / "infractions.csv", infractions)
+    write_csv(folder / "per_seed.csv", per_seed)
+    write_csv(folder / "summary.csv", summary)
+    atomic_write_json(folder / "simulation_results.json", leaderboard_json(episodes, infractions, total))
+    return summary
+
+
+def read_episodes(folder: Path) -> pd.DataFrame:
+    return pd.read_csv(Path(folder) / "episodes.csv", keep_default_na=False,
+                       dtype={"trajectory_sha256": str, "error": str, "weather": str})  # fmt: skip
+
+
+def read_infractions(folder: Path) -> pd.DataFrame:
+    return pd.read_csv(Path(folder) / "infractions.csv", dtype={"other": str, "weather": str}, keep_default_na=False)
+
+
+def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = None) -> tuple[Path, Path]:
+    """Recompute IS, DS and the summary of ``folder`` with scoring ``version`` from its
+    ``episodes.csv`` and ``infractions.csv``, into ``episodes_<version>.csv`` and
+    ``summary_<version>.csv`` (the originals are never overwritten)."""
+    folder = Path(folder)
+    episodes = read_episodes(folder)
+    infractions = read_infractions(folder)
+    order = list(weather_order) if weather_order is not None else list(dict.fromkeys(episodes["weather"]))
+    out = rescored_episodes(episodes, infractions, version)
+    summary = summary_frame(per_seed_frame(out, order))
+    ep_path, sum_path = folder / f"episodes_{version}.csv", folder / f"summary_{version}.csv"
+    write_csv(ep_path, out)
+    write_csv(sum_path, summary)
+    return ep_path, sum_path
+
+
+__all__ = [
+    "EPISODE_COLUMNS", "INFRACTION_COLUMNS", "PER_SEED_COLUMNS", "SUMMARY_COLUMNS", "STEP_COLUMNS", "EpisodeKey",
+    "Journal", "episode_record", "failed_record", "episodes_frame", "infractions_frame", "per_seed_frame",
+    "summary_frame", "leaderboard_json", "write_tables", "rescore", "rescored_episodes", "EVENT_TYPES",
+]  # fmt: skip

@@ -1,0 +1,508 @@
+"""The benchmark runner: a suite's episodes (routes x weathers x seeds) on local processes or Ray.
+
+``evaluate(RunConfig(...))`` plans the episodes, skips those already recorded in the run folder
+(resume), runs the rest — one task per episode, each in a fresh agent and a fresh SUMO — and
+rebuilds the result tables (``harness.results``) after every finished episode.
+
+* **Backends.** ``local``: a pool of *spawned* processes (one SUMO per process); ``workers=0``
+  runs in this process (debugging, benchmarks). ``ray``: one Ray task per episode, on a local
+  ``ray.init()`` or an existing cluster (``ray_address``).
+* **Determinism.** An episode depends only on (suite file, route, weather, seed, agent, scoring):
+  every worker is single-threaded (``THREAD_ENV``, ``torch.set_num_threads(1)``, numba one
+  thread) and every episode gets a freshly built agent, so the rows do not depend on the number
+  of workers or the backend.
+* **Faults.** An exception in an episode becomes its status (``Failed - Agent error: ...`` or
+  ``Failed - Simulation error: ...``) and the others go on; such episodes are tried again when
+  the run is resumed. A killed run loses only the episodes in flight.
+* **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
+  version; anything else under the same folder is refused.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import importlib.metadata
+import logging
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from harness import results as R
+from harness.config import Suite, load_suite, load_weathers
+from harness.errors import SumodriveError
+from harness.results import EpisodeKey
+
+log = logging.getLogger(__name__)
+
+BACKENDS = ("local", "ray")
+#: Environment of every worker: one thread for every numeric library.
+THREAD_ENV = {
+    "OMP_NUM_THREADS": "1",
+    "MKL_NUM_THREADS": "1",
+    "OPENBLAS_NUM_THREADS": "1",
+    "NUMBA_NUM_THREADS": "1",
+    "VECLIB_MAXIMUM_THREADS": "1",
+    "NUMEXPR_NUM_THREADS": "1",
+}
+MANIFEST_VERSION = 1
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    """One ``sumodrive evaluate`` invocation. ``seeds``/``routes``/``weathers`` ``None`` = the
+    suite's; ``out`` ``None`` = ``results/runs/<suite>/<agent name>/``; ``workers`` 0 = in this
+    process (local backend only)."""
+
+    suite: str = "quickstart"
+    agent: str = "expert"
+    seeds: tuple[int, ...] | None = None
+    routes: tuple[int, ...] | None = None
+    weathers: tuple[str, ...] | None = None
+    workers: int = 1
+    backend: str = "local"
+    ray_address: str | None = None
+    scoring: str = "lb1"
+    out: Path | None = None
+    command: str = ""
+    progress: bool = False
+
+
+@dataclass(frozen=True)
+class EpisodeTask:
+    """What a worker needs to run one episode (picklable, no handles)."""
+
+    suite_path: str
+    key: EpisodeKey
+    agent: str
+    scoring: str
+
+
+@dataclass(frozen=True)
+class RunReport:
+    out: Path
+    planned: tuple[EpisodeKey, ...]
+    ran: tuple[EpisodeKey, ...]
+    skipped: tuple[EpisodeKey, ...]
+    failed: tuple[tuple[EpisodeKey, str], ...]  # (episode, status) of every errored episode of the run
+    episodes: object = field(repr=False)  # pandas DataFrame of episodes.csv
+    summary: object = field(repr=False)  # pandas DataFrame of summary.csv
+
+
+# ------------------------------------------------------------------ planning
+
+
+def agent_identity(spec: str) -> dict:
+    """Who drives: ``kind`` (builtin | checkpoint | class), ``name`` (used in the default folder)
+    and, for a checkpoint, its ``sha256``."""
+    spec = str(spec).strip()
+    if spec in ("expert", "brake"):
+        return {"kind": "builtin", "spec": spec, "name": spec}
+    p = Path(spec)
+    if spec and p.is_file():
+        return {"kind": "checkpoint", "spec": str(p.resolve()), "name": p.stem,
+                "sha256": hashlib.sha256(p.read_bytes()).hexdigest()}  # fmt: skip
+    return {"kind": "class", "spec": spec, "name": spec.replace(":", ".")}
+
+
+def plan(suite: Suite, seeds=None, routes=None, weathers=None) -> tuple[EpisodeKey, ...]:
+    """The episodes of a run in ``episodes.csv`` order; validates the selection."""
+    routes = tuple(range(len(suite.routes))) if routes is None else tuple(dict.fromkeys(routes))
+    bad = [r for r in routes if not 0 <= r < len(suite.routes)]
+    if bad:
+        raise SumodriveError(f"--routes: suite {suite.name} has routes 0-{len(suite.routes) - 1}; got {bad}")
+    seeds = tuple(suite.seeds) if seeds is None else tuple(dict.fromkeys(seeds))
+    if any(s < 0 for s in seeds):
+        raise SumodriveError(f"--seeds must be non-negative integers; got {list(seeds)}")
+    weathers = tuple(suite.weathers) if weathers is None else tuple(dict.fromkeys(weathers))
+    known = load_weathers()
+    unknown = [w for w in weathers if w not in known]
+    if unknown:
+        raise SumodriveError(f"--weathers: unknown weather(s) {', '.join(unknown)}; valid: {', '.join(known)}")
+    order = weather_order(suite, weathers)
+    if not (routes and seeds and weathers):
+        raise SumodriveError("nothing to run: empty --routes, --seeds or --weathers")
+    return tuple(EpisodeKey(r, w, s) for r in sorted(routes) for w in order if w in weathers for s in sorted(seeds))
+
+
+def weather_order(suite: Suite, extra: Sequence[str] = ()) -> tuple[str, ...]:
+    """The suite's weathers in its order, then any other weather in the order given."""
+    return tuple(suite.weathers) + tuple(w for w in dict.fromkeys(extra) if w not in suite.weathers)
+
+
+def default_out(suite: Suite, agent: dict) -> Path:
+    return Path("results") / "runs" / suite.name / agent["name"]
+
+
+# ------------------------------------------------------------------ the worker side
+
+
+def _single_thread() -> None:
+    """Pin every numeric library of this process to one thread (idempotent)."""
+    for k, v in THREAD_ENV.items():
+        os.environ[k] = v
+    if "torch" in sys.modules:
+        sys.modules["torch"].set_num_threads(1)
+    if "numba" in sys.modules:
+        with contextlib.suppress(Exception):
+            sys.modules["numba"].set_num_threads(1)
+
+
+_RENDERERS: dict[str, object] = {}
+
+
+def _renderer(town: str):
+    if town not in _RENDERERS:
+        from harness.mapinfo import load_map
+        from render.renderer import Renderer
+
+        _RENDERERS[town] = _NamedWeather(Renderer(load_map(town)))
+    return _RENDERERS[town]
+
+
+class _NamedWeather:
+    """A renderer that also takes a weather by name (``run_episode`` passes the name)."""
+
+    def __init__(self, renderer) -> None:
+        self.renderer = renderer
+
+    def render(self, snapshot, ego_pose, weather, *args, **kwargs):
+        if isinstance(weather, str):
+            from harness.config import get_weather
+
+            weather = get_weather(weather)
+        return self.renderer.render(snapshot, ego_pose, weather, *args, **kwargs)
+
+
+def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
+    """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
+
+    Never raises for an agent or simulation error: the error becomes the episode's status."""
+    from harness.agents import AgentError, agent_name, resolve_agent
+    from harness.episode import run_episode
+
+    _single_thread()
+    wall = time.perf_counter()
+    suite = load_suite(task.suite_path)
+    key = task.key
+    agent_label = agent_identity(task.agent)["name"]
+    try:
+        try:
+            agent = resolve_agent(task.agent)
+        except Exception as exc:  # a user constructor or checkpoint loader can raise anything
+            raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
+        agent_label = agent_name(agent)
+        _single_thread()  # the agent may have imported torch or numba
+        renderer = _renderer(suite.town) if agent.sensors().cameras else None
+        result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
+                             renderer=renderer)  # fmt: skip
+    except AgentError as exc:
+        return _failed(suite, task, agent_label, R.AGENT_ERROR, exc, wall), None
+    except Exception as exc:
+        return _failed(suite, task, agent_label, R.SIMULATION_ERROR, exc, wall), None
+    return R.episode_record(result), R.steplog_array(result.log)
+
+
+def _failed(suite: Suite, task: EpisodeTask, agent: str, kind: str, exc: BaseException, wall: float) -> dict:
+    message = " ".join(str(exc).split()) or type(exc).__name__
+    if kind == R.SIMULATION_ERROR and not message.startswith(type(exc).__name__):
+        message = f"{type(exc).__name__}: {message}"
+    log.warning("episode %s: %s: %s", task.key, kind, message)
+    try:
+        from harness.mapinfo import plan_route
+
+        spec = suite.routes[task.key.route_id]
+        length = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
+    except Exception:
+        length = float("nan")
+    return R.failed_record(suite.name, task.key, agent, f"{kind}: {message}", task.scoring, length,
+                           time.perf_counter() - wall)  # fmt: skip
+
+
+def _worker_init() -> None:
+    _single_thread()
+
+
+@contextlib.contextmanager
+def _thread_env() -> Iterator[None]:
+    """Set ``THREAD_ENV`` in this process while worker processes are spawned, then restore."""
+    old = {k: os.environ.get(k) for k in THREAD_ENV}
+    os.environ.update(THREAD_ENV)
+    try:
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+# ------------------------------------------------------------------ backends
+
+Done = Callable[[dict, "np.ndarray | None"], None]
+
+
+def _run_inline(tasks: Sequence[EpisodeTask], done: Done) -> None:
+    for t in tasks:
+        done(*run_task(t))
+
+
+def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
+    import multiprocessing as mp
+    from concurrent.futures.process import BrokenProcessPool
+
+    ctx = mp.get_context("spawn")
+    with _thread_env(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init) as pool:
+        futures = {pool.submit(run_task, t): t for t in tasks}
+        try:
+            for fut in as_completed(futures):
+                t = futures[fut]
+                try:
+                    rec, steps = fut.result()
+                except BrokenProcessPool as exc:  # a worker died (segfault, OOM kill)
+                    rec, steps = _lost(t, f"worker process died ({exc})"), None
+                done(rec, steps)
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+
+
+def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise SumodriveError("--backend ray needs the 'ray' package: pip install 'ray[default]'") from None
+    if not ray.is_initialized():
+        kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(THREAD_ENV)}}
+        if address:
+            ray.init(address=address, **kwargs)
+        else:
+            ray.init(num_cpus=max(workers, 1), **kwargs)
+    remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+    refs = {remote.remote(t): t for t in tasks}
+    pending = list(refs)
+    try:
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            t = refs[ready[0]]
+            try:
+                rec, steps = ray.get(ready[0])
+            except Exception as exc:  # the task's process died or Ray failed it
+                rec, steps = (
+                    _lost(t, f"Ray task failed ({type(exc).__name__}: {' '.join(str(exc).split())[:300]})"),
+                    None,
+                )
+            done(rec, steps)
+    except BaseException:
+        for ref in pending:
+            ray.cancel(ref, force=True)
+        raise
+
+
+def _lost(task: EpisodeTask, message: str) -> dict:
+    suite = load_suite(task.suite_path)
+    return R.failed_record(suite.name, task.key, agent_identity(task.agent)["name"],
+                           f"{R.SIMULATION_ERROR}: {message}", task.scoring, float("nan"), 0.0)  # fmt: skip
+
+
+# ------------------------------------------------------------------ manifest
+
+
+def _version(dist: str) -> str | None:
+    try:
+        return importlib.metadata.version(dist)
+    except importlib.metadata.PackageNotFoundError:
+        return None
+
+
+def _git_commit() -> dict:
+    root = Path(__file__).resolve().parents[1]
+    try:
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                               capture_output=True, text=True, timeout=10)  # fmt: skip
+    except (OSError, subprocess.SubprocessError):
+        return {"commit": None, "dirty": None}
+    if commit.returncode != 0:
+        return {"commit": None, "dirty": None}
+    return {"commit": commit.stdout.strip(), "dirty": bool(dirty.stdout.strip())}
+
+
+def detection_settings(suite: Suite, scoring: str) -> dict:
+    """The detection parameters fixed when a run is made (rescoring does not change them)."""
+    from harness import episode as E
+
+    lb1 = scoring == "lb1"
+    return {
+        "lane_margin_m": E.OUTSIDE_MARGIN_M[scoring],
+        "collision_dedup_distance_m": 3.0 if lb1 else 5.0,
+        "collision_same_actor_s": 5.0,
+        "collisions_ignored_when_stopped": not lb1,
+        "timeout_rule": suite.timeout,
+        "agent_blocked_after_s": E.BLOCKED_AFTER_S,
+        "goal_radius_m": E.NOCRASH_GOAL_RADIUS_M if suite.protocol == "nocrash" else E.LB_GOAL_RADIUS_M,
+        "step_s": E.STEP_S,
+        "protocol": suite.protocol,
+    }
+
+
+def build_manifest(cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey]) -> dict:
+    return {
+        "manifest_version": MANIFEST_VERSION,
+        "suite": {"name": suite.name, "path": str(suite.path), "sha256": suite.sha256, "town": suite.town,
+                  "density": suite.density, "protocol": suite.protocol},
+        "agent": agent,
+        "scoring": cfg.scoring,
+        "seeds": sorted({k.seed for k in keys}),
+        "routes": sorted({k.route_id for k in keys}),
+        "weathers": list(dict.fromkeys(k.weather for k in keys)),
+        "n_planned": len(keys),
+        "backend": cfg.backend,
+        "workers": cfg.workers,
+        "command": cfg.command,
+        "detection": detection_settings(suite, cfg.scoring),
+        "versions": {
+            "sumodrive": _version("sumodrive"),
+            "sumo": _version("libsumo") or _version("eclipse-sumo"),
+            "python": sys.version.split()[0],
+            "numpy": _version("numpy"),
+            "pandas": _version("pandas"),
+            "torch": _version("torch"),
+            "ray": _version("ray"),
+        },
+        "git": _git_commit(),
+        "created_unix_s": time.time(),
+    }  # fmt: skip
+
+
+def _check_manifest(folder: Path, new: dict) -> dict:
+    """Refuse a folder holding another suite file, agent or scoring; returns the manifest to write
+    (the selection is the union of both runs)."""
+    path = folder / "manifest.json"
+    if not path.exists():
+        return new
+    import json
+
+    old = json.loads(path.read_text())
+    if old["suite"]["sha256"] != new["suite"]["sha256"]:
+        raise SumodriveError(
+            f"{folder} holds a run of suite file {old['suite']['path']} (sha256 {old['suite']['sha256'][:12]}), but "
+            f"{new['suite']['path']} has sha256 {new['suite']['sha256'][:12]}: the suite changed; use another --out "
+            "or delete that folder"
+        )
+    ident = ("kind", "name", "sha256")
+    if tuple(old["agent"].get(k) for k in ident) != tuple(new["agent"].get(k) for k in ident):
+        raise SumodriveError(
+            f"{folder} holds a run of agent {old['agent']['spec']!r}{_sha(old['agent'])}, not "
+            f"{new['agent']['spec']!r}{_sha(new['agent'])}; use another --out or delete that folder"
+        )
+    if old["scoring"] != new["scoring"]:
+        raise SumodriveError(
+            f"{folder} was scored with {old['scoring']}, not {new['scoring']}; use `sumodrive rescore {folder} "
+            f"--scoring {new['scoring']}` or another --out"
+        )
+    merged = dict(new)
+    merged["seeds"] = sorted(set(old["seeds"]) | set(new["seeds"]))
+    merged["routes"] = sorted(set(old["routes"]) | set(new["routes"]))
+    merged["weathers"] = list(dict.fromkeys([*old["weathers"], *new["weathers"]]))
+    merged["created_unix_s"] = old.get("created_unix_s", new["created_unix_s"])
+    merged["resumed_by"] = [*old.get("resumed_by", []), new["command"]] if old["command"] != new["command"] else \
+        old.get("resumed_by", [])  # fmt: skip
+    return merged
+
+
+def _sha(agent: dict) -> str:
+    return f" (sha256 {agent['sha256'][:12]})" if agent.get("sha256") else ""
+
+
+# ------------------------------------------------------------------ evaluate
+
+
+def evaluate(cfg: RunConfig) -> RunReport:
+    """Run (or resume) an evaluation and write its folder; see the module docstring."""
+    if cfg.backend not in BACKENDS:
+        raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
+    if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
+        raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
+    from harness.scoring import SCORING_VERSIONS
+
+    if cfg.scoring not in SCORING_VERSIONS:
+        raise SumodriveError(f"--scoring must be one of {', '.join(SCORING_VERSIONS)}; got {cfg.scoring!r}")
+    suite = load_suite(cfg.suite)
+    agent = agent_identity(cfg.agent)
+    from harness.agents import resolve_agent
+
+    resolve_agent(cfg.agent)  # fails early, with the CLI's message, on a bad --agent
+    keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
+    out = Path(cfg.out) if cfg.out is not None else default_out(suite, agent)
+    out.mkdir(parents=True, exist_ok=True)
+    manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys))
+    R.atomic_write_json(out / "manifest.json", manifest)
+
+    journal = R.Journal(out)
+    records = journal.load()
+    order = weather_order(suite, manifest["weathers"])
+    todo = [k for k in keys if k not in records or R.is_error_status(records[k]["row"]["status"])]
+    skipped = tuple(k for k in keys if k not in todo)
+    if skipped:
+        log.info("resuming %s: %d of %d episodes already recorded", out, len(skipped), len(keys))
+    total = len({*records, *keys})
+    tasks = [EpisodeTask(str(suite.path), k, cfg.agent, cfg.scoring) for k in todo]
+    ran: list[EpisodeKey] = []
+    bar = _progress(len(keys), len(skipped), cfg.progress)
+
+    def done(rec: dict, steps: np.ndarray | None) -> None:
+        key = R.record_key(rec)
+        journal.add(rec, steps)
+        records[key] = rec
+        ran.append(key)
+        R.write_tables(out, records.values(), order, total)
+        _advance(bar, records, keys)
+
+    _advance(bar, records, keys, step=0)
+    try:
+        if not tasks:
+            R.write_tables(out, records.values(), order, total)
+        elif cfg.backend == "ray":
+            _run_ray(tasks, cfg.workers, cfg.ray_address, done)
+        elif cfg.workers == 0:
+            _run_inline(tasks, done)
+        else:
+            _run_local(tasks, min(cfg.workers, len(tasks)), done)
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = R.write_tables(out, records.values(), order, total)
+    failed = tuple((k, records[k]["row"]["status"]) for k in keys if R.is_error_status(records[k]["row"]["status"]))
+    return RunReport(out, tuple(keys), tuple(ran), skipped, failed, R.episodes_frame(records.values(), order), summary)
+
+
+def _progress(total: int, initial: int, enabled: bool):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, file=sys.stderr, unit="ep", dynamic_ncols=True, desc="episodes")
+
+
+def _advance(bar, records: dict, keys: Sequence[EpisodeKey], step: int = 1) -> None:
+    if bar is None:
+        return
+    rows = [records[k]["row"] for k in keys if k in records]
+    failed = sum(R.is_error_status(r["status"]) for r in rows)
+    sr = 100.0 * float(np.mean([r["success"] for r in rows])) if rows else 0.0
+    ds = float(np.mean([r["driving_score"] for r in rows])) if rows else 0.0
+    bar.set_postfix_str(f"failed={failed} SR={sr:.1f} DS={ds:.1f}", refresh=False)
+    bar.update(step)
+
+
+__all__ = ["RunConfig", "RunReport", "EpisodeTask", "evaluate", "plan", "run_task", "agent_identity",
+           "build_manifest", "detection_settings", "BACKENDS"]  # fmt: skip
