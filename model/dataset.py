@@ -1,0 +1,458 @@
+"""Training samples from a ``sumodrive collect`` dataset, read from a pre-decoded cache.
+
+A sample (frame ``f`` of episode ``e``) is a dict of tensors:
+
+* ``images``   (K, 3, H, W) float32, ImageNet-normalised RGB at the model's resolution, cameras
+  left, central, right;
+* ``speed``    () float32, (speed_mps + 1) / 12;
+* ``command``  (n_commands,) float32 one-hot of the CIL++ command (code 1 = column 0);
+* ``action``   (2,) float32 (steer, acceleration), the expert's clean control;
+* ``target``   (K*h*w,) float32 attention-loss target: the saliency masks resized to the token
+  grid by area, flattened camera-major, divided by their sum (all zeros when the masks are empty)
+  — from M, or from f(M) when ``noisy=True``;
+* ``masks``    (K, H, W) float32 in [0, 1], M or f(M) at the model's resolution (only with
+  ``with_masks=True``: the Soft/Hard-Mask baselines);
+* ``noise``    () int64, 1 on frames where the collector executed a perturbation;
+* ``episode``, ``frame`` () int64: where the sample comes from (index into ``dataset.episodes``).
+
+Decoding nine PNGs and computing f(M) per sample costs tens of ms, more than a 2-core training
+step can hide, so the first use of a dataset at a resolution builds a cache, once, per episode and
+atomically (``.tmp-<episode>`` renamed into place), under
+``DATA/cache/<H>x<W>_<h>x<w>/<episode>/``::
+
+    images.npy        (F, K, H, W, 3) uint8    RGB resized by area when the recording differs
+    target.npy        (F, K*h*w) float32       attention target from M
+    noisy_target.npy  (F, K*h*w) float32       attention target from f(M)
+    masks.npy         (F, K, H, W) uint8       M at the model's resolution, round(255 * fraction)
+    noisy_masks.npy   (F, K, H, W) uint8       f(M) at the model's resolution, round(255 * value)
+    cache.json        what it was built from (frames.csv digest, mask settings, versions)
+
+The arrays are opened with ``np.load(mmap_mode="r")`` lazily in each process (DataLoader workers
+open their own maps). ``source="png"`` computes the same samples from the PNG files instead (the
+baseline of ``benchmarks/data_bench.py``, and a test that both agree).
+
+M is computed at the recorded resolution with the town's depth threshold (``episode.json``), and
+f(M) with the per-camera seed ``frame_seed(seed, stream, frame, camera)``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pandas as pd
+import torch
+from torch.utils.data import Dataset
+
+from harness.errors import SumodriveError
+from model.cilpp import command_onehot, normalise_images, normalise_speed
+from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
+
+FPS = 10  # [Hz] the collection's frame rate
+CAMERAS = ("left", "central", "right")
+CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
+CACHE_FILES = ("images", "target", "noisy_target", "masks", "noisy_masks")
+DEPTH_PNG_MAX = 65535  # uint16 depth value meaning "at least 655.35 m or sky"
+
+
+# ------------------------------------------------------------------ episodes
+
+
+@dataclass(frozen=True)
+class EpisodeRef:
+    """One complete recorded episode: its conditions, frame count and where it lies."""
+
+    name: str
+    town: str
+    weather: str
+    density: str
+    seed: int
+    index: int
+    stream: int
+    frames: int
+    image_size_px: int
+    max_depth_m: float
+    n_commands: int
+    folder: Path
+
+    @property
+    def hours(self) -> float:
+        return self.frames / FPS / 3600.0
+
+
+def list_episodes(data_dir: str | os.PathLike) -> list[EpisodeRef]:
+    """Every complete episode of a collection, sorted by name."""
+    root = Path(data_dir) / "episodes"
+    if not root.is_dir():
+        raise SumodriveError(f"{data_dir} is not a collection (no episodes/ folder); run `sumodrive collect` first")
+    out = []
+    for p in sorted(root.iterdir()):
+        meta_path = p / "episode.json"
+        if p.name.startswith(".") or not meta_path.is_file():
+            continue
+        m = json.loads(meta_path.read_text())
+        out.append(EpisodeRef(m["name"], m["town"], m["weather"], m["density"], int(m["seed"]), int(m["index"]),
+                              int(m["stream"]), int(m["frames"]), int(m["image_size_px"]),
+                              float(m["mask_max_depth_m"]), int(m["n_commands"]), p))  # fmt: skip
+    return out
+
+
+def total_hours(episodes: list[EpisodeRef]) -> float:
+    return sum(e.frames for e in episodes) / FPS / 3600.0
+
+
+def select_episodes(
+    episodes: list[EpisodeRef],
+    towns: tuple[str, ...] | None = None,
+    weathers: tuple[str, ...] | None = None,
+    densities: tuple[str, ...] | None = None,
+    hours: float | None = None,
+    seed: int = 0,
+) -> list[EpisodeRef]:
+    """Episodes of the given towns / weathers / densities (None = any); with ``hours``, a seeded
+    random choice of whole episodes whose total is at least ``hours`` and less than ``hours`` plus
+    the last one chosen. Returned sorted by name."""
+    chosen = [
+        e
+        for e in sorted(episodes, key=lambda e: e.name)
+        if (towns is None or e.town in towns)
+        and (weathers is None or e.weather in weathers)
+        and (densities is None or e.density in densities)
+    ]
+    if not chosen:
+        raise SumodriveError(
+            f"no episode matches towns={towns} weathers={weathers} densities={densities}; "
+            f"the collection has weathers {sorted({e.weather for e in episodes})}, "
+            f"towns {sorted({e.town for e in episodes})}, densities {sorted({e.density for e in episodes})}"
+        )
+    if hours is None:
+        return chosen
+    want = int(round(hours * 3600.0 * FPS))
+    have = sum(e.frames for e in chosen)
+    if want > have:
+        raise SumodriveError(
+            f"asked for {hours} h but the matching episodes hold only {have / FPS / 3600.0:.4f} h; "
+            f"ask for less or collect more"
+        )
+    order = np.random.default_rng(seed).permutation(len(chosen))
+    picked, total = [], 0
+    for i in order:
+        if total >= want:
+            break
+        picked.append(chosen[int(i)])
+        total += chosen[int(i)].frames
+    return sorted(picked, key=lambda e: e.name)
+
+
+def split_episodes(
+    episodes: list[EpisodeRef], val_fraction: float = 0.1, seed: int = 0
+) -> tuple[list[EpisodeRef], list[EpisodeRef]]:
+    """(train, validation) by whole episodes: a seeded shuffle, ``round(val_fraction * n)``
+    episodes (at least one when there are two or more) for validation."""
+    if not 0.0 <= val_fraction < 1.0:
+        raise SumodriveError(f"val_fraction must be in [0, 1), got {val_fraction}")
+    eps = sorted(episodes, key=lambda e: e.name)
+    n_val = int(round(val_fraction * len(eps)))
+    if val_fraction > 0 and len(eps) >= 2:
+        n_val = max(n_val, 1)
+    n_val = min(n_val, len(eps) - 1) if eps else 0
+    order = np.random.default_rng(seed).permutation(len(eps))
+    val_idx = set(int(i) for i in order[:n_val])
+    train = [e for i, e in enumerate(eps) if i not in val_idx]
+    val = [e for i, e in enumerate(eps) if i in val_idx]
+    return train, val
+
+
+# ------------------------------------------------------------------ one frame from the PNGs
+
+
+def read_frame_pngs(ep: EpisodeRef, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The recorded frame: rgb (K, H0, W0, 3) uint8, seg (K, H0, W0) uint8, depth (K, H0, W0)
+    float32 metres (sky and >= 655.35 m read as 1000 m)."""
+    rgb, seg, depth = [], [], []
+    for cam in CAMERAS:
+        rgb.append(_imread(ep.folder / f"rgb_{cam}_{frame:05d}.png", cv2.IMREAD_COLOR)[:, :, ::-1])
+        seg.append(_imread(ep.folder / f"seg_{cam}_{frame:05d}.png", cv2.IMREAD_UNCHANGED))
+        d = _imread(ep.folder / f"depth_{cam}_{frame:05d}.png", cv2.IMREAD_UNCHANGED)
+        m = d.astype(np.float32) / np.float32(100.0)
+        m[d == DEPTH_PNG_MAX] = 1000.0
+        depth.append(m)
+    return np.stack(rgb), np.stack(seg), np.stack(depth)
+
+
+def _imread(path: Path, flags: int) -> np.ndarray:
+    image = cv2.imread(str(path), flags)
+    if image is None:
+        raise SumodriveError(f"cannot read {path}; the collection is damaged: re-collect that episode")
+    return image
+
+
+def frame_arrays(ep: EpisodeRef, frame: int, image_size: tuple[int, int], grid: tuple[int, int]) -> dict:
+    """Everything the cache holds for one frame, computed from its PNGs (shapes as in
+    the module docstring, without the leading F)."""
+    rgb, seg, depth = read_frame_pngs(ep, frame)
+    h, w = image_size
+    if rgb.shape[1:3] != (h, w):
+        rgb = np.stack([cv2.resize(x, (w, h), interpolation=cv2.INTER_AREA) for x in rgb])
+    m = saliency_masks(seg, depth, max_depth_m=ep.max_depth_m)  # (K, H0, W0) bool
+    seeds = [frame_seed(ep.seed, ep.stream, frame, k) for k in range(len(CAMERAS))]
+    fm = noisy_masks(m, seg, depth, seeds, NoiseConfig())  # (K, H0, W0) float32
+    return {
+        "images": np.ascontiguousarray(rgb),
+        "target": attention_target(m, grid),
+        "noisy_target": attention_target(fm, grid),
+        "masks": _quantise(m if m.shape[1:] == (h, w) else area_resize(m, (h, w))),
+        "noisy_masks": _quantise(fm if fm.shape[1:] == (h, w) else area_resize(fm, (h, w))),
+    }
+
+
+def _quantise(x: np.ndarray) -> np.ndarray:
+    return np.rint(np.clip(np.asarray(x, dtype=np.float64), 0.0, 1.0) * 255.0).astype(np.uint8)
+
+
+# ------------------------------------------------------------------ the cache
+
+
+def cache_root(data_dir: str | os.PathLike, image_size: tuple[int, int], grid: tuple[int, int]) -> Path:
+    return Path(data_dir) / "cache" / f"{image_size[0]}x{image_size[1]}_{grid[0]}x{grid[1]}"
+
+
+def _cache_key(ep: EpisodeRef, image_size, grid) -> dict:
+    digest = hashlib.sha256((ep.folder / "frames.csv").read_bytes()).hexdigest()
+    return {
+        "cache_version": CACHE_VERSION,
+        "episode": ep.name,
+        "frames": ep.frames,
+        "frames_csv_sha256": digest,
+        "image_size": list(image_size),
+        "grid": list(grid),
+        "max_depth_m": ep.max_depth_m,
+        "noise_config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(NoiseConfig()).items()},
+    }
+
+
+def _cache_valid(folder: Path, key: dict) -> bool:
+    p = folder / "cache.json"
+    if not p.is_file() or not all((folder / f"{n}.npy").is_file() for n in CACHE_FILES):
+        return False
+    return json.loads(p.read_text()) == json.loads(json.dumps(key))
+
+
+def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=None) -> Path:
+    """Build (or keep, if valid) one episode's cache folder; returns it."""
+    root = cache_root(data_dir, image_size, grid)
+    final = root / ep.name
+    key = _cache_key(ep, image_size, grid)
+    if _cache_valid(final, key):
+        return final
+    tmp = root / f".tmp-{ep.name}"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir(parents=True)
+    h, w = image_size
+    k, n = len(CAMERAS), len(CAMERAS) * grid[0] * grid[1]
+    shapes = {
+        "images": ((ep.frames, k, h, w, 3), np.uint8),
+        "target": ((ep.frames, n), np.float32),
+        "noisy_target": ((ep.frames, n), np.float32),
+        "masks": ((ep.frames, k, h, w), np.uint8),
+        "noisy_masks": ((ep.frames, k, h, w), np.uint8),
+    }
+    arrays = {
+        name: np.lib.format.open_memmap(tmp / f"{name}.npy", mode="w+", dtype=dt, shape=shape)
+        for name, (shape, dt) in shapes.items()
+    }
+    for f in range(ep.frames):
+        sample = frame_arrays(ep, f, image_size, grid)
+        for name, arr in arrays.items():
+            arr[f] = sample[name]
+        if on_frame is not None:
+            on_frame(1)
+    for arr in arrays.values():
+        arr.flush()
+    del arrays
+    (tmp / "cache.json").write_text(json.dumps(key, indent=1, sort_keys=True) + "\n")
+    if final.exists():
+        shutil.rmtree(final)
+    os.replace(tmp, final)
+    return final
+
+
+def _build_one(args) -> str:
+    ep, data_dir, image_size, grid = args
+    return str(build_episode_cache(ep, data_dir, image_size, grid))
+
+
+def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int], grid: tuple[int, int],
+                progress: bool = True, workers: int = 1) -> Path:  # fmt: skip
+    """Build the caches of ``episodes`` that are missing or stale; ``workers`` > 1 builds episodes
+    in spawned processes. Returns the cache's root folder."""
+    import sys
+
+    from tqdm import tqdm
+
+    root = cache_root(data_dir, image_size, grid)
+    todo = [e for e in episodes if not _cache_valid(root / e.name, _cache_key(e, image_size, grid))]
+    if not todo:
+        return root
+    root.mkdir(parents=True, exist_ok=True)
+    bar = tqdm(total=sum(e.frames for e in todo), unit="frame", desc=f"cache {root.name}", file=sys.stderr,
+               disable=not progress, dynamic_ncols=True)  # fmt: skip
+    try:
+        if workers <= 1:
+            for e in todo:
+                build_episode_cache(e, data_dir, image_size, grid, on_frame=bar.update)
+        else:
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
+                jobs = [(e, str(data_dir), tuple(image_size), tuple(grid)) for e in todo]
+                for e, _ in zip(todo, pool.map(_build_one, jobs), strict=True):
+                    bar.update(e.frames)
+    finally:
+        bar.close()
+    return root
+
+
+# ------------------------------------------------------------------ the dataset
+
+
+class DrivingDataset(Dataset):
+    """Samples of the given episodes (see the module docstring for the sample's fields).
+
+    Args:
+        data_dir: the collection folder (``DATA``).
+        episodes: which episodes (``list_episodes`` / ``select_episodes`` / ``split_episodes``);
+            None = all.
+        image_size: (H, W) of the network's images; grid: (h, w) tokens per camera
+            (``model.presets``: ``preset.image_size``, ``preset.token_grid``).
+        n_commands: 4 or 6.
+        noisy: the target (and masks) from f(M) instead of M.
+        with_masks: also return the full-resolution masks.
+        frame_stride: use every n-th frame of each episode; :meth:`set_epoch` moves the offset so
+            that successive epochs see different frames.
+        source: "cache" (build if needed, then memory-map) or "png" (decode per sample; slow).
+        progress: show the cache build's progress bar.
+        cache_workers: processes that build the cache.
+    """
+
+    def __init__(
+        self,
+        data_dir: str | os.PathLike,
+        episodes: list[EpisodeRef] | None = None,
+        image_size: tuple[int, int] = (96, 96),
+        grid: tuple[int, int] = (6, 6),
+        n_commands: int = 4,
+        noisy: bool = False,
+        with_masks: bool = False,
+        frame_stride: int = 1,
+        source: str = "cache",
+        progress: bool = True,
+        cache_workers: int = 1,
+    ):
+        if source not in ("cache", "png"):
+            raise SumodriveError(f"source must be 'cache' or 'png', got {source!r}")
+        if n_commands not in (4, 6):
+            raise SumodriveError(f"n_commands must be 4 or 6, got {n_commands}")
+        if frame_stride < 1:
+            raise SumodriveError(f"frame_stride must be >= 1, got {frame_stride}")
+        self.data_dir = Path(data_dir)
+        self.episodes = list(episodes) if episodes is not None else list_episodes(data_dir)
+        if not self.episodes:
+            raise SumodriveError(f"{data_dir} holds no complete episode; run `sumodrive collect` first")
+        self.image_size = (int(image_size[0]), int(image_size[1]))
+        self.grid = (int(grid[0]), int(grid[1]))
+        self.n_commands = n_commands
+        self.noisy = noisy
+        self.with_masks = with_masks
+        self.frame_stride = frame_stride
+        self.source = source
+        self._load_measurements()
+        if source == "cache":
+            self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
+                                         cache_workers)  # fmt: skip
+        self._maps: dict[int, dict[str, np.ndarray]] = {}
+        self.set_epoch(0)
+
+    def _load_measurements(self) -> None:
+        cols = ["frame", "speed_mps", "command", "steer", "acceleration", "noise"]
+        tables = []
+        for i, ep in enumerate(self.episodes):
+            t = pd.read_csv(ep.folder / "frames.csv", usecols=cols)
+            if len(t) != ep.frames or not np.array_equal(t["frame"].to_numpy(), np.arange(ep.frames)):
+                raise SumodriveError(f"{ep.folder}/frames.csv does not hold frames 0..{ep.frames - 1}; re-collect it")
+            t["episode"] = i
+            tables.append(t)
+        t = pd.concat(tables, ignore_index=True)
+        bad = sorted(set(t["command"][(t["command"] < 1) | (t["command"] > self.n_commands)].tolist()))
+        if bad:
+            raise SumodriveError(
+                f"the episodes hold command codes {bad}, outside 1..{self.n_commands}; "
+                f"use n_commands=6 for towns with lane changes"
+            )
+        self._episode = t["episode"].to_numpy(np.int64)
+        self._frame = t["frame"].to_numpy(np.int64)
+        self._speed = t["speed_mps"].to_numpy(np.float32)
+        self._command = t["command"].to_numpy(np.int64)
+        self._action = t[["steer", "acceleration"]].to_numpy(np.float32)
+        self._noise = t["noise"].to_numpy(np.int64)
+
+    def set_epoch(self, epoch: int) -> None:
+        """Select the frames of ``epoch``: those with ``frame % stride == epoch % stride``."""
+        offset = int(epoch) % self.frame_stride
+        self._rows = np.nonzero(self._frame % self.frame_stride == offset)[0]
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state["_maps"] = {}  # each process opens its own memory maps
+        return state
+
+    def _map(self, episode: int) -> dict[str, np.ndarray]:
+        m = self._maps.get(episode)
+        if m is None:
+            folder = self.cache_dir / self.episodes[episode].name
+            m = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in CACHE_FILES}
+            self._maps[episode] = m
+        return m
+
+    def arrays(self, index: int) -> dict:
+        """The raw arrays of sample ``index`` (uint8 images and masks, float32 targets)."""
+        row = int(self._rows[index])
+        e, f = int(self._episode[row]), int(self._frame[row])
+        if self.source == "png":
+            return frame_arrays(self.episodes[e], f, self.image_size, self.grid)
+        m = self._map(e)
+        names = ("images", "noisy_target" if self.noisy else "target")
+        if self.with_masks:
+            names += ("noisy_masks" if self.noisy else "masks",)
+        return {n: np.array(m[n][f]) for n in names}  # a copy: memory maps are read-only
+
+    def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
+        if not 0 <= index < len(self):
+            raise IndexError(f"sample {index} of {len(self)}")
+        row = int(self._rows[index])
+        a = self.arrays(index)
+        sample = {
+            "images": normalise_images(torch.from_numpy(np.ascontiguousarray(a["images"]))[None])[0],
+            "speed": normalise_speed(torch.tensor(self._speed[row])),
+            "command": command_onehot(torch.tensor([self._command[row]]), self.n_commands)[0],
+            "action": torch.from_numpy(self._action[row].copy()),
+            "target": torch.from_numpy(np.array(a["noisy_target" if self.noisy else "target"], dtype=np.float32)),
+            "noise": torch.tensor(self._noise[row]),
+            "episode": torch.tensor(self._episode[row]),
+            "frame": torch.tensor(self._frame[row]),
+        }
+        if self.with_masks:
+            m = a["noisy_masks" if self.noisy else "masks"]
+            sample["masks"] = torch.from_numpy(np.asarray(m, dtype=np.float32) / np.float32(255.0))
+        return sample
