@@ -193,16 +193,22 @@ def _imread(path: Path, flags: int) -> np.ndarray:
     return image
 
 
+def frame_masks(ep: EpisodeRef, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A recorded frame's rgb (K, H0, W0, 3) uint8, M (K, H0, W0) bool and f(M) (K, H0, W0)
+    float32 in [0, 1], at the recorded resolution."""
+    rgb, seg, depth = read_frame_pngs(ep, frame)
+    m = saliency_masks(seg, depth, max_depth_m=ep.max_depth_m)
+    seeds = [frame_seed(ep.seed, ep.stream, frame, k) for k in range(len(CAMERAS))]
+    return rgb, m, noisy_masks(m, seg, depth, seeds, NoiseConfig())
+
+
 def frame_arrays(ep: EpisodeRef, frame: int, image_size: tuple[int, int], grid: tuple[int, int]) -> dict:
     """Everything the cache holds for one frame, computed from its PNGs (shapes as in
     the module docstring, without the leading F)."""
-    rgb, seg, depth = read_frame_pngs(ep, frame)
+    rgb, m, fm = frame_masks(ep, frame)
     h, w = image_size
     if rgb.shape[1:3] != (h, w):
         rgb = np.stack([cv2.resize(x, (w, h), interpolation=cv2.INTER_AREA) for x in rgb])
-    m = saliency_masks(seg, depth, max_depth_m=ep.max_depth_m)  # (K, H0, W0) bool
-    seeds = [frame_seed(ep.seed, ep.stream, frame, k) for k in range(len(CAMERAS))]
-    fm = noisy_masks(m, seg, depth, seeds, NoiseConfig())  # (K, H0, W0) float32
     return {
         "images": np.ascontiguousarray(rgb),
         "target": attention_target(m, grid),
