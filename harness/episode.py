@@ -19,6 +19,7 @@ import hashlib
 import logging
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -114,8 +115,12 @@ def run_episode(
     record: bool = True,
     renderer=None,
     max_steps: int | None = None,
+    setup: Callable[[World], None] | None = None,
 ) -> EpisodeResult:
-    """Drive route ``route_id`` of ``suite`` once and score it (``scoring``: lb1 | lb2 | lb21)."""
+    """Drive route ``route_id`` of ``suite`` once and score it (``scoring``: lb1 | lb2 | lb21).
+
+    ``max_steps`` cuts the run short (status ``Running``); ``setup(world)`` is called once the ego
+    is in the world, before the first observation (scripted scenes: parked vehicles, ...)."""
     wall_start = time.perf_counter()
     spec = suite.routes[route_id]
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
@@ -141,6 +146,8 @@ def run_episode(
             snapshot = world.step()
         ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
         world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, 0.0)
+        if setup is not None:
+            setup(world)
         step = 0
         while not checks.finished and (max_steps is None or step < max_steps):
             # observe
