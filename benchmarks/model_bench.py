@@ -3,9 +3,9 @@
 Training: forward + action and attention losses + backward + grad clip + AdamW step on a fixed
 random batch (3 cameras), reported as samples/s. Inference: batch 1, ``torch.no_grad``, eval mode,
 ms per step. Uses CUDA when available. The paper preset is slow on a CPU, so it runs only a few
-steps (``--paper-steps``).
+steps (``--paper-steps``). Figures are medians over the timed steps.
 
-    python benchmarks/model_bench.py [--batch 16] [--steps 10] [--paper-steps 2] [--candidates]
+    python benchmarks/model_bench.py [--batch 16] [--steps 10] [--paper-steps 3] [--candidates]
 
 ``--candidates`` also measures the CPU-preset candidates considered in ``model/presets.py``.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import time
 
 import torch
@@ -71,9 +72,7 @@ def _batch(config: CILppConfig, batch: int, device: torch.device, seed: int = 0)
     out = {
         "images": torch.randn(batch, k, 3, h, w, generator=g),
         "speed": torch.rand(batch, generator=g),
-        "command_onehot": torch.eye(config.n_commands)[
-            torch.randint(config.n_commands, (batch,), generator=g)
-        ],
+        "command_onehot": torch.eye(config.n_commands)[torch.randint(config.n_commands, (batch,), generator=g)],
         "actions": torch.rand(batch, 2, generator=g) * 2 - 1,
         "att_target": target / target.sum(dim=1, keepdim=True),
     }
@@ -83,7 +82,10 @@ def _batch(config: CILppConfig, batch: int, device: torch.device, seed: int = 0)
 
 
 def train_samples_per_s(config: CILppConfig, batch: int, steps: int, device: torch.device) -> float:
-    """Samples/s of full training steps (1 warm-up step not timed)."""
+    """Samples/s of full training steps: batch / median step time (1 warm-up step not timed).
+
+    The median keeps the figure stable when other processes share the cores for a while.
+    """
     torch.manual_seed(0)
     model = CILpp(config).to(device).train()
     opt = torch.optim.AdamW(model.parameters(), lr=1e-4)
@@ -101,33 +103,37 @@ def train_samples_per_s(config: CILppConfig, batch: int, steps: int, device: tor
 
     step()
     _sync(device)
-    start = time.perf_counter()
+    times = []
     for _ in range(steps):
+        start = time.perf_counter()
         step()
-    _sync(device)
-    return batch * steps / (time.perf_counter() - start)
+        _sync(device)
+        times.append(time.perf_counter() - start)
+    return batch / statistics.median(times)
 
 
 def inference_ms(config: CILppConfig, steps: int, device: torch.device) -> float:
-    """Milliseconds per batch-1 forward pass in eval mode without gradients (1 warm-up)."""
+    """Median milliseconds per batch-1 forward pass in eval mode without gradients (1 warm-up)."""
     torch.manual_seed(0)
     model = CILpp(config).to(device).eval()
     data = _batch(config, 1, device)
     with torch.no_grad():
         model(data["images"], data["speed"], data["command_onehot"], data.get("masks"))
         _sync(device)
-        start = time.perf_counter()
+        times = []
         for _ in range(steps):
+            start = time.perf_counter()
             model(data["images"], data["speed"], data["command_onehot"], data.get("masks"))
-        _sync(device)
-    return 1000.0 * (time.perf_counter() - start) / steps
+            _sync(device)
+            times.append(time.perf_counter() - start)
+    return 1000.0 * statistics.median(times)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batch", type=int, default=16, help="training batch size")
     parser.add_argument("--steps", type=int, default=10, help="timed training steps, cpu preset")
-    parser.add_argument("--paper-steps", type=int, default=2, help="timed training steps, paper preset")
+    parser.add_argument("--paper-steps", type=int, default=3, help="timed training steps, paper preset")
     parser.add_argument("--infer-steps", type=int, default=20, help="timed inference steps (paper: /4)")
     parser.add_argument("--candidates", action="store_true", help="also measure the cpu-preset candidates")
     args = parser.parse_args()
@@ -146,17 +152,12 @@ def main() -> None:
         rows.append((name, cfg, sps, ms))
 
     print(f"device: {device}, torch threads: {torch.get_num_threads()}, batch {args.batch}, 3 cameras")
-    print(
-        f"{'config':<24} {'image':>8} {'grid':>6} {'d':>5} {'params':>10} "
-        f"{'train samples/s':>16} {'infer ms':>9}"
-    )
+    print(f"{'config':<24} {'image':>8} {'grid':>6} {'d':>5} {'params':>10} {'train samples/s':>16} {'infer ms':>9}")
     for name, cfg, sps, ms in rows:
         h, w = token_grid(cfg)
         n_params = sum(p.numel() for p in CILpp(cfg).parameters())
         image = f"{cfg.image_size[0]}x{cfg.image_size[1]}"
-        print(
-            f"{name:<24} {image:>8} {f'{h}x{w}':>6} {cfg.d_model:>5} {n_params:>10} {sps:>16.2f} {ms:>9.1f}"
-        )
+        print(f"{name:<24} {image:>8} {f'{h}x{w}':>6} {cfg.d_model:>5} {n_params:>10} {sps:>16.2f} {ms:>9.1f}")
 
     by_name = {name: (sps, ms) for name, _, sps, ms in rows}
     value, baseline = by_name["cpu"][0], by_name["paper"][0]

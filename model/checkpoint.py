@@ -92,8 +92,7 @@ def save_checkpoint(
     path = Path(path)
     if model.config != config:
         raise CheckpointError(
-            f"config does not describe the model: model has {model.config}, config is {config}; "
-            "pass model.config"
+            f"config does not describe the model: model has {model.config}, config is {config}; pass model.config"
         )
     missing = [k for k in REQUIRED_META_KEYS if k not in meta]
     if missing:
@@ -113,9 +112,7 @@ def save_checkpoint(
         "format": FORMAT_NAME,
         "format_version": FORMAT_VERSION,
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
-        "extra_state": {
-            name: {k: v.detach().cpu() for k, v in sd.items()} for name, sd in (extra_state or {}).items()
-        },
+        "extra_state": {name: {k: v.detach().cpu() for k, v in sd.items()} for name, sd in (extra_state or {}).items()},
         "meta_json": meta_json,
     }
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -137,9 +134,7 @@ def read_checkpoint(path: str | os.PathLike) -> CheckpointContents:
     """Read and validate a checkpoint file without building the model."""
     path = Path(path)
     if not path.is_file():
-        raise CheckpointError(
-            f"no checkpoint file at {str(path)!r}; pass the path of a .pt file from training"
-        )
+        raise CheckpointError(f"no checkpoint file at {str(path)!r}; pass the path of a .pt file from training")
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001 - any failure here means "not a readable torch file"
@@ -189,7 +184,7 @@ def load_checkpoint(
     model = CILpp(contents.config)
     try:
         model.load_state_dict(contents.state_dict, strict=True)
-    except RuntimeError as exc:
+    except (RuntimeError, TypeError, AttributeError) as exc:
         raise CheckpointError(
             f"{str(path)!r}: its weights do not match its architecture config {contents.config}: {exc}"
         ) from exc

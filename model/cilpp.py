@@ -106,9 +106,7 @@ class CILppConfig:
         if self.n_commands not in (4, 6):
             raise ValueError(f"n_commands must be 4 or 6 (CIL++ command sets), got {self.n_commands}")
         if self.d_model < 1 or self.n_heads < 1 or self.d_model % self.n_heads != 0:
-            raise ValueError(
-                f"d_model ({self.d_model}) must be a positive multiple of n_heads ({self.n_heads})"
-            )
+            raise ValueError(f"d_model ({self.d_model}) must be a positive multiple of n_heads ({self.n_heads})")
         if self.n_layers < 1 or self.ffn_dim < 1 or any(d < 1 for d in self.mlp_dims):
             raise ValueError("n_layers, ffn_dim and every mlp_dims entry must be positive")
         if self.mask_mode not in MASK_MODES:
@@ -204,19 +202,13 @@ class CILpp(nn.Module):
         super().__init__()
         self.config = config
         in_channels = 4 if config.mask_mode == "soft" else 3
-        self.backbone: ResNet = resnet(
-            config.backbone_depth, config.backbone_width, config.backbone_cut, in_channels
-        )
+        self.backbone: ResNet = resnet(config.backbone_depth, config.backbone_width, config.backbone_cut, in_channels)
         d = config.d_model
-        self.token_proj: nn.Linear | None = (
-            nn.Linear(config.backbone_channels, d) if config.projects_tokens else None
-        )
+        self.token_proj: nn.Linear | None = nn.Linear(config.backbone_channels, d) if config.projects_tokens else None
         self.speed_embed = nn.Linear(1, d)
         self.command_embed = nn.Linear(config.n_commands, d)
         self.pos_embed = nn.Parameter(torch.zeros(1, config.n_tokens, d))
-        self.layers = nn.ModuleList(
-            EncoderLayer(d, config.n_heads, config.ffn_dim) for _ in range(config.n_layers)
-        )
+        self.layers = nn.ModuleList(EncoderLayer(d, config.n_heads, config.ffn_dim) for _ in range(config.n_layers))
         self.final_norm = nn.LayerNorm(d)
         head: list[nn.Module] = []
         widths = (d, *config.mlp_dims)
@@ -248,16 +240,13 @@ class CILpp(nn.Module):
         cfg = self.config
         expected = (cfg.n_cameras, 3, *cfg.image_size)
         if images.ndim != 5 or tuple(images.shape[1:]) != expected:
-            raise ValueError(
-                f"images must be (B, {', '.join(map(str, expected))}), got {tuple(images.shape)}"
-            )
+            raise ValueError(f"images must be (B, {', '.join(map(str, expected))}), got {tuple(images.shape)}")
         b = images.shape[0]
         if tuple(speed.shape) != (b,):
             raise ValueError(f"speed must be (B,) = ({b},) normalised speeds, got {tuple(speed.shape)}")
         if tuple(command_onehot.shape) != (b, cfg.n_commands):
             raise ValueError(
-                f"command_onehot must be (B, n_commands) = ({b}, {cfg.n_commands}), "
-                f"got {tuple(command_onehot.shape)}"
+                f"command_onehot must be (B, n_commands) = ({b}, {cfg.n_commands}), got {tuple(command_onehot.shape)}"
             )
         if cfg.mask_mode == "none":
             if masks is not None:

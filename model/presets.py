@@ -51,13 +51,9 @@ class TrainPreset:
         if list(self.lr_milestones) != sorted(set(self.lr_milestones)) or any(
             not 0 < m < self.epochs for m in self.lr_milestones
         ):
-            raise ValueError(
-                f"lr_milestones must be increasing epochs in (0, {self.epochs}), got {self.lr_milestones}"
-            )
+            raise ValueError(f"lr_milestones must be increasing epochs in (0, {self.epochs}), got {self.lr_milestones}")
         if not -self.model.n_layers <= self.attention_layer < self.model.n_layers:
-            raise ValueError(
-                f"attention_layer {self.attention_layer} is outside the {self.model.n_layers} layers"
-            )
+            raise ValueError(f"attention_layer {self.attention_layer} is outside the {self.model.n_layers} layers")
 
     @property
     def image_size(self) -> tuple[int, int]:
@@ -102,13 +98,14 @@ PAPER = TrainPreset(
 #: The 2-core CPU setting. Choice: ResNet-18 of base width 16 cut after layer3 (64 channels) at
 #: 96x96 px (6x6 tokens per camera, N = 108), projected to a 128-wide encoder (FFN 512, 4 layers,
 #: 4 heads), head 128→256→256→2, 1.09 M parameters; trained from scratch.
-#: Measured with ``benchmarks/model_bench.py --candidates --steps 5`` on the 2 shared CPU cores
-#: (torch 2.13, batch 16, 3 cameras, forward + losses + backward + clip + AdamW), samples/s:
-#:   this preset                                          123-132   (batch-1 inference 5 ms)
-#:   width 32, same cut/size/encoder (6x6)                 80
-#:   width 16, cut layer4, 192 px, d 256 (6x6)             38
-#:   width 64, cut layer4, 96 px, d 512 (3x3: too coarse)  23
-#:   paper preset (ResNet-34, 300 px, 10x10, d 512)         1.0  (inference 215 ms)
+#: Measured with ``benchmarks/model_bench.py --candidates`` on the 2 CPU cores shared with other
+#: jobs (torch 2.13, batch 16, 3 cameras, forward + losses + backward + clip + AdamW), samples/s
+#: (median step; quiet-machine figures, contention lowered single runs by up to 10x):
+#:   this preset                                          105-132   (batch-1 inference 5-6 ms)
+#:   width 32, same cut/size/encoder (6x6)                 71-80
+#:   width 16, cut layer4, 192 px, d 256 (6x6)             34-39
+#:   width 64, cut layer4, 96 px, d 512 (3x3: too coarse)  11-23
+#:   paper preset (ResNet-34, 300 px, 10x10, d 512)        0.4-1.0  (inference ~215 ms)
 #: Budget: 1 h of 10 FPS data with frame_stride 2 is 18 000 samples, ~2.5 min per epoch at
 #: ~125 samples/s, so 16 epochs take ~40 min of compute (data loading comes on top).
 #: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.

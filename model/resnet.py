@@ -137,9 +137,7 @@ class ResNet(nn.Module):
         self.maxpool = nn.MaxPool2d(kernel_size=3, stride=2, padding=1)
         n_stages = STAGES.index(cut) + 1
         in_ch = width
-        for i, (n_blocks, out_ch) in enumerate(
-            zip(self.blocks_per_stage, stage_channels(width), strict=True)
-        ):
+        for i, (n_blocks, out_ch) in enumerate(zip(self.blocks_per_stage, stage_channels(width), strict=True)):
             if i >= n_stages:
                 break
             stride = 1 if i == 0 else 2
@@ -187,16 +185,12 @@ def resnet(
     return ResNet(BLOCKS_PER_STAGE[depth], width, cut, in_channels, num_classes)
 
 
-def resnet18(
-    width: int = 64, cut: str = "layer4", in_channels: int = 3, num_classes: int | None = None
-) -> ResNet:
+def resnet18(width: int = 64, cut: str = "layer4", in_channels: int = 3, num_classes: int | None = None) -> ResNet:
     """ResNet-18: ``[2, 2, 2, 2]`` BasicBlocks."""
     return resnet(18, width, cut, in_channels, num_classes)
 
 
-def resnet34(
-    width: int = 64, cut: str = "layer4", in_channels: int = 3, num_classes: int | None = None
-) -> ResNet:
+def resnet34(width: int = 64, cut: str = "layer4", in_channels: int = 3, num_classes: int | None = None) -> ResNet:
     """ResNet-34: ``[3, 4, 6, 3]`` BasicBlocks."""
     return resnet(34, width, cut, in_channels, num_classes)
 
@@ -235,9 +229,7 @@ def _read_state_dict(state_dict_or_path: Mapping[str, torch.Tensor] | str | os.P
     else:
         loaded = state_dict_or_path
     if not isinstance(loaded, Mapping) or not all(isinstance(v, torch.Tensor) for v in loaded.values()):
-        raise ResNetWeightsError(
-            "expected a flat state dict {name: tensor}, as torchvision's resnet files hold"
-        )
+        raise ResNetWeightsError("expected a flat state dict {name: tensor}, as torchvision's resnet files hold")
     return dict(loaded)
 
 

@@ -224,9 +224,7 @@ def test_preprocessing_helpers():
     assert x.shape == (1, 2, 3, 1, 1)
     # (1 - 0.485) / 0.229 = 2.2489; (0 - 0.456) / 0.224 = -2.0357; (0.2 - 0.406) / 0.225 = -0.9156
     torch.testing.assert_close(x[0, 1, :, 0, 0], torch.tensor([2.2489, -2.0357, -0.9156]), atol=1e-4, rtol=0)
-    torch.testing.assert_close(
-        normalise_speed(torch.tensor([-1.0, 5.0, 11.0])), torch.tensor([0.0, 0.5, 1.0])
-    )
+    torch.testing.assert_close(normalise_speed(torch.tensor([-1.0, 5.0, 11.0])), torch.tensor([0.0, 0.5, 1.0]))
     assert command_onehot(torch.tensor([1, 4]), 4).tolist() == [[1, 0, 0, 0], [0, 0, 0, 1]]
     assert command_onehot(torch.tensor([6]), 6).tolist() == [[0, 0, 0, 0, 0, 1]]
     with pytest.raises(ValueError, match="1..4"):
