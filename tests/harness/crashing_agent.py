@@ -1,0 +1,24 @@
+"""Test agent: the expert, but it raises on route 1 (``--agent tests.harness.crashing_agent:CrashOnRoute1``)."""
+
+from __future__ import annotations
+
+from harness.expert import ExpertAgent
+
+CRASH_STEP = 5
+
+
+class CrashOnRoute1(ExpertAgent):
+    """Drives like the expert; on route 1 its ``act`` raises at step ``CRASH_STEP``."""
+
+    name = "crash_on_route1"
+
+    def reset(self, info) -> None:
+        self._route_id = info.route_id
+        self._step = 0
+        super().reset(info)
+
+    def act(self, obs):
+        if self._route_id == 1 and self._step == CRASH_STEP:
+            raise RuntimeError("deliberate crash on route 1")
+        self._step += 1
+        return super().act(obs)

@@ -1,0 +1,156 @@
+"""The benchmark runner on real SUMO runs: determinism across workers and backends, resume after
+``kill -9``, a crashing agent, and refusal of a changed suite or agent."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from harness.cli import main
+from harness.config import load_suite
+from harness.errors import SumodriveError
+from harness.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
+from harness.runner import RunConfig, evaluate, plan
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def write_suite(path: Path, seeds=(0, 1), description: str = "test suite") -> Path:
+    """Two short town02 routes (quickstart's), regular traffic, one weather."""
+    raw = yaml.safe_load(load_suite("quickstart").path.read_text())
+    raw.update(seeds=list(seeds), description=description)
+    path.write_text(yaml.safe_dump(raw))
+    return path
+
+
+def driving_columns(folder: Path) -> pd.DataFrame:
+    frame = pd.read_csv(folder / "episodes.csv", keep_default_na=False)
+    return frame.drop(columns=list(WALL_CLOCK_COLUMNS))
+
+
+@pytest.fixture(scope="module")
+def suite_file(tmp_path_factory) -> Path:
+    return write_suite(tmp_path_factory.mktemp("suite") / "tiny.yaml")
+
+
+@pytest.fixture(scope="module")
+def reference(suite_file, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("ref")
+    report = evaluate(RunConfig(suite=str(suite_file), agent="expert", workers=1, out=out))
+    assert len(report.ran) == 4 and not report.failed
+    return out
+
+
+def test_plan_order_and_validation(suite_file):
+    suite = load_suite(suite_file)
+    keys = plan(suite, seeds=[1, 0], routes=[1, 0], weathers=["WetNoon", "ClearNoon"])
+    # route, then the suite's weather order (ClearNoon is the suite's), then seed
+    assert [str(k) for k in keys[:4]] == ["0:ClearNoon:0", "0:ClearNoon:1", "0:WetNoon:0", "0:WetNoon:1"]
+    with pytest.raises(SumodriveError, match="routes 0-1"):
+        plan(suite, routes=[5])
+    with pytest.raises(SumodriveError, match="unknown weather"):
+        plan(suite, weathers=["Snow"])
+
+
+def test_reference_rows(reference):
+    frame = pd.read_csv(reference / "episodes.csv", keep_default_na=False)
+    assert list(frame.columns[: len(EPISODE_COLUMNS)]) == list(EPISODE_COLUMNS)
+    assert list(zip(frame.route_id, frame.weather, frame.seed, strict=True)) == [
+        (0, "ClearNoon", 0), (0, "ClearNoon", 1), (1, "ClearNoon", 0), (1, "ClearNoon", 1),
+    ]  # fmt: skip
+    assert (frame.steps > 0).all() and frame.trajectory_sha256.str.len().eq(64).all()
+    # traffic depends on the seed: the two seeds of a route drive differently
+    assert frame.trajectory_sha256.nunique() == 4
+
+
+def test_same_command_twice_is_identical(reference, suite_file, tmp_path):
+    rc = main(["evaluate", "--suite", str(suite_file), "--out", str(tmp_path), "--no-progress"])
+    assert rc == 0
+    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
+
+
+def test_rerun_in_same_folder_skips_everything(reference, suite_file):
+    before = (reference / "episodes.csv").read_bytes()
+    report = evaluate(RunConfig(suite=str(suite_file), agent="expert", workers=1, out=reference))
+    assert report.ran == () and len(report.skipped) == 4
+    assert (reference / "episodes.csv").read_bytes() == before  # wall-clock column included: nothing re-ran
+
+
+def test_two_workers_match_one(reference, suite_file, tmp_path):
+    report = evaluate(RunConfig(suite=str(suite_file), agent="expert", workers=2, out=tmp_path))
+    assert len(report.ran) == 4
+    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
+
+
+def test_ray_backend_matches_local(reference, suite_file, tmp_path):
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        report = evaluate(RunConfig(suite=str(suite_file), agent="expert", backend="ray", workers=2, out=tmp_path))
+    finally:
+        ray.shutdown()
+    assert len(report.ran) == 4 and not report.failed
+    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
+
+
+def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, tmp_path):
+    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--out", str(tmp_path),
+           "--workers", "1", "--no-progress"]  # fmt: skip
+    proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    journal = tmp_path / "episodes"
+    deadline = time.monotonic() + 120
+    try:
+        while not (journal.exists() and list(journal.glob("*.json"))):
+            assert proc.poll() is None, "the run ended before any episode was recorded"
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)  # the CLI and its pool workers
+        proc.wait()
+    done_at_kill = len(list(journal.glob("*.json")))
+    assert 1 <= done_at_kill < 4, "the kill must land mid-run"
+    report = evaluate(RunConfig(suite=str(suite_file), agent="expert", workers=1, out=tmp_path))
+    assert len(report.skipped) == done_at_kill and len(report.ran) == 4 - done_at_kill
+    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
+    assert len(pd.read_csv(tmp_path / "infractions.csv")) == len(pd.read_csv(reference / "infractions.csv"))
+
+
+def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, capsys):
+    agent = "tests.harness.crashing_agent:CrashOnRoute1"
+    rc = main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "2",
+               "--no-progress"])  # fmt: skip
+    assert rc == 1
+    err = capsys.readouterr().err
+    assert "1:ClearNoon:0" in err and "1:ClearNoon:1" in err and "0:ClearNoon" not in err
+    got, ref = driving_columns(tmp_path), driving_columns(reference)
+    assert got.status[got.route_id == 1].str.startswith("Failed - Agent error: ").all()
+    assert got.error[got.route_id == 1].str.contains("deliberate crash on route 1").all()
+    assert (got.driving_score[got.route_id == 1] == 0).all()
+    ok = got.route_id == 0
+    same = [c for c in got.columns if c not in ("agent", "error")]
+    pd.testing.assert_frame_equal(got.loc[ok, same], ref.loc[ok, same])
+    assert set(got.agent[ok]) == {"crash_on_route1"}
+
+
+def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
+    suite = write_suite(tmp_path / "s.yaml", seeds=(0,))
+    out = tmp_path / "run"
+    evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), out=out, workers=0))
+    with pytest.raises(SumodriveError, match="agent 'brake'"):
+        evaluate(RunConfig(suite=str(suite), agent="expert", routes=(0,), out=out, workers=0))
+    with pytest.raises(SumodriveError, match="scored with lb1"):
+        evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), out=out, workers=0, scoring="lb2"))
+    write_suite(suite, seeds=(0,), description="edited")
+    rc = main(["evaluate", "--suite", str(suite), "--agent", "brake", "--routes", "0", "--out", str(out),
+               "--workers", "0", "--no-progress"])  # fmt: skip
+    assert rc == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "the suite changed" in err and "Traceback" not in err
