@@ -1,0 +1,175 @@
+"""The training dataset on a real tiny collection (real SUMO, expert and renderer)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import torch
+
+from harness.collect import CollectConfig, collect
+from harness.errors import SumodriveError
+from model.cilpp import IMAGENET_MEAN, IMAGENET_STD
+from model.dataset import (
+    DrivingDataset,
+    cache_root,
+    frame_masks,
+    list_episodes,
+    select_episodes,
+    split_episodes,
+    total_hours,
+)
+from model.masks import attention_target
+
+# 180 frames, 90 per weather in episodes of 18 frames (5 per weather), 32 px cameras
+IMAGE, GRID = (32, 32), (2, 2)
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("dataset") / "DATA"
+    collect(CollectConfig("town01", "regular", ("ClearNoon", "HardRainNoon"), 0.005, out, seed=1, noise_injection=0.3,
+                          image_size_px=32, max_episode_s=2.0, progress=False))  # fmt: skip
+    return out
+
+
+@pytest.fixture(scope="module")
+def cached(data) -> DrivingDataset:
+    return DrivingDataset(data, image_size=IMAGE, grid=GRID, with_masks=True, progress=False)
+
+
+def test_sample_shapes_dtypes_and_values(data, cached):
+    assert len(cached) == 180 and len(cached.episodes) == 10
+    s = cached[17]
+    assert s["images"].shape == (3, 3, 32, 32) and s["images"].dtype == torch.float32
+    assert s["speed"].shape == () and s["command"].shape == (4,) and s["action"].shape == (2,)
+    assert s["target"].shape == (3 * 2 * 2,) and s["masks"].shape == (3, 32, 32)
+    assert all(s[k].dtype == torch.float32 for k in ("speed", "command", "action", "target", "masks"))
+    assert s["command"].sum() == 1 and float(s["masks"].min()) >= 0 and float(s["masks"].max()) <= 1
+    ep = cached.episodes[int(s["episode"])]
+    row = pd.read_csv(ep.folder / "frames.csv").iloc[int(s["frame"])]
+    assert s["speed"].item() == pytest.approx((row["speed_mps"] + 1) / 12)
+    assert s["action"].tolist() == pytest.approx([row["steer"], row["acceleration"]])
+    assert int(torch.argmax(s["command"])) + 1 == row["command"]
+    # ImageNet normalisation of the stored pixels
+    raw = cached.arrays(17)["images"]  # (K, H, W, 3) uint8
+    mean, std = np.array(IMAGENET_MEAN), np.array(IMAGENET_STD)
+    want = ((raw / 255.0 - mean) / std).transpose(0, 3, 1, 2)
+    assert np.allclose(s["images"].numpy(), want, atol=1e-5)
+
+
+def test_targets_sum_to_one_where_masks_are_nonempty(cached, data):
+    n_nonempty = 0
+    for noisy in (False, True):
+        ds = DrivingDataset(data, image_size=IMAGE, grid=GRID, noisy=noisy, progress=False)
+        for i in range(0, len(ds), 7):
+            t = ds[i]["target"]
+            ep = ds.episodes[int(ds[i]["episode"])]
+            _rgb, m, fm = frame_masks(ep, int(ds[i]["frame"]))
+            masks = fm if noisy else m
+            if masks.any():
+                n_nonempty += 1
+                assert t.sum().item() == pytest.approx(1.0, abs=1e-5)
+            else:
+                assert t.sum().item() == 0.0
+            assert np.allclose(t.numpy(), attention_target(masks, GRID))
+    assert n_nonempty > 10
+
+
+def test_cache_gives_the_same_samples_as_decoding_pngs(data, cached):
+    for noisy in (False, True):
+        c = DrivingDataset(data, image_size=IMAGE, grid=GRID, noisy=noisy, with_masks=True, progress=False)
+        p = DrivingDataset(data, image_size=IMAGE, grid=GRID, noisy=noisy, with_masks=True, source="png")
+        for i in range(0, len(c), 11):
+            a, b = c[i], p[i]
+            assert a.keys() == b.keys()
+            for k in a:
+                assert torch.equal(a[k], b[k]), (noisy, i, k)
+    clean, noisy = cached[40], DrivingDataset(data, image_size=IMAGE, grid=GRID, noisy=True, progress=False)[40]
+    assert not torch.equal(clean["target"], noisy["target"])
+
+
+def test_cache_layout_is_built_once_and_rebuilt_when_stale(data, cached):
+    root = cache_root(data, IMAGE, GRID)
+    assert root == data / "cache" / "32x32_2x2"
+    ep = cached.episodes[0]
+    folder = root / ep.name
+    images = np.load(folder / "images.npy", mmap_mode="r")
+    assert isinstance(images, np.memmap) and images.shape == (ep.frames, 3, 32, 32, 3) and images.dtype == np.uint8
+    assert not list(root.glob(".tmp-*"))
+    stamp = (folder / "images.npy").stat().st_mtime_ns
+    DrivingDataset(data, image_size=IMAGE, grid=GRID, progress=False)
+    assert (folder / "images.npy").stat().st_mtime_ns == stamp
+    key = json.loads((folder / "cache.json").read_text())
+    (folder / "cache.json").write_text(json.dumps({**key, "cache_version": -1}))
+    DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, progress=False)
+    assert json.loads((folder / "cache.json").read_text()) == key
+
+
+def test_other_resolution_resizes_by_area(data):
+    ds = DrivingDataset(data, image_size=(16, 16), grid=(4, 4), with_masks=True, progress=False)
+    s = ds[3]
+    assert s["images"].shape == (3, 3, 16, 16) and s["masks"].shape == (3, 16, 16) and s["target"].shape == (48,)
+    _rgb, m, _fm = frame_masks(ds.episodes[0], 3)
+    # a 16 px mask pixel is the salient fraction of a 2x2 block of the 32 px mask
+    want = m.reshape(3, 16, 2, 16, 2).mean(axis=(2, 4))
+    assert np.abs(s["masks"].numpy() - want).max() <= 0.5 / 255 + 1e-6
+
+
+def test_filters_hours_subsets_and_split(data):
+    eps = list_episodes(data)
+    assert total_hours(eps) == 180 / 36000
+    wet = select_episodes(eps, weathers=("HardRainNoon",))
+    assert len(wet) == 5 and {e.weather for e in wet} == {"HardRainNoon"}
+    assert {e.weather for e in DrivingDataset(data, wet, IMAGE, GRID, progress=False).episodes} == {"HardRainNoon"}
+    with pytest.raises(SumodriveError, match="no episode matches"):
+        select_episodes(eps, weathers=("WetNoon",))
+    with pytest.raises(SumodriveError, match="hold only"):
+        select_episodes(eps, hours=1.0)
+    longest = max(e.frames for e in eps)
+    subsets = set()
+    for hours in (0.001, 0.0022, 0.003):
+        for seed in range(4):
+            sub = select_episodes(eps, hours=hours, seed=seed)
+            want = round(hours * 36000)
+            got = sum(e.frames for e in sub)
+            assert want <= got < want + longest
+            assert sub == select_episodes(eps, hours=hours, seed=seed)
+            subsets.add(tuple(e.name for e in sub))
+    assert len(subsets) > 3
+    train, val = split_episodes(eps, val_fraction=0.2, seed=0)
+    assert len(val) == 2 and {e.name for e in train} | {e.name for e in val} == {e.name for e in eps}
+    assert not {e.name for e in train} & {e.name for e in val}
+    assert split_episodes(eps, 0.2, 0) == (train, val) and split_episodes(eps, 0.2, 1) != (train, val)
+
+
+def test_frame_stride_moves_with_the_epoch(data):
+    ds = DrivingDataset(data, image_size=IMAGE, grid=GRID, frame_stride=3, progress=False)
+    seen = []
+    for epoch in range(3):
+        ds.set_epoch(epoch)
+        frames = [(int(ds[i]["episode"]), int(ds[i]["frame"])) for i in range(len(ds))]
+        assert all(f % 3 == epoch for _e, f in frames)
+        seen += frames
+    assert len(seen) == len(set(seen)) == 180
+
+
+def test_loader_workers_give_the_same_batches(cached):
+    batches = []
+    for workers in (0, 1):
+        dl = torch.utils.data.DataLoader(cached, batch_size=8, num_workers=workers)
+        batches.append(next(iter(dl)))
+    assert batches[0]["images"].shape == (8, 3, 3, 32, 32)
+    assert all(torch.equal(batches[0][k], batches[1][k]) for k in batches[0])
+
+
+def test_six_command_setting_and_bad_arguments(data):
+    ds = DrivingDataset(data, image_size=IMAGE, grid=GRID, n_commands=6, progress=False)
+    assert ds[0]["command"].shape == (6,)
+    with pytest.raises(SumodriveError, match="n_commands"):
+        DrivingDataset(data, image_size=IMAGE, grid=GRID, n_commands=5, progress=False)
+    with pytest.raises(SumodriveError, match="not a collection"):
+        DrivingDataset(data / "nope", image_size=IMAGE, grid=GRID)
