@@ -145,7 +145,8 @@ def run_episode(
         if not world.ego_present():
             snapshot = world.step()
         ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
-        world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, 0.0)
+        # (no set_ego_pose here: add_ego placed it, and libsumo 1.28 crashes on the next start when
+        # a World is closed with a moveToXY still pending, as it would be if reset/act raised)
         if setup is not None:
             setup(world)
         step = 0

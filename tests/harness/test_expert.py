@@ -1,0 +1,108 @@
+"""The expert driver in real SUMO runs, and agent resolution."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harness.agents import BrakeAgent, resolve_agent
+from harness.episode import run_episode
+from harness.errors import SumodriveError
+from harness.expert import ExpertAgent, route_crossings
+from harness.mapinfo import plan_route
+from harness.types import Control
+from tests.harness.test_infractions import STRAIGHT_THROUGH_LIGHT, check_scores, light_state, make_suite
+
+
+def test_resolve_agent_forms():
+    assert isinstance(resolve_agent("expert"), ExpertAgent)
+    assert isinstance(resolve_agent("brake"), BrakeAgent)
+    user = resolve_agent("harness.agents:BrakeAgent")
+    assert isinstance(user, BrakeAgent)
+    assert resolve_agent("brake").act(None) == Control(0.0, 0.0, 1.0)
+    for bad in ("nonsense", "no_such_module_xyz:Agent", "harness.agents:NoSuchClass"):
+        with pytest.raises(SumodriveError):
+            resolve_agent(bad)
+    with pytest.raises(SumodriveError, match="valid forms"):
+        resolve_agent("nonsense")
+
+
+def test_checkpoint_file_without_policy_agent_is_a_clear_error(tmp_path):
+    ckpt = tmp_path / "best.pt"
+    ckpt.write_bytes(b"\0")
+    try:
+        import model.agent  # noqa: F401
+    except ImportError:
+        with pytest.raises(SumodriveError, match="policy agent"):
+            resolve_agent(str(ckpt))
+    else:
+        pytest.skip("model.agent exists: checkpoint loading is tested there")
+
+
+def test_expert_sensors_are_privileged_without_cameras():
+    s = ExpertAgent().sensors()
+    assert s.privileged and s.cameras == ()
+
+
+def test_expert_completes_a_route_with_turns_a_light_and_a_stop_sign_without_infractions():
+    # j02 -> j01 (all-way stop, straight) -> j00 -> left to j10 (traffic light)
+    spec = ("j02_j01_1", 40.0, "j10_j11_1", 30.0)
+    suite = make_suite("town02", [spec])
+    r = run_episode(suite, 0, "ClearNoon", 0, ExpertAgent())
+    assert r.status == "Completed", r.status
+    assert sum(r.counts[k] for k in ("red_light", "stop_sign", "collision_vehicle", "collision_layout")) == 0
+    assert r.outside_route_lanes_pct == 0.0
+    assert r.driving_score == 100.0
+    route = plan_route("town02", *spec)
+    # it tracks the lane centres: never more than 0.6 m off the route
+    d = np.min(np.hypot(r.log.x_m[:, None] - route.xy[None, :, 0], r.log.y_m[:, None] - route.xy[None, :, 1]), 1)
+    assert d.max() < 0.6
+    # it came to a full stop at the stop sign
+    assert (r.log.speed_mps[r.log.time_s > 2.0] < 0.1).any()
+    check_scores(r)
+
+
+class WaitForRedThenExpert(ExpertAgent):
+    """Holds still until the light ahead turns red, then hands over to the expert."""
+
+    def __init__(self, tls, link):
+        super().__init__()
+        self.tls, self.link, self.go = tls, link, False
+
+    def act(self, obs):
+        control = super().act(obs)
+        self.go = self.go or light_state(obs, self.tls, self.link) == "r"
+        return control if self.go else Control(0.0, 0.0, 1.0)
+
+
+def test_expert_stops_at_a_red_light_and_goes_on_green():
+    suite = make_suite("town02", [STRAIGHT_THROUGH_LIGHT])
+    route = plan_route("town02", *STRAIGHT_THROUGH_LIGHT)
+    c = route_crossings("town02", route)[0]
+    agent = WaitForRedThenExpert(c.tls, c.link_index)
+    r = run_episode(suite, 0, "ClearNoon", 0, agent)
+    assert r.status == "Completed"
+    assert r.counts["red_light"] == 0
+    started = np.nonzero(r.log.speed_mps > 0.5)[0][0]
+    assert (r.log.speed_mps[started:] < 0.05).any()  # waited at the line after setting off
+    # it stopped before the stop line (front bumper behind it)
+    stop = started + int(np.argmax(r.log.speed_mps[started:] < 0.05))
+    assert r.log.x_m[stop] + 2.45 < c.s_entry_m + route.xy[0, 0]
+    check_scores(r)
+
+
+def test_expert_stops_behind_a_vehicle_that_halts_ahead():
+    spec = ("j00_j10_1", 5.0, "j10_j20_1", 50.0)
+    suite = make_suite("town02", [spec])
+
+    def slow_car(world):
+        world.add_vehicle("slow", ["j00_j10", "j10_j20"], 1, 30.0, speed_mps=3.0)
+        world.step()
+        world.stop_vehicle("slow")  # it brakes to a halt 25 m ahead of the ego
+
+    agent = ExpertAgent()
+    r = run_episode(suite, 0, "ClearNoon", 0, agent, setup=slow_car, max_steps=150)
+    assert r.counts["collision_vehicle"] == 0
+    # behind a standing car the expert ends standing, with a gap
+    assert r.log.speed_mps[-1] < 0.1
+    assert agent.last_reason == "vehicle"
