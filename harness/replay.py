@@ -168,7 +168,7 @@ def _compare_log(path: Path, steplog, hash_fn) -> tuple[str | None, int | None]:
 
 def sumo_angle_deg(heading_rad: float) -> float:
     """SUMO's angle: degrees clockwise from north, from a heading (radians CCW from east)."""
-    return (90.0 - math.degrees(heading_rad)) % 360.0
+    return round((90.0 - math.degrees(heading_rad)) % 360.0, 2) % 360.0
 
 
 def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:

@@ -238,7 +238,9 @@ def steps_csv_gz(steps: np.ndarray) -> bytes:
 
 
 def read_steps(path: Path) -> pd.DataFrame:
-    return pd.read_csv(path, float_precision="round_trip")
+    """A step log, floats parsed exactly (Python ``float``), ``command`` as int."""
+    exact = {c: float for c in STEP_COLUMNS if c != "command"}
+    return pd.read_csv(path, converters=exact)
 
 
 def steplog_array(log) -> np.ndarray:

@@ -1,0 +1,124 @@
+"""Replay: bit-identical re-runs, detection of a tampered log, FCD export, the replay video."""
+
+from __future__ import annotations
+
+import gzip
+import shutil
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from harness.cli import main
+from harness.results import EpisodeKey, read_episodes
+from harness.runner import RunConfig, evaluate
+from harness.video import BevLayer, box_corners, draw_bev
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("run")
+    report = evaluate(RunConfig(suite="quickstart", agent="expert", seeds=(0, 1), out=out, workers=0))
+    assert len(report.ran) == 4 and not report.failed
+    return out
+
+
+def test_replay_check_passes_on_every_episode(run, capsys):
+    for row in read_episodes(run).itertuples():
+        key = f"{row.route_id}:{row.weather}:{row.seed}"
+        assert main(["replay", str(run), "--episode", key, "--check"]) == 0, key
+        out = capsys.readouterr().out
+        assert f"recorded trajectory_sha256 {row.trajectory_sha256}" in out
+        assert f"replayed trajectory_sha256 {row.trajectory_sha256}" in out and "check: identical" in out
+
+
+def test_replay_check_fails_on_a_tampered_log(run, tmp_path, capsys):
+    bad = tmp_path / "bad"
+    shutil.copytree(run, bad)
+    steps = bad / "steps" / "1_ClearNoon_0.csv.gz"
+    with gzip.open(steps, "rt") as f:
+        lines = f.read().splitlines()
+    cells = lines[11].split(",")  # step 10
+    cells[1] = repr(float(cells[1]) + 1e-9)  # x_m moved by a nanometre
+    lines[11] = ",".join(cells)
+    with gzip.open(steps, "wt") as f:
+        f.write("\n".join(lines) + "\n")
+    assert main(["replay", str(bad), "--episode", "1:ClearNoon:0", "--check"]) == 1
+    out = capsys.readouterr().out
+    assert "step log differs from the replay at step 10" in out
+    # a tampered recorded hash is caught too, and both hashes are printed
+    ep = (bad / "episodes.csv").read_text()
+    sha = read_episodes(bad).trajectory_sha256[0]
+    (bad / "episodes.csv").write_text(ep.replace(sha, "0" * 64))
+    assert main(["replay", str(bad), "--episode", "0:ClearNoon:0", "--check"]) == 1
+    out = capsys.readouterr().out
+    assert f"recorded trajectory_sha256 {'0' * 64}" in out and f"replayed trajectory_sha256 {sha}" in out
+
+
+def test_replay_unknown_episode_is_a_clear_error(run, capsys):
+    assert main(["replay", str(run), "--episode", "7:ClearNoon:0"]) == 2
+    assert "no episode 7:ClearNoon:0" in capsys.readouterr().err
+    assert main(["replay", str(run), "--episode", "nonsense"]) == 2
+
+
+def test_fcd_export(run, tmp_path):
+    fcd = tmp_path / "ep.fcd.xml"
+    assert main(["replay", str(run), "--episode", "1:ClearNoon:1", "--fcd", str(fcd), "--check"]) == 0
+    root = ET.parse(fcd).getroot()
+    assert root.tag == "fcd-export"
+    steps = root.findall("timestep")
+    n = int(read_episodes(run).query("route_id == 1 and seed == 1").steps.iloc[0])
+    assert len(steps) == n
+    assert [float(t.get("time")) for t in steps[:3]] == [0.0, 0.1, 0.2]
+    for t in steps:
+        ids = [v.get("id") for v in t.findall("vehicle")]
+        assert ids[0] == "ego" and len(ids) > 1 and len(set(ids)) == len(ids)
+    assert any(t.findall("person") for t in steps)  # regular traffic has pedestrians
+    ego = steps[-1].find("vehicle")
+    assert 0.0 <= float(ego.get("angle")) < 360.0 and float(ego.get("speed")) >= 0.0
+
+
+def test_replay_video(run, tmp_path):
+    pytest.importorskip("render.renderer")
+    video = tmp_path / "ep.mp4"
+    assert main(["replay", str(run), "--episode", "1:ClearNoon:0", "--video", str(video), "--fps", "1",
+                 "--scale", "0.2"]) == 0  # fmt: skip
+    import imageio_ffmpeg
+
+    reader = imageio_ffmpeg.read_frames(str(video))
+    meta = next(reader)
+    frames = list(reader)
+    steps = int(read_episodes(run).query("route_id == 1 and seed == 0").steps.iloc[0])
+    assert len(frames) == -(-steps // 10)  # one frame a second
+    assert meta["size"] == (180, 60 + 180)  # three 60 px cameras above a 180 px bird's-eye view
+    assert len(frames[0]) == 180 * 240 * 3
+
+
+def test_bev_draws_actors_where_they_are():
+    class Snap:
+        vehicle_ids = np.array(["v0"])
+        vehicle_xyz = np.array([[10.0, 0.0, 0.0]])
+        vehicle_heading = np.array([0.0])
+        vehicle_size = np.array([[4.0, 2.0, 1.5]])
+        vehicle_color = np.array([[0, 0, 255]], np.uint8)  # pure blue (RGB)
+        pedestrian_ids = np.array([])
+        light_state = np.array(["r"])
+        light_stop_line = np.array([[[-5.0, -10.0], [5.0, -10.0]]])
+
+    class Ego:
+        x_m, y_m, heading_rad = 0.0, 0.0, 0.0
+
+    layer = BevLayer(np.zeros((400, 400, 3), np.uint8), 4.0, -50.0, 50.0)
+    img = draw_bev(layer, Snap, Ego, np.zeros((0, 2)), 280)  # 70 m at 4 px/m, no resize
+    centre = 140
+    assert tuple(img[centre, centre + 40]) == (255, 0, 0)  # the vehicle 10 m east, BGR blue
+    assert tuple(img[centre, centre - 40]) == (0, 0, 0)  # nothing 10 m west
+    assert tuple(img[centre + 40, centre]) == (0, 0, 255)  # red stop line 10 m south
+    assert img[centre, centre, 2] > 200  # the ego, red
+    assert box_corners(0, 0, np.pi / 2, 4, 2)[0] == pytest.approx([-1.0, 2.0])
+
+
+def test_episode_key_round_trip():
+    assert EpisodeKey.parse("3:WetNoon:2") == EpisodeKey(3, "WetNoon", 2)
+    assert str(EpisodeKey(3, "WetNoon", 2)) == "3:WetNoon:2" and EpisodeKey(3, "WetNoon", 2).tag == "3_WetNoon_2"

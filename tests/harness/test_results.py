@@ -1,0 +1,165 @@
+"""Result files: a real run's files against ``docs/results.md``, the Leaderboard JSON against
+``episodes.csv``, aggregation and rescoring against hand-computed numbers."""
+
+from __future__ import annotations
+
+import gzip
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harness import results as R
+from harness.cli import main
+from harness.runner import RunConfig, evaluate
+
+DOC = Path(__file__).resolve().parents[2] / "docs" / "results.md"
+
+
+def documented_tables() -> dict[str, list[str]]:
+    """{file heading: [first cell of each table row]} from docs/results.md."""
+    tables: dict[str, list[str]] = {}
+    current = None
+    for line in DOC.read_text().splitlines():
+        m = re.match(r"^### `([^`]+)`", line)
+        if m:
+            current = m.group(1)
+            tables[current] = []
+            continue
+        if current and line.startswith("|"):
+            cell = line.strip("|").split("|")[0].strip()
+            if cell not in ("column", "key") and not set(cell) <= set("-: "):
+                tables[current].append(cell)
+    return tables
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("run")
+    # brake on route 0 times out (one timeout event); 2 seeds so the std columns are filled
+    report = evaluate(RunConfig(suite="quickstart", agent="brake", seeds=(0, 1), routes=(0,), out=out, workers=0))
+    assert len(report.ran) == 2
+    return out
+
+
+def test_doc_lists_the_code_schemas():
+    doc = documented_tables()
+    assert doc["episodes.csv"] == list(R.EPISODE_COLUMNS) + list(R.EPISODE_EXTRA_COLUMNS)
+    assert doc["infractions.csv"] == list(R.INFRACTION_COLUMNS)
+    assert doc["per_seed.csv"] == list(R.PER_SEED_COLUMNS)
+    assert doc["summary.csv"] == list(R.SUMMARY_COLUMNS)
+    assert doc["steps/<tag>.csv.gz"] == list(R.STEP_COLUMNS)
+
+
+def test_written_files_match_the_doc(run):
+    doc = documented_tables()
+    for name in ("episodes.csv", "infractions.csv", "per_seed.csv", "summary.csv"):
+        assert list(pd.read_csv(run / name).columns) == doc[name], name
+    steps = sorted((run / "steps").glob("*.csv.gz"))
+    assert [p.name for p in steps] == ["0_ClearNoon_0.csv.gz", "0_ClearNoon_1.csv.gz"]
+    with gzip.open(steps[0], "rt") as f:
+        assert f.readline().strip().split(",") == doc["steps/<tag>.csv.gz"]
+    manifest = json.loads((run / "manifest.json").read_text())
+    assert set(manifest) <= set(doc["manifest.json"])
+    assert set(doc["manifest.json"]) - {"resumed_by"} <= set(manifest)
+    assert manifest["suite"]["sha256"] and manifest["agent"] == {"kind": "builtin", "spec": "brake", "name": "brake"}
+    assert manifest["detection"]["lane_margin_m"] == 1.3 and manifest["versions"]["sumo"]
+    top = {k.split(".")[0] for k in doc["simulation_results.json"]}
+    assert set(json.loads((run / "simulation_results.json").read_text())) == top
+    assert not list(run.rglob("*.tmp")), "no temporary file left behind"
+
+
+def test_value_ranges_and_types(run):
+    ep = pd.read_csv(run / "episodes.csv", keep_default_na=False)
+    assert ep.status.tolist() == ["Failed - Timeout", "Failed - Timeout"]
+    assert ep.success.tolist() == [0, 0] and ep.timeout.tolist() == [1, 1]
+    assert ep.route_completion.between(0, 100).all() and ep.infraction_score.between(0, 1).all()
+    for col in ("collisions_vehicle", "red_light", "steps", "timeout"):
+        assert ep[col].dtype == np.int64, col
+    inf = pd.read_csv(run / "infractions.csv", keep_default_na=False)
+    assert (inf.type == "timeout").sum() == 2
+    summary = pd.read_csv(run / "summary.csv")
+    assert summary.weather.tolist() == ["all", "ClearNoon"] and summary.n_seeds.tolist() == [2, 2]
+    assert summary.sr_std.notna().all()
+
+
+def test_leaderboard_json_agrees_with_episodes_csv(run):
+    ep = pd.read_csv(run / "episodes.csv", keep_default_na=False)
+    inf = pd.read_csv(run / "infractions.csv", keep_default_na=False)
+    lb = json.loads((run / "simulation_results.json").read_text())
+    records = lb["_checkpoint"]["records"]
+    assert lb["_checkpoint"]["progress"] == [len(ep), len(ep)]
+    assert [r["index"] for r in records] == list(range(len(ep)))
+    for r, row in zip(records, ep.itertuples(), strict=True):
+        assert r["route_id"] == f"RouteScenario_{row.route_id}" and r["status"] == row.status
+        assert r["meta"]["seed"] == row.seed and r["meta"]["weather"] == row.weather
+        assert r["scores"] == {"score_route": row.route_completion, "score_penalty": row.infraction_score,
+                               "score_composed": row.driving_score}  # fmt: skip
+        assert r["meta"]["route_length"] == row.route_length_m and r["meta"]["duration_game"] == row.duration_game_s
+        n = ((inf.route_id == row.route_id) & (inf.weather == row.weather) & (inf.seed == row.seed)).sum()
+        assert r["num_infractions"] == n and len(r["infractions"]["route_timeout"]) == row.timeout
+    g = lb["_checkpoint"]["global_record"]
+    assert g["scores_mean"]["score_composed"] == pytest.approx(ep.driving_score.mean())
+    assert lb["values"][0] == f"{ep.driving_score.mean():.3f}" and len(lb["values"]) == len(lb["labels"])
+    assert lb["entry_status"] == "Finished" and lb["eligible"] is True
+
+
+# ------------------------------------------------------------------ pure functions, hand-checked
+
+
+def _record(route, seed, success, rc, is_, ds, events=(), weather="ClearNoon", status=None):
+    row = {c: 0 for c in R.EPISODE_COLUMNS}
+    row.update(suite="s", route_id=route, weather=weather, seed=seed, agent="a", success=success,
+               status=status or ("Completed" if success else "Failed - Timeout"), route_completion=rc,
+               infraction_score=is_, driving_score=ds, trajectory_sha256="x", scoring="lb1", error="",
+               min_speed=0)  # fmt: skip
+    return {"row": row, "events": [dict(zip(("time_s", "type", "x", "y", "other", "value"), e, strict=True))
+                                   for e in events]}  # fmt: skip
+
+
+def test_per_seed_and_summary_by_hand():
+    recs = [
+        _record(0, 0, 1, 100.0, 1.0, 100.0), _record(1, 0, 0, 50.0, 0.6, 30.0),
+        _record(0, 1, 1, 100.0, 0.5, 50.0), _record(1, 1, 1, 100.0, 1.0, 100.0),
+    ]  # fmt: skip
+    ep = R.episodes_frame(recs, ["ClearNoon"])
+    assert list(zip(ep.route_id, ep.seed, strict=True)) == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    per_seed = R.per_seed_frame(ep, ["ClearNoon"])
+    all_ = per_seed[per_seed.weather == "all"]
+    assert all_.sr.tolist() == [50.0, 100.0] and all_.ds.tolist() == [65.0, 75.0]
+    assert all_.rc.tolist() == [75.0, 100.0]
+    assert all_["is"].tolist() == pytest.approx([0.8, 0.75])
+    s = R.summary_frame(per_seed).set_index("weather").loc["all"]
+    assert s.sr_mean == 75.0 and s.sr_std == pytest.approx(math.sqrt(2 * 25.0**2))  # sample std of 50, 100
+    assert s.ds_mean == 70.0 and s.ds_std == pytest.approx(math.sqrt(50.0)) and s.n_episodes == 4
+    one = R.summary_frame(R.per_seed_frame(ep[ep.seed == 0], ["ClearNoon"]))
+    assert one.sr_std.isna().all()  # one seed: no std
+
+
+def test_rescore_lb21_by_hand(tmp_path, capsys):
+    # route 0: a vehicle collision, a red light, 10 % outside the lanes, RC 80
+    events = [(3.0, "collision_vehicle", 1.0, 2.0, "v7", 0.0), (9.5, "red_light", 5.0, 6.0, "tl1:e1_0", 0.0),
+              (20.0, "outside_route_lanes", 7.0, 8.0, "", 10.0), (20.0, "timeout", 7.0, 8.0, "", 20.0)]  # fmt: skip
+    lb1 = 0.6 * 0.7 * 0.9
+    recs = [_record(0, 0, 0, 80.0, lb1, 80.0 * lb1, events),
+            _record(1, 0, 0, 0.0, 1.0, 0.0, status="Failed - Agent error: boom")]  # fmt: skip
+    R.write_tables(tmp_path, recs, ["ClearNoon"], 2)
+    R.atomic_write_json(tmp_path / "manifest.json", {"scoring": "lb1", "weathers": ["ClearNoon"]})
+    before = (tmp_path / "episodes.csv").read_bytes()
+    assert main(["rescore", str(tmp_path), "--scoring", "lb21"]) == 0
+    out = pd.read_csv(tmp_path / "episodes_lb21.csv", keep_default_na=False)
+    expected_is = 0.9 / (1 + 0.7 + 0.4)  # = 0.428571...
+    assert out.infraction_score[0] == pytest.approx(expected_is, abs=1e-12)
+    assert out.driving_score[0] == pytest.approx(80.0 * expected_is, abs=1e-9)
+    assert out.infraction_score[1] == 1.0 and out.driving_score[1] == 0.0  # errored: unchanged
+    assert out.status.tolist() == pd.read_csv(tmp_path / "episodes.csv", keep_default_na=False).status.tolist()
+    summary = pd.read_csv(tmp_path / "summary_lb21.csv").set_index("weather")
+    assert summary.loc["all", "ds_mean"] == pytest.approx(40.0 * expected_is)
+    assert (tmp_path / "episodes.csv").read_bytes() == before  # original untouched
+    # lb1 again reproduces the recorded figures
+    R.rescore(tmp_path, "lb1", ["ClearNoon"])
+    assert pd.read_csv(tmp_path / "episodes_lb1.csv").infraction_score[0] == pytest.approx(lb1, abs=1e-12)
