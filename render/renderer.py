@@ -28,7 +28,7 @@ ALL_MODALITIES = frozenset({"rgb", "seg", "depth"})
 NEAR_M = 0.1  # [m] near clipping plane
 FAR_M = 3000.0  # [m] far plane used for frustum culling only
 #: Whether back faces are culled when rasterizing (recorded in scene.npz).
-BACKFACE_CULLING = False
+BACKFACE_CULLING = True
 
 
 @njit(cache=True)

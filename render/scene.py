@@ -5,9 +5,12 @@ poles, signs, traffic-light poles), cached in-process (``load_scene``) and on di
 cache folder (keyed by town, ``GEOMETRY_VERSION`` and the town's source files).
 
 Heights (world z, metres): terrain -0.02, road 0, paint 0.02 above the surface it lies on,
-sidewalks 0.15 with curb side faces. Faces are grouped by the ``CHUNK_M`` grid cell holding their
-centroid; each chunk's vertices and faces are contiguous and its faces index its own vertices
-(chunk-local indices), so a camera can skip whole chunks outside its frustum.
+sidewalks 0.15 with curb side faces. Winding: every face is counter-clockwise seen from the side a
+camera can see it from (closed solids wound outwards, flat ground-level surfaces facing up, curbs
+facing away from their sidewalk, lamps facing the traffic), so the rasterizer culls back faces.
+Faces are grouped by the ``CHUNK_M`` grid cell holding their centroid; each chunk's vertices and
+faces are contiguous and its faces index its own vertices (chunk-local indices), so a camera can
+skip whole chunks outside its frustum.
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ from render import labels as L
 log = logging.getLogger(__name__)
 
 #: Bumped whenever the static geometry changes (invalidates the disk cache).
-GEOMETRY_VERSION = 1
+GEOMETRY_VERSION = 2
 CHUNK_M = 50.0  # [m] side of a chunk's grid cell
 MAX_SEGMENT_M = 8.0  # [m] long polylines are split so that faces stay inside one chunk
 
@@ -186,7 +189,7 @@ def _vertex_normals(p: np.ndarray) -> np.ndarray:
 def strip(polyline: np.ndarray, width_m: float, z_m: float) -> tuple[np.ndarray, np.ndarray]:
     """Flat quad strip of ``width_m`` centred on ``polyline (n, 2)`` at height ``z_m``.
 
-    Returns vertices (2n, 3) (left edge then right edge per point) and faces (2(n-1), 3)."""
+    Returns vertices (2n, 3) (left edge then right edge per point) and faces (2(n-1), 3), facing up."""
     p = np.asarray(polyline, dtype=np.float64)
     n = len(p)
     nrm = _vertex_normals(p) * (width_m / 2.0)
@@ -196,11 +199,16 @@ def strip(polyline: np.ndarray, width_m: float, z_m: float) -> tuple[np.ndarray,
     v[:, 2] = z_m
     i = 2 * np.arange(n - 1)
     faces = np.concatenate([np.stack([i, i + 1, i + 3], 1), np.stack([i, i + 3, i + 2], 1)])
+    # face up, also where a sharp turn folds the strip over
+    a, b, c = (v[faces[:, k], :2] for k in range(3))
+    down = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]) < 0.0
+    faces[down] = faces[down][:, ::-1]
     return v, faces
 
 
 def wall(polyline: np.ndarray, z0_m: float, z1_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Vertical quads along ``polyline (n, 2)`` from ``z0_m`` to ``z1_m``: (2n, 3), (2(n-1), 3)."""
+    """Vertical quads along ``polyline (n, 2)`` from ``z0_m`` to ``z1_m``: (2n, 3), (2(n-1), 3), facing
+    right of the direction of travel (outwards round a counter-clockwise ring)."""
     p = np.asarray(polyline, dtype=np.float64)
     n = len(p)
     v = np.empty((2 * n, 3))
@@ -211,8 +219,22 @@ def wall(polyline: np.ndarray, z0_m: float, z1_m: float) -> tuple[np.ndarray, np
     return v, faces
 
 
-def polygon(poly: np.ndarray, z_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Triangulated simple polygon ``poly (n, 2)`` (earcut) at height ``z_m``."""
+def signed_area(poly: np.ndarray) -> float:
+    """Shoelace area of ``poly (n, 2)``: positive when counter-clockwise."""
+    p = np.asarray(poly, dtype=np.float64)
+    x, y = p[:, 0], p[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+
+
+def ccw(poly: np.ndarray) -> np.ndarray:
+    """``poly (n, 2)`` in counter-clockwise order."""
+    p = np.asarray(poly, dtype=np.float64)
+    return p[::-1].copy() if signed_area(p) < 0.0 else p
+
+
+def polygon(poly: np.ndarray, z_m: float, up: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """Triangulated simple polygon ``poly (n, 2)`` (earcut) at height ``z_m``, its faces wound to face
+    up (``up=False``: down)."""
     p = np.asarray(poly, dtype=np.float64)
     if len(p) > 3 and np.allclose(p[0], p[-1]):
         p = p[:-1]
@@ -220,20 +242,25 @@ def polygon(poly: np.ndarray, z_m: float) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
     idx = mapbox_earcut.triangulate_float64(p, np.array([len(p)], dtype=np.uint32))
     v = np.column_stack([p, np.full(len(p), z_m)])
-    return v, np.asarray(idx, dtype=np.int64).reshape(-1, 3)
+    f = np.asarray(idx, dtype=np.int64).reshape(-1, 3)
+    a, b, c = (p[f[:, k]] for k in range(3))
+    nz = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    flip = nz < 0.0 if up else nz > 0.0
+    f[flip] = f[flip][:, ::-1]
+    return v, f
 
 
 def prism(poly: np.ndarray, z0_m: float, z1_m: float, bottom: bool = False):
-    """Closed extrusion of ``poly (n, 2)``: side walls plus top (and bottom) caps.
+    """Closed extrusion of ``poly (n, 2)``: side walls plus top (and bottom) caps, wound outwards.
 
     Returns (vertices, faces, is_side (m,) bool)."""
-    p = np.asarray(poly, dtype=np.float64)
+    p = ccw(poly)
     ring = np.vstack([p, p[:1]])
     wv, wf = wall(ring, z0_m, z1_m)
     tv, tf = polygon(p, z1_m)
     parts_v, parts_f, side = [wv, tv], [wf, tf + len(wv)], [np.ones(len(wf), bool), np.zeros(len(tf), bool)]
     if bottom:
-        bv, bf = polygon(p, z0_m)
+        bv, bf = polygon(p, z0_m, up=False)
         parts_v.append(bv)
         parts_f.append(bf + len(wv) + len(tv))
         side.append(np.zeros(len(bf), bool))
@@ -331,13 +358,15 @@ def _add_sidewalks(mb: MeshBuilder, m: MapInfo) -> None:
             p = densify(ln.shape)
             v, f = strip(p, ln.width_m, SIDEWALK_Z_M)
             mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
-            for edge in (v[0::2, :2], v[1::2, :2]):
+            # curbs face away from the sidewalk: the left edge is walked backwards
+            for edge in (v[0::2, :2][::-1], v[1::2, :2]):
                 wv, wf = wall(edge, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
                 mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
         elif ln.kind == LANE_WALKINGAREA and len(ln.shape) >= 3:
             v, f = polygon(ln.shape, SIDEWALK_Z_M)
             mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
-            ring = densify(np.vstack([ln.shape, ln.shape[:1]]))
+            shape = ccw(ln.shape)
+            ring = densify(np.vstack([shape, shape[:1]]))
             wv, wf = wall(ring, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
             mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
 
@@ -443,7 +472,8 @@ def _light_head(mb: MeshBuilder, base_xyz, heading_rad: float, lamp0: int) -> No
         corners = [front + left * du for du in (-half, half, half, -half)]
         zs = (zc - half, zc - half, zc + half, zc + half)
         v = np.array([[p[0], p[1], zz] for p, zz in zip(corners, zs, strict=True)])
-        mb.add(v, [(0, 1, 2), (0, 2, 3)], L.TRAFFIC_LIGHT, (40, 40, 40), MAT_LAMP, lamp=lamp0 + slot)
+        # wound to face -fwd, towards the arriving traffic
+        mb.add(v, [(0, 2, 1), (0, 3, 2)], L.TRAFFIC_LIGHT, (40, 40, 40), MAT_LAMP, lamp=lamp0 + slot)
 
 
 def _add_traffic_lights(mb: MeshBuilder, m: MapInfo):
@@ -502,7 +532,8 @@ def _add_signs(mb: MeshBuilder, m: MapInfo) -> None:
         for k in range(n):
             k2 = (k + 1) % n
             sides += [(k, k2, n + k2), (k, n + k2, n + k)]
-        faces = np.vstack([fan, fan[:, ::-1] + n, np.array(sides)])
+        # wound outwards: the front plate faces -fwd (the traffic), the back plate +fwd
+        faces = np.vstack([fan[:, ::-1], fan + n, np.array(sides)])
         mb.add(v, faces, L.TRAFFIC_SIGN, SIGN_RED_RGB, MAT_SIGN)
 
 

@@ -3,7 +3,9 @@
 For each town a real frame (SUMO traffic, a few warm-up steps) is rendered and dumped by the render
 tool; rays through every pixel centre of every camera are cast into the dumped triangles with
 trimesh's embree intersector. Away from silhouettes, labels must agree on >= 99 % of pixels and
-depth (along the optical axis) within 1 % on >= 99 % of pixels.
+depth (along the optical axis) within 1 % on >= 99 % of pixels. The renderer culls back faces and the
+ray caster does not, so the comparison also shows that no visible surface is a back face; the ray
+caster's first hits are checked to be front faces as well.
 """
 
 from __future__ import annotations
@@ -19,12 +21,14 @@ from harness.render_tool import render_to_folder  # noqa: E402
 from harness.types import default_rig  # noqa: E402
 from render import io as rio  # noqa: E402
 from render.labels import SKY  # noqa: E402
+from render.renderer import BACKFACE_CULLING  # noqa: E402
 
 SKY_DEPTH_M = 1000.0
 
 
-def raycast(scene: dict, cam_name: str, width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
-    """(label (H, W) uint8, depth (H, W) float64 along the optical axis) by embree first hits."""
+def raycast(scene: dict, cam_name: str, width: int, height: int) -> tuple[np.ndarray, np.ndarray, float]:
+    """(label (H, W) uint8, depth (H, W) float64 along the optical axis, share of the hits that are
+    front faces: counter-clockwise seen from the camera) by embree first hits."""
     mesh = trimesh.Trimesh(scene["vertices"], scene["faces"], process=False)
     K = scene[f"{cam_name}_K"]
     w2c = scene[f"{cam_name}_world_to_camera"]
@@ -40,7 +44,11 @@ def raycast(scene: dict, cam_name: str, width: int, height: int) -> tuple[np.nda
     depth = np.full(width * height, SKY_DEPTH_M)
     label[ray] = scene["labels"][tri]
     depth[ray] = (loc - origin) @ rot[2]
-    return label.reshape(height, width), depth.reshape(height, width)
+    v = scene["vertices"]
+    f = scene["faces"][tri]
+    normal = np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])
+    front = float(np.mean(np.einsum("ij,ij->i", normal, dirs[ray]) < 0.0)) if len(ray) else 1.0
+    return label.reshape(height, width), depth.reshape(height, width), front
 
 
 def interior_mask(label: np.ndarray, depth: np.ndarray, jump: float = 0.03) -> np.ndarray:
@@ -65,11 +73,12 @@ def test_renderer_matches_embree_ray_casting(town, tmp_path):
     scene = dict(np.load(tmp_path / "scene.npz"))
     assert scene["vertices"].dtype == np.float64 and scene["vertices"].shape[1] == 3
     assert scene["faces"].shape[1] == 3 and scene["labels"].shape == (scene["faces"].shape[0],)
-    assert not bool(scene["backface_culling"])
+    assert bool(scene["backface_culling"]) == BACKFACE_CULLING
     for cam in default_rig():
         seg = rio.load_seg_png(tmp_path / f"seg_{cam.name}.png")
         depth = rio.load_depth_npy(tmp_path / f"depth_{cam.name}.npy")
-        rc_label, rc_depth = raycast(scene, cam.name, cam.width_px, cam.height_px)
+        rc_label, rc_depth, front = raycast(scene, cam.name, cam.width_px, cam.height_px)
+        assert front >= 0.999, f"{town}/{cam.name}: only {front:.4f} of the ray hits are front faces"
         keep = interior_mask(seg, depth) & interior_mask(rc_label, rc_depth)
         assert keep.mean() > 0.6, f"{town}/{cam.name}: too few interior pixels ({keep.mean():.2f})"
         label_agree = np.mean(seg[keep] == rc_label[keep])

@@ -208,3 +208,42 @@ def test_lamps_follow_the_light_state(town02):
     col = lamp_colors(sc, snapshot(lights=[(tls, lane, "r")]))
     np.testing.assert_array_equal(col[np.flatnonzero(heads & (sc.lamp_slot == 0))[0]], LAMP_ON_RGB[0])
     np.testing.assert_array_equal(col[np.flatnonzero(heads & (sc.lamp_slot == 2))[0]], LAMP_OFF_RGB[2])
+
+
+def test_faces_are_wound_to_be_seen_from_outside(town02):
+    """Back-face culling needs every visible face counter-clockwise from the camera: flat ground-level
+    surfaces face up, solids are wound outwards (consistent winding, positive volume)."""
+    import trimesh
+
+    sc = town02
+    g = sc.global_faces()
+    flat = np.ptp(sc.vertices[g][:, :, 2], axis=1) == 0.0
+    for lab in (L.ROAD, L.ROAD_LINE, L.SIDEWALK, L.TERRAIN):
+        m = (sc.label == lab) & flat
+        assert m.sum() > 50 and np.all(sc.normal[m, 2] > 0.0)
+    for lab in (L.BUILDING, L.VEGETATION, L.POLE, L.TRAFFIC_LIGHT, L.TRAFFIC_SIGN):
+        comps = trimesh.Trimesh(sc.vertices, g[sc.label == lab], process=True).split(only_watertight=False)
+        assert all(c.is_winding_consistent for c in comps)
+        closed = [c for c in comps if c.is_watertight]
+        assert closed and all(c.volume > 0.0 for c in closed)
+    from render.actors import template
+
+    for kind in ("car", "van", "truck", "bus", "motorcycle", "bicycle", "pedestrian"):
+        t = template(kind)
+        comps = trimesh.Trimesh(t.vertices, t.faces, process=True).split(only_watertight=False)
+        assert all(c.is_winding_consistent for c in comps)
+        assert all(c.volume > 0.0 for c in comps if c.is_watertight)
+
+
+def test_curbs_and_lamps_face_outwards():
+    v, f = S.strip(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 0.2], [0.0, 0.3]]), 2.0, 0.0)
+    assert np.all(S.face_normals(v, f)[:, 2] > 0.0)  # even where the strip folds over
+    v, f, _ = S.prism(np.array([[0.0, 0.0], [0.0, 3.0], [4.0, 3.0], [4.0, 0.0]]), 0.0, 2.0, bottom=True)  # CW
+    n = S.face_normals(v, f)
+    out = v[f].mean(axis=1) - (2.0, 1.5, 1.0)
+    assert np.all(np.einsum("ij,ij->i", n, out) > 0.0)
+    mb = S.MeshBuilder()
+    S._light_head(mb, (0.0, 0.0, 0.0), 0.0, 0)  # traffic arriving along +x: the lamps face -x
+    verts, faces, _, _, mat, _ = mb.arrays()
+    lamp_n = S.face_normals(verts, faces[mat == S.MAT_LAMP])
+    np.testing.assert_allclose(lamp_n, np.tile([-1.0, 0.0, 0.0], (len(lamp_n), 1)), atol=1e-9)
