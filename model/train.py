@@ -1,0 +1,559 @@
+"""``sumodrive train``: CIL++ and its attention-guided / mask-input variants on a collected dataset.
+
+Methods (``--method``):
+
+* ``cilpp``      plain CIL++, action loss only;
+* ``att-loss``   action loss + λ_att · KL(target ‖ attention of the preset's layer) (the paper's L_att);
+* ``soft-mask``  the saliency mask as a 4th input channel (ground-truth M in training, or f(M)
+  with ``noisy_masks``), action loss only;
+* ``hard-mask``  the normalised image multiplied by the mask, action loss only.
+
+The attention loss is computed (and logged) for every method; only ``att-loss`` optimises it.
+
+Outputs in ``out``::
+
+    best.pt       the checkpoint with the lowest validation objective so far
+    last.pt       the checkpoint after the last finished epoch, with the optimiser state (resume)
+    metrics.csv   one row per epoch (:data:`METRIC_COLUMNS`), rewritten atomically each epoch
+    tb/           TensorBoard scalars (per step and per epoch)
+
+Re-running with the same ``out`` resumes after the epoch stored in ``last.pt`` (a larger
+``epochs`` extends the run); a different configuration is refused. With ``WORLD_SIZE`` > 1 (a
+``torchrun`` launch) every process trains on its shard of each epoch (``DistributedSampler``)
+under DistributedDataParallel and rank 0 writes the outputs.
+
+Determinism: weights are initialised from ``seed``, and epoch ``e`` shuffles with a generator
+seeded by (seed, e), so the same seed and data give the same weights on CPU, resumed or not.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import logging
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import DataLoader, Sampler
+
+from harness.errors import SumodriveError
+from model.checkpoint import CheckpointError, current_git_commit, read_checkpoint, save_checkpoint
+from model.cilpp import (
+    IMAGENET_MEAN,
+    IMAGENET_STD,
+    SPEED_OFFSET_MPS,
+    SPEED_SCALE_MPS,
+    CILpp,
+    CILppConfig,
+)
+from model.dataset import CAMERAS, DrivingDataset, list_episodes, select_episodes, split_episodes
+from model.losses import action_loss, attention_loss
+from model.presets import TrainPreset
+
+log = logging.getLogger(__name__)
+
+METHODS = ("cilpp", "att-loss", "soft-mask", "hard-mask")
+MASK_MODE = {"cilpp": "none", "att-loss": "none", "soft-mask": "soft", "hard-mask": "hard"}
+METRIC_COLUMNS = (
+    "epoch",
+    "lr",
+    "train_action_loss",
+    "train_attention_loss",
+    "val_action_loss",
+    "val_attention_loss",
+    "samples_per_s",
+    "wall_s",
+)
+#: Meta keys of the training configuration that a resumed run must share with the stored one.
+RESUME_KEYS = ("preset", "method", "att_weight", "hours", "weathers", "noisy_masks", "seed", "dataset_sha256",
+               "val_fraction", "backbone_weights_sha256", "mask_predictor_sha256")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One ``sumodrive train`` run.
+
+    data: the collection folder (``sumodrive collect --out``).
+    out: the run folder (best.pt, last.pt, metrics.csv, tb/).
+    preset: architecture + hyper-parameters (``model.presets``); the command-set size is taken
+      from the dataset (4 or 6).
+    method: one of :data:`METHODS`.
+    att_weight: λ_att of ``att-loss`` (None = the preset's).
+    hours: a seeded random subset of whole episodes of about this many hours (None = all).
+    weathers: only episodes of these weathers (None = all).
+    noisy_masks: masks / targets from f(M) instead of M.
+    epochs: total epochs of the run (None = the preset's).
+    seed: weights, episode split, subset and shuffling.
+    batch_size: overrides the preset's (None = the preset's).
+    val_fraction: share of episodes held out for validation (at least one when there are two).
+    backbone_weights: torchvision ResNet weights to start the backbone from.
+    mask_predictor: a ``train-masks`` checkpoint stored in the policy's checkpoint (soft/hard-mask).
+    allow_appearance_mismatch: train on data of another renderer appearance version.
+    loader_workers: DataLoader worker processes (0 = in the training process).
+    progress: show tqdm bars.
+    """
+
+    data: Path
+    out: Path
+    preset: TrainPreset
+    method: str = "cilpp"
+    att_weight: float | None = None
+    hours: float | None = None
+    weathers: tuple[str, ...] | None = None
+    noisy_masks: bool = False
+    epochs: int | None = None
+    seed: int = 0
+    batch_size: int | None = None
+    val_fraction: float = 0.1
+    backbone_weights: Path | None = None
+    mask_predictor: Path | None = None
+    allow_appearance_mismatch: bool = False
+    loader_workers: int = 0
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        if self.method not in METHODS:
+            raise SumodriveError(f"--method must be one of {', '.join(METHODS)}; got {self.method!r}")
+        if self.epochs is not None and self.epochs < 1:
+            raise SumodriveError(f"--epochs must be >= 1; got {self.epochs}")
+        if self.att_weight is not None and not self.att_weight >= 0:
+            raise SumodriveError(f"--att-weight must be >= 0; got {self.att_weight}")
+        if self.batch_size is not None and self.batch_size < 1:
+            raise SumodriveError(f"batch size must be >= 1; got {self.batch_size}")
+        if self.mask_predictor is not None and self.method not in ("soft-mask", "hard-mask"):
+            raise SumodriveError("--mask-predictor is only for --method soft-mask or hard-mask")
+
+    @property
+    def total_epochs(self) -> int:
+        return self.epochs if self.epochs is not None else self.preset.epochs
+
+    @property
+    def lambda_att(self) -> float:
+        return self.att_weight if self.att_weight is not None else self.preset.attention_loss_weight
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """What a run left: the output files, the epochs done and the best validation objective."""
+
+    out: Path
+    best: Path
+    last: Path
+    metrics: Path
+    start_epoch: int
+    epochs: int
+    best_val_loss: float
+    samples_per_s: float
+
+
+# ------------------------------------------------------------------ helpers
+
+
+def file_sha256(path: str | os.PathLike) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def read_manifest(data: Path) -> tuple[dict, str]:
+    """The collection's manifest and the sha256 of its bytes."""
+    path = Path(data) / "manifest.json"
+    if not path.is_file():
+        raise SumodriveError(f"{data} is not a collection (no manifest.json); run `sumodrive collect --out {data}`")
+    raw = path.read_bytes()
+    try:
+        return json.loads(raw), hashlib.sha256(raw).hexdigest()
+    except json.JSONDecodeError as exc:
+        raise SumodriveError(f"{path} is not valid JSON ({exc}); re-run `sumodrive collect`") from None
+
+
+def check_appearance(manifest: dict, data: Path, allow_mismatch: bool) -> int | str:
+    """The dataset's renderer appearance version; refuses one that differs from the renderer's."""
+    from render.version import APPEARANCE_VERSION
+
+    found = manifest.get("appearance_version")
+    if found != APPEARANCE_VERSION and not allow_mismatch:
+        raise SumodriveError(
+            f"{data} was rendered with appearance version {found!r} but the renderer is at version "
+            f"{APPEARANCE_VERSION}; re-collect the data, or pass --allow-appearance-mismatch"
+        )
+    return found
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w", encoding="utf-8", newline="") as fh:
+        fh.write(text)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def write_metrics(path: Path, rows: list[dict]) -> None:
+    """All epoch rows to ``path`` at once (write to a temporary file, then rename)."""
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(METRIC_COLUMNS), lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: _fmt(row[k]) for k in METRIC_COLUMNS})
+    atomic_write_text(path, buf.getvalue())
+
+
+def read_metrics(path: Path) -> list[dict]:
+    if not path.is_file():
+        return []
+    with open(path, newline="") as fh:
+        return [{k: (int(v) if k == "epoch" else float(v)) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
+def _fmt(v) -> str:
+    return str(v) if isinstance(v, int) else f"{v:.6g}"
+
+
+def optimizer_tensors(optimizer: torch.optim.Optimizer) -> tuple[dict[str, torch.Tensor], list[dict]]:
+    """An optimiser's state as a flat {name: tensor} (for ``extra_state``) and its JSON param groups."""
+    sd = optimizer.state_dict()
+    flat = {f"{i}.{k}": torch.as_tensor(v) for i, st in sd["state"].items() for k, v in st.items()}
+    return flat, sd["param_groups"]
+
+
+def load_optimizer_tensors(optimizer: torch.optim.Optimizer, flat: dict, param_groups: list[dict]) -> None:
+    state: dict[int, dict] = {}
+    for name, v in flat.items():
+        i, _, k = name.partition(".")
+        state.setdefault(int(i), {})[k] = v
+    optimizer.load_state_dict({"state": state, "param_groups": param_groups})
+
+
+def preprocessing_meta(config: CILppConfig, render_size_px: int) -> dict:
+    """How camera images and measurements become network inputs (the policy agent repeats it)."""
+    return {
+        "cameras": list(CAMERAS),
+        "render_size_px": [int(render_size_px), int(render_size_px)],
+        "image_size": list(config.image_size),
+        "resize": "none" if tuple(config.image_size) == (render_size_px, render_size_px) else "cv2.INTER_AREA",
+        "pixel_scale": 1.0 / 255.0,
+        "image_mean": list(IMAGENET_MEAN),
+        "image_std": list(IMAGENET_STD),
+        "speed_offset_mps": SPEED_OFFSET_MPS,
+        "speed_scale_mps": SPEED_SCALE_MPS,
+        "n_commands": config.n_commands,
+    }
+
+
+class EpochSampler(Sampler[int]):
+    """A permutation of ``n`` indices seeded by (seed, epoch): the same for a resumed run."""
+
+    def __init__(self, n: int, seed: int) -> None:
+        self.n, self.seed, self.epoch = n, seed, 0
+
+    def set_epoch(self, epoch: int) -> None:
+        self.epoch = epoch
+
+    def __iter__(self):
+        g = torch.Generator().manual_seed(self.seed * 100_003 + self.epoch)
+        return iter(torch.randperm(self.n, generator=g).tolist())
+
+    def __len__(self) -> int:
+        return self.n
+
+
+@dataclass
+class _Dist:
+    world_size: int = 1
+    rank: int = 0
+    local_rank: int = 0
+
+    @property
+    def main(self) -> bool:
+        return self.rank == 0
+
+
+def _init_distributed() -> tuple[_Dist, torch.device]:
+    world = int(os.environ.get("WORLD_SIZE", "1"))
+    if world <= 1:
+        return _Dist(), torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    import torch.distributed as dist
+
+    rank, local = int(os.environ.get("RANK", "0")), int(os.environ.get("LOCAL_RANK", "0"))
+    if torch.cuda.is_available():
+        torch.cuda.set_device(local)
+        device = torch.device("cuda", local)
+        backend = "nccl"
+    else:
+        device, backend = torch.device("cpu"), "gloo"
+    if not dist.is_initialized():
+        dist.init_process_group(backend=backend)
+    return _Dist(world, rank, local), device
+
+
+def _all_reduce_sum(values: list[float], dist_info: _Dist, device: torch.device) -> list[float]:
+    if dist_info.world_size == 1:
+        return values
+    import torch.distributed as dist
+
+    t = torch.tensor(values, dtype=torch.float64, device=device)
+    dist.all_reduce(t)
+    return t.tolist()
+
+
+# ------------------------------------------------------------------ the run
+
+
+def train(cfg: TrainConfig) -> TrainResult:
+    """Train (or resume) one run; returns where its outputs are. See the module docstring."""
+    dist_info, device = _init_distributed()
+    data, out = Path(cfg.data), Path(cfg.out)
+    manifest, manifest_sha = read_manifest(data)
+    appearance = check_appearance(manifest, data, cfg.allow_appearance_mismatch)
+    render_px = manifest.get("image_size_px")
+    if not isinstance(render_px, int):
+        raise SumodriveError(f"{data} mixes image sizes {render_px}; train on a collection of one --image-size")
+
+    episodes = list_episodes(data)
+    chosen = select_episodes(episodes, weathers=cfg.weathers, hours=cfg.hours, seed=cfg.seed)
+    n_commands = max(e.n_commands for e in chosen)
+    preset = cfg.preset
+    model_cfg = CILppConfig.from_dict({**preset.model.to_dict(), "n_commands": n_commands,
+                                       "mask_mode": MASK_MODE[cfg.method]})  # fmt: skip
+    train_eps, val_eps = split_episodes(chosen, cfg.val_fraction, seed=cfg.seed)
+    if not val_eps:
+        log.warning("only %d episode(s): no validation set, best.pt is chosen by the training loss", len(chosen))
+
+    mask_meta, mask_state = None, None
+    if cfg.mask_predictor is not None:
+        from model.u2net import load_mask_predictor
+
+        predictor, mask_meta = load_mask_predictor(cfg.mask_predictor)
+        mask_state = predictor.state_dict()
+    elif cfg.method in ("soft-mask", "hard-mask"):
+        log.warning("no --mask-predictor: the checkpoint cannot drive (it needs masks at test time)")
+
+    run_meta = {
+        "preset": _preset_dict(preset),
+        "method": cfg.method,
+        "att_weight": cfg.lambda_att if cfg.method == "att-loss" else 0.0,
+        "attention_layer": preset.attention_layer,
+        "hours": cfg.hours,
+        "hours_used": sum(e.frames for e in chosen) / 36000.0,
+        "weathers": list(cfg.weathers) if cfg.weathers is not None else None,
+        "weathers_used": sorted({e.weather for e in chosen}),
+        "towns_used": sorted({e.town for e in chosen}),
+        "train_episodes": [e.name for e in train_eps],
+        "val_episodes": [e.name for e in val_eps],
+        "val_fraction": cfg.val_fraction,
+        "noisy_masks": cfg.noisy_masks,
+        "seed": cfg.seed,
+        "dataset_sha256": manifest_sha,
+        "dataset": str(data),
+        "preprocessing": preprocessing_meta(model_cfg, render_px),
+        "appearance_version": appearance,
+        "git_commit": current_git_commit(),
+        "backbone_weights_sha256": file_sha256(cfg.backbone_weights) if cfg.backbone_weights else None,
+        "mask_predictor_sha256": file_sha256(cfg.mask_predictor) if cfg.mask_predictor else None,
+        "mask_predictor": mask_meta,
+        "batch_size": cfg.batch_size or preset.batch_size,
+    }
+
+    torch.manual_seed(cfg.seed)
+    np.random.seed(cfg.seed % 2**32)
+    model = CILpp(model_cfg)
+    if cfg.backbone_weights is not None:
+        from model.resnet import ResNetWeightsError, load_torchvision_state_dict
+
+        try:
+            load_torchvision_state_dict(model.backbone, cfg.backbone_weights)
+        except (ResNetWeightsError, OSError) as exc:
+            raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
+    model.to(device)
+    optimizer = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
+
+    last_path, best_path, metrics_path = out / "last.pt", out / "best.pt", out / "metrics.csv"
+    start_epoch, best_val, rows = 0, math.inf, []
+    if last_path.exists():
+        start_epoch, best_val = _resume(last_path, run_meta, model, optimizer, device)
+        rows = [r for r in read_metrics(metrics_path) if r["epoch"] < start_epoch]
+        log.info("resuming %s after epoch %d", out, start_epoch - 1)
+    if start_epoch >= cfg.total_epochs:
+        log.info("%s already holds %d epochs; nothing to do", out, start_epoch)
+
+    ddp_model = model
+    if dist_info.world_size > 1:
+        from torch.nn.parallel import DistributedDataParallel
+
+        ddp_model = DistributedDataParallel(model, device_ids=[device.index] if device.type == "cuda" else None)
+
+    ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
+                 with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main)  # fmt: skip
+    train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, **ds_kw)
+    val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, **ds_kw) if val_eps else None
+    batch = cfg.batch_size or preset.batch_size
+    if dist_info.world_size > 1:
+        from torch.utils.data.distributed import DistributedSampler
+
+        sampler = DistributedSampler(train_ds, dist_info.world_size, dist_info.rank, shuffle=True, seed=cfg.seed)
+    else:
+        sampler = EpochSampler(len(train_ds), cfg.seed)
+    loader = DataLoader(train_ds, batch_size=batch, sampler=sampler, num_workers=cfg.loader_workers,
+                        drop_last=len(train_ds) > batch, persistent_workers=False)  # fmt: skip
+
+    writer = None
+    if dist_info.main:
+        out.mkdir(parents=True, exist_ok=True)
+        from torch.utils.tensorboard import SummaryWriter
+
+        writer = SummaryWriter(str(out / "tb"), purge_step=start_epoch)
+    lam = run_meta["att_weight"]
+    samples_per_s = float("nan")
+    try:
+        for epoch in range(start_epoch, cfg.total_epochs):
+            lr = preset.lr_at_epoch(epoch)
+            for group in optimizer.param_groups:
+                group["lr"] = lr
+            train_ds.set_epoch(epoch)
+            sampler.set_epoch(epoch)
+            t0 = time.perf_counter()
+            train_act, train_att, n_train = _run_epoch(ddp_model, loader, optimizer, preset, lam, device,
+                                                       desc=f"epoch {epoch + 1}/{cfg.total_epochs}",
+                                                       progress=cfg.progress and dist_info.main)  # fmt: skip
+            train_s = time.perf_counter() - t0
+            n_all, act_sum, att_sum = _all_reduce_sum([n_train, train_act * n_train, train_att * n_train],
+                                                      dist_info, device)  # fmt: skip
+            train_act, train_att = act_sum / max(n_all, 1), att_sum / max(n_all, 1)
+            samples_per_s = n_all / train_s if train_s > 0 else float("nan")
+            if val_ds is not None:
+                val_ds.set_epoch(0)
+                val_act, val_att = _evaluate(model, val_ds, batch, preset, device)
+                val_obj = val_act + lam * val_att
+            else:
+                val_act = val_att = float("nan")
+                val_obj = train_act + lam * train_att
+            wall_s = time.perf_counter() - t0
+            row = {"epoch": epoch, "lr": lr, "train_action_loss": train_act, "train_attention_loss": train_att,
+                   "val_action_loss": val_act, "val_attention_loss": val_att, "samples_per_s": samples_per_s,
+                   "wall_s": wall_s}  # fmt: skip
+            rows.append(row)
+            improved = val_obj < best_val
+            best_val = min(best_val, val_obj)
+            if dist_info.main:
+                extra = {"mask_predictor": mask_state} if mask_state is not None else {}
+                meta = {**run_meta, "epoch": epoch, "val_objective": val_obj, "best_val_objective": best_val}
+                if improved:
+                    save_checkpoint(best_path, model, model_cfg, meta, extra)
+                opt_flat, groups = optimizer_tensors(optimizer)
+                save_checkpoint(last_path, model, model_cfg, {**meta, "optimizer_param_groups": groups},
+                                {**extra, "optimizer": opt_flat})  # fmt: skip
+                write_metrics(metrics_path, rows)
+                for k, v in row.items():
+                    if k != "epoch":
+                        writer.add_scalar(f"epoch/{k}", v, epoch)
+                writer.flush()
+                log.info("epoch %d: lr %.3g train act %.4f att %.4f | val act %.4f att %.4f | %.1f samples/s",
+                         epoch, lr, train_act, train_att, val_act, val_att, samples_per_s)  # fmt: skip
+    finally:
+        if writer is not None:
+            writer.close()
+    return TrainResult(out, best_path, last_path, metrics_path, start_epoch, cfg.total_epochs, best_val, samples_per_s)
+
+
+def _preset_dict(preset: TrainPreset) -> dict:
+    d = {f.name: getattr(preset, f.name) for f in fields(preset) if f.name not in ("model", "epochs")}
+    d["model"] = preset.model.to_dict()
+    d["lr_milestones"] = list(preset.lr_milestones)
+    return d
+
+
+def _resume(last_path: Path, run_meta: dict, model: CILpp, optimizer, device) -> tuple[int, float]:
+    try:
+        contents = read_checkpoint(last_path)
+    except CheckpointError as exc:
+        raise SumodriveError(f"cannot resume from {last_path}: {exc}") from None
+    stored = contents.meta
+    fresh = json.loads(json.dumps(run_meta))
+    differ = [k for k in RESUME_KEYS if stored.get(k) != fresh.get(k)]
+    if contents.config != model.config:
+        differ.append("architecture")
+    if differ:
+        detail = "; ".join(f"{k}: stored {stored.get(k)!r}, now {fresh.get(k)!r}" for k in differ[:3])
+        raise SumodriveError(
+            f"{last_path.parent} holds a run with another configuration ({detail}); "
+            "use another --out or repeat the stored run's options"
+        )
+    if "optimizer" not in contents.extra_state or "optimizer_param_groups" not in stored:
+        raise SumodriveError(f"{last_path} has no optimiser state; it is not a training run's last.pt")
+    model.load_state_dict(contents.state_dict)
+    model.to(device)
+    load_optimizer_tensors(optimizer, contents.extra_state["optimizer"], stored["optimizer_param_groups"])
+    return int(stored["epoch"]) + 1, float(stored["best_val_objective"])
+
+
+def _batch_inputs(batch: dict, device: torch.device, with_masks: bool):
+    images = batch["images"].to(device, non_blocking=True)
+    masks = batch["masks"].to(device, non_blocking=True) if with_masks else None
+    return images, batch["speed"].to(device), batch["command"].to(device), masks
+
+
+def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device, desc: str, progress: bool):
+    """One pass over ``loader``; returns (mean action loss, mean attention loss, samples)."""
+    from tqdm import tqdm
+
+    net = model.module if hasattr(model, "module") else model
+    with_masks = net.config.mask_mode != "none"
+    model.train()
+    act_sum = att_sum = 0.0
+    n = 0
+    bar = tqdm(loader, desc=desc, unit="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True, leave=False)
+    for batch in bar:
+        images, speed, command, masks = _batch_inputs(batch, device, with_masks)
+        action_target = batch["action"].to(device)
+        target = batch["target"].to(device)
+        pred, attentions = model(images, speed, command, masks)
+        l_act = action_loss(pred, action_target)
+        l_att = attention_loss(attentions[preset.attention_layer], target, check_target=False)
+        loss = l_act + lam * l_att if lam > 0 else l_act
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), preset.grad_clip_norm)
+        optimizer.step()
+        b = images.shape[0]
+        act_sum += float(l_act.detach()) * b
+        att_sum += float(l_att.detach()) * b
+        n += b
+        bar.set_postfix(act=f"{act_sum / n:.4f}", att=f"{att_sum / n:.4f}")
+    bar.close()
+    return act_sum / max(n, 1), att_sum / max(n, 1), n
+
+
+@torch.no_grad()
+def _evaluate(model: CILpp, dataset: DrivingDataset, batch: int, preset: TrainPreset, device):
+    """Mean (action loss, attention loss) over ``dataset`` (every rank computes all of it)."""
+    model.eval()
+    with_masks = model.config.mask_mode != "none"
+    act_sum = att_sum = 0.0
+    n = 0
+    for b in DataLoader(dataset, batch_size=batch, shuffle=False):
+        images, speed, command, masks = _batch_inputs(b, device, with_masks)
+        pred, attentions = model(images, speed, command, masks)
+        k = images.shape[0]
+        act_sum += float(action_loss(pred, b["action"].to(device))) * k
+        att_sum += float(attention_loss(attentions[preset.attention_layer], b["target"].to(device),
+                                        check_target=False)) * k  # fmt: skip
+        n += k
+    return act_sum / max(n, 1), att_sum / max(n, 1)
+
+
+def config_summary(cfg: TrainConfig) -> dict:
+    """The run's options as a JSON-friendly dict (for logs)."""
+    d = {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items() if k != "preset"}
+    d["preset"] = cfg.preset.name
+    return d
