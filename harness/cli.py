@@ -164,6 +164,59 @@ def _masks(args) -> int:
     return 0
 
 
+def _train(args) -> int:
+    import logging
+    from pathlib import Path
+
+    from model.presets import get_preset
+    from model.train import TrainConfig, train
+
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    weathers = tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None
+    for flag in ("backbone_weights", "mask_predictor"):
+        value = getattr(args, flag)
+        if value and not Path(value).is_file():
+            raise SumodriveError(f"--{flag.replace('_', '-')}: no file {value!r}")
+    cfg = TrainConfig(
+        data=Path(args.data), out=Path(args.out or f"results/runs/train/{args.method}"), preset=get_preset(args.preset),
+        method=args.method, att_weight=args.att_weight, hours=args.hours, weathers=weathers,
+        noisy_masks=args.noisy_masks, epochs=args.epochs, seed=args.seed, batch_size=args.batch_size,
+        backbone_weights=Path(args.backbone_weights) if args.backbone_weights else None,
+        mask_predictor=Path(args.mask_predictor) if args.mask_predictor else None,
+        allow_appearance_mismatch=args.allow_appearance_mismatch, loader_workers=args.loader_workers,
+        progress=not args.no_progress,
+    )  # fmt: skip
+    res = train(cfg)
+    print(f"{res.out}: epochs {res.start_epoch}..{res.epochs - 1}, best objective {res.best_val_loss:.4f}, "
+          f"{res.samples_per_s:.1f} samples/s; wrote {res.best}, {res.last}, {res.metrics}")  # fmt: skip
+    return 0
+
+
+def _train_masks(args) -> int:
+    import logging
+    from pathlib import Path
+
+    from model.presets import get_preset
+    from model.train_masks import MaskTrainConfig, train_masks
+    from model.u2net import U2NetConfig
+
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    cfg = MaskTrainConfig(data=Path(args.data), out=Path(args.out), preset=get_preset(args.preset), epochs=args.epochs,
+                          seed=args.seed, net=U2NetConfig(width=args.width), progress=not args.no_progress)  # fmt: skip
+    res = train_masks(cfg)
+    last = res.rows[-1]
+    print(f"{args.out}: {len(res.rows)} epochs, train loss {last['train_loss']:.4f}, val loss {last['val_loss']:.4f}; "
+          f"wrote {res.best}, {res.last}, {res.metrics}")  # fmt: skip
+    return 0
+
+
+def _attention(args) -> int:
+    from model.attention_fig import attention_figure
+
+    print(f"wrote {attention_figure(args.checkpoint, args.data, args.frame, args.out)}")
+    return 0
+
+
 def _int_list(text: str, flag: str) -> list[int]:
     """Parse '0,1,2' or '0-4,7' into a list of integers."""
     out: list[int] = []
@@ -258,6 +311,42 @@ def build_parser() -> argparse.ArgumentParser:
     mk.add_argument("--n-frames", type=int, default=3, help="rows: the frame and the ones after it")
     mk.add_argument("--step", type=int, default=10, help="frames between rows")
     mk.set_defaults(func=_masks)
+
+    tr = sub.add_parser("train", help="train CIL++ (or a variant) on a collection; re-running resumes")
+    tr.add_argument("--data", required=True, help="a dataset folder written by collect")
+    tr.add_argument("--preset", default="cpu", choices=["paper", "cpu"])
+    tr.add_argument("--method", default="cilpp", choices=["cilpp", "att-loss", "soft-mask", "hard-mask"])
+    tr.add_argument("--att-weight", type=float, help="attention-loss weight (default: the preset's, 10)")
+    tr.add_argument("--hours", type=float, help="train on a seeded random subset of about this many hours")
+    tr.add_argument("--weathers", help="comma-separated weathers to train on (default: all)")
+    tr.add_argument("--noisy-masks", action="store_true", help="masks/targets from f(M) instead of M")
+    tr.add_argument("--epochs", type=int, help="total epochs (default: the preset's)")
+    tr.add_argument("--batch-size", type=int, help="samples per step (default: the preset's)")
+    tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
+    tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")
+    tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
+    tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
+    tr.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
+    tr.add_argument("--no-progress", action="store_true", help="no progress bar")
+    tr.set_defaults(func=_train)
+
+    tm = sub.add_parser("train-masks", help="train the U2-Net mask predictor of the soft/hard-mask baselines")
+    tm.add_argument("--data", required=True, help="a dataset folder written by collect")
+    tm.add_argument("--out", required=True, help="output folder (best.pt, last.pt, metrics.csv)")
+    tm.add_argument("--preset", default="cpu", choices=["paper", "cpu"], help="image size, stride and batch")
+    tm.add_argument("--epochs", type=int, default=10)
+    tm.add_argument("--width", type=int, default=8, help="U2-Net base width")
+    tm.add_argument("--seed", type=int, default=0)
+    tm.add_argument("--no-progress", action="store_true", help="no progress bar")
+    tm.set_defaults(func=_train_masks)
+
+    at = sub.add_parser("attention", help="figure of a checkpoint's last-layer attention on the three cameras")
+    at.add_argument("checkpoint", help="a checkpoint written by train")
+    at.add_argument("--data", required=True, help="a dataset folder written by collect")
+    at.add_argument("--frame", required=True, help="EPISODE:FRAME, e.g. town01_ClearNoon_busy_s0_e0:40")
+    at.add_argument("--out", required=True, help="output PNG")
+    at.set_defaults(func=_attention)
     return p
 
 
