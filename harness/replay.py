@@ -138,17 +138,26 @@ def replay(
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
     renderer = _renderer(suite.town) if agent.sensors().cameras else None
-    result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
-                         renderer=renderer)  # fmt: skip
-    log_sha, mismatch = _compare_log(R.Journal(run_dir).steps_path(key), result.log, trajectory_sha256)
-    if video:
+    try:
+        result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
+                             renderer=renderer)  # fmt: skip
+    except Exception as exc:  # an errored episode replays as the same error (and films up to it)
+        from harness.agents import AgentError
+
+        kind = R.AGENT_ERROR if isinstance(exc, AgentError) else R.SIMULATION_ERROR
+        status, n_steps, replayed, events = f"{kind}: {' '.join(str(exc).split())}", 0, "", ()
+        log_sha, mismatch = None, None
+    else:
+        status, n_steps, replayed, events = result.status, result.steps, result.trajectory_sha256, result.events
+        log_sha, mismatch = _compare_log(R.Journal(run_dir).steps_path(key), result.log, trajectory_sha256)
+    if video and capture.steps:
         from harness.video import write_replay_video
 
-        write_replay_video(video, suite, key, capture.steps, result.events, capture.info.route_xy, fps=fps,
-                           scale=scale, step_s=STEP_S)  # fmt: skip
+        write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
+                           step_s=STEP_S)  # fmt: skip
     if fcd:
         write_fcd(fcd, capture.steps)
-    return ReplayResult(key, result.status, result.steps, recorded, result.trajectory_sha256, log_sha, mismatch)
+    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch)
 
 
 def _compare_log(path: Path, steplog, hash_fn) -> tuple[str | None, int | None]:

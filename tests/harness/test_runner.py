@@ -138,6 +138,9 @@ def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, ca
     same = [c for c in got.columns if c not in ("agent", "error")]
     pd.testing.assert_frame_equal(got.loc[ok, same], ref.loc[ok, same])
     assert set(got.agent[ok]) == {"crash_on_route1"}
+    # the failure is reproducible: replaying it gives the same error
+    assert main(["replay", str(tmp_path), "--episode", "1:ClearNoon:0", "--check"]) == 0
+    assert "Failed - Agent error" in capsys.readouterr().out
 
 
 def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
