@@ -6,7 +6,8 @@ segmentation, depth) at the training resolution and writes them with one measure
 loop mirrors ``harness.episode.run_episode`` (observe, act, step, check, record) with two
 differences: the expert's clean control is the recorded label while the collector may *execute*
 a perturbed one (noise injection, flagged per frame), and an episode ends at the goal, after a
-time cap, when blocked, off the route, or at a SUMO-reported ego collision.
+time cap, when stalled (less than 5 m of route progress in 60 s), off the route, or at a
+SUMO-reported ego collision.
 
 Episodes. Episode ``i`` of the conditions (town, weather, density, seed) drives one route from a
 random start to a random goal on drivable lanes (300 m .. 1.5 km), drawn from a generator seeded by
@@ -71,7 +72,8 @@ FPS = 10  # [Hz] recording rate = one frame per simulation step
 STEP_S = 1.0 / FPS  # [s]
 MAX_EPISODE_S = 240.0  # [s] an episode is capped at this duration
 ROUTE_MIN_M, ROUTE_MAX_M = 300.0, 1500.0  # [m] route length range
-BLOCKED_END_S = 60.0  # [s] an episode ends when the ego has stood still this long
+STALL_WINDOW_S = 60.0  # [s] an episode ends when the ego advanced less than STALL_MIN_PROGRESS_M along
+STALL_MIN_PROGRESS_M = 5.0  # [m] its route in the last STALL_WINDOW_S (waiting too long, or stuck)
 GOAL_RADIUS_M = 10.0  # [m]
 KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
 DEPTH_UNITS_PER_M = 100.0  # depth PNGs hold centimetres
@@ -454,7 +456,8 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     expert.reset(EpisodeInfo("collect", plan.town, plan.index, plan.weather, plan.seed, n_commands, STEP_S, route.xy))
     progress = C.RouteProgress(route.xy, goal_radius_m=GOAL_RADIUS_M)
     deviation = C.RouteDeviationTracker(route.xy)
-    blocked = C.AgentBlockedTracker(BLOCKED_END_S)
+    stall_frames = int(round(STALL_WINDOW_S * FPS))
+    completed_m: list[float] = []  # route progress after each step
 
     rows: list[list[str]] = []
     start = route.xy[0]
@@ -500,8 +503,8 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
                 end_reason = "goal"
             elif deviation.update(t, xy):
                 end_reason = "route_deviation"
-            elif blocked.update(t, ego.speed_mps, xy):
-                end_reason = "blocked"
+            elif _stalled(completed_m, progress.completed_m, stall_frames):
+                end_reason = "stalled"
             elif world.ego_collisions(snapshot):
                 end_reason = "collision"
             else:
@@ -544,6 +547,13 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     (tmp / "episode.json").write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     os.replace(tmp, final)
     return meta
+
+
+def _stalled(history: list[float], completed_m: float, window: int) -> bool:
+    """Append this step's route progress; True when it grew less than STALL_MIN_PROGRESS_M over
+    the last ``window`` steps."""
+    history.append(completed_m)
+    return len(history) > window and history[-1] - history[-1 - window] < STALL_MIN_PROGRESS_M
 
 
 # ------------------------------------------------------------------ manifest

@@ -230,3 +230,13 @@ def test_config_replace_keeps_validation(tmp_path):
 
     with pytest.raises(SumodriveError, match="repeats"):
         validate_config(replace(_config(tmp_path), weathers=("ClearNoon", "ClearNoon")))
+
+
+def test_stall_rule():
+    from harness.collect import _stalled
+
+    h: list[float] = []
+    assert not any(_stalled(h, 0.04 * i, 100) for i in range(100))  # 4 m in the first 100 steps: too early
+    assert _stalled(h, 4.0, 100)  # 4 m over the last 100 steps
+    h = []
+    assert not any(_stalled(h, 0.06 * i, 100) for i in range(300))  # 6 m per 100 steps
