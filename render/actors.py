@@ -154,7 +154,8 @@ class ActorMesh:
 
     vertices (V, 3) float64; faces (F, 3) int64; per face: label (F,) uint8, color (F, 3) uint8,
     material (F,) uint8, normal (F, 3) float32, actor (F,) int32 index into ``aabb``;
-    aabb (A, 2, 3) the min / max corner of each actor."""
+    aabb (A, 2, 3) the min / max corner of each actor; actor ``a`` owns the faces
+    ``face_start[a]:[a + 1]`` ((A + 1,) int64); faces32 (F, 3) the faces as int32."""
 
     vertices: np.ndarray
     faces: np.ndarray
@@ -164,6 +165,8 @@ class ActorMesh:
     normal: np.ndarray
     actor: np.ndarray
     aabb: np.ndarray
+    face_start: np.ndarray
+    faces32: np.ndarray
 
     @property
     def n_faces(self) -> int:
@@ -276,11 +279,15 @@ def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> Acto
     if not verts:
         return ActorMesh(np.zeros((0, 3)), np.zeros((0, 3), np.int64), np.zeros(0, np.uint8),
                          np.zeros((0, 3), np.uint8), np.zeros(0, np.uint8), np.zeros((0, 3), np.float32),
-                         np.zeros(0, np.int32), np.zeros((0, 2, 3)))  # fmt: skip
+                         np.zeros(0, np.int32), np.zeros((0, 2, 3)), np.zeros(1, np.int64),
+                         np.zeros((0, 3), np.int32))  # fmt: skip
     vv, ff = np.concatenate(verts), np.concatenate(faces)
+    actor_of_face = np.concatenate(actor)
+    face_start = np.zeros(na + 1, np.int64)
+    np.cumsum(np.bincount(actor_of_face, minlength=na), out=face_start[1:])
     return ActorMesh(vv, ff, np.concatenate(label), np.ascontiguousarray(np.concatenate(color)),
-                     np.concatenate(mat), np.concatenate(normals), np.concatenate(actor),
-                     np.concatenate(aabb))  # fmt: skip
+                     np.concatenate(mat), np.concatenate(normals), actor_of_face,
+                     np.concatenate(aabb), face_start, ff.astype(np.int32))  # fmt: skip
 
 
 def lamp_states(scene: StaticScene, snapshot: Snapshot) -> np.ndarray:

@@ -149,13 +149,9 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
             continue
         xs = int(math.floor(lo_f))
         xe = int(math.ceil(hi_f))
-        while xs <= xe and not _inside(
-            xs, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2
-        ):
+        while xs <= xe and not _inside(xs, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2):
             xs += 1
-        while xe > xs and not _inside(
-            xe, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2
-        ):
+        while xe > xs and not _inside(xe, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1, own2):
             xe -= 1
         if xs > xe:
             continue
@@ -198,15 +194,32 @@ def _clip_point(verts, ip, iq, near):
 @njit(cache=True)
 def _raster_kernel(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth, fidx):
     n_verts = verts.shape[0]
-    su = np.empty(n_verts)
-    sv = np.empty(n_verts)
-    siz = np.empty(n_verts)
-    for i in range(n_verts):
+    raster_core(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth, fidx,
+                np.empty(n_verts), np.empty(n_verts), np.empty(n_verts))  # fmt: skip
+
+
+@njit(cache=True)
+def raster_core(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth, fidx, su, sv, siz):
+    """The rasterizer's loop, for numba callers: ``su, sv, siz`` are scratch arrays of at least
+    ``len(verts)`` (the vertices' screen coordinates and inverse depths)."""
+    project_vertices(verts, fx, fy, cx, cy, near, su, sv, siz)
+    raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx)
+
+
+@njit(cache=True)
+def project_vertices(verts, fx, fy, cx, cy, near, su, sv, siz):
+    """Screen coordinates ``su, sv`` and inverse depth ``siz`` of the vertices in front of the near plane."""
+    for i in range(verts.shape[0]):
         z = verts[i, 2]
         if z >= near:
             su[i] = fx * verts[i, 0] / z + cx
             sv[i] = fy * verts[i, 1] / z + cy
             siz[i] = 1.0 / z
+
+
+@njit(cache=True)
+def raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx):
+    """Draw ``faces`` of camera-frame ``verts`` already projected by :func:`project_vertices`."""
     height, width = depth.shape
     pu = np.empty(4)
     pv = np.empty(4)

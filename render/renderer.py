@@ -19,8 +19,8 @@ from harness.mapinfo import MapInfo, load_map
 from harness.types import CameraSpec, Pose, Snapshot
 from render import labels as L
 from render.actors import ActorMesh, build_actors, lamp_colors
-from render.camera import aabb_in_frustum, intrinsics, world_to_camera
-from render.raster import rasterize
+from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
+from render.raster import EMPTY_DEPTH, EMPTY_FACE, project_vertices, raster_faces
 from render.scene import StaticScene, build_scene, load_scene
 from render.shading import SKY_DEPTH_M, add_rain, lighting_from_weather, shade
 
@@ -32,25 +32,70 @@ BACKFACE_CULLING = True
 
 
 @njit(cache=True)
-def _gather_chunks(chunks, vstart, fstart, verts, faces, rot, trans, out_v, out_f, out_map):
-    """Copy the chunks' vertices into the camera frame and their faces with re-based indices."""
-    nv = 0
-    nf = 0
-    for ci in range(chunks.shape[0]):
-        c = chunks[ci]
-        v0, v1 = vstart[c], vstart[c + 1]
-        for i in range(v0, v1):
-            x, y, z = verts[i, 0], verts[i, 1], verts[i, 2]
-            o = nv + i - v0
-            for k in range(3):
-                out_v[o, k] = rot[k, 0] * x + rot[k, 1] * y + rot[k, 2] * z + trans[k]
-        for j in range(fstart[c], fstart[c + 1]):
-            out_f[nf, 0] = faces[j, 0] + nv
-            out_f[nf, 1] = faces[j, 1] + nv
-            out_f[nf, 2] = faces[j, 2] + nv
-            out_map[nf] = j
-            nf += 1
-        nv += v1 - v0
+def _box_visible(box, planes):
+    """Whether the world box ``(2, 3)`` (min, max corner) is not wholly outside a frustum plane."""
+    for k in range(planes.shape[0]):
+        d = planes[k, 3]
+        for a in range(3):
+            n = planes[k, a]
+            d += n * (box[1, a] if n >= 0.0 else box[0, a])
+        if d < 0.0:
+            return False
+    return True
+
+
+@njit(cache=True)
+def _transform(verts, v0, v1, rot, trans, out):
+    """``out[:v1 - v0]`` = vertices ``v0 .. v1 - 1`` moved into the camera frame."""
+    for i in range(v0, v1):
+        x, y, z = verts[i, 0], verts[i, 1], verts[i, 2]
+        o = i - v0
+        for k in range(3):
+            out[o, k] = rot[k, 0] * x + rot[k, 1] * y + rot[k, 2] * z + trans[k]
+
+
+@njit(cache=True)
+def _raster_camera(chunk_aabb, vstart, fstart, verts, faces, a_verts, a_faces, a_face_start, a_aabb, rot, trans,
+                   planes, fx, fy, cx, cy, near, cull, use_chunks, depth, fidx, vbuf, su, sv, siz):  # fmt: skip
+    """Z-buffer one camera: the static chunks inside the frustum (face id = static face), then the
+    actors inside it (face id = number of static faces + actor face)."""
+    depth[:, :] = EMPTY_DEPTH
+    fidx[:, :] = EMPTY_FACE
+    for c in range(chunk_aabb.shape[0]):
+        if use_chunks and not _box_visible(chunk_aabb[c], planes):
+            continue
+        n = vstart[c + 1] - vstart[c]
+        _transform(verts, vstart[c], vstart[c + 1], rot, trans, vbuf)
+        vc = vbuf[:n]
+        project_vertices(vc, fx, fy, cx, cy, near, su, sv, siz)
+        raster_faces(vc, faces[fstart[c] : fstart[c + 1]], su, sv, siz, fx, fy, cx, cy, near, cull, fstart[c],
+                     depth, fidx)  # fmt: skip
+    n_static = faces.shape[0]
+    first = True
+    for a in range(a_aabb.shape[0]):
+        if not _box_visible(a_aabb[a], planes):
+            continue
+        if first:  # the actors' vertices are moved and projected once, when one is visible
+            first = False
+            _transform(a_verts, 0, a_verts.shape[0], rot, trans, vbuf)
+            project_vertices(vbuf[: a_verts.shape[0]], fx, fy, cx, cy, near, su, sv, siz)
+        f0, f1 = a_face_start[a], a_face_start[a + 1]
+        raster_faces(vbuf[: a_verts.shape[0]], a_faces[f0:f1], su, sv, siz, fx, fy, cx, cy, near, cull,
+                     n_static + f0, depth, fidx)  # fmt: skip
+
+
+@njit(cache=True)
+def _seg_depth(fidx, depth, s_label, a_label, want_seg, want_depth, seg, depth_m):
+    """seg (label of the face, Sky where none) and depth_m (z, SKY_DEPTH_M where none) of the buffers."""
+    n_static = s_label.shape[0]
+    sky_depth = np.float32(SKY_DEPTH_M)
+    for y in range(fidx.shape[0]):
+        for x in range(fidx.shape[1]):
+            f = fidx[y, x]
+            if want_seg:
+                seg[y, x] = L.SKY if f < 0 else (s_label[f] if f < n_static else a_label[f - n_static])
+            if want_depth:
+                depth_m[y, x] = sky_depth if f < 0 else depth[y, x]
 
 
 @dataclass(frozen=True)
@@ -90,6 +135,12 @@ class Renderer:
         self.scene = scene
         self.use_chunks = bool(use_chunks)
         self._all_chunks = np.arange(scene.n_chunks, dtype=np.int64)
+        self._max_chunk_verts = int(np.diff(scene.chunk_vert_start).max()) if scene.n_chunks else 0
+        self._verts_buf = np.empty((0, 3))
+        self._screen_buf = np.empty((3, 0))
+        self._zbuf: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+        self._no_seg = np.empty((1, 1), np.uint8)
+        self._no_depth = np.empty((1, 1), np.float32)
 
     # ------------------------------------------------------------------ geometry of a frame
     def frame_geometry(
@@ -144,28 +195,31 @@ class Renderer:
         return verts[used].astype(np.float64), inv.reshape(-1, 3).astype(np.int64), labels.astype(np.uint8)
 
     # ------------------------------------------------------------------ rendering
-    def rasterize_view(self, g: FrameGeometry, view: CameraView):
-        """Z-buffer one camera: (depth (H, W) float32, face (H, W) int32, face_map (n,) int64 static
-        face of each rasterized static face, n_static)."""
+    def _scratch(self, n_verts: int, width_px: int, height_px: int):
+        """Reused buffers: vertices (n, 3) and their screen coordinates, depth / face (H, W)."""
+        if self._verts_buf.shape[0] < n_verts:
+            n = max(n_verts, 2 * self._verts_buf.shape[0])
+            self._verts_buf = np.empty((n, 3))
+            self._screen_buf = np.empty((3, n))
+        key = (height_px, width_px)
+        if key not in self._zbuf:
+            self._zbuf[key] = (np.empty(key, np.float32), np.empty(key, np.int32))
+        return self._verts_buf, self._screen_buf, *self._zbuf[key]
+
+    def rasterize_view(self, actors: ActorMesh, spec: CameraSpec, w2c: np.ndarray, K: np.ndarray):
+        """Z-buffer one camera: (depth (H, W) float32, face (H, W) int32), where face f < n_static is
+        static face f and f >= n_static actor face f - n_static (-1: nothing). The buffers are reused
+        by the next call with the same image size."""
         sc = self.scene
-        spec = view.spec
-        cs = view.chunks
-        nv = int(np.sum(sc.chunk_vert_start[cs + 1] - sc.chunk_vert_start[cs]))
-        nf = int(np.sum(sc.chunk_face_start[cs + 1] - sc.chunk_face_start[cs]))
-        vcam = np.empty((nv, 3))
-        fcam = np.empty((nf, 3), np.int32)
-        fmap = np.empty(nf, np.int64)
-        rot = np.ascontiguousarray(view.world_to_camera[:3, :3])
-        trans = np.ascontiguousarray(view.world_to_camera[:3, 3])
-        _gather_chunks(cs, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces, rot, trans,
-                       vcam, fcam, fmap)  # fmt: skip
-        depth, fidx = rasterize(vcam, fcam, view.K, spec.width_px, spec.height_px, NEAR_M, BACKFACE_CULLING)
-        a = g.actors
-        if len(view.actor_faces):
-            av = a.vertices @ rot.T + trans
-            rasterize(av, a.faces[view.actor_faces].astype(np.int32), view.K, spec.width_px, spec.height_px,
-                      NEAR_M, BACKFACE_CULLING, depth, fidx, face_offset=nf)  # fmt: skip
-        return depth, fidx, fmap, nf
+        vbuf, scr, depth, fidx = self._scratch(max(self._max_chunk_verts, actors.vertices.shape[0]),
+                                               spec.width_px, spec.height_px)  # fmt: skip
+        planes = frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M)
+        _raster_camera(sc.chunk_aabb, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces,
+                       actors.vertices, actors.faces32, actors.face_start, actors.aabb,
+                       np.ascontiguousarray(w2c[:3, :3]), np.ascontiguousarray(w2c[:3, 3]), planes,
+                       K[0, 0], K[1, 1], K[0, 2], K[1, 2], NEAR_M, BACKFACE_CULLING, self.use_chunks, depth, fidx,
+                       vbuf, scr[0], scr[1], scr[2])  # fmt: skip
+        return depth, fidx
 
     def render(
         self,
@@ -187,27 +241,31 @@ class Renderer:
         unknown = set(modalities) - ALL_MODALITIES
         if unknown:
             raise ValueError(f"unknown modalities {sorted(unknown)}; valid: {sorted(ALL_MODALITIES)}")
-        g = self.frame_geometry(snapshot, ego_pose, cameras, exclude_vehicle)
-        lighting = lighting_from_weather(weather) if "rgb" in modalities else None
-        out: dict[str, dict[str, np.ndarray]] = {}
+        want_rgb, want_seg, want_depth = "rgb" in modalities, "seg" in modalities, "depth" in modalities
+        a = build_actors(snapshot, exclude_vehicle=exclude_vehicle)
         sc = self.scene
-        for ci, view in enumerate(g.views):
-            depth, fidx, fmap, ns = self.rasterize_view(g, view)
+        if want_rgb:
+            lighting = lighting_from_weather(weather)
+            lamp_rgb = lamp_colors(sc, snapshot)
+        out: dict[str, dict[str, np.ndarray]] = {}
+        for ci, spec in enumerate(cameras):
+            w2c = world_to_camera(ego_pose, spec)
+            K = intrinsics(spec)
+            depth, fidx = self.rasterize_view(a, spec, w2c, K)
             frames: dict[str, np.ndarray] = {}
-            hit = fidx >= 0
-            if "seg" in modalities:
-                table = np.concatenate([sc.label[fmap], g.actors.label[view.actor_faces], [L.SKY]])
-                frames["seg"] = table[np.where(hit, fidx, len(table) - 1)].astype(np.uint8)
-            if "depth" in modalities:
-                frames["depth"] = np.where(hit, depth, np.float32(SKY_DEPTH_M)).astype(np.float32)
-            if "rgb" in modalities:
-                a = g.actors
-                af = view.actor_faces
-                c2w = np.linalg.inv(view.world_to_camera)
-                rgb = shade(fidx, depth, fmap, ns, (sc.color, sc.material, sc.normal),
-                            (a.color[af], a.material[af], a.normal[af]), sc.lamp, g.lamp_rgb, c2w, view.K,
-                            lighting)  # fmt: skip
+            if want_seg or want_depth:
+                seg = np.empty(fidx.shape, np.uint8) if want_seg else self._no_seg
+                dm = np.empty(fidx.shape, np.float32) if want_depth else self._no_depth
+                _seg_depth(fidx, depth, sc.label, a.label, want_seg, want_depth, seg, dm)
+                if want_seg:
+                    frames["seg"] = seg
+                if want_depth:
+                    frames["depth"] = dm
+            if want_rgb:
+                c2w = np.linalg.inv(w2c)
+                rgb = shade(fidx, depth, sc.n_faces, (sc.color, sc.material, sc.normal),
+                            (a.color, a.material, a.normal), sc.lamp, lamp_rgb, c2w, K, lighting)  # fmt: skip
                 add_rain(rgb, lighting.rain_intensity, seed, step, ci)
                 frames["rgb"] = rgb
-            out[view.spec.name] = frames
+            out[spec.name] = frames
         return out

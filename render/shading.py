@@ -164,10 +164,10 @@ _FACADE0 = 16
 
 
 @njit(cache=True, fastmath=True)
-def _shade_kernel(fidx, depth, face_map, n_static, s_color, s_mat, s_normal, a_color, a_mat, a_normal,
+def _shade_kernel(fidx, depth, n_static, s_color, s_mat, s_normal, a_color, a_mat, a_normal,
                   lamp_of_face, lamp_rgb, cam_rot, cam_pos, fx, fy, cx, cy, p, out):  # fmt: skip
-    """fidx / depth (H, W) from the rasterizer; face f < n_static is static face face_map[f], else
-    actor face f - n_static. cam_rot (3, 3) camera -> world rotation, cam_pos (3,). out (H, W, 3) u8."""
+    """fidx / depth (H, W) from the rasterizer; face f < n_static is static face f, else actor face
+    f - n_static. cam_rot (3, 3) camera -> world rotation, cam_pos (3,). out (H, W, 3) u8."""
     height, width = fidx.shape
     sun_x, sun_y, sun_z = p[18], p[19], p[20]
     wet = p[16]
@@ -202,7 +202,7 @@ def _shade_kernel(fidx, depth, face_map, n_static, s_color, s_mat, s_normal, a_c
                 pz = cam_pos[2] + wz * z
                 dist = z / inv
                 if f < n_static:
-                    gf = face_map[f]
+                    gf = f
                     br, bg, bb = s_color[gf, 0], s_color[gf, 1], s_color[gf, 2]
                     mat = s_mat[gf]
                     nx, ny, nz = s_normal[gf, 0], s_normal[gf, 1], s_normal[gf, 2]
@@ -364,13 +364,13 @@ def add_rain(img: np.ndarray, rain_intensity: float, seed: int, step: int, camer
     _rain_kernel(img, xs, ys, lens, alphas, 0.18, np.array([205.0, 210.0, 215.0]))
 
 
-def shade(fidx, depth, face_map, n_static, static_attrs, actor_attrs, lamp_of_face, lamp_rgb,
+def shade(fidx, depth, n_static, static_attrs, actor_attrs, lamp_of_face, lamp_rgb,
           camera_to_world, K, lighting: Lighting) -> np.ndarray:  # fmt: skip
     """RGB image ``(H, W, 3) uint8`` of one camera.
 
     Args:
-        fidx, depth: ``(H, W)`` int32 face index / float32 depth from the rasterizer.
-        face_map: ``(n_static,)`` static face id of each rasterized static face.
+        fidx, depth: ``(H, W)`` int32 face index / float32 depth from the rasterizer: static face
+            ``f < n_static``, else actor face ``f - n_static``.
         static_attrs, actor_attrs: (color (F, 3) uint8, material (F,) uint8, normal (F, 3) float32).
         lamp_of_face: ``(F_static,)`` int32 lamp index or -1; lamp_rgb ``(N, 3)`` uint8.
         camera_to_world: ``(4, 4)``; K ``(3, 3)``.
@@ -381,7 +381,7 @@ def shade(fidx, depth, face_map, n_static, static_attrs, actor_attrs, lamp_of_fa
     pos = np.ascontiguousarray(camera_to_world[:3, 3], dtype=np.float64)
     sc, sm, sn = static_attrs
     ac, am, an = actor_attrs
-    _shade_kernel(fidx, depth, face_map, int(n_static), sc, sm, sn, ac, am, an, lamp_of_face,
+    _shade_kernel(fidx, depth, int(n_static), sc, sm, sn, ac, am, an, lamp_of_face,
                   np.ascontiguousarray(lamp_rgb, dtype=np.uint8).reshape(-1, 3), rot, pos,
                   float(K[0, 0]), float(K[1, 1]), float(K[0, 2]), float(K[1, 2]), lighting.params, out)  # fmt: skip
     return out
