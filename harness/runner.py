@@ -280,7 +280,8 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
         import ray
     except ImportError:
         raise SumodriveError("--backend ray needs the 'ray' package: pip install 'ray[default]'") from None
-    if not ray.is_initialized():
+    started = not ray.is_initialized()
+    if started:
         kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(THREAD_ENV)}}
         if address:
             ray.init(address=address, **kwargs)
@@ -305,6 +306,9 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
         for ref in pending:
             ray.cancel(ref, force=True)
         raise
+    finally:
+        if started:
+            ray.shutdown()
 
 
 def _lost(task: EpisodeTask, message: str) -> dict:
