@@ -1,0 +1,150 @@
+"""`sumodrive train` on a real tiny collection: losses fall, outputs, resume, determinism, refusals."""
+
+from __future__ import annotations
+
+import csv
+import json
+import shutil
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import torch
+
+from harness.collect import CollectConfig, collect
+from harness.errors import SumodriveError
+from model.checkpoint import read_checkpoint
+from model.presets import CPU
+from model.train import METRIC_COLUMNS, TrainConfig, train
+from render.version import APPEARANCE_VERSION
+
+torch.set_num_threads(1)
+
+#: A tiny architecture on 48 px images: 3x3 tokens per camera, N = 27.
+TINY = replace(
+    CPU,
+    model=replace(CPU.model, backbone_width=8, image_size=(48, 48), d_model=32, n_layers=2, n_heads=2, ffn_dim=64,
+                  mlp_dims=(32,)),
+    batch_size=8, frame_stride=1, lr=1e-3,
+)  # fmt: skip
+
+
+def collect_tiny(out: Path, image_size_px: int = 48) -> Path:
+    """108 frames of town01 (3 episodes of 36 frames), regular traffic, ClearNoon."""
+    collect(CollectConfig(town="town01", density="regular", weathers=("ClearNoon",), hours=0.003, out=out, seed=1,
+                          image_size_px=image_size_px, max_episode_s=3.6, progress=False))  # fmt: skip
+    return out
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory) -> Path:
+    return collect_tiny(tmp_path_factory.mktemp("train") / "DATA")
+
+
+def _cfg(data: Path, out: Path, **kw) -> TrainConfig:
+    base = dict(data=data, out=out, preset=TINY, method="att-loss", epochs=3, seed=0, val_fraction=0.34,
+                progress=False)  # fmt: skip
+    return TrainConfig(**{**base, **kw})
+
+
+def _rows(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+@pytest.fixture(scope="module")
+def run3(data, tmp_path_factory):
+    """A fresh 3-epoch att-loss run."""
+    out = tmp_path_factory.mktemp("run3")
+    return train(_cfg(data, out))
+
+
+def test_att_loss_training_lowers_both_losses_and_writes_outputs(run3):
+    rows = _rows(run3.metrics)
+    assert list(rows[0]) == list(METRIC_COLUMNS)
+    assert [int(r["epoch"]) for r in rows] == [0, 1, 2]
+    first, last = rows[0], rows[-1]
+    assert float(last["train_action_loss"]) < float(first["train_action_loss"])
+    assert float(last["train_attention_loss"]) < 0.7 * float(first["train_attention_loss"])
+    assert all(float(r["samples_per_s"]) > 0 and float(r["wall_s"]) > 0 for r in rows)
+    assert all(float(r["val_action_loss"]) >= 0 for r in rows)  # a validation episode exists
+    assert run3.best.is_file() and run3.last.is_file()
+    assert any(p.name.startswith("events.out.tfevents") for p in (run3.out / "tb").iterdir())
+    assert not list(run3.out.glob(".*tmp"))
+
+
+def test_checkpoint_meta_records_the_run(run3, data):
+    contents = read_checkpoint(run3.best)
+    meta = contents.meta
+    assert meta["method"] == "att-loss" and meta["att_weight"] == 10.0 and meta["seed"] == 0
+    assert meta["appearance_version"] == APPEARANCE_VERSION
+    assert meta["preprocessing"]["render_size_px"] == [48, 48] and meta["preprocessing"]["image_size"] == [48, 48]
+    assert meta["preprocessing"]["n_commands"] == 4 and meta["command_codes"] == [1, 2, 3, 4]
+    assert meta["weathers_used"] == ["ClearNoon"] and meta["hours_used"] == pytest.approx(0.003)
+    import hashlib
+
+    assert meta["dataset_sha256"] == hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest()
+    assert meta["git_commit"]
+    assert contents.config.image_size == (48, 48) and contents.config.mask_mode == "none"
+    assert "optimizer" in read_checkpoint(run3.last).extra_state  # last.pt can resume
+    assert "optimizer" not in contents.extra_state
+    # best.pt is the epoch with the lowest validation objective of metrics.csv
+    rows = _rows(run3.metrics)
+    objective = [float(r["val_action_loss"]) + 10.0 * float(r["val_attention_loss"]) for r in rows]
+    assert meta["epoch"] == min(range(len(rows)), key=objective.__getitem__)
+
+
+def _weights(path: Path) -> dict:
+    return read_checkpoint(path).state_dict
+
+
+def test_resume_continues_and_gives_the_same_weights_as_one_run(run3, data, tmp_path):
+    out = tmp_path / "resumed"
+    first = train(_cfg(data, out, epochs=2))
+    assert first.start_epoch == 0
+    second = train(_cfg(data, out, epochs=3))
+    assert second.start_epoch == 2
+    assert [int(r["epoch"]) for r in _rows(out / "metrics.csv")] == [0, 1, 2]
+    a, b = _weights(out / "last.pt"), _weights(run3.last)
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    assert read_checkpoint(out / "last.pt").meta["epoch"] == 2
+    again = train(_cfg(data, out, epochs=3))  # nothing left to do
+    assert again.start_epoch == 3 and len(_rows(out / "metrics.csv")) == 3
+
+
+def test_same_seed_same_weights_other_seed_other_weights(data, tmp_path):
+    a = train(_cfg(data, tmp_path / "a", epochs=1, method="cilpp"))
+    b = train(_cfg(data, tmp_path / "b", epochs=1, method="cilpp"))
+    c = train(_cfg(data, tmp_path / "c", epochs=1, method="cilpp", seed=1))
+    wa, wb, wc = _weights(a.last), _weights(b.last), _weights(c.last)
+    assert all(torch.equal(wa[k], wb[k]) for k in wa)
+    assert not all(torch.equal(wa[k], wc[k]) for k in wa)
+
+
+def test_a_different_configuration_in_the_same_out_is_refused(run3, data):
+    with pytest.raises(SumodriveError, match="another configuration.*method"):
+        train(_cfg(data, run3.out, method="cilpp", epochs=4))
+
+
+def test_data_of_another_appearance_version_is_refused_unless_allowed(data, tmp_path):
+    other = tmp_path / "OTHER"
+    shutil.copytree(data / "episodes", other / "episodes")
+    manifest = json.loads((data / "manifest.json").read_text())
+    manifest["appearance_version"] = APPEARANCE_VERSION + 1
+    (other / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(SumodriveError, match="appearance version") as err:
+        train(_cfg(other, tmp_path / "run", epochs=1))
+    assert "\n" not in str(err.value)
+    res = train(_cfg(other, tmp_path / "run", epochs=1, allow_appearance_mismatch=True))
+    assert read_checkpoint(res.best).meta["appearance_version"] == APPEARANCE_VERSION + 1
+
+
+def test_bad_options_are_one_line_errors(data, tmp_path, capsys):
+    from harness.cli import main
+
+    assert main(["train", "--data", str(tmp_path / "missing"), "--out", str(tmp_path / "o")]) == 2
+    assert main(["train", "--data", str(data), "--out", str(tmp_path / "o"), "--weathers", "Nowhere"]) == 2
+    assert main(["train", "--data", str(data), "--method", "cilpp", "--mask-predictor", str(data / "manifest.json"),
+                 "--out", str(tmp_path / "o")]) == 2  # fmt: skip
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and all(line.startswith("error: ") for line in err)
