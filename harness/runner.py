@@ -451,6 +451,8 @@ def evaluate(cfg: RunConfig) -> RunReport:
     manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys))
     R.atomic_write_json(out / "manifest.json", manifest)
 
+    for stale in [*out.glob(".*.tmp"), *out.glob("*/.*.tmp")]:  # left by a killed run
+        stale.unlink(missing_ok=True)
     journal = R.Journal(out)
     records = journal.load()
     order = weather_order(suite, manifest["weathers"])

@@ -121,6 +121,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, 
     assert len(report.skipped) == done_at_kill and len(report.ran) == 4 - done_at_kill
     pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
     assert len(pd.read_csv(tmp_path / "infractions.csv")) == len(pd.read_csv(reference / "infractions.csv"))
+    assert not list(tmp_path.rglob("*.tmp")), "temporary files of the killed run are cleaned up"
 
 
 def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, capsys):
