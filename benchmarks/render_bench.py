@@ -3,7 +3,8 @@
 Real SUMO snapshots; the ego moves along a planned route (several poses, one snapshot each). The
 renderer (after a warm-up compile) against embree first-hit ray casting (trimesh) of the same
 frame's triangles (``Renderer.scene_triangles``) through every pixel centre, in the same run.
-Also a breakdown: actors + chunk culling, chunk gather + transform, rasterization, shading.
+Also a breakdown (actors + lamps, culling + transform + rasterization, seg/depth, shading + rain)
+and whole render calls at 96 x 96 and 192 x 192, all modalities and seg + depth only.
 
     /work/venv/bin/python benchmarks/render_bench.py [--frames 12] [--repeats 3]
 
@@ -20,7 +21,7 @@ import numpy as np
 
 from harness.config import get_weather
 from harness.render_tool import choose_ego_pose
-from harness.types import Pose, default_rig
+from harness.types import CameraSpec, Pose, default_rig
 from harness.world import World
 
 
@@ -75,63 +76,57 @@ def main() -> None:
     r = Renderer(m)
     r.render(frames[0][0], frames[0][1], weather, rig)  # compile / warm up
 
-    totals, parts = [], {"actors_cull_ms": [], "gather_ms": [], "raster_ms": [], "shade_ms": [], "seg_depth_ms": []}
+    totals, parts = [], {"actors_ms": [], "raster_ms": [], "seg_depth_ms": [], "shade_ms": []}
     for _ in range(args.repeats):
         for snap, pose in frames:
             t0 = time.perf_counter()
             r.render(snap, pose, weather, rig)
             totals.append((time.perf_counter() - t0) * 1e3)
+    # other sizes and modalities: whole render calls
+    extra = {}
+    for size in (96, 192):
+        small = tuple(CameraSpec(c.name, size, size, c.fov_deg, c.yaw_deg, c.x_m, c.y_m, c.z_m) for c in rig)
+        for mods, tag in ((frozenset({"rgb", "seg", "depth"}), "all"), (frozenset({"seg", "depth"}), "seg_depth")):
+            r.render(frames[0][0], frames[0][1], weather, small, mods)
+            ts = []
+            for _ in range(args.repeats):
+                for snap, pose in frames:
+                    t0 = time.perf_counter()
+                    r.render(snap, pose, weather, small, mods)
+                    ts.append((time.perf_counter() - t0) * 1e3)
+            extra[f"ms_{size}px_{tag}"] = round(float(np.median(ts)), 3)
     # breakdown (same work, timed stage by stage)
-    from render.raster import rasterize
-    from render.renderer import BACKFACE_CULLING, NEAR_M, _gather_chunks
+    from render.actors import build_actors, lamp_colors
+    from render.camera import intrinsics, world_to_camera
+    from render.renderer import _seg_depth
 
     light = lighting_from_weather(weather)
     sc = r.scene
     tri_counts = []
     for snap, pose in frames:
         t0 = time.perf_counter()
-        g = r.frame_geometry(snap, pose, rig)
+        a = build_actors(snap)
+        lamp_rgb = lamp_colors(sc, snap)
         t1 = time.perf_counter()
-        parts["actors_cull_ms"].append((t1 - t0) * 1e3)
-        gt = rt = st = sd = 0.0
-        ntri = 0
-        for ci, view in enumerate(g.views):
-            a = time.perf_counter()
-            cs = view.chunks
-            nv = int(np.sum(sc.chunk_vert_start[cs + 1] - sc.chunk_vert_start[cs]))
-            nf = int(np.sum(sc.chunk_face_start[cs + 1] - sc.chunk_face_start[cs]))
-            vcam, fcam, fmap = np.empty((nv, 3)), np.empty((nf, 3), np.int32), np.empty(nf, np.int64)
-            rot = np.ascontiguousarray(view.world_to_camera[:3, :3])
-            trans = np.ascontiguousarray(view.world_to_camera[:3, 3])
-            _gather_chunks(cs, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces, rot, trans,
-                           vcam, fcam, fmap)  # fmt: skip
-            av = g.actors.vertices @ rot.T + trans
-            af = g.actors.faces[view.actor_faces].astype(np.int32)
+        parts["actors_ms"].append((t1 - t0) * 1e3)
+        rt = st = sd = 0.0
+        for ci, spec in enumerate(rig):
+            w2c, K = world_to_camera(pose, spec), intrinsics(spec)
             b = time.perf_counter()
-            spec = view.spec
-            depth, fidx = rasterize(vcam, fcam, view.K, spec.width_px, spec.height_px, NEAR_M, BACKFACE_CULLING)
-            if len(af):
-                rasterize(av, af, view.K, spec.width_px, spec.height_px, NEAR_M, BACKFACE_CULLING, depth, fidx,
-                          face_offset=nf)  # fmt: skip
+            depth, fidx = r.rasterize_view(a, spec, w2c, K)
             c = time.perf_counter()
-            hit = fidx >= 0
-            table = np.concatenate([sc.label[fmap], g.actors.label[view.actor_faces], [13]])
-            table[np.where(hit, fidx, len(table) - 1)].astype(np.uint8)
-            np.where(hit, depth, np.float32(1000.0)).astype(np.float32)
+            seg, dm = np.empty(fidx.shape, np.uint8), np.empty(fidx.shape, np.float32)
+            _seg_depth(fidx, depth, sc.label, a.label, True, True, seg, dm)
             d = time.perf_counter()
-            ac = view.actor_faces
-            rgb = shade(fidx, depth, fmap, nf, (sc.color, sc.material, sc.normal),
-                        (g.actors.color[ac], g.actors.material[ac], g.actors.normal[ac]), sc.lamp, g.lamp_rgb,
-                        np.linalg.inv(view.world_to_camera), view.K, light)  # fmt: skip
+            rgb = shade(fidx, depth, sc.n_faces, (sc.color, sc.material, sc.normal), (a.color, a.material, a.normal),
+                        sc.lamp, lamp_rgb, np.linalg.inv(w2c), K, light)  # fmt: skip
             add_rain(rgb, light.rain_intensity, 0, 0, ci)
             e = time.perf_counter()
-            gt, rt, sd, st = gt + b - a, rt + c - b, sd + d - c, st + e - d
-            ntri += nf + len(af)
-        parts["gather_ms"].append(gt * 1e3)
+            rt, sd, st = rt + c - b, sd + d - c, st + e - d
         parts["raster_ms"].append(rt * 1e3)
         parts["seg_depth_ms"].append(sd * 1e3)
         parts["shade_ms"].append(st * 1e3)
-        tri_counts.append(ntri)
+        tri_counts.append(sum(len(f) for f in r.scene_triangles(snap, pose, rig)[1:2]))
 
     ray_ms = []
     for snap, pose in frames[: max(3, len(frames) // 3)]:
@@ -143,11 +138,12 @@ def main() -> None:
     breakdown = {k: round(float(np.median(v)), 3) for k, v in parts.items()}
     print(f"renderer: {value:.2f} ms / 3-camera frame (median of {len(totals)}), breakdown {breakdown}")
     print(f"embree raycast: {baseline:.2f} ms / 3-camera frame (median of {len(ray_ms)})")
-    print(f"triangles rasterized per frame (3 cameras): median {int(np.median(tri_counts))}; "
+    print(f"whole render calls at other sizes / modalities (median ms per 3-camera frame): {extra}")
+    print(f"triangles handed to the rasterizer per frame (union of 3 cameras): median {int(np.median(tri_counts))}; "
           f"static scene {sc.n_faces} in {sc.n_chunks} chunks")  # fmt: skip
     print(json.dumps({"metric": "render_ms_per_3cam_frame", "value": round(value, 3), "unit": "ms",
                       "baseline": round(baseline, 3), "ratio": round(baseline / value, 2),
-                      "triangles_per_frame": int(np.median(tri_counts)), **breakdown}))  # fmt: skip
+                      "triangles_per_frame": int(np.median(tri_counts)), **breakdown, **extra}))  # fmt: skip
 
 
 if __name__ == "__main__":

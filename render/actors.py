@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import zlib
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, lru_cache
 
 import numpy as np
+from numba import njit
 
 from harness.types import Snapshot
 from render import labels as L
@@ -224,9 +225,8 @@ def _id_hash(ids: np.ndarray) -> np.ndarray:
     return np.array([zlib.crc32(str(i).encode()) for i in ids], dtype=np.uint32).reshape(-1)
 
 
-def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> ActorMesh:
-    """The vehicles and pedestrians of ``snapshot`` as one mesh (labels Vehicle 10, Pedestrian 4);
-    the vehicle ``exclude_vehicle`` (e.g. the ego, when a snapshot holds it) is left out."""
+def build_actors_reference(snapshot: Snapshot, exclude_vehicle: str | None = None) -> ActorMesh:
+    """Slow numpy version of :func:`build_actors` (the same mesh, group by group)."""
     groups = []  # (template, xyz, heading, size, paint colour (N, 3), label, extra colours or None)
     vtypes = np.asarray(snapshot.vehicle_types).astype(str).reshape(-1)
     keep = np.ones(len(vtypes), dtype=bool)
@@ -290,25 +290,44 @@ def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> Acto
                      np.concatenate(aabb), face_start, ff.astype(np.int32))  # fmt: skip
 
 
+_LAMP_RANK = {"r": LAMP_RED, "u": LAMP_YELLOW, "y": LAMP_YELLOW, "Y": LAMP_YELLOW, "g": LAMP_GREEN,
+              "G": LAMP_GREEN, "s": LAMP_RED}  # fmt: skip
+_LAMP_ORDER = {LAMP_RED: 0, LAMP_YELLOW: 1, LAMP_GREEN: 2}
+_LAMP_HEADS: dict[int, tuple[np.ndarray, dict[tuple[str, str], np.ndarray]]] = {}
+
+
+def _lamps_by_lane(scene: StaticScene) -> dict[tuple[str, str], np.ndarray]:
+    """(tls, lane) -> (k, 2) int64 rows (lamp index, slot), built once per scene."""
+    hit = _LAMP_HEADS.get(id(scene.lamp_tls))
+    if hit is not None and hit[0] is scene.lamp_tls:
+        return hit[1]
+    rows: dict[tuple[str, str], list[tuple[int, int]]] = {}
+    for i, (tls, lane, slot) in enumerate(zip(scene.lamp_tls, scene.lamp_lane, scene.lamp_slot, strict=True)):
+        rows.setdefault((str(tls), str(lane)), []).append((i, int(slot)))
+    table = {k: np.array(v, dtype=np.int64).reshape(-1, 2) for k, v in rows.items()}
+    _LAMP_HEADS[id(scene.lamp_tls)] = (scene.lamp_tls, table)
+    return table
+
+
 def lamp_states(scene: StaticScene, snapshot: Snapshot) -> np.ndarray:
     """(N,) bool: whether each lamp of ``scene`` is lit in ``snapshot``.
 
     A head shows the most permissive state among the links of its lane (green over yellow over
     red); states other than r / y / g / G / u (e.g. 'o', off) light nothing."""
     state_of: dict[tuple[str, str], int] = {}
-    rank = {"r": LAMP_RED, "u": LAMP_YELLOW, "y": LAMP_YELLOW, "Y": LAMP_YELLOW, "g": LAMP_GREEN,
-            "G": LAMP_GREEN, "s": LAMP_RED}  # fmt: skip
-    order = {LAMP_RED: 0, LAMP_YELLOW: 1, LAMP_GREEN: 2}
     for tls, lane, st in zip(snapshot.light_tls, snapshot.light_in_lane, snapshot.light_state, strict=True):
-        slot = rank.get(str(st))
+        slot = _LAMP_RANK.get(str(st))
         if slot is None:
             continue
         key = (str(tls), str(lane))
-        if key not in state_of or order[slot] > order[state_of[key]]:
+        if key not in state_of or _LAMP_ORDER[slot] > _LAMP_ORDER[state_of[key]]:
             state_of[key] = slot
     lit = np.zeros(len(scene.lamp_tls), dtype=bool)
-    for i, (tls, lane, slot) in enumerate(zip(scene.lamp_tls, scene.lamp_lane, scene.lamp_slot, strict=True)):
-        lit[i] = state_of.get((str(tls), str(lane)), -1) == int(slot)
+    heads = _lamps_by_lane(scene)
+    for key, slot in state_of.items():
+        rows = heads.get(key)
+        if rows is not None:
+            lit[rows[rows[:, 1] == slot, 0]] = True
     return lit
 
 
@@ -317,3 +336,169 @@ def lamp_colors(scene: StaticScene, snapshot: Snapshot) -> np.ndarray:
     lit = lamp_states(scene, snapshot)
     slot = scene.lamp_slot.astype(np.int64)
     return np.where(lit[:, None], LAMP_ON_RGB[slot], LAMP_OFF_RGB[slot]).astype(np.uint8)
+
+
+# ------------------------------------------------------------------------------- numba build
+
+#: Vehicle kinds with their own template, in drawing order; other types use the car's template.
+VEHICLE_KINDS = ("car", "van", "truck", "bus", "motorcycle", "bicycle")
+_GROUP_OF_TYPE = {k: i for i, k in enumerate(VEHICLE_KINDS)}
+_OTHER_GROUP = len(VEHICLE_KINDS)
+_PED_GROUP = _OTHER_GROUP + 1
+
+
+@dataclass(frozen=True)
+class _TemplateTable:
+    """All templates end to end; template ``k`` owns vertices ``v_start[k]:[k + 1]`` and faces
+    ``f_start[k]:[k + 1]`` (local indices). Per face: paint, color, material, normal (float64),
+    skin / legs (the pedestrian's per-person colours)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    v_start: np.ndarray
+    f_start: np.ndarray
+    paint: np.ndarray
+    color: np.ndarray
+    material: np.ndarray
+    normal: np.ndarray
+    skin: np.ndarray
+    legs: np.ndarray
+
+
+@cache
+def _template_table() -> _TemplateTable:
+    kinds = (*VEHICLE_KINDS, "car", "pedestrian")  # one template per group
+    ts = [template(k) for k in kinds]
+    v_start = np.r_[0, np.cumsum([len(t.vertices) for t in ts])].astype(np.int64)
+    f_start = np.r_[0, np.cumsum([len(t.faces) for t in ts])].astype(np.int64)
+    cat = np.concatenate
+    mat = cat([t.material for t in ts])
+    paint = cat([t.paint for t in ts])
+    ped = np.zeros(len(mat), bool)
+    ped[f_start[-2] :] = True
+    return _TemplateTable(
+        vertices=cat([t.vertices for t in ts]).astype(np.float64),
+        faces=cat([t.faces for t in ts]).astype(np.int64),
+        v_start=v_start,
+        f_start=f_start,
+        paint=paint,
+        color=np.ascontiguousarray(cat([t.color for t in ts])),
+        material=mat,
+        normal=cat([_template_normals_of(k) for k in kinds]),
+        skin=ped & (mat == MAT_SKIN),
+        legs=ped & ~paint & (mat == MAT_CLOTH),
+    )
+
+
+@njit(cache=True)
+def _build_kernel(group, xyz, heading, size, paint_rgb, trousers, skin, t_verts, t_faces, t_vstart, t_fstart,
+                  t_paint, t_color, t_mat, t_normal, t_skin, t_legs, ped_group, verts, faces, label, color, mat,
+                  normal, actor, aabb, face_start):  # fmt: skip
+    """Place every actor's template (scaled by its size, turned by its heading, moved to its
+    position) into the output arrays, actor after actor."""
+    nv = 0
+    nf = 0
+    for a in range(group.shape[0]):
+        g = group[a]
+        c, s = np.cos(heading[a]), np.sin(heading[a])
+        sx, sy, sz = size[a, 0], size[a, 1], size[a, 2]
+        px, py, pz = xyz[a, 0], xyz[a, 1], xyz[a, 2]
+        v0, v1 = t_vstart[g], t_vstart[g + 1]
+        for i in range(v0, v1):
+            x = t_verts[i, 0] * sx
+            y = t_verts[i, 1] * sy
+            o = nv + i - v0
+            verts[o, 0] = c * x - s * y + px
+            verts[o, 1] = s * x + c * y + py
+            verts[o, 2] = t_verts[i, 2] * sz + pz
+        face_start[a] = nf
+        is_ped = g == ped_group
+        for j in range(t_fstart[g], t_fstart[g + 1]):
+            for k in range(3):
+                faces[nf, k] = t_faces[j, k] + nv
+            nx, ny, nz = t_normal[j, 0] / sx, t_normal[j, 1] / sy, t_normal[j, 2] / sz
+            ln = np.sqrt(nx * nx + ny * ny + nz * nz)
+            nx, ny, nz = nx / ln, ny / ln, nz / ln
+            normal[nf, 0] = np.float32(c * nx - s * ny)
+            normal[nf, 1] = np.float32(s * nx + c * ny)
+            normal[nf, 2] = np.float32(nz)
+            for k in range(3):
+                if is_ped and t_skin[j]:
+                    color[nf, k] = skin[a, k]
+                elif is_ped and t_legs[j]:
+                    color[nf, k] = trousers[a, k]
+                elif t_paint[j]:
+                    color[nf, k] = paint_rgb[a, k]
+                else:
+                    color[nf, k] = t_color[j, k]
+            mat[nf] = t_mat[j]
+            label[nf] = 4 if is_ped else 10  # Pedestrian, Vehicle
+            actor[nf] = a
+            nf += 1
+        nv += v1 - v0
+        ac, as_ = abs(c), abs(s)
+        hx = 0.5 * (ac * sx + as_ * sy)
+        hy = 0.5 * (as_ * sx + ac * sy)
+        aabb[a, 0, 0], aabb[a, 0, 1], aabb[a, 0, 2] = px - hx, py - hy, pz
+        aabb[a, 1, 0], aabb[a, 1, 1], aabb[a, 1, 2] = px + hx, py + hy, pz + sz
+    face_start[group.shape[0]] = nf
+
+
+@lru_cache(maxsize=65536)
+def _crc(name: str) -> int:
+    return zlib.crc32(name.encode())
+
+
+def build_actors(snapshot: Snapshot, exclude_vehicle: str | None = None) -> ActorMesh:
+    """The vehicles and pedestrians of ``snapshot`` as one mesh (labels Vehicle 10, Pedestrian 4);
+    the vehicle ``exclude_vehicle`` (e.g. the ego, when a snapshot holds it) is left out.
+
+    Actors come in template groups (car, van, truck, bus, motorcycle, bicycle, other vehicle types
+    drawn as cars, pedestrians), in snapshot order within a group."""
+    group = np.array([_GROUP_OF_TYPE.get(str(t), _OTHER_GROUP) for t in snapshot.vehicle_types], np.int64)
+    if exclude_vehicle is not None and len(group):
+        group[np.asarray(snapshot.vehicle_ids).astype(str).reshape(-1) == exclude_vehicle] = -1
+    order = np.argsort(group, kind="stable")
+    order = order[group[order] >= 0]
+    n_veh, n_ped = len(order), len(snapshot.pedestrian_ids)
+    n = n_veh + n_ped
+    if n == 0:
+        return build_actors_reference(snapshot, exclude_vehicle)
+    xyz = np.empty((n, 3))
+    heading = np.empty(n)
+    size = np.empty((n, 3))
+    paint = np.zeros((n, 3), np.uint8)
+    trousers = np.zeros((n, 3), np.uint8)
+    skin = np.zeros((n, 3), np.uint8)
+    groups = np.empty(n, np.int64)
+    if n_veh:
+        xyz[:n_veh] = np.asarray(snapshot.vehicle_xyz, np.float64).reshape(-1, 3)[order]
+        heading[:n_veh] = np.asarray(snapshot.vehicle_heading, np.float64).reshape(-1)[order]
+        size[:n_veh] = np.asarray(snapshot.vehicle_size, np.float64).reshape(-1, 3)[order]
+        paint[:n_veh] = np.asarray(snapshot.vehicle_color, np.uint8).reshape(-1, 3)[order]
+        groups[:n_veh] = group[order]
+    if n_ped:
+        h = np.array([_crc(str(i)) for i in np.asarray(snapshot.pedestrian_ids).reshape(-1)], np.uint32)
+        xyz[n_veh:] = np.asarray(snapshot.pedestrian_xyz, np.float64).reshape(-1, 3)
+        heading[n_veh:] = np.asarray(snapshot.pedestrian_heading, np.float64).reshape(-1)
+        size[n_veh:] = np.asarray(snapshot.pedestrian_size, np.float64).reshape(-1, 3)
+        paint[n_veh:] = SHIRT_RGB[h % len(SHIRT_RGB)]
+        trousers[n_veh:] = TROUSER_RGB[(h // 16) % len(TROUSER_RGB)]
+        skin[n_veh:] = SKIN_RGB[(h // 256) % len(SKIN_RGB)]
+        groups[n_veh:] = _PED_GROUP
+    t = _template_table()
+    nv = int(np.sum(np.diff(t.v_start)[groups]))
+    nf = int(np.sum(np.diff(t.f_start)[groups]))
+    verts = np.empty((nv, 3))
+    faces = np.empty((nf, 3), np.int64)
+    label = np.empty(nf, np.uint8)
+    color = np.empty((nf, 3), np.uint8)
+    mat = np.empty(nf, np.uint8)
+    normal = np.empty((nf, 3), np.float32)
+    actor = np.empty(nf, np.int32)
+    aabb = np.empty((n, 2, 3))
+    face_start = np.empty(n + 1, np.int64)
+    _build_kernel(groups, xyz, heading, size, paint, trousers, skin, t.vertices, t.faces, t.v_start, t.f_start,
+                  t.paint, t.color, t.material, t.normal, t.skin, t.legs, _PED_GROUP, verts, faces, label, color,
+                  mat, normal, actor, aabb, face_start)  # fmt: skip
+    return ActorMesh(verts, faces, label, color, mat, normal, actor, aabb, face_start, faces.astype(np.int32))

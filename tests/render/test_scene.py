@@ -247,3 +247,23 @@ def test_curbs_and_lamps_face_outwards():
     verts, faces, _, _, mat, _ = mb.arrays()
     lamp_n = S.face_normals(verts, faces[mat == S.MAT_LAMP])
     np.testing.assert_allclose(lamp_n, np.tile([-1.0, 0.0, 0.0], (len(lamp_n), 1)), atol=1e-9)
+
+
+def test_build_actors_kernel_matches_numpy_reference():
+    from render.actors import build_actors_reference
+
+    rng = np.random.default_rng(4)
+    kinds = ["car", "van", "truck", "bus", "motorcycle", "bicycle", "tram", "car"]
+    vehicles = [(f"v{i}", k, *rng.uniform(-50, 50, 2), rng.uniform(-3.2, 3.2), tuple(rng.uniform(1, 8, 3)),
+                 tuple(rng.integers(0, 255, 3))) for i, k in enumerate(kinds * 3)]  # fmt: skip
+    peds = [(f"p{i}", *rng.uniform(-50, 50, 2), rng.uniform(-3.2, 3.2)) for i in range(7)]
+    snap = snapshot(vehicles=vehicles, pedestrians=peds)
+    for exclude in (None, "v3"):
+        a, b = build_actors(snap, exclude_vehicle=exclude), build_actors_reference(snap, exclude_vehicle=exclude)
+        for k in ("vertices", "faces", "label", "color", "material", "normal", "actor", "aabb", "face_start"):
+            x, y = getattr(a, k), getattr(b, k)
+            assert x.dtype == y.dtype and x.shape == y.shape, k
+            np.testing.assert_allclose(x.astype(float), y.astype(float), rtol=1e-12, atol=1e-12, err_msg=k)
+        assert np.array_equal(a.faces32, a.faces)
+        assert np.all(np.diff(a.face_start) > 0) and a.face_start[-1] == a.n_faces
+    assert build_actors(snapshot()).n_faces == 0
