@@ -1,0 +1,163 @@
+"""The policy agent on real checkpoints: preprocessing as in training, a real quickstart episode,
+clear errors for bad files, and the attention figure."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import torch
+
+from harness.agents import resolve_agent
+from harness.cli import main
+from harness.config import load_suite
+from harness.episode import run_episode
+from harness.errors import SumodriveError
+from harness.types import Observation
+from model.agent import PolicyAgent, controls_from_actions, load_policy_agent
+from model.attention_fig import figure_size
+from model.checkpoint import read_checkpoint, save_checkpoint
+from model.cilpp import CILpp
+from model.dataset import CAMERAS, DrivingDataset, list_episodes, read_frame_pngs
+from model.train import TrainConfig, train
+from render.version import APPEARANCE_VERSION
+from tests.model.test_train import TINY, collect_tiny
+
+torch.set_num_threads(1)
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory) -> Path:
+    return collect_tiny(tmp_path_factory.mktemp("agent") / "DATA")
+
+
+@pytest.fixture(scope="module")
+def checkpoint(data, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("policy")
+    return train(TrainConfig(data=data, out=out, preset=TINY, method="att-loss", epochs=1, progress=False)).best
+
+
+def _obs(ep, frame: int, speed: float = 3.0, command: int = 4) -> Observation:
+    rgb, _, depth = read_frame_pngs(ep, frame)
+    frames = {cam: {"rgb": rgb[k], "depth": depth[k]} for k, cam in enumerate(CAMERAS)}
+    return Observation(0.0, speed, command, frames)
+
+
+def test_controls_follow_the_cilpp_mapping():
+    c = controls_from_actions(0.2, 0.6)
+    assert (c.steer, c.throttle, c.brake) == pytest.approx((0.2, 0.6, 0.0))
+    c = controls_from_actions(-1.7, -0.3)
+    assert (c.steer, c.throttle, c.brake) == pytest.approx((-1.0, 0.0, 0.3))
+    c = controls_from_actions(0.0, 2.0)
+    assert (c.throttle, c.brake) == (1.0, 0.0)
+
+
+def test_preprocessing_equals_the_training_samples(data, checkpoint):
+    """The agent's network input for a recorded frame is the dataset's sample, also when the
+    network's size differs from the recording (area resize)."""
+    ep = list_episodes(data)[0]
+    agent = load_policy_agent(checkpoint)
+    assert [c.name for c in agent.sensors().cameras] == list(CAMERAS)
+    assert {(c.width_px, c.height_px) for c in agent.sensors().cameras} == {(48, 48)}
+    assert agent.sensors().modalities == frozenset({"rgb"})
+    images, _ = agent.preprocess(_obs(ep, 7))
+    sample = DrivingDataset(data, [ep], image_size=(48, 48), grid=TINY.token_grid, progress=False)[7]
+    assert torch.equal(images[0], sample["images"])
+    # speed and command as in training: the agent's actions are the model's on the dataset sample
+    speed_mps = float(sample["speed"]) * 12.0 - 1.0
+    got = agent.actions(_obs(ep, 7, speed=speed_mps, command=int(sample["command"].argmax()) + 1))
+    with torch.no_grad():
+        ref, _ = agent.model(sample["images"][None], sample["speed"][None], sample["command"][None])
+    assert got == pytest.approx((float(ref[0, 0]), float(ref[0, 1])), abs=1e-5)
+    # a 32 px network on the 48 px recording
+    small_cfg = replace(agent.config, image_size=(32, 32))
+    meta = {**agent.meta, "preprocessing": {**agent.meta["preprocessing"], "image_size": [32, 32]}}
+    small = PolicyAgent(CILpp(small_cfg), meta)
+    images, _ = small.preprocess(_obs(ep, 7))
+    sample = DrivingDataset(data, [ep], image_size=(32, 32), grid=(2, 2), progress=False)[7]
+    assert torch.equal(images[0], sample["images"])
+
+
+class WeatherByName:
+    """A real Renderer that also accepts a weather *name*: ``run_episode`` hands the renderer the
+    suite's weather name while ``Renderer.render`` takes a ``Weather`` (reported to the episode's
+    owner); remove once the episode loop resolves the name itself."""
+
+    def __init__(self, town: str) -> None:
+        from harness.mapinfo import load_map
+        from render.renderer import Renderer
+
+        self.renderer = Renderer(load_map(town))
+
+    def render(self, snapshot, pose, weather, *args, **kw):
+        from harness.config import get_weather
+
+        return self.renderer.render(snapshot, pose, get_weather(weather) if isinstance(weather, str) else weather,
+                                    *args, **kw)  # fmt: skip
+
+
+def test_policy_drives_a_real_quickstart_episode(checkpoint):
+    agent = resolve_agent(str(checkpoint))
+    assert isinstance(agent, PolicyAgent)
+    suite = load_suite("quickstart")
+    renderer = WeatherByName(suite.town)
+    res = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=60, renderer=renderer)
+    assert res.steps == 60 and res.status == "Running"
+    log = res.log
+    assert len(log.steer) == 60
+    assert np.all(np.abs(log.steer) <= 1) and np.all((log.throttle >= 0) & (log.throttle <= 1))
+    assert np.all((log.brake >= 0) & (log.brake <= 1)) and np.all(log.throttle * log.brake == 0)
+    assert np.isfinite(log.x_m).all()
+    # deterministic: the same episode again gives the same trajectory
+    again = run_episode(suite, 0, suite.weathers[0], 0, resolve_agent(str(checkpoint)), max_steps=20, renderer=renderer)
+    assert np.array_equal(again.log.steer, log.steer[:20])
+
+
+def _error_line(capsys, argv) -> str:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: ")
+    return err[0]
+
+
+def test_bad_checkpoints_get_one_line_errors(checkpoint, tmp_path, capsys):
+    text = tmp_path / "notes.txt"
+    text.write_text("not a checkpoint\n")
+    with pytest.raises(SumodriveError, match="not a readable torch file"):
+        resolve_agent(str(text))
+    assert "not a readable torch file" in _error_line(capsys, ["evaluate", "--agent", str(text), "--out",
+                                                               str(tmp_path / "run")])  # fmt: skip
+    model, meta = load_policy_agent(checkpoint).model, read_checkpoint(checkpoint).meta
+    keep = {k: v for k, v in meta.items() if k not in ("config", "command_codes")}
+    old = save_checkpoint(
+        tmp_path / "old.pt", model, model.config, {**keep, "appearance_version": APPEARANCE_VERSION + 1}
+    )
+    with pytest.raises(SumodriveError, match="appearance version"):
+        resolve_agent(str(old))
+    assert "appearance version" in _error_line(capsys, ["evaluate", "--agent", str(old), "--out", str(tmp_path / "r")])
+    # weights that do not fit the stored architecture
+    payload = torch.load(checkpoint, weights_only=True)
+    m = json.loads(payload["meta_json"])
+    m["config"]["d_model"] = 64
+    payload["meta_json"] = json.dumps(m)
+    bad = tmp_path / "bad.pt"
+    torch.save(payload, bad)
+    with pytest.raises(SumodriveError, match="do not match its architecture"):
+        resolve_agent(str(bad))
+    assert "do not match" in _error_line(capsys, ["evaluate", "--agent", str(bad), "--out", str(tmp_path / "r2")])
+
+
+def test_attention_figure_is_written_with_its_size(data, checkpoint, tmp_path, capsys):
+    ep = list_episodes(data)[0]
+    out = tmp_path / "fig" / "attention.png"
+    assert main(["attention", str(checkpoint), "--data", str(data), "--frame", f"{ep.name}:5", "--out", str(out)]) == 0
+    image = cv2.imread(str(out))
+    assert image.shape == (*figure_size(3), 3)
+    assert image.std() > 10  # not a blank canvas
+    err = _error_line(capsys, ["attention", str(checkpoint), "--data", str(data), "--frame", f"{ep.name}:9999",
+                               "--out", str(out)])  # fmt: skip
+    assert "frames 0.." in err
