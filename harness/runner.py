@@ -29,7 +29,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -215,15 +215,20 @@ def _failed(suite: Suite, task: EpisodeTask, agent: str, kind: str, exc: BaseExc
     if kind == R.SIMULATION_ERROR and not message.startswith(type(exc).__name__):
         message = f"{type(exc).__name__}: {message}"
     log.warning("episode %s: %s: %s", task.key, kind, message)
+    length = _route_length(suite, task.key.route_id)
+    return R.failed_record(suite.name, task.key, agent, f"{kind}: {message}", task.scoring, length,
+                           time.perf_counter() - wall)  # fmt: skip
+
+
+def _route_length(suite: Suite, route_id: int) -> float:
+    """Planned length of a route [m] (NaN if it cannot be planned)."""
     try:
         from harness.mapinfo import plan_route
 
-        spec = suite.routes[task.key.route_id]
-        length = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
+        spec = suite.routes[route_id]
+        return plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
     except Exception:
-        length = float("nan")
-    return R.failed_record(suite.name, task.key, agent, f"{kind}: {message}", task.scoring, length,
-                           time.perf_counter() - wall)  # fmt: skip
+        return float("nan")
 
 
 def _worker_init() -> None:
@@ -256,23 +261,40 @@ def _run_inline(tasks: Sequence[EpisodeTask], done: Done) -> None:
 
 
 def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
+    """At most ``workers`` episodes in flight. When a worker process dies (segfault, OOM kill)
+    the episodes then in flight are recorded as simulation errors and a fresh pool runs the rest."""
     import multiprocessing as mp
     from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("spawn")
-    with _thread_env(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init) as pool:
-        futures = {pool.submit(run_task, t): t for t in tasks}
-        try:
-            for fut in as_completed(futures):
-                t = futures[fut]
-                try:
-                    rec, steps = fut.result()
-                except BrokenProcessPool as exc:  # a worker died (segfault, OOM kill)
-                    rec, steps = _lost(t, f"worker process died ({exc})"), None
-                done(rec, steps)
-        except BaseException:
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
+    queue = list(tasks)
+    while queue:
+        with _thread_env(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init) as pool:
+            inflight: dict = {}
+            try:
+                while queue or inflight:
+                    while queue and len(inflight) < workers:
+                        t = queue.pop(0)
+                        inflight[pool.submit(run_task, t)] = t
+                    finished, _ = wait(inflight, return_when=FIRST_COMPLETED)
+                    broken = False
+                    for fut in finished:
+                        t = inflight.pop(fut)
+                        try:
+                            rec, steps = fut.result()
+                        except BrokenProcessPool:
+                            broken = True
+                            rec, steps = _lost(t, "the worker process died (crash or kill)"), None
+                        done(rec, steps)
+                    if broken:
+                        for t in inflight.values():
+                            done(_lost(t, "the worker process died (crash or kill)"), None)
+                        inflight.clear()
+                        log.warning("a worker process died; %d episodes left for a fresh pool", len(queue))
+                        break
+            except BaseException:
+                pool.shutdown(wait=False, cancel_futures=True)
+                raise
 
 
 def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done) -> None:
@@ -314,7 +336,8 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
 def _lost(task: EpisodeTask, message: str) -> dict:
     suite = load_suite(task.suite_path)
     return R.failed_record(suite.name, task.key, agent_identity(task.agent)["name"],
-                           f"{R.SIMULATION_ERROR}: {message}", task.scoring, float("nan"), 0.0)  # fmt: skip
+                           f"{R.SIMULATION_ERROR}: {message}", task.scoring,
+                           _route_length(suite, task.key.route_id), 0.0)  # fmt: skip
 
 
 # ------------------------------------------------------------------ manifest

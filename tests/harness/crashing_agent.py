@@ -22,3 +22,17 @@ class CrashOnRoute1(ExpertAgent):
             raise RuntimeError("deliberate crash on route 1")
         self._step += 1
         return super().act(obs)
+
+
+class DieOnRoute1(CrashOnRoute1):
+    """Like ``CrashOnRoute1``, but its process dies (SIGKILL, as a segfault would) instead of raising."""
+
+    name = "die_on_route1"
+
+    def act(self, obs):
+        if self._route_id == 1 and self._step == CRASH_STEP:
+            import os
+            import signal
+
+            os.kill(os.getpid(), signal.SIGKILL)
+        return super().act(obs)

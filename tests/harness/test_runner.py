@@ -158,3 +158,14 @@ def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
     assert rc == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and "the suite changed" in err and "Traceback" not in err
+
+
+def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path):
+    agent = "tests.harness.crashing_agent:DieOnRoute1"
+    report = evaluate(RunConfig(suite=str(suite_file), agent=agent, workers=1, out=tmp_path))
+    assert [str(k) for k, _ in report.failed] == ["1:ClearNoon:0", "1:ClearNoon:1"]
+    assert all(s.startswith("Failed - Simulation error: the worker process died") for _, s in report.failed)
+    got, ref = driving_columns(tmp_path), driving_columns(reference)
+    ok = got.route_id == 0
+    same = [c for c in got.columns if c not in ("agent", "error")]
+    pd.testing.assert_frame_equal(got.loc[ok, same], ref.loc[ok, same])
