@@ -114,6 +114,9 @@ class World:
     def close(self) -> None:
         if self._sumo is not None:
             try:
+                if self._ego_added and EGO_ID in self._sumo.vehicle.getIDList():
+                    # a pending moveToXY must not outlive the simulation (libsumo keeps it statically)
+                    self._sumo.vehicle.remove(EGO_ID)
                 self._sumo.close()
             finally:
                 self._sumo = None
@@ -239,8 +242,8 @@ class World:
         return [tuple(x) for x in self._require().vehicle.getNextTLS(EGO_ID)]
 
     def ego_next_links(self) -> list[tuple]:
-        """SUMO's upcoming links for the ego: (lane, via, hasPriority, isOpen, hasFoe, length, state,
-        direction)."""
+        """SUMO's upcoming links for the ego, as libsumo 1.28 orders them: (lane, hasPriority, isOpen,
+        hasFoe, via lane, state, direction, length)."""
         return [tuple(x) for x in self._require().vehicle.getNextLinks(EGO_ID)]
 
     def ego_collisions(self, snapshot: Snapshot) -> list[tuple[str, str]]:
