@@ -17,7 +17,7 @@ A sample (frame ``f`` of episode ``e``) is a dict of tensors:
 
 Decoding nine PNGs and computing f(M) per sample costs tens of ms, more than a 2-core training
 step can hide, so the first use of a dataset at a resolution builds a cache, once, per episode and
-atomically (``.tmp-<episode>`` renamed into place), under
+atomically (``.tmp-<episode>-<pid>`` renamed into place), under
 ``DATA/cache/<H>x<W>_<h>x<w>/<episode>/``::
 
     images.npy        (F, K, H, W, 3) uint8    RGB resized by area when the recording differs
@@ -257,10 +257,12 @@ def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=Non
     key = _cache_key(ep, image_size, grid)
     if _cache_valid(final, key):
         return final
-    tmp = root / f".tmp-{ep.name}"
+    root.mkdir(parents=True, exist_ok=True)
+    _remove_dead_builds(root, ep.name)
+    tmp = root / f".tmp-{ep.name}-{os.getpid()}"  # one per process: DDP ranks may build at once
     if tmp.exists():
         shutil.rmtree(tmp)
-    tmp.mkdir(parents=True)
+    tmp.mkdir()
     h, w = image_size
     k, n = len(CAMERAS), len(CAMERAS) * grid[0] * grid[1]
     shapes = {
@@ -284,10 +286,29 @@ def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=Non
         arr.flush()
     del arrays
     (tmp / "cache.json").write_text(json.dumps(key, indent=1, sort_keys=True) + "\n")
-    if final.exists():
-        shutil.rmtree(final)
-    os.replace(tmp, final)
+    if final.exists() and not _cache_valid(final, key):
+        shutil.rmtree(final, ignore_errors=True)  # stale
+    try:
+        os.replace(tmp, final)
+    except OSError:
+        if not _cache_valid(final, key):  # not another process's finished build: a real error
+            raise
+        shutil.rmtree(tmp, ignore_errors=True)
     return final
+
+
+def _remove_dead_builds(root: Path, name: str) -> None:
+    """Remove temporary build folders of ``name`` left by processes that no longer run."""
+    for p in root.glob(f".tmp-{name}-*"):
+        pid = p.name.rsplit("-", 1)[-1]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(p, ignore_errors=True)
+        except PermissionError:
+            pass
 
 
 def _build_one(args) -> str:

@@ -105,8 +105,11 @@ def test_cache_layout_is_built_once_and_rebuilt_when_stale(data, cached):
     assert (folder / "images.npy").stat().st_mtime_ns == stamp
     key = json.loads((folder / "cache.json").read_text())
     (folder / "cache.json").write_text(json.dumps({**key, "cache_version": -1}))
+    dead = root / f".tmp-{ep.name}-4194303"  # a killed build's leftover (no such process)
+    dead.mkdir()
     DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, progress=False)
     assert json.loads((folder / "cache.json").read_text()) == key
+    assert not dead.exists() and not list(root.glob(".tmp-*"))
 
 
 def test_other_resolution_resizes_by_area(data):
