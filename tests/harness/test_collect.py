@@ -240,3 +240,16 @@ def test_stall_rule():
     assert _stalled(h, 4.0, 100)  # 4 m over the last 100 steps
     h = []
     assert not any(_stalled(h, 0.06 * i, 100) for i in range(300))  # 6 m per 100 steps
+
+
+def test_other_appearance_version_is_refused(data, tmp_path):
+    import shutil
+
+    out = tmp_path / "DATA"
+    shutil.copytree(data, out)
+    meta_path = out / "episodes" / "town01_WetNoon_regular_s3_e0" / "episode.json"
+    meta = json.loads(meta_path.read_text())
+    meta_path.write_text(json.dumps({**meta, "appearance_version": meta["appearance_version"] - 1}))
+    with pytest.raises(SumodriveError, match="appearance version"):
+        collect(_config(out, weathers=("ClearSunset",), hours=0.001))
+    assert not list((out / "episodes").glob("*ClearSunset*"))
