@@ -156,3 +156,40 @@ def test_modalities_and_version(town02, street):
     with pytest.raises(ValueError):
         town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"normals"}))
     assert isinstance(APPEARANCE_VERSION, int) and APPEARANCE_VERSION >= 1
+
+
+def test_camera_kernel_matches_rasterizing_the_culled_triangles(real_frame):
+    """The per-camera kernel (cull, move, z-buffer) against the plain path: the chunks and actors that
+    ``frame_geometry`` keeps, moved with numpy and drawn by ``rasterize`` in the same order."""
+    from render.actors import build_actors
+    from render.raster import rasterize
+    from render.renderer import BACKFACE_CULLING, NEAR_M
+
+    r, snap, pose = real_frame
+    sc = r.scene
+    g = r.frame_geometry(snap, pose, default_rig())
+    a = build_actors(snap)
+    seen_actors = False
+    for view in g.views:
+        spec = view.spec
+        depth, face = r.rasterize_view(a, spec, view.world_to_camera, view.K)
+        rot, t = view.world_to_camera[:3, :3], view.world_to_camera[:3, 3]
+        ref_d, ref_f = None, None
+        for c in view.chunks:  # static face ids are global, chunk after chunk
+            v0, v1 = sc.chunk_vert_start[c], sc.chunk_vert_start[c + 1]
+            f0, f1 = sc.chunk_face_start[c], sc.chunk_face_start[c + 1]
+            ref_d, ref_f = rasterize(
+                sc.vertices[v0:v1] @ rot.T + t, sc.faces[f0:f1], view.K, spec.width_px, spec.height_px, NEAR_M,
+                BACKFACE_CULLING, ref_d, ref_f, face_offset=int(f0),
+            )  # fmt: skip
+        for k in np.unique(a.actor[view.actor_faces]):
+            f0, f1 = a.face_start[k], a.face_start[k + 1]
+            ref_d, ref_f = rasterize(
+                a.vertices @ rot.T + t, a.faces[f0:f1], view.K, spec.width_px, spec.height_px, NEAR_M,
+                BACKFACE_CULLING, ref_d, ref_f, face_offset=int(sc.n_faces + f0),
+            )  # fmt: skip
+        seen_actors = seen_actors or bool((face >= sc.n_faces).any())
+        # equal up to the last bit of the actors' matrix product (numpy's @ against the kernel's sums)
+        assert np.mean(face == ref_f) > 0.9999
+        np.testing.assert_allclose(depth, ref_d, rtol=1e-6)
+    assert seen_actors
