@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from harness.mapinfo import LANE_DRIVE, LANE_SIDEWALK, MapInfo
+from harness.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
 
 # sumodrive type -> (probability, colours to pick from)
 VEHICLE_MIX = {
@@ -32,6 +32,7 @@ TYPE_SIZE = {  # length, width, height [m] — as in sumo_scenarios/vtypes.add.x
     "ego": (4.9, 2.1, 1.5),
 }
 PEDESTRIAN_SIZE = (0.5, 0.6, 1.75)
+CURB_HEIGHT_M = 0.15  # [m] sidewalks and walking areas are raised by this much (the renderer's curb)
 SPAWN_GAP_M = 14.0  # [m] minimum distance between spawned vehicles on one lane
 RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
 
@@ -44,10 +45,10 @@ class Traffic:
         self._keep_clear = keep_clear
         self._drive = [ln for ln in mapinfo.drivable_lanes() if ln.length_m > 12.0]
         self._drive_edges = sorted({ln.edge for ln in self._drive})
-        self._walk = [
-            ln for ln in mapinfo.lanes if ln.kind == LANE_SIDEWALK and not ln.internal and ln.length_m > 6
-        ]
+        self._walk = [ln for ln in mapinfo.lanes if ln.kind == LANE_SIDEWALK and not ln.internal and ln.length_m > 6]
         self._walk_edges = sorted({ln.edge for ln in self._walk})
+        # pedestrians stand on the raised surface except on crossings (road level)
+        self._raised_lanes = frozenset(ln.id for ln in mapinfo.lanes if ln.kind in (LANE_SIDEWALK, LANE_WALKINGAREA))
         self._vehicles: list[str] = []
         self._vtype: dict[str, str] = {}
         self._vcolor: dict[str, tuple[int, int, int]] = {}
@@ -209,21 +210,25 @@ class Traffic:
         xyz = np.zeros((n, 3))
         heading = np.zeros(n)
         speed = np.zeros(n)
+        raised = self._raised_lanes
         for i, pid in enumerate(ids):
             r = results[pid]
             xyz[i, 0], xyz[i, 1] = r[_POSITION]
+            if r[_LANE_ID] in raised:
+                xyz[i, 2] = CURB_HEIGHT_M
             heading[i] = np.radians(90.0 - r[_ANGLE])
             speed[i] = r[_SPEED]
         heading = (heading + np.pi) % (2 * np.pi) - np.pi
         size = np.tile(np.asarray(PEDESTRIAN_SIZE), (n, 1))
         return (np.asarray(ids, dtype=object), xyz, heading, speed, size)
 
-    def pedestrian_lanes(self) -> list[str]:
-        return [self._sumo.person.getLaneID(p) for p in self._persons]
+    def pedestrian_lanes(self) -> dict[str, str]:
+        results = self._sumo.person.getAllSubscriptionResults()
+        return {p: results[p][_LANE_ID] for p in self._persons if p in results}
 
 
 # libsumo variable ids (constants of the TraCI protocol)
-_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX = 0x42, 0x43, 0x40, 0x69
+_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX, _LANE_ID = 0x42, 0x43, 0x40, 0x69, 0x51
 _VEHICLE_VARS = (_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX)
-_PERSON_VARS = (_POSITION, _ANGLE, _SPEED)
+_PERSON_VARS = (_POSITION, _ANGLE, _SPEED, _LANE_ID)
 LANE_KINDS = (LANE_DRIVE, LANE_SIDEWALK)

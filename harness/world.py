@@ -79,9 +79,7 @@ class World:
 
     def start(self) -> World:
         if _ACTIVE:
-            raise SumodriveError(
-                "a World is already running in this process; close it first (one SUMO per process)"
-            )
+            raise SumodriveError("a World is already running in this process; close it first (one SUMO per process)")
         sumo = _libsumo()
         rng = np.random.default_rng([self.seed, self.stream])
         sumo_seed = int(rng.integers(0, 2**31 - 1))
@@ -261,6 +259,10 @@ class World:
                     speed_mps: float = 0.0) -> None:  # fmt: skip
         """Insert one extra vehicle with a fixed route (scripted scenes and tests)."""
         self._traffic.add_scripted_vehicle(vid, edges, lane_index, pos_m, type_id, speed_mps)
+
+    def pedestrian_lanes(self) -> dict[str, str]:
+        """The lane (sidewalk, walking area or crossing) each pedestrian is on: {person id: lane id}."""
+        return self._traffic.pedestrian_lanes()
 
     def vehicle_speed(self, vid: str) -> float:
         return float(self._require().vehicle.getSpeed(vid))

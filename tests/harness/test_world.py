@@ -44,22 +44,24 @@ def test_same_seed_same_snapshots_other_seed_differs():
 
 def test_pedestrians_use_crossings():
     m = load_map("town02")
-    crossings = [ln for ln in m.lanes if ln.kind == LANE_CROSSING]
-    a = np.vstack([ln.shape[:-1] for ln in crossings])
-    b = np.vstack([ln.shape[1:] for ln in crossings])
-    half = np.concatenate([np.full(len(ln.shape) - 1, ln.width_m / 2.0) for ln in crossings])
-    from harness.mapinfo import point_segment_distance
-
-    on_crossing = set()
+    crossing_lanes = {ln.id for ln in m.lanes if ln.kind == LANE_CROSSING}
+    assert len(crossing_lanes) >= 20
+    on_crossing, lanes_seen = set(), set()
     with World("town02", "dense", seed=1) as w:
         for i in range(1500):
             s = w.step()
             if i % 10:
                 continue
-            for pid, p in zip(s.pedestrian_ids, s.pedestrian_xyz, strict=True):
-                if np.any(point_segment_distance(p[:2], a, b) < half * 0.9):
+            lanes = w.pedestrian_lanes()
+            z = dict(zip(s.pedestrian_ids, s.pedestrian_xyz[:, 2], strict=True))
+            for pid, lane in lanes.items():
+                if lane in crossing_lanes:
                     on_crossing.add(pid)
-    assert len(on_crossing) >= 5
+                    lanes_seen.add(lane)
+                    assert z[pid] == 0.0  # crossings are at road level
+                else:
+                    assert m.lane(lane).kind in ("sidewalk", "walkingarea") and z[pid] == 0.15  # on the curb
+    assert len(on_crossing) >= 10 and len(lanes_seen) >= 5
 
 
 def test_lights_cycle():
