@@ -1,10 +1,13 @@
 """The renderer: a snapshot, the ego pose and a weather -> per-camera RGB / segmentation / depth.
 
-Per camera: the static scene's chunks inside the frustum are gathered and moved to the camera frame
-(one numba pass), the frame's actors inside the frustum are added, both are z-buffered by
-``render.raster.rasterize`` (face index + depth per pixel), and the wanted modalities are read off
-the buffers: seg = the face's label (Sky 13 where nothing), depth = z along the optical axis
-(1000 m where nothing), RGB = deferred shading (``render.shading``). Nothing here talks to SUMO.
+Per frame the actors are placed by one numba kernel (``render.actors.build_actors``). Per camera one
+numba pass (``_raster_camera``) skips the static chunks and the actors outside the frustum, moves the
+rest into the camera frame and z-buffers them with the rasterizer's loop (``render.raster``), back
+faces culled, into buffers reused from call to call: per pixel the front face (static face ``f``,
+or actor face ``f - n_static``) and its depth. The wanted modalities are read off the buffers: seg =
+the face's label (Sky 13 where nothing), depth = z along the optical axis (1000 m where nothing), both
+in one numba pass, and RGB = deferred shading (``render.shading``), only when asked for. Nothing here
+talks to SUMO.
 """
 
 from __future__ import annotations
