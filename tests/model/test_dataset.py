@@ -176,3 +176,37 @@ def test_six_command_setting_and_bad_arguments(data):
         DrivingDataset(data, image_size=IMAGE, grid=GRID, n_commands=5, progress=False)
     with pytest.raises(SumodriveError, match="not a collection"):
         DrivingDataset(data / "nope", image_size=IMAGE, grid=GRID)
+
+
+def test_masks_figure_command(data, tmp_path):
+    import subprocess
+    import sys
+
+    import cv2
+
+    from model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
+
+    ep = list_episodes(data)[0]
+    out = tmp_path / "fig.png"
+    cli = [sys.executable, "-m", "harness.cli", "masks", str(data)]
+    r = subprocess.run(
+        [*cli, "--frame", f"{ep.name}:2", "--out", str(out), "--step", "5"], capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    fig = cv2.imread(str(out))[:, :, ::-1]
+    rows = len(range(2, ep.frames, 5)[:3])
+    assert fig.shape == (HEADER_PX + rows * (CELL_PX + GAP_PX) + GAP_PX, LABEL_PX + 3 * CELL_PX + 4 * GAP_PX, 3)
+    # the M cell of the first row is the central camera's mask, enlarged
+    _rgb, m, _fm = frame_masks(ep, 2)
+    x = LABEL_PX + GAP_PX + CELL_PX + GAP_PX
+    cell = fig[HEADER_PX : HEADER_PX + CELL_PX, x : x + CELL_PX, 0]
+    want = cv2.resize(m[1].astype(np.uint8) * 255, (CELL_PX, CELL_PX), interpolation=cv2.INTER_NEAREST)
+    assert np.array_equal(cell, want) and want.any()
+    for frame, words in (
+        ("nope", "EPISODE:FRAME"),
+        (f"{ep.name}:999", "has frames"),
+        ("x_e0:1", "no complete episode"),
+    ):
+        r = subprocess.run([*cli, "--frame", frame, "--out", str(out)], capture_output=True, text=True)
+        err = r.stderr.strip().splitlines()
+        assert r.returncode == 2 and len(err) == 1 and words in err[0], r.stderr
