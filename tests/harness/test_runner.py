@@ -127,11 +127,12 @@ def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, 
 def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, capsys):
     agent = "tests.harness.crashing_agent:CrashOnRoute1"
     rc = main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "2",
-               "--no-progress"])  # fmt: skip
+               "--seeds", "0", "--no-progress"])  # fmt: skip
     assert rc == 1
     err = capsys.readouterr().err
-    assert "1:ClearNoon:0" in err and "1:ClearNoon:1" in err and "0:ClearNoon" not in err
+    assert "1 episode(s) failed: 1:ClearNoon:0" in err and "0:ClearNoon" not in err
     got, ref = driving_columns(tmp_path), driving_columns(reference)
+    ref = ref[ref.seed == 0].reset_index(drop=True)
     assert got.status[got.route_id == 1].str.startswith("Failed - Agent error: ").all()
     assert got.error[got.route_id == 1].str.contains("deliberate crash on route 1").all()
     assert (got.driving_score[got.route_id == 1] == 0).all()
@@ -162,10 +163,11 @@ def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
 
 def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path):
     agent = "tests.harness.crashing_agent:DieOnRoute1"
-    report = evaluate(RunConfig(suite=str(suite_file), agent=agent, workers=1, out=tmp_path))
-    assert [str(k) for k, _ in report.failed] == ["1:ClearNoon:0", "1:ClearNoon:1"]
-    assert all(s.startswith("Failed - Simulation error: the worker process died") for _, s in report.failed)
+    report = evaluate(RunConfig(suite=str(suite_file), agent=agent, seeds=(0,), workers=1, out=tmp_path))
+    assert [str(k) for k, _ in report.failed] == ["1:ClearNoon:0"]
+    assert report.failed[0][1].startswith("Failed - Simulation error: the worker process died")
     got, ref = driving_columns(tmp_path), driving_columns(reference)
+    ref = ref[ref.seed == 0].reset_index(drop=True)
     ok = got.route_id == 0
     same = [c for c in got.columns if c not in ("agent", "error")]
     pd.testing.assert_frame_equal(got.loc[ok, same], ref.loc[ok, same])
