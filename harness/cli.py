@@ -122,6 +122,8 @@ def _replay(args) -> int:
             print(f"wrote {path}")
     if args.check:
         if not res.matches:
+            if res.code_note:
+                print(f"note: {res.code_note}", file=sys.stderr)
             print("check: MISMATCH", file=sys.stderr)
             return 1
         print("check: identical")

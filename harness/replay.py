@@ -83,6 +83,7 @@ class ReplayResult:
     replayed_sha256: str
     log_sha256: str | None  # hash of the trajectory in the step log file (None: no log)
     log_mismatch_step: int | None  # first step where the log differs from the replay
+    code_note: str = ""  # set when the code's git commit (or dirty state) differs from the run's
 
     @property
     def matches(self) -> bool:
@@ -157,7 +158,20 @@ def replay(
                            step_s=STEP_S)  # fmt: skip
     if fcd:
         write_fcd(fcd, capture.steps)
-    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch)
+    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, _code_note(manifest))
+
+
+def _code_note(manifest: dict) -> str:
+    from harness.runner import _git_commit
+
+    then, now = manifest.get("git", {}), _git_commit()
+    if not then.get("commit") or not now.get("commit"):
+        return ""
+    if then["commit"] != now["commit"] or then.get("dirty") or now.get("dirty"):
+        return (f"the run was made at commit {then['commit'][:10]}{' (modified)' if then.get('dirty') else ''}, "
+                f"the code is now at {now['commit'][:10]}{' (modified)' if now.get('dirty') else ''}: "
+                "a mismatch may come from a code change")  # fmt: skip
+    return ""
 
 
 def _compare_log(path: Path, steplog, hash_fn) -> tuple[str | None, int | None]:
