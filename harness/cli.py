@@ -186,7 +186,7 @@ def _train(args) -> int:
         backbone_weights=Path(args.backbone_weights) if args.backbone_weights else None,
         mask_predictor=Path(args.mask_predictor) if args.mask_predictor else None,
         allow_appearance_mismatch=args.allow_appearance_mismatch, loader_workers=args.loader_workers,
-        progress=not args.no_progress,
+        threads=args.threads, progress=not args.no_progress,
     )  # fmt: skip
     res = train(cfg)
     print(f"{res.out}: epochs {res.start_epoch}..{res.epochs - 1}, best objective {res.best_val_loss:.4f}, "
@@ -330,6 +330,7 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
     tr.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
+    tr.add_argument("--threads", type=int, help="torch CPU threads (default: one per core; 1 is faster on busy cores)")
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_train)
 

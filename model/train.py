@@ -98,6 +98,9 @@ class TrainConfig:
     mask_predictor: a ``train-masks`` checkpoint stored in the policy's checkpoint (soft/hard-mask).
     allow_appearance_mismatch: train on data of another renderer appearance version.
     loader_workers: DataLoader worker processes (0 = in the training process).
+    threads: torch CPU threads of the training process (None = torch's default, one per core). On
+      shared cores 1 is often several times faster: intra-op threads of the small per-sample ops
+      spin against other jobs.
     progress: show tqdm bars.
     """
 
@@ -117,9 +120,12 @@ class TrainConfig:
     mask_predictor: Path | None = None
     allow_appearance_mismatch: bool = False
     loader_workers: int = 0
+    threads: int | None = None
     progress: bool = True
 
     def __post_init__(self) -> None:
+        if self.threads is not None and self.threads < 1:
+            raise SumodriveError(f"--threads must be >= 1; got {self.threads}")
         if self.method not in METHODS:
             raise SumodriveError(f"--method must be one of {', '.join(METHODS)}; got {self.method!r}")
         if self.epochs is not None and self.epochs < 1:
@@ -313,6 +319,8 @@ def _all_reduce_sum(values: list[float], dist_info: _Dist, device: torch.device)
 def train(cfg: TrainConfig) -> TrainResult:
     """Train (or resume) one run; returns where its outputs are. See the module docstring."""
     dist_info, device = _init_distributed()
+    if cfg.threads is not None:
+        torch.set_num_threads(cfg.threads)
     data, out = Path(cfg.data), Path(cfg.out)
     manifest, manifest_sha = read_manifest(data)
     appearance = check_appearance(manifest, data, cfg.allow_appearance_mismatch)
