@@ -51,7 +51,7 @@ import torch
 from torch.utils.data import Dataset
 
 from harness.errors import SumodriveError
-from model.cilpp import command_onehot, normalise_images, normalise_speed
+from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
 from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
 
 FPS = 10  # [Hz] the collection's frame rate
@@ -351,6 +351,18 @@ def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int
 # ------------------------------------------------------------------ the dataset
 
 
+_MEAN = np.array(IMAGENET_MEAN, np.float32).reshape(1, 3, 1, 1)
+_INV_STD = (1.0 / np.array(IMAGENET_STD, np.float32)).reshape(1, 3, 1, 1)
+
+
+def normalise_images_np(rgb_u8: np.ndarray) -> np.ndarray:
+    """(K, H, W, 3) uint8 -> (K, 3, H, W) float32 ImageNet-normalised: ``model.cilpp.normalise_images``
+    for one sample, in numpy (within 1e-6 of it). Per-sample torch ops run on torch's intra-op
+    threads, which on 2 busy cores cost ~45 ms per call instead of ~0.5 ms."""
+    x = np.asarray(rgb_u8).transpose(0, 3, 1, 2).astype(np.float32) / np.float32(255.0)  # (K, 3, H, W)
+    return (x - _MEAN) * _INV_STD
+
+
 class DrivingDataset(Dataset):
     """Samples of the given episodes (see the module docstring for the sample's fields).
 
@@ -470,9 +482,9 @@ class DrivingDataset(Dataset):
         row = int(self._rows[index])
         a = self.arrays(index)
         sample = {
-            "images": normalise_images(torch.from_numpy(np.ascontiguousarray(a["images"]))[None])[0],
+            "images": torch.from_numpy(normalise_images_np(a["images"])),
             "speed": normalise_speed(torch.tensor(self._speed[row])),
-            "command": command_onehot(torch.tensor([self._command[row]]), self.n_commands)[0],
+            "command": torch.from_numpy(np.eye(self.n_commands, dtype=np.float32)[self._command[row] - 1]),
             "action": torch.from_numpy(self._action[row].copy()),
             "target": torch.from_numpy(np.array(a["noisy_target" if self.noisy else "target"], dtype=np.float32)),
             "noise": torch.tensor(self._noise[row]),

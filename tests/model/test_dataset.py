@@ -12,7 +12,7 @@ import torch
 
 from harness.collect import CollectConfig, collect
 from harness.errors import SumodriveError
-from model.cilpp import IMAGENET_MEAN, IMAGENET_STD
+from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
 from model.dataset import (
     DrivingDataset,
     cache_root,
@@ -59,6 +59,8 @@ def test_sample_shapes_dtypes_and_values(data, cached):
     mean, std = np.array(IMAGENET_MEAN), np.array(IMAGENET_STD)
     want = ((raw / 255.0 - mean) / std).transpose(0, 3, 1, 2)
     assert np.allclose(s["images"].numpy(), want, atol=1e-5)
+    helper = normalise_images(torch.from_numpy(raw)[None])[0]  # the model's own preprocessing
+    assert torch.allclose(s["images"], helper, atol=1e-6)
 
 
 def test_targets_sum_to_one_where_masks_are_nonempty(cached, data):
