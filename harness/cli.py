@@ -168,6 +168,7 @@ def _masks(args) -> int:
 
 def _train(args) -> int:
     import logging
+    import os
     from pathlib import Path
 
     from model.presets import get_preset
@@ -189,6 +190,8 @@ def _train(args) -> int:
         threads=args.threads, progress=not args.no_progress,
     )  # fmt: skip
     res = train(cfg)
+    if os.environ.get("RANK", "0") != "0":  # torchrun: rank 0 reports
+        return 0
     print(f"{res.out}: epochs {res.start_epoch}..{res.epochs - 1}, best objective {res.best_val_loss:.4f}, "
           f"{res.samples_per_s:.1f} samples/s; wrote {res.best}, {res.last}, {res.metrics}")  # fmt: skip
     return 0

@@ -148,7 +148,8 @@ class TrainConfig:
 
 @dataclass(frozen=True)
 class TrainResult:
-    """What a run left: the output files, the epochs done and the best validation objective."""
+    """What a run left: the output files, the epochs done and the best validation objective
+    (as seen by this process; under DDP rank 0's is the one that chose best.pt)."""
 
     out: Path
     best: Path
@@ -471,6 +472,10 @@ def train(cfg: TrainConfig) -> TrainResult:
     finally:
         if writer is not None:
             writer.close()
+        if dist_info.world_size > 1:
+            import torch.distributed as dist
+
+            dist.destroy_process_group()
     return TrainResult(out, best_path, last_path, metrics_path, start_epoch, cfg.total_epochs, best_val, samples_per_s)
 
 
