@@ -80,9 +80,7 @@ def route_cumulative_m(waypoints: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(wp, axis=0), axis=1))])
 
 
-def advance_route_index(
-    waypoints: np.ndarray, forward: np.ndarray, index: int, xy: np.ndarray, window: int = 3
-) -> int:
+def advance_route_index(waypoints: np.ndarray, forward: np.ndarray, index: int, xy: np.ndarray, window: int = 3) -> int:
     """The last passed waypoint after the ego reached ``xy``.
 
     Checks waypoints ``index + 1 .. index + window``; waypoint ``j`` is passed when
@@ -97,9 +95,7 @@ def advance_route_index(
     return int(j[passed[-1]]) if len(passed) else index
 
 
-def _completion_pct(
-    cum_m: np.ndarray, index: int, xy: np.ndarray, goal: np.ndarray, goal_radius_m: float
-) -> float:
+def _completion_pct(cum_m: np.ndarray, index: int, xy: np.ndarray, goal: np.ndarray, goal_radius_m: float) -> float:
     pct = 100.0 * cum_m[index] / cum_m[-1]
     if pct > 99.0 and math.dist(xy, goal) <= goal_radius_m:
         return 100.0
@@ -190,9 +186,7 @@ def oriented_boxes_overlap(box_a: np.ndarray, boxes_b: np.ndarray) -> np.ndarray
     b = np.atleast_2d(np.asarray(boxes_b, dtype=float))
     d = b[:, :2] - a[:2]  # (M, 2)
     # Candidate axes: a's two and b's two, as angles.
-    axes = np.stack(
-        [np.full(len(b), a[2]), np.full(len(b), a[2] + np.pi / 2), b[:, 2], b[:, 2] + np.pi / 2], 1
-    )
+    axes = np.stack([np.full(len(b), a[2]), np.full(len(b), a[2] + np.pi / 2), b[:, 2], b[:, 2] + np.pi / 2], 1)
     ux, uy = np.cos(axes), np.sin(axes)  # (M, 4)
     dist = np.abs(d[:, :1] * ux + d[:, 1:] * uy)
 
@@ -264,9 +258,7 @@ class PolygonSet:
             z = np.zeros((0, 2))
             return cls(z, z, np.zeros(0, int), z, np.zeros(0), ())
         names = tuple(ids) if ids is not None else tuple(str(k) for k in range(len(polygons)))
-        return cls(
-            np.vstack(a), np.vstack(b), np.concatenate(owner), np.array(centre), np.array(radius), names
-        )
+        return cls(np.vstack(a), np.vstack(b), np.concatenate(owner), np.array(centre), np.array(radius), names)
 
     def __len__(self) -> int:
         return len(self.radius)
@@ -360,18 +352,12 @@ def ego_contacts(
             contacts.append((str(vehicle_ids[i]), str(vehicle_kinds[i])))
     pb = np.asarray(pedestrian_boxes, dtype=float).reshape(-1, 5)
     if len(pb):
-        contacts += [
-            (str(pedestrian_ids[i]), "pedestrian") for i in np.nonzero(oriented_boxes_overlap(ego_box, pb))[0]
-        ]
+        contacts += [(str(pedestrian_ids[i]), "pedestrian") for i in np.nonzero(oriented_boxes_overlap(ego_box, pb))[0]]
     if buildings is not None and len(buildings):
-        contacts += [
-            (buildings.ids[k], "building") for k in np.nonzero(box_hits_polygons(ego_box, buildings))[0]
-        ]
+        contacts += [(buildings.ids[k], "building") for k in np.nonzero(box_hits_polygons(ego_box, buildings))[0]]
     pc = np.asarray(pole_centres, dtype=float).reshape(-1, 2)
     if len(pc):
-        contacts += [
-            (str(pole_ids[k]), "pole") for k in np.nonzero(box_hits_circles(ego_box, pc, pole_radii))[0]
-        ]
+        contacts += [(str(pole_ids[k]), "pole") for k in np.nonzero(box_hits_circles(ego_box, pc, pole_radii))[0]]
     return contacts
 
 
@@ -430,9 +416,7 @@ class CollisionTracker:
 # ---------------------------------------------------------------------------------------------
 
 
-def rear_segment(
-    x_m: float, y_m: float, heading_rad: float, length_m: float, near_offset_m: float = 0.1
-) -> np.ndarray:
+def rear_segment(x_m: float, y_m: float, heading_rad: float, length_m: float, near_offset_m: float = 0.1) -> np.ndarray:
     """(2, 2) the ego's rear segment: from ``near_offset_m`` behind the centre to 1 m behind the
     tail."""
     u = np.array([math.cos(heading_rad), math.sin(heading_rad)])
@@ -460,23 +444,44 @@ def segments_intersect(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     t0 = np.einsum("...i,...i", qp, r) / rr
     t1 = np.einsum("...i,...i", q[..., 1, :] - p[..., 0, :], r) / rr
     overlap = (np.maximum(t0, t1) >= 0) & (np.minimum(t0, t1) <= 1)
-    return np.where(collinear, overlap, proper)
+    hit = np.where(collinear, overlap, proper)
+    # A degenerate (point) segment meets the other only where it lies on it: the tests above would
+    # call a point collinear with, and overlapping, every segment.
+    hit = np.where(_is_point(r), _point_on_segment(p[..., 0, :], q), hit)
+    hit = np.where(_is_point(s), _point_on_segment(q[..., 0, :], p), hit)
+    return np.where(_is_point(r) & _is_point(s), np.hypot(*np.moveaxis(qp, -1, 0)) < 1e-9, hit)
 
 
-def crossed_stop_line(
-    prev_rear_segment: np.ndarray, rear_segment: np.ndarray, stop_line: np.ndarray
-) -> np.ndarray:
+def _is_point(v: np.ndarray) -> np.ndarray:
+    return np.einsum("...i,...i", v, v) < 1e-18
+
+
+def _point_on_segment(pt: np.ndarray, seg: np.ndarray) -> np.ndarray:
+    """Whether points (..., 2) lie on segments (..., 2, 2) (within 1e-9 m)."""
+    a, b = seg[..., 0, :], seg[..., 1, :]
+    d = b - a
+    dd = np.maximum(np.einsum("...i,...i", d, d), 1e-24)
+    t = np.clip(np.einsum("...i,...i", pt - a, d) / dd, 0.0, 1.0)
+    near = a + t[..., None] * d
+    return np.hypot(*np.moveaxis(pt - near, -1, 0)) < 1e-9
+
+
+def crossed_stop_line(prev_rear_segment: np.ndarray, rear_segment: np.ndarray, stop_line: np.ndarray) -> np.ndarray:
     """Whether the rear segment swept over the stop line(s) during one step.
 
     ``prev_rear_segment``/``rear_segment`` (2, 2); ``stop_line`` (2, 2) -> bool, or (L, 2, 2) ->
     (L,). The swept area is the quadrilateral prev_near, prev_far, far, near; the line is crossed
     when it meets the current segment or a side of that area, or lies inside it. A segment that
-    straddles a line over several steps crosses it at each of them (``RedLightTracker`` charges
-    the light once).
+    straddles a line over several steps while moving crosses it at each of them
+    (``RedLightTracker`` charges the light once). A segment that did not move crossed nothing: an
+    ego standing still, even on a line, does not run the light.
     """
     p0, p1 = np.asarray(prev_rear_segment, float), np.asarray(rear_segment, float)
     given = np.asarray(stop_line, dtype=float)
     lines = given.reshape(-1, 2, 2)  # (L, 2, 2)
+    if float(np.abs(p1 - p0).max()) < 1e-9:
+        hit = np.zeros(len(lines), dtype=bool)
+        return hit if given.ndim == 3 else False
     sides = np.stack([p1, np.stack([p0[0], p1[0]]), np.stack([p0[1], p1[1]])])  # (3, 2, 2)
     hit = segments_intersect(sides[:, None], lines[None]).any(axis=0)  # (L,)
     quad = np.stack([p0[0], p0[1], p1[1], p1[0]])
@@ -562,9 +567,7 @@ class StopSignTracker:
     """While inside a stop zone the ego must at some point be slower than 0.1 m/s; leaving the
     zone without that is one ``stop_sign`` event. Zones: ``ids`` and (n_i, 2) polygons."""
 
-    def __init__(
-        self, ids: Sequence[str], zones: Sequence[np.ndarray], stopped_speed_mps: float = STOPPED_SPEED_MPS
-    ):
+    def __init__(self, ids: Sequence[str], zones: Sequence[np.ndarray], stopped_speed_mps: float = STOPPED_SPEED_MPS):
         self.ids = tuple(ids)
         self.zones = PolygonSet.from_polygons(zones, self.ids)
         self.stopped_speed_mps = stopped_speed_mps

@@ -27,6 +27,7 @@ from harness.criteria import (
     red_light_violations,
     route_completion_from_trajectory,
     route_timeout_s,
+    segments_intersect,
     stop_zone,
 )
 
@@ -205,9 +206,7 @@ def seg(x):
 
 
 def test_rear_segment_geometry():
-    np.testing.assert_allclose(
-        rear_segment(0.0, 0.0, math.pi / 2, 4.9), [[0.0, -0.1], [0.0, -3.45]], atol=1e-12
-    )
+    np.testing.assert_allclose(rear_segment(0.0, 0.0, math.pi / 2, 4.9), [[0.0, -0.1], [0.0, -3.45]], atol=1e-12)
 
 
 def test_crossed_stop_line_straddle_sweep_and_miss():
@@ -217,6 +216,25 @@ def test_crossed_stop_line_straddle_sweep_and_miss():
     assert not crossed_stop_line(seg(55.0), seg(60.0), LINE)
     lines = np.stack([LINE, LINE + [[0, 10], [0, 10]]])  # the second one is 10 m to the north
     assert crossed_stop_line(seg(49.0), seg(55.0), lines).tolist() == [True, False]
+
+
+def test_standing_still_crosses_no_line():
+    # far from any line, on one, and with a whole row of lines: a segment that did not move crossed nothing
+    far = np.stack([LINE + [[dx, 0], [dx, 0]] for dx in (-300.0, 0.0, 200.0)])
+    assert crossed_stop_line(seg(20.0), seg(20.0), far).tolist() == [False, False, False]
+    assert not crossed_stop_line(seg(51.0), seg(51.0), LINE)  # straddling x = 50, still
+    assert crossed_stop_line(seg(51.0), seg(51.05), LINE)  # straddling and creeping: still crossing
+    ran = red_light_violations(seg(51.0), seg(51.0), 0.0, far, np.array(["r"] * 3), np.zeros(3))
+    assert not ran.any()
+
+
+def test_segments_intersect_degenerate_point_segments():
+    pt = np.array([[3.0, 3.0], [3.0, 3.0]])
+    assert not segments_intersect(pt, LINE)  # a point is not collinear with every segment
+    assert not segments_intersect(LINE, pt)
+    on = np.array([[50.0, 1.0], [50.0, 1.0]])
+    assert segments_intersect(on, LINE) and segments_intersect(LINE, on)
+    assert segments_intersect(on, on) and not segments_intersect(on, pt)
 
 
 def test_red_light_needs_exact_red_and_heading_along_lane():
