@@ -2,9 +2,9 @@
 
 Per step: the three RGB cameras (rendered at the checkpoint's recorded resolution) are resized
 to the network's size exactly as the training cache did (``cv2.INTER_AREA`` when they differ),
-scaled to [0, 1] and ImageNet-normalised; the speed becomes (s + 1) / 12 and the command a
-one-hot. The network's (steer, acceleration) maps to controls as in CIL++: acceleration >= 0 is
-throttle, otherwise brake = -acceleration; everything is clipped.
+scaled to [0, 1] and ImageNet-normalised (the dataset's own ``normalise_images_np``); the speed
+becomes (s + 1) / 12 and the command a one-hot. The network's (steer, acceleration) maps to
+controls as in CIL++: acceleration >= 0 is throttle, otherwise brake = -acceleration; everything is clipped.
 
 Soft/Hard-Mask checkpoints carry their U²-Net mask predictor (``extra_state["mask_predictor"]``);
 its sigmoid output is the mask. A checkpoint trained with noisy masks f(M) also applies f at
@@ -28,8 +28,8 @@ import torch
 from harness.errors import SumodriveError
 from harness.types import Control, EpisodeInfo, Observation, Sensors, default_rig
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
-from model.cilpp import CILpp, command_onehot, normalise_images, normalise_speed
-from model.dataset import CAMERAS
+from model.cilpp import CILpp, command_onehot, normalise_speed
+from model.dataset import CAMERAS, normalise_images_np
 
 #: Commands a 4-command network does not know (lane changes) are given as "follow lane".
 CMD_FOLLOW = 4
@@ -86,7 +86,7 @@ class PolicyAgent:
                 x = cv2.resize(x, (w, h), interpolation=cv2.INTER_AREA)
             rgb.append(x)
         stack = np.ascontiguousarray(np.stack(rgb))  # (K, H, W, 3)
-        return normalise_images(torch.from_numpy(stack)[None]), stack
+        return torch.from_numpy(normalise_images_np(stack))[None], stack  # the training dataset's function
 
     def masks(self, images: torch.Tensor, obs: Observation) -> torch.Tensor:
         """Predicted masks (1, K, H, W) in [0, 1] for the cameras (f applied if trained with it)."""

@@ -148,3 +148,15 @@ def test_bad_options_are_one_line_errors(data, tmp_path, capsys):
                  "--out", str(tmp_path / "o")]) == 2  # fmt: skip
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and all(line.startswith("error: ") for line in err)
+
+
+def test_an_hours_subset_without_validation_episodes(data, tmp_path):
+    res = train(_cfg(data, tmp_path / "sub", epochs=1, hours=0.002, weathers=("ClearNoon",), val_fraction=0.0))
+    meta = read_checkpoint(res.best).meta
+    assert meta["hours"] == 0.002 and meta["hours_used"] == pytest.approx(0.002)
+    assert len(meta["train_episodes"]) == 2 and meta["val_episodes"] == []
+    row = _rows(res.metrics)[0]
+    assert row["val_action_loss"] == "nan" and float(row["train_action_loss"]) > 0
+    assert meta["val_objective"] == pytest.approx(
+        float(row["train_action_loss"]) + 10 * float(row["train_attention_loss"]), rel=1e-4
+    )
