@@ -28,7 +28,7 @@ import numpy as np
 from harness import criteria as C
 from harness import dynamics
 from harness.agents import Agent, AgentError, EgoFacts, NextLink, agent_name
-from harness.config import Suite
+from harness.config import Suite, get_weather
 from harness.expert import light_link_table
 from harness.mapinfo import MapInfo, Route, load_map, plan_route
 from harness.scoring import score_episode
@@ -126,7 +126,9 @@ def run_episode(
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
     start = route.xy[0]
     sensors = agent.sensors()
-    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, len(route.xy), STEP_S, route.xy)
+    n_commands = 6 if load_map(suite.town).multi_lane else 4
+    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, n_commands, STEP_S, route.xy)
+    weather_preset = get_weather(weather)
     if sensors.cameras and renderer is None:
         from render.renderer import Renderer  # heavy: only for agents with cameras
 
@@ -155,7 +157,7 @@ def run_episode(
             command = int(route.command[checks.progress.index])
             frames = {}
             if sensors.cameras:
-                frames = renderer.render(snapshot, ego.pose, weather, sensors.cameras, sensors.modalities,
+                frames = renderer.render(snapshot, ego.pose, weather_preset, sensors.cameras, sensors.modalities,
                                          noise_seed, step)  # fmt: skip
             obs = Observation(step * STEP_S, ego.speed_mps, command, frames)
             if sensors.privileged:

@@ -163,22 +163,8 @@ def _renderer(town: str):
         from harness.mapinfo import load_map
         from render.renderer import Renderer
 
-        _RENDERERS[town] = _NamedWeather(Renderer(load_map(town)))
+        _RENDERERS[town] = Renderer(load_map(town))
     return _RENDERERS[town]
-
-
-class _NamedWeather:
-    """A renderer that also takes a weather by name (``run_episode`` passes the name)."""
-
-    def __init__(self, renderer) -> None:
-        self.renderer = renderer
-
-    def render(self, snapshot, ego_pose, weather, *args, **kwargs):
-        if isinstance(weather, str):
-            from harness.config import get_weather
-
-            weather = get_weather(weather)
-        return self.renderer.render(snapshot, ego_pose, weather, *args, **kwargs)
 
 
 def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:

@@ -82,30 +82,11 @@ def test_preprocessing_equals_the_training_samples(data, checkpoint):
     assert torch.equal(images[0], sample["images"])
 
 
-class WeatherByName:
-    """A real Renderer that also accepts a weather *name*: ``run_episode`` hands the renderer the
-    suite's weather name while ``Renderer.render`` takes a ``Weather`` (reported to the episode's
-    owner); remove once the episode loop resolves the name itself."""
-
-    def __init__(self, town: str) -> None:
-        from harness.mapinfo import load_map
-        from render.renderer import Renderer
-
-        self.renderer = Renderer(load_map(town))
-
-    def render(self, snapshot, pose, weather, *args, **kw):
-        from harness.config import get_weather
-
-        return self.renderer.render(snapshot, pose, get_weather(weather) if isinstance(weather, str) else weather,
-                                    *args, **kw)  # fmt: skip
-
-
 def test_policy_drives_a_real_quickstart_episode(checkpoint):
     agent = resolve_agent(str(checkpoint))
     assert isinstance(agent, PolicyAgent)
     suite = load_suite("quickstart")
-    renderer = WeatherByName(suite.town)
-    res = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=60, renderer=renderer)
+    res = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=60)
     assert res.steps == 60 and res.status == "Running"
     log = res.log
     assert len(log.steer) == 60
@@ -113,7 +94,7 @@ def test_policy_drives_a_real_quickstart_episode(checkpoint):
     assert np.all((log.brake >= 0) & (log.brake <= 1)) and np.all(log.throttle * log.brake == 0)
     assert np.isfinite(log.x_m).all()
     # deterministic: the same episode again gives the same trajectory
-    again = run_episode(suite, 0, suite.weathers[0], 0, resolve_agent(str(checkpoint)), max_steps=20, renderer=renderer)
+    again = run_episode(suite, 0, suite.weathers[0], 0, resolve_agent(str(checkpoint)), max_steps=20)
     assert np.array_equal(again.log.steer, log.steer[:20])
 
 

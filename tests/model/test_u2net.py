@@ -19,7 +19,6 @@ from model.checkpoint import read_checkpoint
 from model.train import TrainConfig, train
 from model.train_masks import MaskTrainConfig, train_masks
 from model.u2net import RSU, U2Net, U2NetConfig, load_mask_predictor, mask_loss
-from tests.model.test_agent import WeatherByName
 from tests.model.test_train import TINY, collect_tiny
 
 torch.set_num_threads(1)
@@ -89,7 +88,7 @@ def test_mask_baselines_carry_their_predictor_and_drive(data, predictor, tmp_pat
     assert isinstance(agent, PolicyAgent) and agent.mask_predictor is not None
     assert agent.sensors().modalities == (frozenset({"rgb", "depth"}) if noisy else frozenset({"rgb"}))
     suite = load_suite("quickstart")
-    ep = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=15, renderer=WeatherByName(suite.town))
+    ep = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=15)
     assert ep.steps == 15
     assert np.all(np.abs(ep.log.steer) <= 1) and np.all((ep.log.throttle >= 0) & (ep.log.brake <= 1))
 
