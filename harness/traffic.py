@@ -35,6 +35,16 @@ PEDESTRIAN_SIZE = (0.5, 0.6, 1.75)
 CURB_HEIGHT_M = 0.15  # [m] sidewalks and walking areas are raised by this much (the renderer's curb)
 SPAWN_GAP_M = 14.0  # [m] minimum distance between spawned vehicles on one lane
 RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
+# Pedestrians do not walk into the ego: SUMO's striping model ignores vehicles on walking areas
+# (and an ego standing inside a junction), and its walking-area paths can cut across the corner of
+# the carriageway, so a person would walk straight into the side of a car standing there. Like
+# CARLA's walkers, which treat vehicles as obstacles, a person whose next ``PED_YIELD_LOOK_S`` of
+# walking would enter the ego's footprint (plus ``PED_YIELD_MARGIN_M``) waits, at most
+# ``PED_YIELD_MAX_S`` in a row. Someone the ego drives into is not held back: that stays a collision.
+PED_YIELD_LOOK_S = 1.5  # [s]
+PED_YIELD_MARGIN_M = 0.4  # [m]
+PED_YIELD_MAX_S = 10.0  # [s]
+PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 
 
 class Traffic:
@@ -56,6 +66,8 @@ class Traffic:
         self._persons: list[str] = []
         self._steps = 0
         self._scripted: set[str] = set()
+        self._held: dict[str, tuple[float, float]] = {}  # person -> (max speed to restore, held since [s])
+        self._walk_speed: dict[str, float] = {}
 
     # ------------------------------------------------------------------ spawning
     def spawn(self, n_vehicles: int, n_pedestrians: int) -> None:
@@ -129,6 +141,13 @@ class Traffic:
         self._add_vehicle(vid, edges, lane_index, pos, vtype, (120, 120, 120), speed)
         self._scripted.add(vid)
 
+    def add_scripted_person(self, pid: str, edge: str, pos_m: float, to_pos_m: float) -> None:
+        """One extra person walking along ``edge`` from ``pos_m`` to ``to_pos_m`` (tests)."""
+        self._sumo.person.add(pid, edge, pos_m, depart=-3, typeID="pedestrian")
+        self._sumo.person.appendWalkingStage(pid, [edge], to_pos_m)
+        self._sumo.person.subscribe(pid, _PERSON_VARS)
+        self._persons.append(pid)
+
     def _append_walk(self, pid: str, from_edge: str | None) -> None:
         sumo = self._sumo
         if from_edge is None:
@@ -167,6 +186,39 @@ class Traffic:
         for pid in self._persons:
             if sumo.person.getRemainingStages(pid) < 2:
                 self._append_walk(pid, None)
+
+    def yield_to_ego(self, x_m: float, y_m: float, heading_rad: float, length_m: float, width_m: float,
+                     time_s: float) -> None:  # fmt: skip
+        """Hold the persons about to walk into the ego's footprint (centre, heading); release the
+        others (see ``PED_YIELD_LOOK_S``)."""
+        sumo = self._sumo
+        results = sumo.person.getAllSubscriptionResults()
+        u = np.array([np.cos(heading_rad), np.sin(heading_rad)])
+        n = np.array([-u[1], u[0]])
+        half_l, half_w = length_m / 2.0 + PED_YIELD_MARGIN_M, width_m / 2.0 + PED_YIELD_MARGIN_M
+        times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
+        for pid in self._persons:
+            r = results.get(pid)
+            if r is None:
+                continue
+            rel = np.asarray(r[_POSITION], float) - (x_m, y_m)
+            hold = False
+            if float(np.hypot(*rel)) < length_m + 3.0:
+                if r[_SPEED] > 0.2:
+                    self._walk_speed[pid] = float(r[_SPEED])
+                h = np.radians(90.0 - r[_ANGLE])
+                step = self._walk_speed.get(pid, PED_DEFAULT_SPEED_MPS) * np.array([np.cos(h), np.sin(h)])
+                pts = rel + times[:, None] * step  # (6, 2) relative to the ego centre
+                inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
+                inside_now = abs(float(rel @ u)) < half_l and abs(float(rel @ n)) < half_w
+                since = self._held.get(pid, (0.0, time_s))[1]
+                hold = bool(inside.any()) and not inside_now and time_s - since < PED_YIELD_MAX_S
+            if hold and pid not in self._held:
+                self._held[pid] = (float(sumo.person.getMaxSpeed(pid)), time_s)
+                sumo.person.setSpeed(pid, 0.0)
+            elif not hold and pid in self._held:
+                speed, _since = self._held.pop(pid)
+                sumo.person.setSpeed(pid, speed)
 
     # ------------------------------------------------------------------ arrays
     def vehicle_arrays(self):

@@ -227,13 +227,21 @@ class World:
         fx = x_m + math.cos(heading_rad) * EGO_LENGTH_M / 2.0
         fy = y_m + math.sin(heading_rad) * EGO_LENGTH_M / 2.0
         angle = (90.0 - math.degrees(heading_rad)) % 360.0
-        sumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2)
+        # keepRoute=3: exact position (bit 2), mapped only onto the ego's own route (bit 1). With 2
+        # alone SUMO maps it onto any nearby lane (the opposite internal lane of a junction, a
+        # crossing road) and replaces its route, and getNextLinks goes empty for the rest of it.
+        sumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=3)
         sumo.vehicle.setSpeed(EGO_ID, max(float(speed_mps), 0.0))
+        self._traffic.yield_to_ego(x_m, y_m, heading_rad, EGO_LENGTH_M, EGO_WIDTH_M, self.time_s)
 
     def ego_lane(self) -> tuple[str, float]:
         """The lane SUMO maps the ego onto and its position along it (front bumper)."""
         sumo = self._require()
         return sumo.vehicle.getLaneID(EGO_ID), float(sumo.vehicle.getLanePosition(EGO_ID))
+
+    def ego_route(self) -> tuple[str, ...]:
+        """The edges of the ego's route as SUMO holds it now."""
+        return tuple(self._require().vehicle.getRoute(EGO_ID))
 
     def ego_next_tls(self) -> list[tuple[str, int, float, str]]:
         """SUMO's next traffic lights for the ego: (tls id, link index, distance m, state)."""
@@ -263,6 +271,10 @@ class World:
     def pedestrian_lanes(self) -> dict[str, str]:
         """The lane (sidewalk, walking area or crossing) each pedestrian is on: {person id: lane id}."""
         return self._traffic.pedestrian_lanes()
+
+    def add_person(self, pid: str, edge: str, pos_m: float, to_pos_m: float) -> None:
+        """Insert one extra person walking along ``edge`` (scripted scenes and tests)."""
+        self._traffic.add_scripted_person(pid, edge, pos_m, to_pos_m)
 
     def vehicle_speed(self, vid: str) -> float:
         return float(self._require().vehicle.getSpeed(vid))

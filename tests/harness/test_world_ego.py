@@ -1,0 +1,76 @@
+"""The ego in the World: SUMO keeps its route through junctions; pedestrians do not walk into it."""
+
+import math
+
+import numpy as np
+
+from harness.config import load_suite
+from harness.mapinfo import plan_route
+from harness.traffic import Traffic
+from harness.world import EGO_LENGTH_M, EGO_WIDTH_M, World
+
+
+def _drive_route(route, world, metres_per_step=1.0):
+    """Move the ego along the route's waypoints (10 m/s) and yield after each step."""
+    cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route.xy, axis=0).T))]
+    s = 0.0
+    while s < cum[-1] - 5.0:
+        s += metres_per_step
+        x, y = np.interp(s, cum, route.xy[:, 0]), np.interp(s, cum, route.xy[:, 1])
+        h = float(np.interp(s, cum, np.unwrap(route.heading)))
+        world.set_ego_pose(float(x), float(y), h, metres_per_step / world.step_s)
+        world.step()
+        yield s
+
+
+def test_ego_keeps_its_route_and_next_links_through_a_left_turn():
+    # town02 route 4 turns left at j32: with keepRoute=2 SUMO mapped the ego onto the opposite
+    # internal lane there, replaced its route by two wrong edges and getNextLinks went empty
+    spec = load_suite("nocrash-town02-busy-newweather").routes[4]
+    route = plan_route("town02", spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    with World("town02", "empty", seed=0) as w:
+        w.add_ego(route, spec.start_lane, spec.start_pos_m)
+        w.step()
+        planned = tuple(route.edges)
+        assert w.ego_route() == planned
+        missing = 0
+        for s in _drive_route(route, w):
+            assert w.ego_route() == planned, f"route replaced at s = {s:.0f} m on {w.ego_lane()[0]}"
+            missing += not w.ego_next_links()
+            if s > 120.0:  # past the left turn at j32 and the next junctions
+                break
+        assert missing == 0
+
+
+def _walker_gaps_to_standing_ego():
+    """Gaps [m] between a person walking along a sidewalk and the ego standing across its path."""
+    spec = load_suite("nocrash-town02-busy-newweather").routes[4]
+    route = plan_route("town02", spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    with World("town02", (0, 0), seed=0) as w:
+        w.add_ego(route, spec.start_lane, spec.start_pos_m)
+        w.step()
+        sumo = w._require()
+        w.add_person("walker", "j22_j32", 1.0, sumo.lane.getLength("j22_j32_0") - 1.0)
+        w.step()
+        px, py = sumo.person.getPosition("walker")
+        h = math.radians(90.0 - sumo.person.getAngle("walker"))
+        ex, ey, eh = px + 6.0 * math.cos(h), py + 6.0 * math.sin(h), h + math.pi / 2  # 6 m ahead, sideways
+        u = np.array([math.cos(eh), math.sin(eh)])
+        gaps = []
+        for _ in range(120):
+            w.set_ego_pose(ex, ey, eh, 0.0)
+            w.step()
+            rel = np.asarray(sumo.person.getPosition("walker")) - (ex, ey)
+            along, lat = abs(rel @ u), abs(rel @ np.array([-u[1], u[0]]))
+            gaps.append(max(along - EGO_LENGTH_M / 2, lat - EGO_WIDTH_M / 2))
+        return np.array(gaps)
+
+
+def test_a_pedestrian_does_not_walk_into_the_standing_ego(monkeypatch):
+    gaps = _walker_gaps_to_standing_ego()
+    assert gaps.min() > 0.5  # it never touched the car
+    assert gaps[0] - gaps.min() > 2.0  # it did walk up to it, and waits there
+    assert gaps[-1] < 3.0
+    # control: without the rule SUMO's person walks straight into the car
+    monkeypatch.setattr(Traffic, "yield_to_ego", lambda self, *a: None)
+    assert _walker_gaps_to_standing_ego().min() < 0.0
