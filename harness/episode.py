@@ -331,15 +331,12 @@ class EpisodeChecks:
             self.disagreements.append((time_s, other, "geometry_only" if other in ours else "sumo_only"))
         # red lights
         rear = C.rear_segment(ego.x_m, ego.y_m, ego.heading_rad, EGO_LENGTH_M)
-        # (only lights near the ego, and only when it moved: the swept-area test of a standing
-        # ego is degenerate and would report every line)
-        near = [x for x in self._lights if np.hypot(*(x[3].mean(axis=0) - xy)) < 12.0]
-        moved = self._prev_rear is not None and float(np.abs(rear - self._prev_rear).max()) > 1e-6
-        if moved and near:
-            states = np.array([self._light_state(snapshot, t, i) for t, i, *_ in near])
+        if self._prev_rear is not None and self._lights:
+            lights = self._lights
+            states = np.array([self._light_state(snapshot, t, i) for t, i, *_ in lights])
             new += self.red_lights.update(
-                time_s, self._prev_rear, rear, ego.heading_rad, [x[2] for x in near],
-                np.stack([x[3] for x in near]), states, np.array([x[4] for x in near]),
+                time_s, self._prev_rear, rear, ego.heading_rad, [x[2] for x in lights],
+                np.stack([x[3] for x in lights]), states, np.array([x[4] for x in lights]),
             )  # fmt: skip
         self._prev_rear = rear
         new += self.stop_signs.update(time_s, xy, ego.speed_mps)

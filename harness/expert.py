@@ -41,6 +41,7 @@ class ExpertParams:
     time_gap_s: float = 1.0  # [s] time gap to the vehicle ahead
     corridor_half_width_m: float = 1.6  # [m] a vehicle point this close to the route is in the path
     pedestrian_half_width_m: float = 1.7  # [m] pedestrians: wider corridor
+    standing_half_width_m: float = 1.35  # [m] a pedestrian standing still blocks only this close to the path
     pedestrian_horizon_s: float = 3.0  # [s] pedestrian prediction horizon
     pedestrian_gap_m: float = 3.0  # [m] stop this far before a pedestrian's path point
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
@@ -294,7 +295,8 @@ class ExpertAgent:
             vel = sp * np.array([math.cos(h), math.sin(h)])
             pts = pos[k] + times[:, None] * vel
             _idx, s, lat = self._route_coords(pts, lo, hi)
-            inside = (lat < self.p.pedestrian_half_width_m) & (s > s_front - 2.0)
+            half = self.p.pedestrian_half_width_m if sp > 0.2 else self.p.standing_half_width_m
+            inside = (lat < half) & (s > s_front - 2.0)
             if inside.any():
                 gap = float(np.min(s[inside])) - s_front - self.p.pedestrian_gap_m
                 best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(gap, 0.0)))
@@ -314,7 +316,7 @@ class ExpertAgent:
                     best = min(best, stop)
                     continue
                 if state in "yY":
-                    can_stop = v * v / (2.0 * self.p.comfort_decel_mps2) <= gap + 0.5
+                    can_stop = v * v / (2.0 * self.p.comfort_decel_mps2) <= max(gap, 0.0) + 0.5
                     if key not in self._yellow_go and can_stop:
                         best = min(best, stop)
                         continue
@@ -351,7 +353,7 @@ class ExpertAgent:
             h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
             pts = pos[k] + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
             d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
-            if d.min() < self.p.pedestrian_half_width_m:
+            if d.min() < (self.p.pedestrian_half_width_m if sp > 0.2 else self.p.standing_half_width_m):
                 return True
         return False
 
@@ -374,93 +376,36 @@ class ExpertAgent:
         return junction is not None and junction.type != "traffic_light"
 
     def _conflict(self, c: JunctionCrossing, snap) -> bool:
-        """A vehicle from another direction on, or predicted (constant velocity, within
-        ``yield_horizon_s``) to come near, the route's path through the junction."""
+        """A vehicle from another direction whose footprint is on the route's path through the
+        junction, or whose constant-velocity prediction (within ``yield_horizon_s``) comes near it.
+        Vehicles going our way (ahead or behind in our lane) are left to gap keeping."""
         if not len(snap.vehicle_ids):
             return False
         lo, hi = max(c.entry - 2, 0), min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
         path = self._route.xy[lo:hi]
+        path_h = self._route.heading[lo:hi]
         entry_h = self._route.heading[max(c.entry - 1, 0)]
         mid = path[len(path) // 2]
         times = np.arange(0.0, self.p.yield_horizon_s + 1e-9, 0.5)
         near = np.hypot(*(snap.vehicle_xyz[:, :2] - mid).T) < 60.0
+        same = math.radians(30)
         for k in np.nonzero(near)[0]:
             p, h, sp = snap.vehicle_xyz[k, :2], float(snap.vehicle_heading[k]), float(snap.vehicle_speed[k])
-            if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < math.radians(30):
+            if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < same:
                 continue  # same direction as us: ahead or behind in our lane, gap keeping handles it
-            pts = p + (times if sp > 0.3 else times[:1])[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
+            foot = _footprint_points(p, h, snap.vehicle_size[k, :2])
+            d_now = np.hypot(foot[:, None, 0] - path[None, :, 0], foot[:, None, 1] - path[None, :, 1])
+            j = int(np.argmin(np.min(d_now, axis=0)))
+            going_our_way = abs((h - path_h[j] + math.pi) % (2 * math.pi) - math.pi) < same
+            if going_our_way and d_now[:, j].min() < self.p.conflict_distance_m + 1.0:
+                continue  # on (or queued just past) our path and going our way: a leader, for gap keeping
+            if d_now.min() < self.p.conflict_distance_m:
+                return True  # standing or moving on our path
+            if sp < 0.3:
+                continue
+            pts = p + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
             d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
             if d.min() < self.p.conflict_distance_m + 0.5 * float(snap.vehicle_size[k, 1]):
-                return True
-        return False
-
-    def _exit_blocked(self, c: JunctionCrossing, snap) -> bool:
-        """Do not enter a junction that the ego could not leave: a pedestrian on (or about to step
-        onto) the path through it or just after it."""
-        if not len(snap.pedestrian_ids):
-            return False
-        lo, hi = c.entry, min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
-        path = self._route.xy[lo:hi]
-        pos = snap.pedestrian_xyz[:, :2]
-        near = np.hypot(*(pos - path[len(path) // 2]).T) < 30.0
-        times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
-        for k in np.nonzero(near)[0]:
-            h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
-            pts = pos[k] + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
-            d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
-            if d.min() < self.p.pedestrian_half_width_m:
-                return True
-        return False
-
-    def _light_state(self, snap, tls: str, link_index: int) -> str:
-        if self._light_pos is None:
-            self._light_pos = {
-                (str(t), int(i)): n for n, (t, i) in enumerate(zip(snap.light_tls, snap.light_link_index, strict=True))
-            }
-        n = self._light_pos.get((tls, link_index))
-        return "G" if n is None else str(snap.light_state[n])
-
-    def _must_yield(self, c: JunctionCrossing, ego: EgoFacts) -> bool:
-        """SUMO's view of the link where the route enters the junction; without it, the junction type."""
-        if c.stop_sign:
-            return True
-        for link in ego.next_links:
-            if link.via == c.via:
-                return (not link.has_priority) or link.state in "gm"
-        junction = self._junction_poly.get(c.junction)
-        return junction is not None and junction.type != "traffic_light"
-
-    def _conflict(self, c: JunctionCrossing, snap) -> bool:
-        """A vehicle inside the junction (moving, or on our path through it) or one predicted to
-        reach it within ``yield_horizon_s``, coming from another direction."""
-        junction = self._junction_poly.get(c.junction)
-        if junction is None or not len(snap.vehicle_ids):
-            return False
-        centre = junction.center
-        radius = float(np.max(np.hypot(*(junction.polygon - centre).T))) if len(junction.polygon) else 10.0
-        entry_h = self._route.heading[max(c.entry - 1, 0)]
-        path = self._route.xy[c.entry : c.exit + 1]
-        for k in range(len(snap.vehicle_ids)):
-            p = snap.vehicle_xyz[k, :2]
-            dist = math.hypot(*(p - centre))
-            if dist > radius + 40.0:
-                continue
-            h = snap.vehicle_heading[k]
-            same_way = abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < math.radians(30)
-            to_centre = centre - p
-            # ahead of us in our own lane, or behind us: handled by gap keeping
-            if same_way and float(np.dot(to_centre, [math.cos(entry_h), math.sin(entry_h)])) > 0 and dist > radius:
-                continue
-            sp = float(snap.vehicle_speed[k])
-            if dist <= radius + 1.0:
-                if same_way:
-                    continue
-                on_path = len(path) and np.min(np.hypot(*(path - p).T)) < 3.0
-                if sp > 0.5 or on_path:
-                    return True
-                continue
-            heading_in = float(np.dot(to_centre / max(dist, 1e-6), [math.cos(h), math.sin(h)]))
-            if sp > 0.5 and heading_in > 0.7 and (dist - radius) / sp < self.p.yield_horizon_s:
                 return True
         return False
 
