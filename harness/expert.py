@@ -159,6 +159,7 @@ class ExpertAgent:
         self._stop_done: set[str] = set()
         self._stopped_since: float | None = None
         self._yellow_go: set[str] = set()
+        self._yellow_stop: set[str] = set()
         self.last_reason = ""
 
     # -------------------------------------------------------------- per-episode precomputation
@@ -316,11 +317,17 @@ class ExpertAgent:
                     best = min(best, stop)
                     continue
                 if state in "yY":
-                    can_stop = v * v / (2.0 * self.p.comfort_decel_mps2) <= max(gap, 0.0) + 0.5
-                    if key not in self._yellow_go and can_stop:
+                    # decided once, when the yellow is first seen: stop if that is possible with
+                    # firm braking; later steps keep the decision (the speed controller lags the
+                    # braking curve, so re-deciding each step would turn every stop into a go)
+                    if key not in self._yellow_go and key not in self._yellow_stop:
+                        can_stop = v * v / (2.0 * self.p.obstacle_decel_mps2) <= max(gap, 0.0) + 0.5
+                        (self._yellow_stop if can_stop else self._yellow_go).add(key)
+                    if key in self._yellow_stop:
                         best = min(best, stop)
                         continue
-                    self._yellow_go.add(key)
+                else:
+                    self._yellow_stop.discard(key)
             if c.stop_sign and key not in self._stop_done:
                 best = min(best, stop)
                 in_zone = 0.0 <= c.s_entry_m - s_centre <= 8.0
