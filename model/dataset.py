@@ -22,10 +22,13 @@ atomically (``.tmp-<episode>-<pid>`` renamed into place), under
 
     images.npy        (F, K, H, W, 3) uint8    RGB resized by area when the recording differs
     target.npy        (F, K*h*w) float32       attention target from M
-    noisy_target.npy  (F, K*h*w) float32       attention target from f(M)
+    noisy_target.npy  (F, K*h*w) float32       attention target from f(M)     (only for noisy=True)
     masks.npy         (F, K, H, W) uint8       M at the model's resolution, round(255 * fraction)
-    noisy_masks.npy   (F, K, H, W) uint8       f(M) at the model's resolution, round(255 * value)
-    cache.json        what it was built from (frames.csv digest, mask settings, versions)
+    noisy_masks.npy   (F, K, H, W) uint8       f(M) at the model's resolution, round(255 * value)  (noisy)
+    cache.json        what it was built from (frames.csv digest, mask settings, versions, noisy)
+
+f(M) is most of the build time, so a cache holds it only once a noisy dataset asked for it; a
+cache with it also serves clean requests.
 
 The arrays are opened with ``np.load(mmap_mode="r")`` lazily in each process (DataLoader workers
 open their own maps). ``source="png"`` computes the same samples from the PNG files instead (the
@@ -57,7 +60,9 @@ from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, 
 FPS = 10  # [Hz] the collection's frame rate
 CAMERAS = ("left", "central", "right")
 CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
-CACHE_FILES = ("images", "target", "noisy_target", "masks", "noisy_masks")
+CLEAN_FILES = ("images", "target", "masks")
+NOISY_FILES = ("noisy_target", "noisy_masks")  # built only for datasets that ask for f(M): it is the slow part
+CACHE_FILES = CLEAN_FILES + NOISY_FILES
 DEPTH_PNG_MAX = 65535  # uint16 depth value meaning "at least 655.35 m or sky"
 
 
@@ -193,29 +198,34 @@ def _imread(path: Path, flags: int) -> np.ndarray:
     return image
 
 
-def frame_masks(ep: EpisodeRef, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def frame_masks(ep: EpisodeRef, frame: int, noisy: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """A recorded frame's rgb (K, H0, W0, 3) uint8, M (K, H0, W0) bool and f(M) (K, H0, W0)
-    float32 in [0, 1], at the recorded resolution."""
+    float32 in [0, 1] (``None`` unless ``noisy``), at the recorded resolution."""
     rgb, seg, depth = read_frame_pngs(ep, frame)
     m = saliency_masks(seg, depth, max_depth_m=ep.max_depth_m)
+    if not noisy:
+        return rgb, m, None
     seeds = [frame_seed(ep.seed, ep.stream, frame, k) for k in range(len(CAMERAS))]
     return rgb, m, noisy_masks(m, seg, depth, seeds, NoiseConfig())
 
 
-def frame_arrays(ep: EpisodeRef, frame: int, image_size: tuple[int, int], grid: tuple[int, int]) -> dict:
+def frame_arrays(ep: EpisodeRef, frame: int, image_size: tuple[int, int], grid: tuple[int, int],
+                 noisy: bool = True) -> dict:  # fmt: skip
     """Everything the cache holds for one frame, computed from its PNGs (shapes as in
-    the module docstring, without the leading F)."""
-    rgb, m, fm = frame_masks(ep, frame)
+    the module docstring, without the leading F); the f(M) arrays only when ``noisy``."""
+    rgb, m, fm = frame_masks(ep, frame, noisy)
     h, w = image_size
     if rgb.shape[1:3] != (h, w):
         rgb = np.stack([cv2.resize(x, (w, h), interpolation=cv2.INTER_AREA) for x in rgb])
-    return {
+    out = {
         "images": np.ascontiguousarray(rgb),
         "target": attention_target(m, grid),
-        "noisy_target": attention_target(fm, grid),
         "masks": _quantise(m if m.shape[1:] == (h, w) else area_resize(m, (h, w))),
-        "noisy_masks": _quantise(fm if fm.shape[1:] == (h, w) else area_resize(fm, (h, w))),
     }
+    if noisy:
+        out["noisy_target"] = attention_target(fm, grid)
+        out["noisy_masks"] = _quantise(fm if fm.shape[1:] == (h, w) else area_resize(fm, (h, w)))
+    return out
 
 
 def _quantise(x: np.ndarray) -> np.ndarray:
@@ -229,7 +239,7 @@ def cache_root(data_dir: str | os.PathLike, image_size: tuple[int, int], grid: t
     return Path(data_dir) / "cache" / f"{image_size[0]}x{image_size[1]}_{grid[0]}x{grid[1]}"
 
 
-def _cache_key(ep: EpisodeRef, image_size, grid) -> dict:
+def _cache_key(ep: EpisodeRef, image_size, grid, noisy: bool = True) -> dict:
     digest = hashlib.sha256((ep.folder / "frames.csv").read_bytes()).hexdigest()
     return {
         "cache_version": CACHE_VERSION,
@@ -240,21 +250,30 @@ def _cache_key(ep: EpisodeRef, image_size, grid) -> dict:
         "grid": list(grid),
         "max_depth_m": ep.max_depth_m,
         "noise_config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(NoiseConfig()).items()},
+        "noisy": bool(noisy),
     }
 
 
 def _cache_valid(folder: Path, key: dict) -> bool:
+    """A cache folder serves ``key`` when it was built from the same inputs, and holds the f(M)
+    arrays if the key asks for them (a cache with them also serves a clean-only request)."""
     p = folder / "cache.json"
-    if not p.is_file() or not all((folder / f"{n}.npy").is_file() for n in CACHE_FILES):
+    files = CACHE_FILES if key.get("noisy", True) else CLEAN_FILES
+    if not p.is_file() or not all((folder / f"{n}.npy").is_file() for n in files):
         return False
-    return json.loads(p.read_text()) == json.loads(json.dumps(key))
+    stored = json.loads(p.read_text())
+    has_noisy = stored.pop("noisy", True)  # caches written before the flag hold every array
+    wanted = json.loads(json.dumps(key))
+    wants_noisy = wanted.pop("noisy", True)
+    return stored == wanted and (has_noisy or not wants_noisy)
 
 
-def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=None) -> Path:
-    """Build (or keep, if valid) one episode's cache folder; returns it."""
+def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=None, noisy: bool = True) -> Path:
+    """Build (or keep, if valid) one episode's cache folder; returns it. ``noisy``: also the f(M)
+    arrays (the slow part)."""
     root = cache_root(data_dir, image_size, grid)
     final = root / ep.name
-    key = _cache_key(ep, image_size, grid)
+    key = _cache_key(ep, image_size, grid, noisy)
     if _cache_valid(final, key):
         return final
     root.mkdir(parents=True, exist_ok=True)
@@ -272,12 +291,14 @@ def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=Non
         "masks": ((ep.frames, k, h, w), np.uint8),
         "noisy_masks": ((ep.frames, k, h, w), np.uint8),
     }
+    if not noisy:
+        shapes = {name: v for name, v in shapes.items() if name in CLEAN_FILES}
     arrays = {
         name: np.lib.format.open_memmap(tmp / f"{name}.npy", mode="w+", dtype=dt, shape=shape)
         for name, (shape, dt) in shapes.items()
     }
     for f in range(ep.frames):
-        sample = frame_arrays(ep, f, image_size, grid)
+        sample = frame_arrays(ep, f, image_size, grid, noisy)
         for name, arr in arrays.items():
             arr[f] = sample[name]
         if on_frame is not None:
@@ -312,12 +333,12 @@ def _remove_dead_builds(root: Path, name: str) -> None:
 
 
 def _build_one(args) -> str:
-    ep, data_dir, image_size, grid = args
-    return str(build_episode_cache(ep, data_dir, image_size, grid))
+    ep, data_dir, image_size, grid, noisy = args
+    return str(build_episode_cache(ep, data_dir, image_size, grid, noisy=noisy))
 
 
 def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int], grid: tuple[int, int],
-                progress: bool = True, workers: int = 1) -> Path:  # fmt: skip
+                progress: bool = True, workers: int = 1, noisy: bool = True) -> Path:  # fmt: skip
     """Build the caches of ``episodes`` that are missing or stale; ``workers`` > 1 builds episodes
     in spawned processes. Returns the cache's root folder."""
     import sys
@@ -325,7 +346,7 @@ def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int
     from tqdm import tqdm
 
     root = cache_root(data_dir, image_size, grid)
-    todo = [e for e in episodes if not _cache_valid(root / e.name, _cache_key(e, image_size, grid))]
+    todo = [e for e in episodes if not _cache_valid(root / e.name, _cache_key(e, image_size, grid, noisy))]
     if not todo:
         return root
     root.mkdir(parents=True, exist_ok=True)
@@ -334,13 +355,13 @@ def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int
     try:
         if workers <= 1:
             for e in todo:
-                build_episode_cache(e, data_dir, image_size, grid, on_frame=bar.update)
+                build_episode_cache(e, data_dir, image_size, grid, on_frame=bar.update, noisy=noisy)
         else:
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor
 
             with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
-                jobs = [(e, str(data_dir), tuple(image_size), tuple(grid)) for e in todo]
+                jobs = [(e, str(data_dir), tuple(image_size), tuple(grid), noisy) for e in todo]
                 for e, _ in zip(todo, pool.map(_build_one, jobs), strict=True):
                     bar.update(e.frames)
     finally:
@@ -416,7 +437,7 @@ class DrivingDataset(Dataset):
         self._load_measurements()
         if source == "cache":
             self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
-                                         cache_workers)  # fmt: skip
+                                         cache_workers, noisy=noisy)  # fmt: skip
         self._maps: dict[int, dict[str, np.ndarray]] = {}
         self.set_epoch(0)
 
@@ -460,7 +481,7 @@ class DrivingDataset(Dataset):
         m = self._maps.get(episode)
         if m is None:
             folder = self.cache_dir / self.episodes[episode].name
-            m = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in CACHE_FILES}
+            m = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in (CACHE_FILES if self.noisy else CLEAN_FILES)}
             self._maps[episode] = m
         return m
 
@@ -469,7 +490,7 @@ class DrivingDataset(Dataset):
         row = int(self._rows[index])
         e, f = int(self._episode[row]), int(self._frame[row])
         if self.source == "png":
-            return frame_arrays(self.episodes[e], f, self.image_size, self.grid)
+            return frame_arrays(self.episodes[e], f, self.image_size, self.grid, self.noisy)
         m = self._map(e)
         names = ("images", "noisy_target" if self.noisy else "target")
         if self.with_masks:

@@ -152,13 +152,19 @@ def _gradient_noise(y: np.ndarray, x: np.ndarray, grad_y: np.ndarray, grad_x: np
     fy = y - y0
     fx = x - x0
 
+    rows, cols = y0.reshape(-1), x0.reshape(-1)
+
     def corner(dy: int, dx: int) -> np.ndarray:
-        return grad_y[y0 + dy, x0 + dx] * (fy - dy) + grad_x[y0 + dy, x0 + dx] * (fx - dx)
+        # rows then columns: two 1-D gathers instead of one broadcast 2-D fancy index (same values)
+        gy = grad_y[rows + dy][:, cols + dx].reshape(np.broadcast_shapes(y.shape, x.shape))
+        gx = grad_x[rows + dy][:, cols + dx].reshape(gy.shape)
+        return gy * (fy - dy) + gx * (fx - dx)
 
     u = _fade(fx)
     v = _fade(fy)
-    top = corner(0, 0) + u * (corner(0, 1) - corner(0, 0))
-    bottom = corner(1, 0) + u * (corner(1, 1) - corner(1, 0))
+    c00, c01, c10, c11 = corner(0, 0), corner(0, 1), corner(1, 0), corner(1, 1)
+    top = c00 + u * (c01 - c00)
+    bottom = c10 + u * (c11 - c10)
     return top + v * (bottom - top)
 
 

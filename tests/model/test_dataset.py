@@ -110,8 +110,17 @@ def test_cache_layout_is_built_once_and_rebuilt_when_stale(data, cached):
     dead = root / f".tmp-{ep.name}-4194303"  # a killed build's leftover (no such process)
     dead.mkdir()
     DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, progress=False)
-    assert json.loads((folder / "cache.json").read_text()) == key
+    # rebuilt from the same inputs; a clean-only request rebuilds without the f(M) arrays
+    assert json.loads((folder / "cache.json").read_text()) == {**key, "noisy": False}
+    assert not (folder / "noisy_masks.npy").exists()
     assert not dead.exists() and not list(root.glob(".tmp-*"))
+    # a noisy request then needs (and builds) them, and its cache still serves clean requests
+    noisy = DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, noisy=True, progress=False)
+    assert (folder / "noisy_masks.npy").exists() and json.loads((folder / "cache.json").read_text())["noisy"]
+    stamp = (folder / "images.npy").stat().st_mtime_ns
+    DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, progress=False)
+    assert (folder / "images.npy").stat().st_mtime_ns == stamp
+    assert len(noisy) > 0
 
 
 def test_other_resolution_resizes_by_area(data):
