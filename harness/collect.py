@@ -55,7 +55,6 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import threading
 import zlib
 from collections.abc import Callable
@@ -64,6 +63,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.atomic import atomic_write_text
 from harness.errors import SumodriveError
 
 log = logging.getLogger(__name__)
@@ -357,19 +357,6 @@ def write_frame_images(folder: Path, frame: int, frames: dict) -> None:
 
 def _fmt(x: float) -> str:
     return repr(float(x))
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def read_episode_meta(folder: Path) -> dict | None:

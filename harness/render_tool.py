@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.atomic import atomic_write_bytes
 from harness.config import get_weather
 from harness.errors import SumodriveError
 from harness.mapinfo import MapInfo
@@ -140,6 +141,6 @@ def render_to_folder(
             arrays[f"{cam.name}_world_to_camera"] = world_to_camera(pose, cam)
         buf = io.BytesIO()
         np.savez(buf, **arrays)
-        rio._atomic_write_bytes(out / "scene.npz", buf.getvalue())
+        atomic_write_bytes(out / "scene.npz", buf.getvalue())
         written.append(out / "scene.npz")
     return written

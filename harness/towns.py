@@ -23,6 +23,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from harness.atomic import atomic_write_text
 from harness.errors import SumodriveError
 from sumo_scenarios import TOWNS_DIR
 
@@ -114,9 +115,7 @@ def _town05() -> Layout:
     for s in _grid_streets(xs, ys, lanes=2, speed_mps=13.89, priority=3, kind="arterial"):
         # the middle east-west arterial has three lanes per direction
         three = s.a[2] == s.b[2] == "1" and s.a[1] != s.b[1]
-        streets.append(
-            Street(s.a, s.b, lanes=3 if three else 2, speed_mps=13.89, priority=3, kind="arterial")
-        )
+        streets.append(Street(s.a, s.b, lanes=3 if three else 2, speed_mps=13.89, priority=3, kind="arterial"))
     # A clockwise one-way ring road (two lanes) around the grid, joined by one-way ramps on its right.
     x0, x1, y0, y1 = -130.0, 610.0, -130.0, 450.0
     ring: list[tuple[str, tuple[float, float]]] = []  # clockwise order, starting bottom-left
@@ -211,7 +210,7 @@ def write_sources(lay: Layout, folder: Path) -> list[Path]:
         x, y = lay.nodes[n]
         lines.append(f'    <node id="{n}" x="{x:.2f}" y="{y:.2f}" type="{lay.junction_types[n]}"/>')
     lines.append("</nodes>")
-    _atomic_write_text(nod, "\n".join(lines) + "\n")
+    atomic_write_text(nod, "\n".join(lines) + "\n")
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<edges>"]
     for s in lay.streets:
         directions = [(s.a, s.b, s.shape)] if s.one_way else [(s.a, s.b, s.shape), (s.b, s.a, s.shape[::-1])]
@@ -225,7 +224,7 @@ def write_sources(lay: Layout, folder: Path) -> list[Path]:
                 attrs += ' shape="' + " ".join(f"{x:.2f},{y:.2f}" for x, y in pts) + '"'
             lines.append(f"    <edge {attrs}/>")
     lines.append("</edges>")
-    _atomic_write_text(edg, "\n".join(lines) + "\n")
+    atomic_write_text(edg, "\n".join(lines) + "\n")
     return [nod, edg]
 
 
@@ -279,19 +278,13 @@ def build_town(name: str, out_dir: Path | None = None) -> Path:
             raise SumodriveError(f"netconvert failed for {name}: {proc.stderr.strip().splitlines()[-1:]}")
         os.replace(tmp_net, net)
     scenery = generate_scenery(lay, net)
-    _atomic_write_text(folder / "scenery.json", json.dumps(scenery, indent=1, sort_keys=True) + "\n")
+    atomic_write_text(folder / "scenery.json", json.dumps(scenery, indent=1, sort_keys=True) + "\n")
     return net
 
 
 def strip_header(text: str) -> str:
     """The network file without netconvert's header comment (which records time and paths)."""
     return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.S)
-
-
-def _atomic_write_text(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 # ------------------------------------------------------------------------------------------ scenery
@@ -381,9 +374,7 @@ def generate_scenery(lay: Layout, net_path: Path) -> dict:
                     if lot.geom_type == "Polygon" and lot.is_valid and lot.area > 50.0:
                         placed.append(lot)
                         height = float(
-                            rng.choice(
-                                [7.0, 10.0, 13.0, 16.0, 22.0, 30.0], p=[0.2, 0.25, 0.2, 0.15, 0.12, 0.08]
-                            )
+                            rng.choice([7.0, 10.0, 13.0, 16.0, 22.0, 30.0], p=[0.2, 0.25, 0.2, 0.15, 0.12, 0.08])
                         )
                         height *= float(rng.uniform(0.85, 1.15))
                         coords = list(lot.exterior.coords)[:-1]

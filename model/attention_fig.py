@@ -20,6 +20,7 @@ import cv2
 import numpy as np
 import torch
 
+from harness.atomic import atomic_write_bytes
 from harness.errors import SumodriveError
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
 from model.cilpp import token_grid
@@ -119,9 +120,11 @@ def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike,
     title = f"{Path(checkpoint).name} ({meta.get('method', '?')})  {name}:{index}"
     canvas = attention_figure_array(rgb, att_maps, target_maps, title)
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.stem}.tmp{out.suffix or '.png'}")
-    if not cv2.imwrite(str(tmp), canvas[:, :, ::-1]):
-        raise SumodriveError(f"cannot write {out}; give a .png path in a writable folder")
-    os.replace(tmp, out)
+    ok, png = cv2.imencode(".png", np.ascontiguousarray(canvas[:, :, ::-1]))
+    if not ok:
+        raise SumodriveError(f"cannot encode the figure for {out}")
+    try:
+        atomic_write_bytes(out, png.tobytes())
+    except OSError as exc:
+        raise SumodriveError(f"cannot write {out} ({exc.strerror}); give a path in a writable folder") from None
     return out

@@ -22,13 +22,13 @@ from __future__ import annotations
 import json
 import os
 import subprocess
-import tempfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
 
+from harness.atomic import atomic_file
 from model.cilpp import CILpp, CILppConfig
 
 FORMAT_NAME = "sumodrive-cilpp"
@@ -115,18 +115,8 @@ def save_checkpoint(
         "extra_state": {name: {k: v.detach().cpu() for k, v in sd.items()} for name, sd in (extra_state or {}).items()},
         "meta_json": meta_json,
     }
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp_name, path)
-    except BaseException:
-        if os.path.exists(tmp_name):
-            os.unlink(tmp_name)
-        raise
+    with atomic_file(path) as f:
+        torch.save(payload, f)
     return path
 
 

@@ -44,6 +44,7 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader, Sampler
 
+from harness.atomic import atomic_write_text
 from harness.errors import SumodriveError
 from model.checkpoint import CheckpointError, current_git_commit, read_checkpoint, save_checkpoint
 from model.cilpp import (
@@ -195,15 +196,6 @@ def check_appearance(manifest: dict, data: Path, allow_mismatch: bool) -> int | 
             f"{APPEARANCE_VERSION}; re-collect the data, or pass --allow-appearance-mismatch"
         )
     return found
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w", encoding="utf-8", newline="") as fh:
-        fh.write(text)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
 
 
 def write_metrics(path: Path, rows: list[dict]) -> None:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
@@ -31,6 +30,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from harness.atomic import atomic_file
 from harness.errors import SumodriveError
 
 FORMAT_NAME = "sumodrive-u2net"
@@ -240,18 +240,8 @@ def save_mask_predictor(path: str | os.PathLike, model: U2Net, meta: dict) -> Pa
         "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
         "meta_json": json.dumps({"config": model.config.to_dict(), **meta}, sort_keys=True),
     }
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_file(path) as f:
+        torch.save(payload, f)
     return path
 
 

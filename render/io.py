@@ -10,31 +10,16 @@ from __future__ import annotations
 
 import io
 import os
-import tempfile
-from pathlib import Path
 
 import cv2
 import numpy as np
 
+from harness.atomic import atomic_write_bytes
 from render.labels import CARLA_PALETTE, NUM_LABELS
 
 #: CARLA's depth encoding: far plane and the largest 24-bit value.
 CARLA_DEPTH_FAR_M = 1000.0
 CARLA_DEPTH_MAX = (1 << 24) - 1
-
-
-def _atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write ``data`` to a temporary file next to ``path`` and move it into place."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def _encode_png(image: np.ndarray) -> bytes:
@@ -74,7 +59,7 @@ def colorize_seg(seg: np.ndarray) -> np.ndarray:
 
 def save_seg_png(path: str | os.PathLike, seg: np.ndarray) -> None:
     """Write label IDs ``seg (H, W) uint8`` as an 8-bit single-channel PNG."""
-    _atomic_write_bytes(path, _encode_png(_check_seg(seg)))
+    atomic_write_bytes(path, _encode_png(_check_seg(seg)))
 
 
 def load_seg_png(path: str | os.PathLike) -> np.ndarray:
@@ -89,7 +74,7 @@ def save_seg_color_png(path: str | os.PathLike, seg: np.ndarray) -> None:
 
 def save_rgb_png(path: str | os.PathLike, rgb: np.ndarray) -> None:
     """Write ``rgb (H, W, 3) uint8`` (RGB order) as a PNG."""
-    _atomic_write_bytes(path, _encode_png(np.ascontiguousarray(_check_rgb(rgb)[:, :, ::-1])))
+    atomic_write_bytes(path, _encode_png(np.ascontiguousarray(_check_rgb(rgb)[:, :, ::-1])))
 
 
 def load_rgb_png(path: str | os.PathLike) -> np.ndarray:
@@ -139,7 +124,7 @@ def save_depth_npy(path: str | os.PathLike, depth: np.ndarray) -> None:
         raise ValueError(f"depth must be (H, W), got {d.shape}")
     buf = io.BytesIO()
     np.save(buf, d)
-    _atomic_write_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def load_depth_npy(path: str | os.PathLike) -> np.ndarray:
