@@ -9,22 +9,11 @@ import torch
 
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint, save_checkpoint
 from model.cilpp import CILpp, CILppConfig
+from tests.model.small import small_config
 
 torch.set_num_threads(1)
 
-SMALL = CILppConfig(
-    backbone_depth=18,
-    backbone_width=8,
-    backbone_cut="layer4",
-    image_size=(64, 64),
-    n_cameras=3,
-    n_commands=6,
-    d_model=32,
-    n_layers=2,
-    n_heads=4,
-    ffn_dim=64,
-    mlp_dims=(32, 16),
-)
+SMALL = small_config(n_commands=6)
 META = {
     "method": "attention_loss",
     "preprocessing": {"render_size_px": [300, 300], "resize_to": [64, 64], "normalisation": "imagenet"},

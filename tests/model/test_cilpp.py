@@ -18,22 +18,11 @@ from model.cilpp import (
     token_grid,
 )
 from model.presets import PRESETS, get_preset
+from tests.model.small import small_config
 
 torch.set_num_threads(1)
 
-SMALL = CILppConfig(
-    backbone_depth=18,
-    backbone_width=8,
-    backbone_cut="layer4",
-    image_size=(64, 64),
-    n_cameras=3,
-    n_commands=4,
-    d_model=32,
-    n_layers=2,
-    n_heads=4,
-    ffn_dim=64,
-    mlp_dims=(32, 16),
-)
+SMALL = small_config(n_commands=4)
 
 
 def make_inputs(config: CILppConfig, batch: int = 2, seed: int = 0, masks: bool = False):

@@ -9,25 +9,14 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from model.cilpp import CILpp, CILppConfig, flatten_camera_major, token_grid
+from model.cilpp import CILpp, flatten_camera_major, token_grid
 from model.losses import action_loss, attention_loss
 from model.masks import area_resize, attention_target
+from tests.model.small import small_config
 
 torch.set_num_threads(1)
 
-SMALL = CILppConfig(
-    backbone_depth=18,
-    backbone_width=8,
-    backbone_cut="layer4",
-    image_size=(64, 64),
-    n_cameras=3,
-    n_commands=4,
-    d_model=32,
-    n_layers=2,
-    n_heads=4,
-    ffn_dim=64,
-    mlp_dims=(32, 16),
-)
+SMALL = small_config(n_commands=4)
 
 
 def test_action_loss_hand_case():

@@ -143,9 +143,7 @@ def test_depth_scaled_noise_gives_near_regions_larger_blobs():
     step = np.abs(np.diff(noise, axis=0))
     near, far = step[:, 4:60].mean(), step[:, 68:124].mean()
     assert near * 4 < far  # ~16x smoother in theory
-    np.testing.assert_array_equal(
-        mm.blob_period_px(np.array([2.0, 10.0, 100.0]), 200.0, 4.0, 64.0), [64.0, 20.0, 4.0]
-    )
+    np.testing.assert_array_equal(mm.blob_period_px(np.array([2.0, 10.0, 100.0]), 200.0, 4.0, 64.0), [64.0, 20.0, 4.0])
 
 
 # ---------------------------------------------------------------- granular holes
@@ -270,9 +268,7 @@ def test_noise_config_validation():
 def test_frame_seed_deterministic_and_distinct():
     assert mm.frame_seed(1, 2, 3, 4) == mm.frame_seed(1, 2, 3, 4)
     assert mm.frame_seed(1, 2, 3, 4) != mm.frame_seed(1, 2, 4, 3)
-    seeds = {
-        mm.frame_seed(s, e, f, c) for s in range(3) for e in range(3) for f in range(20) for c in range(3)
-    }
+    seeds = {mm.frame_seed(s, e, f, c) for s in range(3) for e in range(3) for f in range(20) for c in range(3)}
     assert len(seeds) == 3 * 3 * 20 * 3
     assert all(0 <= s < 2**63 for s in seeds)
     with pytest.raises(ValueError):
