@@ -45,6 +45,19 @@ PED_YIELD_LOOK_S = 1.5  # [s]
 PED_YIELD_MARGIN_M = 0.4  # [m]
 PED_YIELD_MAX_S = 10.0  # [s]
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
+# Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
+# (the ego must never be teleported, and its collisions must stay where they happened), which also
+# takes away SUMO's own remedies for background traffic: two background vehicles that collide stay
+# overlapped and wait for each other for ever, and in the busy towns queues that spill back around a
+# block wait for each other for ever (seen in town02 busy: a plain SUMO car on the ego's route never
+# arrived on 3 of 25 routes). As SUMO would (collision.action teleport, time-to-teleport), a
+# background vehicle that hit another background vehicle is removed at once, and one standing for
+# more than ``STUCK_AFTER_S`` is removed if it is farther than ``STUCK_MIN_EGO_DISTANCE_M`` from the
+# ego (never in front of its sensors); each is replaced by a new vehicle spawned at least
+# ``RESPAWN_MIN_EGO_DISTANCE_M`` from the ego, so the count holds.
+STUCK_AFTER_S = 90.0  # [s]
+STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
+RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
 
 
 class Traffic:
@@ -68,35 +81,19 @@ class Traffic:
         self._scripted: set[str] = set()
         self._held: dict[str, tuple[float, float]] = {}  # person -> (max speed to restore, held since [s])
         self._walk_speed: dict[str, float] = {}
+        self._ego_xy: tuple[float, float] | None = None
+        self._next_id = 0
+        self.removed: list[tuple[str, str]] = []  # (vehicle id, why) of every background vehicle replaced
 
     # ------------------------------------------------------------------ spawning
     def spawn(self, n_vehicles: int, n_pedestrians: int) -> None:
-        names = list(VEHICLE_MIX)
-        probs = np.array([VEHICLE_MIX[n][0] for n in names])
-        probs /= probs.sum()
         taken: dict[str, list[float]] = {}
-        lengths = np.array([ln.length_m for ln in self._drive])
-        weights = lengths / lengths.sum()
         attempts = 0
         while len(self._vehicles) < n_vehicles:
             attempts += 1
             if attempts > 200 * max(n_vehicles, 1):
                 raise RuntimeError(f"could not place {n_vehicles} vehicles in {self._map.town}")
-            lane = self._drive[int(self._rng.choice(len(self._drive), p=weights))]
-            pos = float(self._rng.uniform(8.0, lane.length_m - 2.0))
-            if any(abs(pos - p) < SPAWN_GAP_M for p in taken.get(lane.id, [])):
-                continue
-            if self._keep_clear is not None and self._near_clear(lane, pos):
-                continue
-            vtype = names[int(self._rng.choice(len(names), p=probs))]
-            edges = self._random_route(lane.edge, vtype)
-            if edges is None:
-                continue
-            taken.setdefault(lane.id, []).append(pos)
-            vid = f"v{len(self._vehicles):03d}"
-            colors = VEHICLE_MIX[vtype][1]
-            color = colors[int(self._rng.integers(len(colors)))]
-            self._add_vehicle(vid, edges, lane.index, pos, vtype, color)
+            self._try_spawn_vehicle(taken)
         for k in range(n_pedestrians):
             lane = self._walk[int(self._rng.integers(len(self._walk)))]
             pos = float(self._rng.uniform(1.0, lane.length_m - 1.0))
@@ -107,8 +104,36 @@ class Traffic:
             self._sumo.person.subscribe(pid, _PERSON_VARS)
             self._persons.append(pid)
 
-    def _near_clear(self, lane, pos) -> bool:
-        x, y, r = self._keep_clear
+    def _try_spawn_vehicle(self, taken: dict[str, list[float]], away_from=None) -> bool:
+        """One random placement try: a lane weighted by length, a position at least ``SPAWN_GAP_M``
+        from the positions in ``taken`` on that lane, outside the keep-clear disc and at least
+        ``away_from`` = (x, y, radius) away. Adds the vehicle (and its position to ``taken``) on success."""
+        names = list(VEHICLE_MIX)
+        probs = np.array([VEHICLE_MIX[n][0] for n in names])
+        probs /= probs.sum()
+        lengths = np.array([ln.length_m for ln in self._drive])
+        lane = self._drive[int(self._rng.choice(len(self._drive), p=lengths / lengths.sum()))]
+        pos = float(self._rng.uniform(8.0, lane.length_m - 2.0))
+        if any(abs(pos - p) < SPAWN_GAP_M for p in taken.get(lane.id, [])):
+            return False
+        if self._keep_clear is not None and self._near(lane, pos, self._keep_clear):
+            return False
+        if away_from is not None and self._near(lane, pos, away_from):
+            return False
+        vtype = names[int(self._rng.choice(len(names), p=probs))]
+        edges = self._random_route(lane.edge, vtype)
+        if edges is None:
+            return False
+        taken.setdefault(lane.id, []).append(pos)
+        vid = f"v{self._next_id:03d}"
+        self._next_id += 1
+        colors = VEHICLE_MIX[vtype][1]
+        color = colors[int(self._rng.integers(len(colors)))]
+        self._add_vehicle(vid, edges, lane.index, pos, vtype, color)
+        return True
+
+    def _near(self, lane, pos, disc) -> bool:
+        x, y, r = disc
         d = np.r_[0.0, np.cumsum(np.hypot(*np.diff(lane.shape, axis=0).T))]
         px, py = np.interp(pos, d, lane.shape[:, 0]), np.interp(pos, d, lane.shape[:, 1])
         return bool(np.hypot(px - x, py - y) < r)
@@ -167,10 +192,19 @@ class Traffic:
     # ------------------------------------------------------------------ each step
     def after_step(self) -> None:
         self._steps += 1
+        sumo = self._sumo
+        ours = set(self._vehicles) - self._scripted
+        for c in sumo.simulation.getCollisions():
+            if c.collider in ours and c.victim in ours:
+                self._replace(c.collider, f"collided with {c.victim}")
+                ours.discard(c.collider)
         if self._steps % RECHECK_STEPS:
             return
-        sumo = self._sumo
         results = sumo.vehicle.getAllSubscriptionResults()
+        for vid in [v for v in self._vehicles if v in ours and v in results]:
+            if results[vid][_SPEED] < 0.1 and self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M):
+                if sumo.vehicle.getWaitingTime(vid) > STUCK_AFTER_S:
+                    self._replace(vid, "stuck")
         for vid in self._vehicles:
             r = results.get(vid)
             if r is None or vid in self._scripted:
@@ -187,11 +221,34 @@ class Traffic:
             if sumo.person.getRemainingStages(pid) < 2:
                 self._append_walk(pid, None)
 
+    def _far_from_ego(self, xy, distance_m: float) -> bool:
+        return self._ego_xy is None or float(np.hypot(xy[0] - self._ego_xy[0], xy[1] - self._ego_xy[1])) > distance_m
+
+    def _replace(self, vid: str, why: str) -> None:
+        """Remove background vehicle ``vid`` and spawn a new one far from the ego (gridlock breaking)."""
+        sumo = self._sumo
+        sumo.vehicle.unsubscribe(vid)
+        sumo.vehicle.remove(vid)
+        self._vehicles.remove(vid)
+        for table in (self._vtype, self._vcolor, self._route_len):
+            table.pop(vid, None)
+        self.removed.append((vid, why))
+        taken: dict[str, list[float]] = {}
+        present = set(sumo.vehicle.getIDList())
+        for v in self._vehicles:
+            if v in present:
+                taken.setdefault(sumo.vehicle.getLaneID(v), []).append(sumo.vehicle.getLanePosition(v))
+        away = None if self._ego_xy is None else (*self._ego_xy, RESPAWN_MIN_EGO_DISTANCE_M)
+        for _ in range(200):
+            if self._try_spawn_vehicle(taken, away):
+                return
+
     def yield_to_ego(self, x_m: float, y_m: float, heading_rad: float, length_m: float, width_m: float,
                      time_s: float) -> None:  # fmt: skip
         """Hold the persons about to walk into the ego's footprint (centre, heading); release the
         others (see ``PED_YIELD_LOOK_S``)."""
         sumo = self._sumo
+        self._ego_xy = (float(x_m), float(y_m))
         results = sumo.person.getAllSubscriptionResults()
         u = np.array([np.cos(heading_rad), np.sin(heading_rad)])
         n = np.array([-u[1], u[0]])

@@ -74,3 +74,31 @@ def test_a_pedestrian_does_not_walk_into_the_standing_ego(monkeypatch):
     # control: without the rule SUMO's person walks straight into the car
     monkeypatch.setattr(Traffic, "yield_to_ego", lambda self, *a: None)
     assert _walker_gaps_to_standing_ego().min() < 0.0
+
+
+def test_background_vehicles_that_collide_or_stand_for_ever_are_replaced():
+    # with --collision.action warn and no teleporting, two background vehicles that collided stayed
+    # overlapped and blocked a junction for the rest of the episode (town02 busy route 8)
+    from harness.traffic import STUCK_AFTER_S
+
+    with World("town02", (6, 0), seed=1) as w:
+        w.step()
+        sumo = w._require()
+        ids = list(w.snapshot().vehicle_ids)
+        a, b, c = ids[0], ids[1], ids[2]
+        # b drives into a: b is removed at once, a stays
+        (x, y), angle = sumo.vehicle.getPosition(a), sumo.vehicle.getAngle(a)
+        sumo.vehicle.moveToXY(b, "", -1, x, y, angle, keepRoute=2)
+        w.step()
+        w.step()
+        now = set(w.snapshot().vehicle_ids)
+        assert b not in now and a in now
+        assert ("collided" in w._traffic.removed[0][1]) and w._traffic.removed[0][0] == b
+        # c is held still: after STUCK_AFTER_S it is replaced; the count holds throughout
+        w.stop_vehicle(c)
+        counts = set()
+        for _ in range(int((STUCK_AFTER_S + 5.0) / w.step_s)):
+            counts.add(len(w.step().vehicle_ids))
+        assert c not in set(w.snapshot().vehicle_ids)
+        assert (c, "stuck") in w._traffic.removed
+        assert counts == {6}
