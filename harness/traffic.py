@@ -52,9 +52,11 @@ PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen sta
 # block wait for each other for ever (seen in town02 busy: a plain SUMO car on the ego's route never
 # arrived on 3 of 25 routes). As SUMO would (collision.action teleport, time-to-teleport), a
 # background vehicle that hit another background vehicle is removed at once, and one standing for
-# more than ``STUCK_AFTER_S`` is removed if it is farther than ``STUCK_MIN_EGO_DISTANCE_M`` from the
-# ego (never in front of its sensors); each is replaced by a new vehicle spawned at least
-# ``RESPAWN_MIN_EGO_DISTANCE_M`` from the ego, so the count holds.
+# more than ``STUCK_AFTER_S`` is removed if it is inside a junction (vehicles that entered on
+# permissive greens can end up yielding to each other there) or farther than
+# ``STUCK_MIN_EGO_DISTANCE_M`` from the ego (a queue ahead of the ego is left alone). Each is
+# replaced by a new vehicle spawned at least ``RESPAWN_MIN_EGO_DISTANCE_M`` from the ego, so the
+# count holds.
 STUCK_AFTER_S = 90.0  # [s]
 STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
 RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
@@ -202,8 +204,9 @@ class Traffic:
             return
         results = sumo.vehicle.getAllSubscriptionResults()
         for vid in [v for v in self._vehicles if v in ours and v in results]:
-            if results[vid][_SPEED] < 0.1 and self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M):
-                if sumo.vehicle.getWaitingTime(vid) > STUCK_AFTER_S:
+            if results[vid][_SPEED] < 0.1 and sumo.vehicle.getWaitingTime(vid) > STUCK_AFTER_S:
+                in_junction = sumo.vehicle.getLaneID(vid).startswith(":")
+                if in_junction or self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M):
                     self._replace(vid, "stuck")
         for vid in self._vehicles:
             r = results.get(vid)
