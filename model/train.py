@@ -399,14 +399,20 @@ def train(cfg: TrainConfig) -> TrainResult:
     train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, **ds_kw)
     val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, **ds_kw) if val_eps else None
     batch = cfg.batch_size or preset.batch_size
-    if dist_info.world_size > 1:
-        from torch.utils.data.distributed import DistributedSampler
 
-        sampler = DistributedSampler(train_ds, dist_info.world_size, dist_info.rank, shuffle=True, seed=cfg.seed)
-    else:
-        sampler = EpochSampler(len(train_ds), cfg.seed)
-    loader = DataLoader(train_ds, batch_size=batch, sampler=sampler, num_workers=cfg.loader_workers,
-                        drop_last=len(train_ds) > batch, persistent_workers=False)  # fmt: skip
+    def epoch_loader(epoch: int) -> DataLoader:
+        """The epoch's loader: with a frame stride each epoch has its own frames (and length), so
+        the sampler is made after ``set_epoch``."""
+        train_ds.set_epoch(epoch)
+        if dist_info.world_size > 1:
+            from torch.utils.data.distributed import DistributedSampler
+
+            sampler = DistributedSampler(train_ds, dist_info.world_size, dist_info.rank, shuffle=True, seed=cfg.seed)
+        else:
+            sampler = EpochSampler(len(train_ds), cfg.seed)
+        sampler.set_epoch(epoch)
+        return DataLoader(train_ds, batch_size=batch, sampler=sampler, num_workers=cfg.loader_workers,
+                          drop_last=len(train_ds) > batch, persistent_workers=False)  # fmt: skip
 
     writer = None
     if dist_info.main:
@@ -421,8 +427,7 @@ def train(cfg: TrainConfig) -> TrainResult:
             lr = preset.lr_at_epoch(epoch)
             for group in optimizer.param_groups:
                 group["lr"] = lr
-            train_ds.set_epoch(epoch)
-            sampler.set_epoch(epoch)
+            loader = epoch_loader(epoch)
             t0 = time.perf_counter()
             train_act, train_att, n_train = _run_epoch(ddp_model, loader, optimizer, preset, lam, device,
                                                        desc=f"epoch {epoch + 1}/{cfg.total_epochs}",

@@ -160,3 +160,13 @@ def test_an_hours_subset_without_validation_episodes(data, tmp_path):
     assert meta["val_objective"] == pytest.approx(
         float(row["train_action_loss"]) + 10 * float(row["train_attention_loss"]), rel=1e-4
     )
+
+
+def test_frame_stride_epochs_of_different_lengths(data, tmp_path):
+    """With a frame stride each epoch trains on other frames; 36-frame episodes with stride 5 give
+    8 frames in even epochs and 7 in odd ones, and both epochs run."""
+    preset = replace(TINY, frame_stride=5)
+    res = train(_cfg(data, tmp_path / "strided", preset=preset, epochs=2))
+    rows = _rows(tmp_path / "strided" / "metrics.csv")
+    assert [int(r["epoch"]) for r in rows] == [0, 1]
+    assert res is not None
