@@ -44,10 +44,13 @@ class ExpertParams:
     standing_half_width_m: float = 1.35  # [m] a pedestrian standing still blocks only this close to the path
     pedestrian_horizon_s: float = 3.0  # [s] pedestrian prediction horizon
     pedestrian_gap_m: float = 3.0  # [m] stop this far before a pedestrian's path point
+    pedestrian_box_m: float = 7.0  # [m] pedestrians this far straight ahead of the bumper are in the path
+    pedestrian_box_margin_m: float = 0.45  # [m] ... and this much wider than the ego's half width
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
     yield_horizon_s: float = 4.5  # [s] a foe reaching the junction within this is a conflict
     yield_look_m: float = 25.0  # [m] junction entries nearer than this are checked for yielding
-    conflict_distance_m: float = 2.5  # [m] a foe this close to the junction path conflicts
+    conflict_distance_m: float = 2.5  # [m] a foe's predicted centre this close to the junction path conflicts
+    foe_footprint_m: float = 1.6  # [m] a foe's footprint point this close to the junction path conflicts now
     exit_clear_m: float = 8.0  # [m] the path this far past a junction must be free before entering
     stop_sign_wait_s: float = 1.0  # [s] standstill time at a stop sign before going
     kp: float = 2.5  # [1/s] speed controller
@@ -121,17 +124,32 @@ def route_crossings(town: str, route: Route) -> tuple[JunctionCrossing, ...]:
     return tuple(out)
 
 
-def route_speed_limits(mapinfo: MapInfo, route: Route, lateral_accel_mps2: float) -> np.ndarray:
-    """(N,) allowed speed at each waypoint: the lane's limit and the curvature limit [m/s]."""
-    lane_limit = np.array([mapinfo.lane(str(x)).speed_mps for x in route.lane])
+def route_curvature(route: Route) -> np.ndarray:
+    """(N,) curvature magnitude at each waypoint [1/m]: the heading change over 4 m, the largest
+    of each waypoint and its neighbours."""
     h = np.unwrap(route.heading)
     n = len(h)
     kappa = np.zeros(n)
     if n > 4:
         kappa[2:-2] = np.abs(h[4:] - h[:-4]) / 4.0  # [1/m] heading change over 4 m
-    kappa = np.maximum.reduce([kappa, np.roll(kappa, 1), np.roll(kappa, -1)])
-    curve = np.sqrt(lateral_accel_mps2 / np.maximum(kappa, 1e-6))
+    return np.maximum.reduce([kappa, np.roll(kappa, 1), np.roll(kappa, -1)])
+
+
+def route_speed_limits(mapinfo: MapInfo, route: Route, lateral_accel_mps2: float) -> np.ndarray:
+    """(N,) allowed speed at each waypoint: the lane's limit and the curvature limit [m/s]."""
+    lane_limit = np.array([mapinfo.lane(str(x)).speed_mps for x in route.lane])
+    curve = np.sqrt(lateral_accel_mps2 / np.maximum(route_curvature(route), 1e-6))
     return np.minimum(lane_limit, curve)
+
+
+def swept_overhang_m(kappa: np.ndarray, vehicle: VehicleParams) -> np.ndarray:
+    """How far the outer front corner of a car turning with curvature ``kappa`` swings out beyond
+    its half width [m]: the corner sits ``front`` (rear axle to bumper) ahead of the rear axle, so
+    its turning radius is hypot(R + w/2, front) for a rear-axle radius R."""
+    half_w = vehicle.width_m / 2.0
+    front = vehicle.rear_axle_to_centre_m + vehicle.length_m / 2.0
+    radius = 1.0 / np.maximum(kappa, 1e-4) + half_w
+    return np.hypot(radius, front) - radius
 
 
 # ------------------------------------------------------------------ the expert
@@ -168,6 +186,9 @@ class ExpertAgent:
         self._map = load_map(self._info.town)
         self._cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route.xy, axis=0).T))]
         self._vlim = route_speed_limits(self._map, route, self.p.lateral_accel_mps2)
+        # the corridor a moving pedestrian must keep out of widens in turns, where the outer front
+        # corner swings out (town02 busy route 9: a person 2.0 m beside a left turn's path was hit)
+        self._sweep = swept_overhang_m(route_curvature(route), self.vehicle)
         self._crossings = route_crossings(self._info.town, route)
         self._junction_poly = {j.id: j for j in self._map.junctions}
         self._light_pos: dict[tuple[str, int], int] | None = None
@@ -190,7 +211,7 @@ class ExpertAgent:
         v = ego.speed_mps
         limits = {"route": self._profile_speed(s_front)}
         limits["vehicle"] = self._vehicle_speed(snap, s_front, v)
-        limits["pedestrian"] = self._pedestrian_speed(snap, s_front)
+        limits["pedestrian"] = self._pedestrian_speed(snap, s_front, ego)
         limits["junction"] = self._junction_speed(obs, ego, snap, s_front, s_centre, v)
         reason = min(limits, key=limits.get)
         self.last_reason = reason
@@ -280,7 +301,11 @@ class ExpertAgent:
             best = min(best, self._safe_speed(max(gap, 0.0), lead_v, v, self.p.min_gap_m, self.p.time_gap_s))
         return best
 
-    def _pedestrian_speed(self, snap, s_front: float) -> float:
+    def _pedestrian_speed(self, snap, s_front: float, ego: EgoFacts) -> float:
+        """A stop ``pedestrian_gap_m`` before the first pedestrian point (now and predicted at
+        constant velocity) that is in the path: within the corridor around the route, widened by
+        how far the outer front corner swings out in the turns between here and there, or in the
+        box straight ahead of the ego's bumper (while it lags a turn, it points out of the curve)."""
         if not len(snap.pedestrian_ids):
             return math.inf
         xy = self._route.xy
@@ -289,17 +314,32 @@ class ExpertAgent:
         if not near.any():
             return math.inf
         lo, hi = max(0, self._index - 3), min(len(xy), self._index + int(self.p.perception_m) + 5)
+        sweep = np.maximum.accumulate(self._sweep[self._index : hi])  # the widest turn from here on
         times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
+        u = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        n = np.array([-u[1], u[0]])
+        front = self.vehicle.length_m / 2.0
+        box_half_w = self.vehicle.width_m / 2.0 + self.p.pedestrian_box_margin_m
         best = math.inf
         for k in np.nonzero(near)[0]:
             h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
             vel = sp * np.array([math.cos(h), math.sin(h)])
             pts = pos[k] + times[:, None] * vel
-            _idx, s, lat = self._route_coords(pts, lo, hi)
-            half = self.p.pedestrian_half_width_m if sp > 0.2 else self.p.standing_half_width_m
+            idx, s, lat = self._route_coords(pts, lo, hi)
+            moving = sp > 0.2
+            if moving:
+                half = self.p.pedestrian_half_width_m + sweep[np.clip(idx - self._index, 0, len(sweep) - 1)]
+            else:  # someone standing (often waiting for the ego to clear a crossing) beside the path
+                half = self.p.standing_half_width_m
             inside = (lat < half) & (s > s_front - 2.0)
             if inside.any():
                 gap = float(np.min(s[inside])) - s_front - self.p.pedestrian_gap_m
+                best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(gap, 0.0)))
+            rel = pts - (ego.x_m, ego.y_m)
+            ahead = rel @ u - front
+            in_box = (ahead > -0.5) & (ahead < self.p.pedestrian_box_m) & (np.abs(rel @ n) < box_half_w)
+            if in_box.any():
+                gap = float(np.min(ahead[in_box])) - self.p.pedestrian_gap_m
                 best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(gap, 0.0)))
         return best
 
@@ -406,8 +446,8 @@ class ExpertAgent:
             going_our_way = abs((h - path_h[j] + math.pi) % (2 * math.pi) - math.pi) < same
             if going_our_way and d_now[:, j].min() < self.p.conflict_distance_m + 1.0:
                 continue  # on (or queued just past) our path and going our way: a leader, for gap keeping
-            if d_now.min() < self.p.conflict_distance_m:
-                return True  # standing or moving on our path
+            if d_now.min() < self.p.foe_footprint_m:
+                return True  # standing or moving on our path (not merely queued in the lane beside it)
             if sp < 0.3:
                 continue
             pts = p + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))

@@ -8,9 +8,13 @@ module is handed in too: only ``harness/world`` imports it.
 
 from __future__ import annotations
 
+import logging
+
 import numpy as np
 
 from harness.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
+
+log = logging.getLogger(__name__)
 
 # sumodrive type -> (probability, colours to pick from)
 VEHICLE_MIX = {
@@ -40,10 +44,22 @@ RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
 # the carriageway, so a person would walk straight into the side of a car standing there. Like
 # CARLA's walkers, which treat vehicles as obstacles, a person whose next ``PED_YIELD_LOOK_S`` of
 # walking would enter the ego's footprint (plus ``PED_YIELD_MARGIN_M``) waits, at most
-# ``PED_YIELD_MAX_S`` in a row. Someone the ego drives into is not held back: that stays a collision.
+# ``PED_YIELD_MAX_S`` in a row while the ego moves. Someone the ego drives into is not held back:
+# that stays a collision. A standing ego (below ``PED_EGO_STANDING_MPS``) is never walked into by
+# someone the harness releases: a person held by it for ``PED_YIELD_MAX_S`` is replaced instead (as
+# stuck vehicles are: removed, and a new person starts walking at least ``PED_RESPAWN_MIN_EGO_M``
+# from the ego), which also ends the standoff where the ego waits for the people waiting for it
+# (town02 busy routes 6, 9, 20: released after 10 s, they walked into the standing ego). Moving
+# them past the car (person.moveToXY) ends SUMO with "Disconnected walk" on walking areas. So is a
+# person standing for ``PED_YIELD_MAX_S`` just ahead of a standing ego (within ``PED_AHEAD_M`` of
+# its bumper, ``PED_YIELD_MARGIN_M`` of its sides): SUMO makes people on a walking area wait while
+# the ego stands on the crossing's link, and the ego waits for them (town02 busy route 9).
 PED_YIELD_LOOK_S = 1.5  # [s]
 PED_YIELD_MARGIN_M = 0.4  # [m]
 PED_YIELD_MAX_S = 10.0  # [s]
+PED_EGO_STANDING_MPS = 0.1  # [m/s]
+PED_RESPAWN_MIN_EGO_M = 40.0  # [m]
+PED_AHEAD_M = 4.0  # [m]
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
 # (the ego must never be teleported, and its collisions must stay where they happened), which also
@@ -83,6 +99,9 @@ class Traffic:
         self._scripted: set[str] = set()
         self._held: dict[str, tuple[float, float]] = {}  # person -> (max speed to restore, held since [s])
         self._walk_speed: dict[str, float] = {}
+        self.persons_replaced = 0  # persons a standing ego held for too long, replaced
+        self._next_person = 0
+        self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
         self._next_id = 0
         self.removed: list[tuple[str, str]] = []  # (vehicle id, why) of every background vehicle replaced
@@ -105,6 +124,7 @@ class Traffic:
             self._append_walk(pid, None)
             self._sumo.person.subscribe(pid, _PERSON_VARS)
             self._persons.append(pid)
+        self._next_person = max(self._next_person, n_pedestrians)
 
     def _try_spawn_vehicle(self, taken: dict[str, list[float]], away_from=None) -> bool:
         """One random placement try: a lane weighted by length, a position at least ``SPAWN_GAP_M``
@@ -247,9 +267,9 @@ class Traffic:
                 return
 
     def yield_to_ego(self, x_m: float, y_m: float, heading_rad: float, length_m: float, width_m: float,
-                     time_s: float) -> None:  # fmt: skip
+                     time_s: float, speed_mps: float = 0.0) -> None:  # fmt: skip
         """Hold the persons about to walk into the ego's footprint (centre, heading); release the
-        others (see ``PED_YIELD_LOOK_S``)."""
+        others; walk the ones a standing ego has held too long around it (see ``PED_YIELD_LOOK_S``)."""
         sumo = self._sumo
         self._ego_xy = (float(x_m), float(y_m))
         results = sumo.person.getAllSubscriptionResults()
@@ -257,12 +277,14 @@ class Traffic:
         n = np.array([-u[1], u[0]])
         half_l, half_w = length_m / 2.0 + PED_YIELD_MARGIN_M, width_m / 2.0 + PED_YIELD_MARGIN_M
         times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
-        for pid in self._persons:
+        standing = speed_mps < PED_EGO_STANDING_MPS
+        for pid in list(self._persons):
             r = results.get(pid)
             if r is None:
                 continue
             rel = np.asarray(r[_POSITION], float) - (x_m, y_m)
             hold = False
+            replace = False
             if float(np.hypot(*rel)) < length_m + 3.0:
                 if r[_SPEED] > 0.2:
                     self._walk_speed[pid] = float(r[_SPEED])
@@ -272,13 +294,49 @@ class Traffic:
                 inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
                 inside_now = abs(float(rel @ u)) < half_l and abs(float(rel @ n)) < half_w
                 since = self._held.get(pid, (0.0, time_s))[1]
-                hold = bool(inside.any()) and not inside_now and time_s - since < PED_YIELD_MAX_S
+                hold = bool(inside.any()) and not inside_now
+                if hold and time_s - since >= PED_YIELD_MAX_S:
+                    replace, hold = standing, False
+                ahead = -half_l < float(rel @ u) < half_l + PED_AHEAD_M and abs(float(rel @ n)) < half_w
+                if standing and ahead and not hold and r[_SPEED] < 0.1:
+                    first = self._standing_ahead.setdefault(pid, time_s)
+                    replace = replace or time_s - first >= PED_YIELD_MAX_S
+                else:
+                    self._standing_ahead.pop(pid, None)
+            else:
+                self._standing_ahead.pop(pid, None)
+            if replace:
+                self._held.pop(pid, None)
+                self._standing_ahead.pop(pid, None)
+                self._replace_person(pid)
+                continue
             if hold and pid not in self._held:
                 self._held[pid] = (float(sumo.person.getMaxSpeed(pid)), time_s)
                 sumo.person.setSpeed(pid, 0.0)
             elif not hold and pid in self._held:
                 speed, _since = self._held.pop(pid)
                 sumo.person.setSpeed(pid, speed)
+
+    def _replace_person(self, pid: str) -> None:
+        """Remove a person and start a new one walking somewhere away from the ego (same count)."""
+        sumo = self._sumo
+        sumo.person.remove(pid)
+        self._persons.remove(pid)
+        self._walk_speed.pop(pid, None)
+        self.persons_replaced += 1
+        for _ in range(200):
+            lane = self._walk[int(self._rng.integers(len(self._walk)))]
+            pos = float(self._rng.uniform(1.0, lane.length_m - 1.0))
+            xy = sumo.simulation.convert2D(lane.edge, pos, 0)
+            if self._far_from_ego(xy, PED_RESPAWN_MIN_EGO_M):
+                break
+        new_id = f"p{self._next_person:03d}"
+        self._next_person += 1
+        sumo.person.add(new_id, lane.edge, pos, depart=-3, typeID="pedestrian")
+        self._append_walk(new_id, lane.edge)
+        self._append_walk(new_id, None)
+        sumo.person.subscribe(new_id, _PERSON_VARS)
+        self._persons.append(new_id)
 
     # ------------------------------------------------------------------ arrays
     def vehicle_arrays(self):
