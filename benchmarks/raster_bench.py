@@ -42,9 +42,7 @@ def build_scene(seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     gv = np.stack([gx, gy, np.zeros_like(gx)], axis=-1).reshape(-1, 3)
     i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
     a = (i * (n + 1) + j).ravel()
-    gf = np.concatenate([np.stack([a, a + n + 1, a + n + 2], 1), np.stack([a, a + n + 2, a + 1], 1)]).astype(
-        np.int32
-    )
+    gf = np.concatenate([np.stack([a, a + n + 1, a + n + 2], 1), np.stack([a, a + n + 2, a + 1], 1)]).astype(np.int32)
     # Buildings: 500 boxes in 80 m blocks, off the roads (roads along x = 0 and y = 0 mod 80 m).
     centre = rng.uniform(-280.0, 280.0, (500, 2))
     road = np.abs(((centre + 40.0) % 80.0) - 40.0) < 14.0

@@ -85,12 +85,8 @@ def load_weathers(path: Path = WEATHERS_FILE) -> dict[str, Weather]:
             kw[f] = _number(fields, f, where)
         for f in _WEATHER_COLORS:
             v = fields.get(f)
-            if not (
-                isinstance(v, list) and len(v) == 3 and all(isinstance(c, int) and 0 <= c <= 255 for c in v)
-            ):
-                raise SumodriveError(
-                    f"{where}: field {f!r} must be a list of three integers 0-255, got {v!r}"
-                )
+            if not (isinstance(v, list) and len(v) == 3 and all(isinstance(c, int) and 0 <= c <= 255 for c in v)):
+                raise SumodriveError(f"{where}: field {f!r} must be a list of three integers 0-255, got {v!r}")
             kw[f] = tuple(v)
         unknown = set(fields) - set(_WEATHER_FLOATS) - set(_WEATHER_COLORS) - {"split"}
         if unknown:
@@ -172,34 +168,26 @@ def parse_suite(path: Path) -> Suite:
             raise SumodriveError(f"{where}: missing field {f!r}")
     protocol = raw["protocol"]
     if protocol not in PROTOCOLS:
-        raise SumodriveError(
-            f"{where}: field 'protocol' must be one of {', '.join(PROTOCOLS)}, got {protocol!r}"
-        )
+        raise SumodriveError(f"{where}: field 'protocol' must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
     town = raw["town"]
     if town not in TOWN_NAMES:
         raise SumodriveError(f"{where}: field 'town' must be one of {', '.join(TOWN_NAMES)}, got {town!r}")
     density = raw["density"]
     if density not in DENSITY_NAMES:
-        raise SumodriveError(
-            f"{where}: field 'density' must be one of {', '.join(DENSITY_NAMES)}, got {density!r}"
-        )
+        raise SumodriveError(f"{where}: field 'density' must be one of {', '.join(DENSITY_NAMES)}, got {density!r}")
     weathers = raw["weathers"]
     known = load_weathers()
     if not (isinstance(weathers, list) and weathers and all(isinstance(w, str) for w in weathers)):
         raise SumodriveError(f"{where}: field 'weathers' must be a non-empty list of weather names")
     for w in weathers:
         if w not in known:
-            raise SumodriveError(
-                f"{where}: field 'weathers': unknown weather {w!r}; valid: {', '.join(known)}"
-            )
+            raise SumodriveError(f"{where}: field 'weathers': unknown weather {w!r}; valid: {', '.join(known)}")
     seeds = raw.get("seeds", [0, 1, 2])
     if not (isinstance(seeds, list) and seeds and all(isinstance(s, int) and s >= 0 for s in seeds)):
         raise SumodriveError(f"{where}: field 'seeds' must be a non-empty list of non-negative integers")
     timeout = raw.get("timeout", "nocrash" if protocol == "nocrash" else "lb1")
     if timeout not in TIMEOUT_RULES:
-        raise SumodriveError(
-            f"{where}: field 'timeout' must be one of {', '.join(TIMEOUT_RULES)}, got {timeout!r}"
-        )
+        raise SumodriveError(f"{where}: field 'timeout' must be one of {', '.join(TIMEOUT_RULES)}, got {timeout!r}")
     routes_raw = raw["routes"]
     if not (isinstance(routes_raw, list) and routes_raw):
         raise SumodriveError(f"{where}: field 'routes' must be a non-empty list")
@@ -220,9 +208,7 @@ def parse_suite(path: Path) -> Suite:
                     f"{where}: field 'routes[{i}].{end}' must be {{lane: <lane id>, pos_m: <metres >= 0>}}, got {v!r}"
                 )
         routes.append(
-            RouteSpec(
-                r["start"]["lane"], float(r["start"]["pos_m"]), r["goal"]["lane"], float(r["goal"]["pos_m"])
-            )
+            RouteSpec(r["start"]["lane"], float(r["start"]["pos_m"]), r["goal"]["lane"], float(r["goal"]["pos_m"]))
         )
     return Suite(
         name=path.stem,

@@ -120,9 +120,7 @@ def longitudinal_accel_mps2(speed_mps: float, throttle: float, brake: float, par
     return max(0.0, a) if speed_mps <= 0.0 else a
 
 
-def _advance_speed(
-    v0: float, throttle: float, brake: float, dt_s: float, params: VehicleParams
-) -> tuple[float, float]:
+def _advance_speed(v0: float, throttle: float, brake: float, dt_s: float, params: VehicleParams) -> tuple[float, float]:
     """Speed after ``dt_s`` and the distance covered, with the midpoint acceleration held constant.
 
     Returns ``(v1, distance_m)``; stops exactly at zero speed.

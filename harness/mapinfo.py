@@ -159,9 +159,7 @@ def _read_net(town: str):
 
     path = net_file(town)
     if not path.exists():
-        raise SumodriveError(
-            f"network of {town} missing at {path}; rebuild it with: sumodrive towns build {town}"
-        )
+        raise SumodriveError(f"network of {town} missing at {path}; rebuild it with: sumodrive towns build {town}")
     return sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
 
 
@@ -227,18 +225,12 @@ def load_map(town: str) -> MapInfo:
         opposite = net.hasEdge(f"{b}_{a}")
         if opposite:
             if edge.getID() < f"{b}_{a}":
-                markings.append(
-                    Marking("solid_yellow", _offset_polyline(shape, leftmost.getWidth() / 2.0), 0.15)
-                )
+                markings.append(Marking("solid_yellow", _offset_polyline(shape, leftmost.getWidth() / 2.0), 0.15))
         else:
-            markings.append(
-                Marking("solid_white", _offset_polyline(shape, leftmost.getWidth() / 2.0 - 0.2), 0.12)
-            )
+            markings.append(Marking("solid_white", _offset_polyline(shape, leftmost.getWidth() / 2.0 - 0.2), 0.12))
         rightmost = drive[0]
         shape = np.asarray(rightmost.getShape(), float)[:, :2]
-        markings.append(
-            Marking("solid_white", _offset_polyline(shape, -rightmost.getWidth() / 2.0 + 0.2), 0.12)
-        )
+        markings.append(Marking("solid_white", _offset_polyline(shape, -rightmost.getWidth() / 2.0 + 0.2), 0.12))
 
     junctions, stop_lines, stop_zones = [], [], []
     for node in sorted(net.getNodes(), key=lambda n: n.getID()):
@@ -248,9 +240,7 @@ def load_map(town: str) -> MapInfo:
         neighbours = {e.getFromNode().getID() for e in node.getIncoming() if not e.isSpecial()}
         neighbours |= {e.getToNode().getID() for e in node.getOutgoing() if not e.isSpecial()}
         junctions.append(
-            Junction(
-                node.getID(), node.getType(), np.asarray(node.getCoord()[:2], float), poly, len(neighbours)
-            )
+            Junction(node.getID(), node.getType(), np.asarray(node.getCoord()[:2], float), poly, len(neighbours))
         )
         kind = {
             "traffic_light": "traffic_light",
@@ -292,16 +282,13 @@ def load_map(town: str) -> MapInfo:
     sc = json.loads(scenery_file(town).read_text())
     scenery = Scenery(
         buildings=tuple(
-            (np.asarray(b["footprint"], float), float(b["height_m"]), int(b["facade"]))
-            for b in sc["buildings"]
+            (np.asarray(b["footprint"], float), float(b["height_m"]), int(b["facade"])) for b in sc["buildings"]
         ),
         trees=np.asarray(
             [[t["x"], t["y"], t["height_m"], t["crown_radius_m"], t["trunk_radius_m"]] for t in sc["trees"]],
             float,
         ).reshape(-1, 5),
-        poles=np.asarray(
-            [[p["x"], p["y"], p["height_m"], p["radius_m"]] for p in sc["poles"]], float
-        ).reshape(-1, 4),
+        poles=np.asarray([[p["x"], p["y"], p["height_m"], p["radius_m"]] for p in sc["poles"]], float).reshape(-1, 4),
         signs=np.asarray([[s["x"], s["y"], s["heading_rad"]] for s in sc["signs"]], float).reshape(-1, 3),
         light_poles=tuple(sc["traffic_lights"]),
         bounds=tuple(sc["bounds"]),
@@ -420,22 +407,14 @@ def plan_route(town: str, start_lane: str, start_pos_m: float, goal_lane: str, g
         length = la.getLength()
         s1 = goal_pos_m if i == len(edges) - 1 else length
         if la is lb:
-            pieces.append(
-                (_polyline_cut(np.asarray(la.getShape(), float)[:, :2], s0, s1), la.getID(), CMD_FOLLOW)
-            )
+            pieces.append((_polyline_cut(np.asarray(la.getShape(), float)[:, :2], s0, s1), la.getID(), CMD_FOLLOW))
         else:
             n_changes = abs(lb.getIndex() - la.getIndex())
             change_len = min(LANE_CHANGE_LENGTH_M * n_changes, max((s1 - s0) * 0.6, 4.0))
             mid = s0 + max(0.0, (s1 - s0 - change_len) * 0.5)
-            pieces.append(
-                (_polyline_cut(np.asarray(la.getShape(), float)[:, :2], s0, mid), la.getID(), CMD_FOLLOW)
-            )
-            a_pts, _ = resample(
-                _polyline_cut(np.asarray(la.getShape(), float)[:, :2], mid, mid + change_len), 0.5
-            )
-            b_pts, _ = resample(
-                _polyline_cut(np.asarray(lb.getShape(), float)[:, :2], mid, mid + change_len), 0.5
-            )
+            pieces.append((_polyline_cut(np.asarray(la.getShape(), float)[:, :2], s0, mid), la.getID(), CMD_FOLLOW))
+            a_pts, _ = resample(_polyline_cut(np.asarray(la.getShape(), float)[:, :2], mid, mid + change_len), 0.5)
+            b_pts, _ = resample(_polyline_cut(np.asarray(lb.getShape(), float)[:, :2], mid, mid + change_len), 0.5)
             n = min(len(a_pts), len(b_pts))
             w = 0.5 - 0.5 * np.cos(np.linspace(0.0, np.pi, n))[:, None]
             cmd = CMD_CHANGE_LEFT if lb.getIndex() > la.getIndex() else CMD_CHANGE_RIGHT

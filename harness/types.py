@@ -54,9 +54,7 @@ class CameraSpec:
     def intrinsics(self) -> np.ndarray:
         """(3, 3) pinhole matrix in pixels; pixel (u, v) has its centre at (u + 0.5, v + 0.5)."""
         f = 0.5 * self.width_px / np.tan(np.radians(self.fov_deg) / 2.0)
-        return np.array(
-            [[f, 0.0, self.width_px / 2.0], [0.0, f, self.height_px / 2.0], [0.0, 0.0, 1.0]]
-        )
+        return np.array([[f, 0.0, self.width_px / 2.0], [0.0, f, self.height_px / 2.0], [0.0, 0.0, 1.0]])
 
 
 def default_rig(width_px: int = 300, height_px: int = 300, fov_deg: float = 60.0) -> tuple[CameraSpec, ...]:

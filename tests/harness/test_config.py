@@ -10,9 +10,7 @@ def test_six_weathers_split_as_in_the_paper():
     w = load_weathers()
     assert set(w) == set(TRAINING_WEATHERS) | set(NEW_WEATHERS)
     assert {n for n, x in w.items() if x.split == "new"} == set(NEW_WEATHERS)
-    assert (
-        w["HardRainNoon"].rain_intensity > w["SoftRainSunset"].rain_intensity > w["ClearNoon"].rain_intensity
-    )
+    assert w["HardRainNoon"].rain_intensity > w["SoftRainSunset"].rain_intensity > w["ClearNoon"].rain_intensity
     assert w["ClearSunset"].sun_elevation_deg < 15 < w["ClearNoon"].sun_elevation_deg
 
 

@@ -56,9 +56,7 @@ def test_scenery_stays_off_the_road(town):
 
     m = load_map(town)
     sc = json.loads(scenery_file(town).read_text())
-    roads = unary_union(
-        [LineString(ln.shape).buffer(ln.width_m / 2.0) for ln in m.lanes if ln.kind == LANE_DRIVE]
-    )
+    roads = unary_union([LineString(ln.shape).buffer(ln.width_m / 2.0) for ln in m.lanes if ln.kind == LANE_DRIVE])
     assert len(sc["buildings"]) > 50 and len(sc["trees"]) > 50 and len(sc["poles"]) > 30
     for b in sc["buildings"]:
         assert not Polygon(b["footprint"]).intersects(roads)
@@ -102,6 +100,4 @@ def test_every_suite_route_is_routable_on_drivable_lanes():
                 assert 600 <= route.length_m <= 2000
                 assert np.isin(route.command, (5, 6)).any()
     quick = load_suite("quickstart")
-    assert (
-        quick.town == "town02" and len(quick.routes) == 2 and len(quick.weathers) == 1 and quick.seeds == (0,)
-    )
+    assert quick.town == "town02" and len(quick.routes) == 2 and len(quick.weathers) == 1 and quick.seeds == (0,)
