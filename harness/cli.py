@@ -59,11 +59,12 @@ def _render(args) -> int:
 
 
 def _evaluate(args) -> int:
+    from harness.agents import DEFAULT_AGENT
     from harness.runner import RunConfig, evaluate
 
     cfg = RunConfig(
         suite=args.suite,
-        agent=args.agent,
+        agent=args.agent or DEFAULT_AGENT,
         seeds=tuple(_int_list(args.seeds, "--seeds")) if args.seeds else None,
         routes=tuple(_int_list(args.routes, "--routes")) if args.routes else None,
         weathers=tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None,
@@ -269,7 +270,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     e = sub.add_parser("evaluate", help="evaluate an agent on a suite (resumes an interrupted run)")
     e.add_argument("--suite", default="quickstart", help="suite name or YAML path (default: quickstart)")
-    e.add_argument("--agent", default="expert", help="expert, brake, a checkpoint path, or package.module:Class")
+    e.add_argument(
+        "--agent",
+        default=None,
+        help="expert, brake, a checkpoint path, or package.module:Class (default: the shipped policy)",
+    )
     e.add_argument("--seeds", help="comma-separated seeds (default: the suite's)")
     e.add_argument("--routes", help="route ids, e.g. 0-4,7 (default: all)")
     e.add_argument("--weathers", help="comma-separated weathers (default: the suite's)")

@@ -28,8 +28,8 @@ def test_wheel_ships_scenarios(tmp_path):
     assert r.returncode == 0, r.stderr
     wheel = next(tmp_path.glob("sumodrive-*.whl"))
     names = set(zipfile.ZipFile(wheel).namelist())
-    data = ROOT / "sumo_scenarios"
-    expected = {p.relative_to(ROOT).as_posix() for p in data.rglob("*") if p.is_file() and "__pycache__" not in p.parts}
+    shipped = [*(ROOT / "sumo_scenarios").rglob("*"), *(ROOT / "model" / "policies").glob("*")]
+    expected = {p.relative_to(ROOT).as_posix() for p in shipped if p.is_file() and "__pycache__" not in p.parts}
     assert expected and expected <= names, sorted(expected - names)[:5]
     for pkg in ("harness/world.py", "render/raster.py", "model/cilpp.py"):
         assert pkg in names
