@@ -60,6 +60,15 @@ PED_YIELD_MAX_S = 10.0  # [s]
 PED_EGO_STANDING_MPS = 0.1  # [m/s]
 PED_RESPAWN_MIN_EGO_M = 40.0  # [m]
 PED_AHEAD_M = 4.0  # [m]
+# Background vehicles do not drive into a standing ego either: SUMO's junction logic does not see
+# an ego placed with moveToXY on an internal lane, so a car given green on a crossing link drove
+# into the side of the ego standing in the junction for a pedestrian (town02 busy routes 4, 8).
+# While the ego stands inside a junction, a background vehicle whose next ``VEH_YIELD_LOOK_S`` at its speed (at
+# least ``VEH_YIELD_MIN_MPS``) would enter the footprint plus ``VEH_YIELD_MARGIN_M`` stops, unless
+# it is straight ahead of the ego (the ego waits for that one: holding it would be a deadlock).
+VEH_YIELD_LOOK_S = 2.5  # [s]
+VEH_YIELD_MIN_MPS = 2.0  # [m/s]
+VEH_YIELD_MARGIN_M = 0.8  # [m]
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
 # (the ego must never be teleported, and its collisions must stay where they happened), which also
@@ -101,6 +110,7 @@ class Traffic:
         self._walk_speed: dict[str, float] = {}
         self.persons_replaced = 0  # persons a standing ego held for too long, replaced
         self._next_person = 0
+        self._held_vehicles: set[str] = set()
         self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
         self._next_id = 0
@@ -253,6 +263,7 @@ class Traffic:
         sumo.vehicle.unsubscribe(vid)
         sumo.vehicle.remove(vid)
         self._vehicles.remove(vid)
+        self._held_vehicles.discard(vid)
         for table in (self._vtype, self._vcolor, self._route_len):
             table.pop(vid, None)
         self.removed.append((vid, why))
@@ -267,7 +278,7 @@ class Traffic:
                 return
 
     def yield_to_ego(self, x_m: float, y_m: float, heading_rad: float, length_m: float, width_m: float,
-                     time_s: float, speed_mps: float = 0.0) -> None:  # fmt: skip
+                     time_s: float, speed_mps: float = 0.0, in_junction: bool = False) -> None:  # fmt: skip
         """Hold the persons about to walk into the ego's footprint (centre, heading); release the
         others; walk the ones a standing ego has held too long around it (see ``PED_YIELD_LOOK_S``)."""
         sumo = self._sumo
@@ -278,6 +289,7 @@ class Traffic:
         half_l, half_w = length_m / 2.0 + PED_YIELD_MARGIN_M, width_m / 2.0 + PED_YIELD_MARGIN_M
         times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
         standing = speed_mps < PED_EGO_STANDING_MPS
+        self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, standing and in_junction)
         for pid in list(self._persons):
             r = results.get(pid)
             if r is None:
@@ -316,6 +328,41 @@ class Traffic:
             elif not hold and pid in self._held:
                 speed, _since = self._held.pop(pid)
                 sumo.person.setSpeed(pid, speed)
+
+    def _hold_vehicles(self, x_m: float, y_m: float, u: np.ndarray, n: np.ndarray, length_m: float,
+                       width_m: float, standing: bool) -> None:  # fmt: skip
+        """Stop the background vehicles about to drive into a standing ego; release the others."""
+        sumo = self._sumo
+        results = sumo.vehicle.getAllSubscriptionResults()
+        half_l, half_w = length_m / 2.0 + VEH_YIELD_MARGIN_M, width_m / 2.0 + VEH_YIELD_MARGIN_M
+        times = np.linspace(0.0, VEH_YIELD_LOOK_S, 11)
+        hold_now: set[str] = set()
+        if standing:
+            for vid in self._vehicles:
+                r = results.get(vid)
+                if r is None or vid in self._scripted:
+                    continue
+                front = np.asarray(r[_POSITION], float)[:2] - (x_m, y_m)  # SUMO's position: the front bumper
+                if float(np.hypot(*front)) > 30.0:
+                    continue
+                h = np.radians(90.0 - r[_ANGLE])
+                d = np.array([np.cos(h), np.sin(h)])
+                centre = front - d * (TYPE_SIZE[self._vtype.get(vid, "car")][0] / 2.0)
+                if float(centre @ u) > half_l and abs(float(centre @ n)) < half_w + 1.0:
+                    continue  # ahead of the ego, in its way: the ego waits for it
+                pts = front + times[:, None] * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS) * d
+                inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
+                if inside[1:].any() and not inside[0]:
+                    hold_now.add(vid)
+        for vid in hold_now - self._held_vehicles:
+            sumo.vehicle.setSpeed(vid, 0.0)
+        for vid in self._held_vehicles - hold_now:
+            if vid in self._vehicles:
+                try:
+                    sumo.vehicle.setSpeed(vid, -1.0)
+                except sumo.TraCIException:
+                    pass  # arrived (left the network) this step
+        self._held_vehicles = hold_now
 
     def _replace_person(self, pid: str) -> None:
         """Remove a person and start a new one walking somewhere away from the ego (same count)."""

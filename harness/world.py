@@ -232,7 +232,10 @@ class World:
         # crossing road) and replaces its route, and getNextLinks goes empty for the rest of it.
         sumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=3)
         sumo.vehicle.setSpeed(EGO_ID, max(float(speed_mps), 0.0))
-        self._traffic.yield_to_ego(x_m, y_m, heading_rad, EGO_LENGTH_M, EGO_WIDTH_M, self.time_s, speed_mps)
+        in_junction = sumo.vehicle.getLaneID(EGO_ID).startswith(":")
+        self._traffic.yield_to_ego(
+            x_m, y_m, heading_rad, EGO_LENGTH_M, EGO_WIDTH_M, self.time_s, speed_mps, in_junction
+        )
 
     def ego_lane(self) -> tuple[str, float]:
         """The lane SUMO maps the ego onto and its position along it (front bumper)."""
