@@ -1,0 +1,107 @@
+"""Standing-ego rules of the background traffic, on a fake SUMO (no simulation: fast)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from harness import traffic as T
+from harness.dynamics import VehicleParams
+from harness.expert import swept_overhang_m
+
+POS, ANGLE, SPEED = T._POSITION, T._ANGLE, T._SPEED
+
+
+class _Domain:
+    def __init__(self, results):
+        self.results = results
+        self.speed_set: dict[str, float] = {}
+        self.removed: list[str] = []
+
+    def getAllSubscriptionResults(self):
+        return self.results
+
+    def setSpeed(self, oid, speed):
+        self.speed_set[oid] = speed
+
+    def getMaxSpeed(self, oid):
+        return 1.3
+
+
+class _Sumo:
+    TraCIException = RuntimeError
+
+    def __init__(self, vehicles, persons):
+        self.vehicle = _Domain(vehicles)
+        self.person = _Domain(persons)
+
+
+def _traffic(vehicles=None, persons=None) -> T.Traffic:
+    tr = T.Traffic.__new__(T.Traffic)  # no network: only the state the yielding rules use
+    tr._sumo = _Sumo(vehicles or {}, persons or {})
+    tr._vehicles = list(vehicles or {})
+    tr._vtype = dict.fromkeys(tr._vehicles, "car")
+    tr._scripted = set()
+    tr._persons = list(persons or {})
+    tr._held, tr._walk_speed, tr._standing_ahead = {}, {}, {}
+    tr._held_vehicles = set()
+    tr.replaced_people: list[str] = []
+    tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
+    return tr
+
+
+def _angle(heading_rad: float) -> float:
+    return 90.0 - math.degrees(heading_rad)  # SUMO's angle: clockwise from north
+
+
+def test_a_person_held_by_a_standing_ego_is_replaced_not_released_into_it():
+    # the ego at the origin heading +x; a person 2 m to its left walks towards its side (-y)
+    tr = _traffic(persons={"p0": {POS: (0.0, 2.3), ANGLE: _angle(-math.pi / 2), SPEED: 1.3}})
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    assert "p0" in tr._held and tr._sumo.person.speed_set["p0"] == 0.0
+    tr._sumo.person.results["p0"][SPEED] = 0.0
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S - 1.0, speed_mps=0.0)
+    assert "p0" in tr._held  # still held: the ego still stands
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
+    assert tr.replaced_people == ["p0"] and "p0" not in tr._held
+
+
+def test_a_person_held_by_a_moving_ego_is_released_after_the_limit():
+    tr = _traffic(persons={"p0": {POS: (0.0, 2.3), ANGLE: _angle(-math.pi / 2), SPEED: 1.3}})
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=2.0)
+    assert "p0" in tr._held
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=2.0)
+    assert "p0" not in tr._held and tr._sumo.person.speed_set["p0"] == 1.3 and not tr.replaced_people
+
+
+def test_a_person_standing_just_ahead_of_a_standing_ego_is_replaced_after_the_limit():
+    tr = _traffic(persons={"p0": {POS: (5.0, 0.3), ANGLE: _angle(math.pi / 2), SPEED: 0.0}})
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    assert not tr.replaced_people
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
+    assert tr.replaced_people == ["p0"]
+
+
+def test_a_vehicle_about_to_hit_the_side_of_an_ego_standing_in_a_junction_stops():
+    # v0 comes from the right (-y) towards the ego's side, front bumper 5 m away; v1 is ahead of the
+    # ego in its lane (the ego waits for it); v2 passes far in front
+    vehicles = {
+        "v0": {POS: (0.0, -5.0), ANGLE: _angle(math.pi / 2), SPEED: 5.0},
+        "v1": {POS: (12.0, 0.0), ANGLE: _angle(math.pi), SPEED: 3.0},
+        "v2": {POS: (15.0, -8.0), ANGLE: _angle(math.pi / 2), SPEED: 5.0},
+    }
+    tr = _traffic(vehicles=vehicles)
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == {"v0"} and tr._sumo.vehicle.speed_set == {"v0": 0.0}
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.1, speed_mps=1.0, in_junction=True)  # the ego moves
+    assert tr._held_vehicles == set() and tr._sumo.vehicle.speed_set["v0"] == -1.0
+    tr2 = _traffic(vehicles={"v0": dict(vehicles["v0"])})
+    tr2.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=False)
+    assert tr2._held_vehicles == set()  # outside junctions SUMO's own rules see the ego
+
+
+def test_swept_overhang_grows_with_curvature():
+    v = VehicleParams()
+    out = swept_overhang_m(np.array([0.0, 1 / 30.0, 1 / 8.0]), v)
+    assert out[0] < 0.01 and 0.0 < out[1] < out[2] < 1.0
