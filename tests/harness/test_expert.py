@@ -27,16 +27,12 @@ def test_resolve_agent_forms():
         resolve_agent("nonsense")
 
 
-def test_checkpoint_file_without_policy_agent_is_a_clear_error(tmp_path):
+def test_a_file_that_is_not_a_checkpoint_is_a_clear_error(tmp_path):
     ckpt = tmp_path / "best.pt"
     ckpt.write_bytes(b"\0")
-    try:
-        import model.agent  # noqa: F401
-    except ImportError:
-        with pytest.raises(SumodriveError, match="policy agent"):
-            resolve_agent(str(ckpt))
-    else:
-        pytest.skip("model.agent exists: checkpoint loading is tested there")
+    with pytest.raises(SumodriveError) as e:
+        resolve_agent(str(ckpt))
+    assert str(ckpt) in str(e.value) and "\n" not in str(e.value)
 
 
 def test_expert_sensors_are_privileged_without_cameras():
