@@ -144,15 +144,20 @@ def default_out(suite: Suite, agent: dict) -> Path:
 # ------------------------------------------------------------------ the worker side
 
 
+def _thread_vars() -> dict[str, str]:
+    """``THREAD_ENV`` less ``NUMBA_NUM_THREADS`` once numba is imported: numba re-reads that variable
+    and refuses a value other than the one its thread pool started with. Our kernels are serial
+    (no ``parallel=True``), so numba's pool size never matters once it is loaded."""
+    if "numba" in sys.modules:
+        return {k: v for k, v in THREAD_ENV.items() if k != "NUMBA_NUM_THREADS"}
+    return dict(THREAD_ENV)
+
+
 def _single_thread() -> None:
     """Pin every numeric library of this process to one thread (idempotent)."""
-    for k, v in THREAD_ENV.items():
-        os.environ[k] = v
+    os.environ.update(_thread_vars())
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(1)
-    if "numba" in sys.modules:
-        with contextlib.suppress(Exception):
-            sys.modules["numba"].set_num_threads(1)
 
 
 _RENDERERS: dict[str, object] = {}
@@ -224,8 +229,9 @@ def _worker_init() -> None:
 @contextlib.contextmanager
 def _thread_env() -> Iterator[None]:
     """Set ``THREAD_ENV`` in this process while worker processes are spawned, then restore."""
-    old = {k: os.environ.get(k) for k in THREAD_ENV}
-    os.environ.update(THREAD_ENV)
+    env = _thread_vars()
+    old = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)
     try:
         yield
     finally:
