@@ -452,10 +452,7 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     world = World(plan.town, plan.density, plan.seed, stream=plan.stream, step_s=STEP_S,
                   keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
     with world:
-        world.add_ego(route, choice.start_lane, choice.start_pos_m)
-        snapshot = world.step()
-        if not world.ego_present():
-            snapshot = world.step()
+        snapshot = world.insert_ego(route, choice.start_lane, choice.start_pos_m)
         ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
         world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, 0.0)
         frame = 0

@@ -142,10 +142,7 @@ def run_episode(
     world = World(suite.town, suite.density, seed, stream=route_id, step_s=STEP_S,
                   keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
     with world:
-        world.add_ego(route, spec.start_lane, spec.start_pos_m)
-        snapshot = world.step()
-        if not world.ego_present():
-            snapshot = world.step()
+        snapshot = world.insert_ego(route, spec.start_lane, spec.start_pos_m)
         ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
         # (no set_ego_pose here: add_ego placed it, and libsumo 1.28 crashes on the next start when
         # a World is closed with a moveToXY still pending, as it would be if reset/act raised)

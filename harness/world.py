@@ -218,6 +218,17 @@ class World:
         sumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         self._ego_added = True
 
+    def insert_ego(self, route: Route, start_lane: str, start_pos_m: float, max_steps: int = 2) -> Snapshot:
+        """``add_ego`` and step until SUMO has inserted it (one step, a second if the lane was busy);
+        returns the snapshot of that step."""
+        self.add_ego(route, start_lane, start_pos_m)
+        snapshot = self.step()
+        for _ in range(max_steps - 1):
+            if self.ego_present():
+                break
+            snapshot = self.step()
+        return snapshot
+
     def ego_present(self) -> bool:
         return self._ego_added and EGO_ID in self._require().vehicle.getIDList()
 
