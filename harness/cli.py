@@ -7,6 +7,7 @@ Heavy imports (libsumo, numba, torch) happen inside the subcommand that needs th
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 
 from harness.errors import SumodriveError
@@ -181,8 +182,16 @@ def _train(args) -> int:
         value = getattr(args, flag)
         if value and not Path(value).is_file():
             raise SumodriveError(f"--{flag.replace('_', '-')}: no file {value!r}")
+    preset = get_preset(args.preset)
+    overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep))
+                 if v is not None}  # fmt: skip
+    if overrides:
+        try:
+            preset = dataclasses.replace(preset, **overrides)
+        except ValueError as e:
+            raise SumodriveError(f"--frame-stride / --standstill-keep: {e}") from None
     cfg = TrainConfig(
-        data=Path(args.data), out=Path(args.out or f"results/runs/train/{args.method}"), preset=get_preset(args.preset),
+        data=Path(args.data), out=Path(args.out or f"results/runs/train/{args.method}"), preset=preset,
         method=args.method, att_weight=args.att_weight, hours=args.hours, weathers=weathers,
         noisy_masks=args.noisy_masks, epochs=args.epochs, seed=args.seed, batch_size=args.batch_size,
         backbone_weights=Path(args.backbone_weights) if args.backbone_weights else None,
@@ -332,6 +341,9 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--noisy-masks", action="store_true", help="masks/targets from f(M) instead of M")
     tr.add_argument("--epochs", type=int, help="total epochs (default: the preset's)")
     tr.add_argument("--batch-size", type=int, help="samples per step (default: the preset's)")
+    tr.add_argument("--frame-stride", type=int, help="use every n-th frame per epoch (default: the preset's)")
+    tr.add_argument("--standstill-keep", type=float,
+                    help="fraction of standing-and-braking frames kept per epoch (default: the preset's)")
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")

@@ -384,6 +384,9 @@ def normalise_images_np(rgb_u8: np.ndarray) -> np.ndarray:
     return (x - _MEAN) * _INV_STD
 
 
+STANDSTILL_MPS = 0.5  # [m/s] below this the ego counts as standing (``standstill_keep``)
+
+
 class DrivingDataset(Dataset):
     """Samples of the given episodes (see the module docstring for the sample's fields).
 
@@ -398,6 +401,10 @@ class DrivingDataset(Dataset):
         with_masks: also return the full-resolution masks.
         frame_stride: use every n-th frame of each episode; :meth:`set_epoch` moves the offset so
             that successive epochs see different frames.
+        standstill_keep: keep this fraction of the frames in which the expert stands and keeps
+            braking (speed < ``STANDSTILL_MPS``, acceleration <= 0), drawn afresh for every epoch
+            from a generator seeded by (``seed``, epoch); frames in which it starts off are kept.
+        seed: seeds the standstill draw.
         source: "cache" (build if needed, then memory-map) or "png" (decode per sample; slow).
         progress: show the cache build's progress bar.
         cache_workers: processes that build the cache.
@@ -413,6 +420,8 @@ class DrivingDataset(Dataset):
         noisy: bool = False,
         with_masks: bool = False,
         frame_stride: int = 1,
+        standstill_keep: float = 1.0,
+        seed: int = 0,
         source: str = "cache",
         progress: bool = True,
         cache_workers: int = 1,
@@ -423,6 +432,8 @@ class DrivingDataset(Dataset):
             raise SumodriveError(f"n_commands must be 4 or 6, got {n_commands}")
         if frame_stride < 1:
             raise SumodriveError(f"frame_stride must be >= 1, got {frame_stride}")
+        if not 0 < standstill_keep <= 1:
+            raise SumodriveError(f"standstill_keep must be in (0, 1], got {standstill_keep}")
         self.data_dir = Path(data_dir)
         self.episodes = list(episodes) if episodes is not None else list_episodes(data_dir)
         if not self.episodes:
@@ -433,6 +444,8 @@ class DrivingDataset(Dataset):
         self.noisy = noisy
         self.with_masks = with_masks
         self.frame_stride = frame_stride
+        self.standstill_keep = float(standstill_keep)
+        self.seed = int(seed)
         self.source = source
         self._load_measurements()
         if source == "cache":
@@ -465,9 +478,15 @@ class DrivingDataset(Dataset):
         self._noise = t["noise"].to_numpy(np.int64)
 
     def set_epoch(self, epoch: int) -> None:
-        """Select the frames of ``epoch``: those with ``frame % stride == epoch % stride``."""
+        """Select the frames of ``epoch``: those with ``frame % stride == epoch % stride``, less the
+        standstill frames not drawn for this epoch (``standstill_keep``)."""
         offset = int(epoch) % self.frame_stride
-        self._rows = np.nonzero(self._frame % self.frame_stride == offset)[0]
+        rows = np.nonzero(self._frame % self.frame_stride == offset)[0]
+        if self.standstill_keep < 1.0:
+            waiting = (self._speed[rows] < STANDSTILL_MPS) & (self._action[rows, 1] <= 0.0)
+            draw = np.random.default_rng([self.seed, int(epoch)]).random(len(rows))
+            rows = rows[~waiting | (draw < self.standstill_keep)]
+        self._rows = rows
 
     def __len__(self) -> int:
         return len(self._rows)

@@ -25,6 +25,11 @@ class TrainPreset:
     weight_decay: AdamW decoupled weight decay (0 = plain Adam, as in the public CIL++ code).
     grad_clip_norm: max global gradient L2 norm.
     frame_stride: keep every n-th frame of the 10 FPS recordings (1 = all frames).
+    standstill_keep: fraction of the training frames in which the expert stands and keeps
+      braking (speed < 0.5 m/s, acceleration <= 0) kept each epoch (a fresh seeded draw per
+      epoch; 1 = all). In busy towns about half of all frames are such waits, which teaches the
+      net that a speed of 0 means "brake" (the inertia problem of speed-conditioned imitation);
+      validation always uses every frame.
     attention_loss_weight: λ_att (used only by the attention-loss method); λ_act is 1.
     attention_layer: index into the encoder's layers whose attention the loss guides (-1 = last).
     """
@@ -40,12 +45,15 @@ class TrainPreset:
     lr_floor: float = 1e-5
     grad_clip_norm: float = 1.0
     frame_stride: int = 1
+    standstill_keep: float = 1.0
     attention_loss_weight: float = 10.0
     attention_layer: int = -1
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
             raise ValueError("epochs, batch_size and frame_stride must be positive")
+        if not 0 < self.standstill_keep <= 1:
+            raise ValueError(f"standstill_keep must be in (0, 1], got {self.standstill_keep}")
         if self.lr <= 0 or self.lr_floor < 0 or not 0 < self.lr_gamma <= 1:
             raise ValueError("need lr > 0, lr_floor >= 0 and 0 < lr_gamma <= 1")
         if list(self.lr_milestones) != sorted(set(self.lr_milestones)) or any(
@@ -106,8 +114,12 @@ PAPER = TrainPreset(
 #:   width 16, cut layer4, 192 px, d 256 (6x6)             34-39
 #:   width 64, cut layer4, 96 px, d 512 (3x3: too coarse)  11-23
 #:   paper preset (ResNet-34, 300 px, 10x10, d 512)        0.4-1.0  (inference ~215 ms)
-#: Budget: 1 h of 10 FPS data with frame_stride 2 is 18 000 samples, ~2.5 min per epoch at
-#: ~125 samples/s, so 16 epochs take ~40 min of compute (data loading comes on top).
+#: Budget: 1 h of 10 FPS town01-busy data is 36 000 frames; 90 % train, every 3rd frame per epoch
+#: (consecutive 10 FPS frames are nearly identical; the offset moves each epoch) and a quarter of
+#: the standing-and-braking frames (44 % of that data: waits at lights and in queues) leave about
+#: 8 100 samples per epoch: ~1.1 min at ~125 samples/s alone, ~2.5 min with two trainings sharing
+#: the 2 cores, so 12 epochs take 15-30 min (data loading comes on top). With every waiting frame
+#: kept (session-1 runs) both policies learned "speed 0 -> brake" and never started off.
 #: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.
 CPU = TrainPreset(
     name="cpu",
@@ -124,12 +136,13 @@ CPU = TrainPreset(
         ffn_dim=512,
         mlp_dims=(256, 256),
     ),
-    epochs=16,
+    epochs=12,
     lr=3e-4,
-    lr_milestones=(6, 10, 13),
+    lr_milestones=(5, 8, 10),
     batch_size=32,
     weight_decay=0.01,
-    frame_stride=2,
+    frame_stride=3,
+    standstill_keep=0.25,
 )
 
 PRESETS: dict[str, TrainPreset] = {p.name: p for p in (PAPER, CPU)}

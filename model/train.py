@@ -396,7 +396,8 @@ def train(cfg: TrainConfig) -> TrainResult:
 
     ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
                  with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main)  # fmt: skip
-    train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, **ds_kw)
+    train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep,
+                              seed=cfg.seed, **ds_kw)  # fmt: skip
     val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, **ds_kw) if val_eps else None
     batch = cfg.batch_size or preset.batch_size
 

@@ -14,6 +14,7 @@ from harness.collect import CollectConfig, collect
 from harness.errors import SumodriveError
 from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
 from model.dataset import (
+    STANDSTILL_MPS,
     DrivingDataset,
     cache_root,
     frame_masks,
@@ -169,6 +170,34 @@ def test_frame_stride_moves_with_the_epoch(data):
         assert all(f % 3 == epoch for _e, f in frames)
         seen += frames
     assert len(seen) == len(set(seen)) == 180
+
+
+def test_standstill_frames_are_thinned_per_epoch_and_start_offs_are_kept(data):
+    # the short fixture episodes never wait: make every 3rd frame a wait (standing, braking) and
+    # every 3rd + 1 a start-off (standing, accelerating)
+    def edited(ds):
+        ds._speed = ds._speed.copy()
+        ds._action = ds._action.copy()
+        ds._speed[0::3] = ds._speed[1::3] = 0.0
+        ds._action[0::3, 1], ds._action[1::3, 1] = -1.0, 0.5
+        return ds
+
+    ds = edited(DrivingDataset(data, image_size=IMAGE, grid=GRID, standstill_keep=0.5, seed=3, progress=False))
+    waiting = (ds._speed < STANDSTILL_MPS) & (ds._action[:, 1] <= 0.0)
+    assert waiting.sum() == 60
+    picks = []
+    for epoch in range(2):
+        ds.set_epoch(epoch)
+        rows = ds._rows
+        assert set(np.nonzero(~waiting)[0]) <= set(rows)  # every moving / starting frame is kept
+        assert 15 <= waiting[rows].sum() <= 45  # about half of the 60 waits
+        picks.append(tuple(rows))
+    assert picks[0] != picks[1]  # a fresh draw each epoch
+    again = edited(DrivingDataset(data, image_size=IMAGE, grid=GRID, standstill_keep=0.5, seed=3, progress=False))
+    again.set_epoch(1)
+    assert tuple(again._rows) == picks[1]  # seeded by (seed, epoch): the same draw when resumed
+    with pytest.raises(SumodriveError, match="standstill_keep"):
+        DrivingDataset(data, image_size=IMAGE, grid=GRID, standstill_keep=0.0, progress=False)
 
 
 def test_loader_workers_give_the_same_batches(cached):
