@@ -416,12 +416,15 @@ class CollisionTracker:
 # ---------------------------------------------------------------------------------------------
 
 
+REAR_SEGMENT_TAIL_M = 1.0  # [m] the red-light rule's rear segment reaches this far behind the tail
+
+
 def rear_segment(x_m: float, y_m: float, heading_rad: float, length_m: float, near_offset_m: float = 0.1) -> np.ndarray:
-    """(2, 2) the ego's rear segment: from ``near_offset_m`` behind the centre to 1 m behind the
-    tail."""
+    """(2, 2) the ego's rear segment: from ``near_offset_m`` behind the centre to
+    ``REAR_SEGMENT_TAIL_M`` behind the tail."""
     u = np.array([math.cos(heading_rad), math.sin(heading_rad)])
     c = np.array([x_m, y_m])
-    return np.stack([c - near_offset_m * u, c - (length_m / 2 + 1.0) * u])
+    return np.stack([c - near_offset_m * u, c - (length_m / 2 + REAR_SEGMENT_TAIL_M) * u])
 
 
 def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:

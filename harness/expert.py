@@ -24,6 +24,7 @@ from functools import lru_cache
 import numpy as np
 
 from harness.agents import EgoFacts
+from harness.criteria import REAR_SEGMENT_TAIL_M
 from harness.dynamics import GRAVITY_MPS2, VehicleParams
 from harness.mapinfo import MapInfo, Route, load_map
 from harness.types import Control, EpisodeInfo, Observation, Sensors
@@ -47,7 +48,9 @@ class ExpertParams:
     pedestrian_box_m: float = 7.0  # [m] pedestrians this far straight ahead of the bumper are in the path
     pedestrian_box_margin_m: float = 0.45  # [m] ... and this much wider than the ego's half width
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
-    yield_horizon_s: float = 4.5  # [s] a foe reaching the junction within this is a conflict
+    yield_horizon_s: float = 5.0  # [s] a foe reaching the junction within this is a conflict
+    foe_accel_mps2: float = 2.0  # [m/s^2] foes are predicted to speed up at this rate ...
+    foe_max_mps: float = 14.0  # [m/s] ... up to this speed
     yield_look_m: float = 25.0  # [m] junction entries nearer than this are checked for yielding
     conflict_distance_m: float = 2.5  # [m] a foe's predicted centre this close to the junction path conflicts
     foe_footprint_m: float = 1.6  # [m] a foe's footprint point this close to the junction path conflicts now
@@ -78,7 +81,10 @@ def light_link_table(town: str) -> dict[tuple[str, str], tuple[str, int]]:
 @dataclass(frozen=True)
 class JunctionCrossing:
     """Where the route crosses a junction: waypoints ``entry``..``exit`` are internal lanes,
-    ``s_entry_m`` the route distance of the stop line; ``tls``/``link_index`` if signalled."""
+    ``s_entry_m`` the route distance of the stop line; ``tls``/``link_index`` if signalled;
+    ``s_wait_m`` the route distance of SUMO's internal junction on the way through (where a
+    turn across oncoming traffic waits inside the junction: the start of the via lane's successor
+    internal lane), or None."""
 
     junction: str
     entry: int
@@ -89,6 +95,7 @@ class JunctionCrossing:
     tls: str
     link_index: int
     stop_sign: bool
+    s_wait_m: float | None = None
 
 
 def junction_of(internal_lane: str) -> str:
@@ -115,9 +122,10 @@ def route_crossings(town: str, route: Route) -> tuple[JunctionCrossing, ...]:
             tls, link = table.get((in_lane, via), ("", -1))
             # the stop line is the end of the incoming lane: halfway between the two waypoints
             s_entry = 0.5 * (cum[i - 1] + cum[i])
-            out.append(
-                JunctionCrossing(junction_of(via), i, j, s_entry, in_lane, via, tls, link, in_lane in stop_sign_lanes)
-            )
+            second = [k for k in range(i, j + 1) if lanes[k] != via]
+            s_wait = 0.5 * (cum[second[0] - 1] + cum[second[0]]) if second else None
+            out.append(JunctionCrossing(junction_of(via), i, j, s_entry, in_lane, via, tls, link,
+                                        in_lane in stop_sign_lanes, s_wait))  # fmt: skip
             i = j + 1
         else:
             i += 1
@@ -178,7 +186,9 @@ class ExpertAgent:
         self._stopped_since: float | None = None
         self._yellow_go: set[str] = set()
         self._yellow_stop: set[str] = set()
+        self._yields: dict[str, bool] = {}  # crossing key -> must the ego yield there (seen on approach)
         self.last_reason = ""
+        self.last_conflict = ""  # the last junction conflict found (for debugging)
 
     # -------------------------------------------------------------- per-episode precomputation
     def _prepare(self, route: Route) -> None:
@@ -347,10 +357,27 @@ class ExpertAgent:
         best = math.inf
         for c in self._crossings:
             gap = c.s_entry_m - s_front - self.p.stop_margin_m
-            if s_front > c.s_entry_m + 0.5 or gap > 60.0:
-                continue  # passed, or far away
-            stop = math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(gap, 0.0))
             key = f"{c.in_lane}>{c.via}"
+            inside = s_front > c.s_entry_m + 0.5
+            tail_short = s_front - self.vehicle.length_m - REAR_SEGMENT_TAIL_M < c.s_entry_m
+            if inside and tail_short and c.tls and v < 2.0 and self._light_state(snap, c.tls, c.link_index) in "rRuyY":
+                # stopped just past the line (for a pedestrian) when the light turned yellow or red: moving
+                # on would still run it (the red-light rule looks at the tail), so wait for green
+                best = 0.0
+                continue
+            if inside:
+                # past the stop line: only a turn that may wait at SUMO's internal junction (a
+                # permissive turn across oncoming traffic) still yields, until it passes that point
+                s_hold = self._hold_point(c)
+                if s_hold is None or s_front > s_hold + 0.5 or not self._yields.get(key, False):
+                    continue
+                wait_gap = s_hold - s_front - 0.5
+                if self._conflict(c, snap, from_wait=True):
+                    best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(wait_gap, 0.0)))
+                continue
+            if gap > 60.0:
+                continue  # far away
+            stop = math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(gap, 0.0))
             if c.tls:
                 state = self._light_state(snap, c.tls, c.link_index)
                 if state in "rRu":
@@ -380,10 +407,20 @@ class ExpertAgent:
                 else:
                     self._stopped_since = None
                 continue
-            if gap < self.p.yield_look_m and (
-                (self._must_yield(c, ego) and self._conflict(c, snap)) or self._exit_blocked(c, snap)
-            ):
-                best = min(best, stop)
+            if gap < self.p.yield_look_m:
+                must_yield = self._must_yield(c, ego, key)
+                if self._exit_blocked(c, snap):
+                    best = min(best, stop)
+                elif must_yield and self._conflict(c, snap):
+                    s_hold = self._hold_point(c)
+                    if c.tls and s_hold is not None and not self._conflict(c, snap, from_wait=False, to_wait=True):
+                        # a permissive turn on green: drive in to the internal junction and wait there
+                        # (as SUMO's drivers do; waiting at the stop line for a gap in a steady
+                        # oncoming stream took whole green phases)
+                        wait_gap = s_hold - s_front - 0.5
+                        best = min(best, math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(wait_gap, 0.0)))
+                    else:
+                        best = min(best, stop)
         return best
 
     def _exit_blocked(self, c: JunctionCrossing, snap) -> bool:
@@ -412,23 +449,41 @@ class ExpertAgent:
         n = self._light_pos.get((tls, link_index))
         return "G" if n is None else str(snap.light_state[n])
 
-    def _must_yield(self, c: JunctionCrossing, ego: EgoFacts) -> bool:
-        """SUMO's view of the link where the route enters the junction; without it, the junction type."""
+    def _hold_point(self, c: JunctionCrossing) -> float | None:
+        """Where a turn waiting inside the junction stops its front bumper: SUMO's internal junction,
+        or farther where that leaves the tail (and the metre behind it, as the red-light rule
+        counts: ``harness.criteria.rear_segment``) short of the stop line (moving on after the
+        light turned red would run it); None where the route has no internal junction there."""
+        if c.s_wait_m is None:
+            return None
+        return max(c.s_wait_m, c.s_entry_m + self.vehicle.length_m + REAR_SEGMENT_TAIL_M + 0.6)
+
+    def _must_yield(self, c: JunctionCrossing, ego: EgoFacts, key: str) -> bool:
+        """SUMO's view of the link where the route enters the junction (remembered: SUMO stops
+        listing it once the front bumper is on it); without it, the junction type."""
         if c.stop_sign:
             return True
         for link in ego.next_links:
             if link.via == c.via:
-                return (not link.has_priority) or link.state in "gm"
+                self._yields[key] = (not link.has_priority) or link.state in "gm"
+                return self._yields[key]
+        if key in self._yields:
+            return self._yields[key]
         junction = self._junction_poly.get(c.junction)
         return junction is not None and junction.type != "traffic_light"
 
-    def _conflict(self, c: JunctionCrossing, snap) -> bool:
+    def _conflict(self, c: JunctionCrossing, snap, from_wait: bool = False, to_wait: bool = False) -> bool:
         """A vehicle from another direction whose footprint is on the route's path through the
-        junction, or whose constant-velocity prediction (within ``yield_horizon_s``) comes near it.
+        junction, or whose prediction (within ``yield_horizon_s``, speeding up at ``foe_accel_mps2``
+        if it moves) comes near it.
         Vehicles going our way (ahead or behind in our lane) are left to gap keeping."""
         if not len(snap.vehicle_ids):
             return False
         lo, hi = max(c.entry - 2, 0), min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
+        s_hold = self._hold_point(c)
+        if (from_wait or to_wait) and s_hold is not None:
+            k_wait = int(np.searchsorted(self._cum, s_hold))
+            lo, hi = (k_wait, hi) if from_wait else (lo, k_wait + 1)
         path = self._route.xy[lo:hi]
         path_h = self._route.heading[lo:hi]
         entry_h = self._route.heading[max(c.entry - 1, 0)]
@@ -436,6 +491,10 @@ class ExpertAgent:
         times = np.arange(0.0, self.p.yield_horizon_s + 1e-9, 0.5)
         near = np.hypot(*(snap.vehicle_xyz[:, :2] - mid).T) < 60.0
         same = math.radians(30)
+        # up to the internal junction the ego only needs its own width clear (oncoming cars pass
+        # close beside the first part of a left turn)
+        reach = self.vehicle.width_m / 2.0 + 0.3 if to_wait else self.p.conflict_distance_m
+        footprint = self.vehicle.width_m / 2.0 + 0.3 if to_wait else self.p.foe_footprint_m
         for k in np.nonzero(near)[0]:
             p, h, sp = snap.vehicle_xyz[k, :2], float(snap.vehicle_heading[k]), float(snap.vehicle_speed[k])
             if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < same:
@@ -446,13 +505,17 @@ class ExpertAgent:
             going_our_way = abs((h - path_h[j] + math.pi) % (2 * math.pi) - math.pi) < same
             if going_our_way and d_now[:, j].min() < self.p.conflict_distance_m + 1.0:
                 continue  # on (or queued just past) our path and going our way: a leader, for gap keeping
-            if d_now.min() < self.p.foe_footprint_m:
+            if d_now.min() < footprint:
+                self.last_conflict = f"{snap.vehicle_ids[k]} on the path ({d_now.min():.1f} m, {sp:.1f} m/s)"
                 return True  # standing or moving on our path (not merely queued in the lane beside it)
             if sp < 0.3:
-                continue
-            pts = p + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
+                continue  # standing (queued cars in congestion would block permissive turns for ever)
+            # it may speed up (foes leaving a queue on green, accelerating onto the junction)
+            travel = np.minimum(sp * times + 0.5 * self.p.foe_accel_mps2 * times**2, self.p.foe_max_mps * times)
+            pts = p + travel[:, None] * np.array([math.cos(h), math.sin(h)])
             d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
-            if d.min() < self.p.conflict_distance_m + 0.5 * float(snap.vehicle_size[k, 1]):
+            if d.min() < reach + 0.5 * float(snap.vehicle_size[k, 1]):
+                self.last_conflict = f"{snap.vehicle_ids[k]} predicted ({d.min():.1f} m, {sp:.1f} m/s)"
                 return True
         return False
 

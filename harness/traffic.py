@@ -63,9 +63,13 @@ PED_AHEAD_M = 4.0  # [m]
 # Background vehicles do not drive into a standing ego either: SUMO's junction logic does not see
 # an ego placed with moveToXY on an internal lane, so a car given green on a crossing link drove
 # into the side of the ego standing in the junction for a pedestrian (town02 busy routes 4, 8).
-# While the ego stands inside a junction, a background vehicle whose next ``VEH_YIELD_LOOK_S`` at its speed (at
-# least ``VEH_YIELD_MIN_MPS``) would enter the footprint plus ``VEH_YIELD_MARGIN_M`` stops, unless
-# it is straight ahead of the ego (the ego waits for that one: holding it would be a deadlock).
+# While the ego is inside a junction below ``VEH_YIELD_EGO_MPS`` (waiting, or creeping out after a
+# wait: cars given green, or oncoming ones, drove into it as it left; town01/town02 junction j11),
+# a background vehicle whose next ``VEH_YIELD_LOOK_S`` at its speed (at least ``VEH_YIELD_MIN_MPS``)
+# would enter the ego's footprint plus ``VEH_YIELD_MARGIN_M`` (moved along at the ego's speed)
+# stops, unless it is ahead of the ego going its way (the ego follows that one: holding it would
+# be a deadlock).
+VEH_YIELD_EGO_MPS = 6.0  # [m/s] (turns are limited to 5.5 m/s)
 VEH_YIELD_LOOK_S = 2.5  # [s]
 VEH_YIELD_MIN_MPS = 2.0  # [m/s]
 VEH_YIELD_MARGIN_M = 0.8  # [m]
@@ -289,7 +293,8 @@ class Traffic:
         half_l, half_w = length_m / 2.0 + PED_YIELD_MARGIN_M, width_m / 2.0 + PED_YIELD_MARGIN_M
         times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
         standing = speed_mps < PED_EGO_STANDING_MPS
-        self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, standing and in_junction)
+        slow_in_junction = in_junction and speed_mps < VEH_YIELD_EGO_MPS
+        self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, speed_mps if slow_in_junction else None)
         for pid in list(self._persons):
             r = results.get(pid)
             if r is None:
@@ -330,14 +335,16 @@ class Traffic:
                 sumo.person.setSpeed(pid, speed)
 
     def _hold_vehicles(self, x_m: float, y_m: float, u: np.ndarray, n: np.ndarray, length_m: float,
-                       width_m: float, standing: bool) -> None:  # fmt: skip
-        """Stop the background vehicles about to drive into a standing ego; release the others."""
+                       width_m: float, ego_speed_mps: float | None) -> None:  # fmt: skip
+        """Stop the background vehicles about to drive into the slow ego in a junction
+        (``ego_speed_mps``; None = the rule is off); release the others."""
         sumo = self._sumo
         results = sumo.vehicle.getAllSubscriptionResults()
         half_l, half_w = length_m / 2.0 + VEH_YIELD_MARGIN_M, width_m / 2.0 + VEH_YIELD_MARGIN_M
         times = np.linspace(0.0, VEH_YIELD_LOOK_S, 11)
         hold_now: set[str] = set()
-        if standing:
+        if ego_speed_mps is not None:
+            ego_path = times[:, None] * max(float(ego_speed_mps), 0.0) * u  # (11, 2) the ego's centre ahead
             for vid in self._vehicles:
                 r = results.get(vid)
                 if r is None or vid in self._scripted:
@@ -348,9 +355,9 @@ class Traffic:
                 h = np.radians(90.0 - r[_ANGLE])
                 d = np.array([np.cos(h), np.sin(h)])
                 centre = front - d * (TYPE_SIZE[self._vtype.get(vid, "car")][0] / 2.0)
-                if float(centre @ u) > half_l and abs(float(centre @ n)) < half_w + 1.0:
-                    continue  # ahead of the ego, in its way: the ego waits for it
-                pts = front + times[:, None] * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS) * d
+                if float(centre @ u) > half_l and abs(float(centre @ n)) < half_w + 1.0 and float(d @ u) > 0.5:
+                    continue  # ahead of the ego going its way: the ego follows it
+                pts = front + times[:, None] * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS) * d - ego_path
                 inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
                 if inside[1:].any() and not inside[0]:
                     hold_now.add(vid)

@@ -83,19 +83,25 @@ def test_a_person_standing_just_ahead_of_a_standing_ego_is_replaced_after_the_li
     assert tr.replaced_people == ["p0"]
 
 
-def test_a_vehicle_about_to_hit_the_side_of_an_ego_standing_in_a_junction_stops():
-    # v0 comes from the right (-y) towards the ego's side, front bumper 5 m away; v1 is ahead of the
-    # ego in its lane (the ego waits for it); v2 passes far in front
+def test_a_vehicle_about_to_hit_a_slow_ego_in_a_junction_stops():
+    # v0 comes from the right (-y) towards the ego's side, front bumper 5 m away; v1 comes head-on
+    # 12 m ahead; v2 passes far in front; v3 is ahead going the ego's way (the ego follows it)
     vehicles = {
         "v0": {POS: (0.0, -5.0), ANGLE: _angle(math.pi / 2), SPEED: 5.0},
         "v1": {POS: (12.0, 0.0), ANGLE: _angle(math.pi), SPEED: 3.0},
         "v2": {POS: (15.0, -8.0), ANGLE: _angle(math.pi / 2), SPEED: 5.0},
+        "v3": {POS: (9.0, 0.0), ANGLE: _angle(0.0), SPEED: 0.0},
     }
     tr = _traffic(vehicles=vehicles)
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
     assert tr._held_vehicles == {"v0"} and tr._sumo.vehicle.speed_set == {"v0": 0.0}
-    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.1, speed_mps=1.0, in_junction=True)  # the ego moves
-    assert tr._held_vehicles == set() and tr._sumo.vehicle.speed_set["v0"] == -1.0
+    # creeping out of the junction at 1.5 m/s: the ego now also closes on the oncoming v1
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.1, speed_mps=1.5, in_junction=True)
+    assert tr._held_vehicles == {"v0", "v1"} and tr._sumo.vehicle.speed_set["v1"] == 0.0
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.2, speed_mps=T.VEH_YIELD_EGO_MPS + 1.0, in_junction=True)
+    assert tr._held_vehicles == set()  # a fast ego: SUMO's own rules again, everyone released
+    assert tr._sumo.vehicle.speed_set["v0"] == -1.0 and tr._sumo.vehicle.speed_set["v1"] == -1.0
+    assert "v3" not in tr._sumo.vehicle.speed_set
     tr2 = _traffic(vehicles={"v0": dict(vehicles["v0"])})
     tr2.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=False)
     assert tr2._held_vehicles == set()  # outside junctions SUMO's own rules see the ego
