@@ -342,8 +342,11 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--epochs", type=int, help="total epochs (default: the preset's)")
     tr.add_argument("--batch-size", type=int, help="samples per step (default: the preset's)")
     tr.add_argument("--frame-stride", type=int, help="use every n-th frame per epoch (default: the preset's)")
-    tr.add_argument("--standstill-keep", type=float,
-                    help="fraction of standing-and-braking frames kept per epoch (default: the preset's)")
+    tr.add_argument(
+        "--standstill-keep",
+        type=float,
+        help="fraction of standing-and-braking frames kept per epoch (default: the preset's)",
+    )
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")

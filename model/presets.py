@@ -29,7 +29,7 @@ class TrainPreset:
       braking (speed < 0.5 m/s, acceleration <= 0) kept each epoch (a fresh seeded draw per
       epoch; 1 = all). In busy towns about half of all frames are such waits, which teaches the
       net that a speed of 0 means "brake" (the inertia problem of speed-conditioned imitation);
-      validation always uses every frame.
+      validation is thinned the same way with one fixed draw.
     attention_loss_weight: λ_att (used only by the attention-loss method); λ_act is 1.
     attention_layer: index into the encoder's layers whose attention the loss guides (-1 = last).
     """
@@ -115,11 +115,15 @@ PAPER = TrainPreset(
 #:   width 64, cut layer4, 96 px, d 512 (3x3: too coarse)  11-23
 #:   paper preset (ResNet-34, 300 px, 10x10, d 512)        0.4-1.0  (inference ~215 ms)
 #: Budget: 1 h of 10 FPS town01-busy data is 36 000 frames; 90 % train, every 3rd frame per epoch
-#: (consecutive 10 FPS frames are nearly identical; the offset moves each epoch) and a quarter of
-#: the standing-and-braking frames (44 % of that data: waits at lights and in queues) leave about
-#: 8 100 samples per epoch: ~1.1 min at ~125 samples/s alone, ~2.5 min with two trainings sharing
-#: the 2 cores, so 12 epochs take 15-30 min (data loading comes on top). With every waiting frame
-#: kept (session-1 runs) both policies learned "speed 0 -> brake" and never started off.
+#: (consecutive 10 FPS frames are nearly identical; the offset moves each epoch) and 5 % of the
+#: standing-and-braking frames (44 % of that data: waits at lights and in queues; only 9 % of the
+#: standing frames start off) leave about 6 300 samples per epoch: ~1 min at ~125 samples/s
+#: alone, ~2 min with two trainings sharing the 2 cores, so 12 epochs take 12-25 min (data
+#: loading comes on top). Why 5 %: at a standstill the camera images of "wait" and "go" are
+#: nearly the same at 96 px (a lamp is a few pixels), and the L1 loss fits the median label, so
+#: the start-off frames must outnumber the kept waits for a policy to start at all. With every
+#: wait kept both session-1 policies never started off; with a quarter kept they stopped at the
+#: first junction for good (town01 ClearNoon, routes 0 and 1: agent blocked at RC 6).
 #: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.
 CPU = TrainPreset(
     name="cpu",
@@ -142,7 +146,7 @@ CPU = TrainPreset(
     batch_size=32,
     weight_decay=0.01,
     frame_stride=3,
-    standstill_keep=0.25,
+    standstill_keep=0.05,
 )
 
 PRESETS: dict[str, TrainPreset] = {p.name: p for p in (PAPER, CPU)}

@@ -398,7 +398,10 @@ def train(cfg: TrainConfig) -> TrainResult:
                  with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main)  # fmt: skip
     train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep,
                               seed=cfg.seed, **ds_kw)  # fmt: skip
-    val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, **ds_kw) if val_eps else None
+    # validation thins the waits like training (one fixed draw: ``set_epoch(0)``), so that best.pt is
+    # chosen on the objective that training optimises, not on one dominated by "brake when standing"
+    val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep,
+                            seed=cfg.seed, **ds_kw) if val_eps else None  # fmt: skip
     batch = cfg.batch_size or preset.batch_size
 
     def epoch_loader(epoch: int) -> DataLoader:
