@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from harness.agents import BrakeAgent, resolve_agent
+from harness.criteria import REAR_SEGMENT_TAIL_M
 from harness.episode import run_episode
 from harness.errors import SumodriveError
 from harness.expert import ExpertAgent, route_crossings
@@ -56,6 +57,20 @@ def test_expert_completes_a_route_with_turns_a_light_and_a_stop_sign_without_inf
     # it came to a full stop at the stop sign
     assert (r.log.speed_mps[r.log.time_s > 2.0] < 0.1).any()
     check_scores(r)
+
+
+def test_left_turns_at_lights_wait_inside_at_the_internal_junction_with_the_tail_past_the_line():
+    # j00 -> j01 -> j00 -> left at the light of j10 (across the oncoming lane); straight through j10
+    left = route_crossings("town02", plan_route("town02", "j02_j01_1", 40.0, "j10_j11_1", 30.0))
+    straight = route_crossings("town02", plan_route("town02", *STRAIGHT_THROUGH_LIGHT))
+    turn = [c for c in left if c.junction == "j10"][0]
+    assert turn.tls == "j10" and turn.s_wait_m is not None and turn.s_entry_m < turn.s_wait_m < turn.s_entry_m + 15
+    assert straight[0].tls == "j10" and straight[0].s_wait_m is None  # nothing to wait for inside
+    expert = ExpertAgent()
+    hold = expert._hold_point(turn)
+    tail_to_front = expert.vehicle.length_m + REAR_SEGMENT_TAIL_M
+    assert hold >= turn.s_wait_m and hold - tail_to_front > turn.s_entry_m  # moving on never runs the light
+    assert expert._hold_point(straight[0]) is None
 
 
 class WaitForRedThenExpert(ExpertAgent):
