@@ -46,6 +46,7 @@ class BrakeAgent:
     """Stands still: full brake every step, no cameras."""
 
     name = "brake"
+    weather_independent = True  # the runner may share one episode between weathers
 
     def sensors(self) -> Sensors:
         return Sensors(cameras=(), modalities=frozenset(), privileged=False)

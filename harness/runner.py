@@ -14,6 +14,10 @@ rebuilds the result tables (``harness.results``) after every finished episode.
 * **Faults.** An exception in an episode becomes its status (``Failed - Agent error: ...`` or
   ``Failed - Simulation error: ...``) and the others go on; such episodes are tried again when
   the run is resumed. A killed run loses only the episodes in flight.
+* **Weather-blind agents.** An agent with no cameras whose class says ``weather_independent =
+  True`` (``expert``, ``brake``) drives identically in every weather, since the weather only
+  enters the renderer: each (route, seed) is run once and its record is written for every
+  weather (same trajectory_sha256; duration_system_s is that one run's).
 * **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
   version; anything else under the same folder is refused.
 """
@@ -459,7 +463,8 @@ def evaluate(cfg: RunConfig) -> RunReport:
     agent = agent_identity(cfg.agent)
     from harness.agents import resolve_agent
 
-    resolve_agent(cfg.agent)  # fails early, with the CLI's message, on a bad --agent
+    probe = resolve_agent(cfg.agent)  # fails early, with the CLI's message, on a bad --agent
+    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe.sensors().cameras
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
     out = Path(cfg.out) if cfg.out is not None else default_out(suite, agent)
     out.mkdir(parents=True, exist_ok=True)
@@ -476,17 +481,25 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if skipped:
         log.info("resuming %s: %d of %d episodes already recorded", out, len(skipped), len(keys))
     total = len({*records, *keys})
-    tasks = [EpisodeTask(str(suite.path), k, cfg.agent, cfg.scoring) for k in todo]
+    # an agent that sees no camera and ignores the weather drives the same episode in every
+    # weather (weather only enters the renderer): one run per (route, seed), recorded for each
+    copies: dict[tuple[int, int], list[EpisodeKey]] = {}
+    for k in todo:
+        copies.setdefault((k.route_id, k.seed) if weather_blind else (k.route_id, k.seed, k.weather), []).append(k)
+    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring) for ks in copies.values()]
     ran: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)
 
     def done(rec: dict, steps: np.ndarray | None) -> None:
         key = R.record_key(rec)
-        journal.add(rec, steps)
-        records[key] = rec
-        ran.append(key)
+        same = copies.get((key.route_id, key.seed) if weather_blind else (key.route_id, key.seed, key.weather), [key])
+        for k in same:
+            r = rec if k == key else {**rec, "row": {**rec["row"], "weather": k.weather}}
+            journal.add(r, steps)
+            records[k] = r
+            ran.append(k)
         R.write_tables(out, records.values(), order, total)
-        _advance(bar, records, keys)
+        _advance(bar, records, keys, step=len(same))
 
     _advance(bar, records, keys, step=0)
     try:

@@ -171,3 +171,23 @@ def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path)
     ok = got.route_id == 0
     same = [c for c in got.columns if c not in ("agent", "error")]
     pd.testing.assert_frame_equal(got.loc[ok, same], ref.loc[ok, same])
+
+
+def test_a_weather_blind_agent_runs_each_route_and_seed_once(tmp_path, monkeypatch):
+    import harness.runner as runner
+
+    calls = []
+    real = runner.run_task
+    monkeypatch.setattr(runner, "run_task", lambda task: (calls.append(task.key), real(task))[1])
+    suite = write_suite(tmp_path / "one.yaml", seeds=(0,))
+    weathers = ("ClearNoon", "WetSunset")
+    report = evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), weathers=weathers, out=tmp_path / "o",
+                                workers=0, progress=False))  # fmt: skip
+    assert len(calls) == 1 and len(report.ran) == 2  # one SUMO run, recorded for both weathers
+    frame = pd.read_csv(tmp_path / "o" / "episodes.csv", keep_default_na=False)
+    assert sorted(frame.weather) == sorted(weathers)
+    assert frame.trajectory_sha256.nunique() == 1 and frame.status.nunique() == 1
+    # the shared run is the one each weather gives on its own
+    alone = evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), weathers=("WetSunset",),
+                               out=tmp_path / "w", workers=0, progress=False))  # fmt: skip
+    assert alone.episodes.trajectory_sha256.iloc[0] == frame.trajectory_sha256.iloc[0]
