@@ -50,7 +50,8 @@ class ExpertParams:
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
     yield_horizon_s: float = 5.0  # [s] a foe reaching the junction within this is a conflict
     foe_accel_mps2: float = 2.0  # [m/s^2] foes are predicted to speed up at this rate ...
-    foe_max_mps: float = 14.0  # [m/s] ... up to this speed
+    foe_max_mps: float = 14.0  # [m/s] ... up to this speed, once they move at least
+    foe_accel_from_mps: float = 1.0  # [m/s] this fast
     yield_look_m: float = 25.0  # [m] junction entries nearer than this are checked for yielding
     conflict_distance_m: float = 2.5  # [m] a foe's predicted centre this close to the junction path conflicts
     foe_footprint_m: float = 1.6  # [m] a foe's footprint point this close to the junction path conflicts now
@@ -167,6 +168,7 @@ class ExpertAgent:
     """Privileged rule-based driver (see the module docstring)."""
 
     name = "expert"
+    weather_independent = True  # no cameras, never reads info.weather: the runner shares episodes
 
     def __init__(self, params: ExpertParams | None = None, vehicle: VehicleParams | None = None):
         self.p = params or ExpertParams()
@@ -510,8 +512,10 @@ class ExpertAgent:
                 return True  # standing or moving on our path (not merely queued in the lane beside it)
             if sp < 0.3:
                 continue  # standing (queued cars in congestion would block permissive turns for ever)
-            # it may speed up (foes leaving a queue on green, accelerating onto the junction)
-            travel = np.minimum(sp * times + 0.5 * self.p.foe_accel_mps2 * times**2, self.p.foe_max_mps * times)
+            # it may speed up (foes leaving a queue on green, accelerating onto the junction); one
+            # crawling in a queue (below foe_accel_from_mps) blocked permissive turns for whole phases
+            accel = self.p.foe_accel_mps2 if sp >= self.p.foe_accel_from_mps else 0.0
+            travel = np.minimum(sp * times + 0.5 * accel * times**2, np.maximum(self.p.foe_max_mps, sp) * times)
             pts = p + travel[:, None] * np.array([math.cos(h), math.sin(h)])
             d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
             if d.min() < reach + 0.5 * float(snap.vehicle_size[k, 1]):
