@@ -72,7 +72,7 @@ def test_reference_rows(reference):
 
 
 def test_same_command_twice_is_identical(reference, suite_file, tmp_path):
-    rc = main(["evaluate", "--suite", str(suite_file), "--out", str(tmp_path), "--no-progress"])
+    rc = main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(tmp_path), "--no-progress"])
     assert rc == 0
     pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
 
@@ -102,8 +102,8 @@ def test_ray_backend_matches_local(reference, suite_file, tmp_path):
 
 
 def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, tmp_path):
-    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--out", str(tmp_path),
-           "--workers", "1", "--no-progress"]  # fmt: skip
+    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", "expert",
+           "--out", str(tmp_path), "--workers", "1", "--no-progress"]  # fmt: skip
     proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     journal = tmp_path / "episodes"
     deadline = time.monotonic() + 120
