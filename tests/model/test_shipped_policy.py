@@ -1,0 +1,34 @@
+"""The learned policy shipped in model/policies: it is the default agent, it loads as a safe
+checkpoint of the current renderer, and it drives a real quickstart episode."""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from harness.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent
+from harness.config import load_suite
+from harness.episode import run_episode
+from model.agent import PolicyAgent
+from render.version import APPEARANCE_VERSION
+
+torch.set_num_threads(1)
+
+
+def test_the_shipped_attention_loss_policy_is_the_default_agent():
+    assert SHIPPED_POLICY.is_file() and DEFAULT_AGENT == str(SHIPPED_POLICY)
+    assert SHIPPED_POLICY.stat().st_size <= 20 * 2**20
+    agent = resolve_agent()
+    assert isinstance(agent, PolicyAgent)
+    meta = agent.meta
+    assert meta["method"] == "att-loss" and meta["att_weight"] == 10.0 and meta["preset"]["name"] == "cpu"
+    assert meta["appearance_version"] == APPEARANCE_VERSION and meta["towns_used"] == ["town01"]
+
+
+def test_the_shipped_policy_drives_off_and_follows_the_route():
+    suite = load_suite("quickstart")
+    res = run_episode(suite, 0, suite.weathers[0], 0, resolve_agent(), max_steps=120)
+    speed = res.log.speed_mps
+    assert speed.max() > 2.0  # it starts off by itself (no inertia at the start)
+    assert res.route_completion > 5.0  # and makes progress along the route in 12 s
+    assert np.isfinite(res.log.trajectory()).all()
