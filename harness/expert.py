@@ -48,7 +48,7 @@ class ExpertParams:
     pedestrian_box_m: float = 7.0  # [m] pedestrians this far straight ahead of the bumper are in the path
     pedestrian_box_margin_m: float = 0.45  # [m] ... and this much wider than the ego's half width
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
-    yield_horizon_s: float = 5.0  # [s] a foe reaching the junction within this is a conflict
+    yield_horizon_s: float = 4.0  # [s] a foe reaching the junction within this is a conflict
     foe_accel_mps2: float = 2.0  # [m/s^2] foes are predicted to speed up at this rate ...
     foe_max_mps: float = 14.0  # [m/s] ... up to this speed, once they move at least
     foe_accel_from_mps: float = 1.0  # [m/s] this fast
