@@ -481,18 +481,23 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if skipped:
         log.info("resuming %s: %d of %d episodes already recorded", out, len(skipped), len(keys))
     total = len({*records, *keys})
+
     # an agent that sees no camera and ignores the weather drives the same episode in every
     # weather (weather only enters the renderer): one run per (route, seed), recorded for each
-    copies: dict[tuple[int, int], list[EpisodeKey]] = {}
+    def drive(k: EpisodeKey) -> tuple:
+        """The episodes that share one drive have the same value."""
+        return (k.route_id, k.seed) if weather_blind else (k.route_id, k.seed, k.weather)
+
+    copies: dict[tuple, list[EpisodeKey]] = {}
     for k in todo:
-        copies.setdefault((k.route_id, k.seed) if weather_blind else (k.route_id, k.seed, k.weather), []).append(k)
+        copies.setdefault(drive(k), []).append(k)
     tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring) for ks in copies.values()]
     ran: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)
 
     def done(rec: dict, steps: np.ndarray | None) -> None:
         key = R.record_key(rec)
-        same = copies.get((key.route_id, key.seed) if weather_blind else (key.route_id, key.seed, key.weather), [key])
+        same = copies.get(drive(key), [key])
         for k in same:
             r = rec if k == key else {**rec, "row": {**rec["row"], "weather": k.weather}}
             journal.add(r, steps)

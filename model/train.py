@@ -394,14 +394,13 @@ def train(cfg: TrainConfig) -> TrainResult:
 
         ddp_model = DistributedDataParallel(model, device_ids=[device.index] if device.type == "cuda" else None)
 
-    ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
-                 with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main)  # fmt: skip
-    train_ds = DrivingDataset(data, train_eps, frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep,
-                              seed=cfg.seed, **ds_kw)  # fmt: skip
     # validation thins the waits like training (one fixed draw: ``set_epoch(0)``), so that best.pt is
     # chosen on the objective that training optimises, not on one dominated by "brake when standing"
-    val_ds = DrivingDataset(data, val_eps, frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep,
-                            seed=cfg.seed, **ds_kw) if val_eps else None  # fmt: skip
+    ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
+                 with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main,
+                 frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep, seed=cfg.seed)  # fmt: skip
+    train_ds = DrivingDataset(data, train_eps, **ds_kw)
+    val_ds = DrivingDataset(data, val_eps, **ds_kw) if val_eps else None
     batch = cfg.batch_size or preset.batch_size
 
     def epoch_loader(epoch: int) -> DataLoader:
