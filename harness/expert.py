@@ -34,7 +34,7 @@ from harness.types import Control, EpisodeInfo, Observation, Sensors
 class ExpertParams:
     lookahead_min_m: float = 3.5  # [m] pure-pursuit lookahead at rest
     lookahead_per_speed_s: float = 0.45  # [s] lookahead grows with speed
-    lateral_accel_mps2: float = 2.2  # [m/s^2] curvature speed limit
+    lateral_accel_mps2: float = 2.5  # [m/s^2] curvature speed limit
     comfort_decel_mps2: float = 2.5  # [m/s^2] speed-profile and yellow-light braking
     obstacle_decel_mps2: float = 3.5  # [m/s^2] braking assumed behind obstacles
     stop_margin_m: float = 1.2  # [m] front bumper stops this far before a stop line
@@ -59,7 +59,7 @@ class ExpertParams:
     stop_sign_wait_s: float = 1.0  # [s] standstill time at a stop sign before going
     kp: float = 2.5  # [1/s] speed controller
     ki: float = 0.3  # [1/s^2]
-    max_accel_mps2: float = 2.5  # [m/s^2]
+    max_accel_mps2: float = 3.0  # [m/s^2]
 
 
 # ------------------------------------------------------------------ static route facts

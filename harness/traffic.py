@@ -73,6 +73,10 @@ VEH_YIELD_EGO_MPS = 6.0  # [m/s] (turns are limited to 5.5 m/s)
 VEH_YIELD_LOOK_S = 2.5  # [s]
 VEH_YIELD_MIN_MPS = 2.0  # [m/s]
 VEH_YIELD_MARGIN_M = 0.8  # [m]
+# A vehicle turning through the junction leaves its straight-line prediction: held ones stay held
+# this long after they last were about to enter the ego's footprint (town02 busy route 0 seed 0:
+# a turning car, released as its prediction swung off the ego, drove into it a second later).
+VEH_HOLD_MIN_S = 1.5  # [s]
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
 # (the ego must never be teleported, and its collisions must stay where they happened), which also
@@ -85,8 +89,12 @@ PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen sta
 # permissive greens can end up yielding to each other there) or farther than
 # ``STUCK_MIN_EGO_DISTANCE_M`` from the ego (a queue ahead of the ego is left alone). Each is
 # replaced by a new vehicle spawned at least ``RESPAWN_MIN_EGO_DISTANCE_M`` from the ego, so the
-# count holds.
+# count holds. Inside a junction ``STUCK_IN_JUNCTION_AFTER_S`` is enough: a car waiting there at its
+# internal stop for the ego (which SUMO maps onto a crossing internal lane) while its front is on
+# the ego's path waited until replaced, and then the next one did (town02 busy route 16 seed 0: the
+# ego stood 180 s at its left-turn waiting point, agent blocked).
 STUCK_AFTER_S = 90.0  # [s]
+STUCK_IN_JUNCTION_AFTER_S = 30.0  # [s]
 STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
 RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
 
@@ -115,6 +123,7 @@ class Traffic:
         self.persons_replaced = 0  # persons a standing ego held for too long, replaced
         self._next_person = 0
         self._held_vehicles: set[str] = set()
+        self._hold_until: dict[str, float] = {}  # held vehicle -> time until which it stays held
         self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
         self._next_id = 0
@@ -238,9 +247,11 @@ class Traffic:
             return
         results = sumo.vehicle.getAllSubscriptionResults()
         for vid in [v for v in self._vehicles if v in ours and v in results]:
-            if results[vid][_SPEED] < 0.1 and sumo.vehicle.getWaitingTime(vid) > STUCK_AFTER_S:
+            if results[vid][_SPEED] < 0.1 and sumo.vehicle.getWaitingTime(vid) > STUCK_IN_JUNCTION_AFTER_S:
+                waited = sumo.vehicle.getWaitingTime(vid)
                 in_junction = sumo.vehicle.getLaneID(vid).startswith(":")
-                if in_junction or self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M):
+                far = self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M)
+                if in_junction or (far and waited > STUCK_AFTER_S):
                     self._replace(vid, "stuck")
         for vid in self._vehicles:
             r = results.get(vid)
@@ -268,6 +279,7 @@ class Traffic:
         sumo.vehicle.remove(vid)
         self._vehicles.remove(vid)
         self._held_vehicles.discard(vid)
+        self._hold_until.pop(vid, None)
         for table in (self._vtype, self._vcolor, self._route_len):
             table.pop(vid, None)
         self.removed.append((vid, why))
@@ -294,7 +306,7 @@ class Traffic:
         times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
         standing = speed_mps < PED_EGO_STANDING_MPS
         slow_in_junction = in_junction and speed_mps < VEH_YIELD_EGO_MPS
-        self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, speed_mps if slow_in_junction else None)
+        self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, speed_mps if slow_in_junction else None, time_s)
         for pid in list(self._persons):
             r = results.get(pid)
             if r is None:
@@ -335,9 +347,11 @@ class Traffic:
                 sumo.person.setSpeed(pid, speed)
 
     def _hold_vehicles(self, x_m: float, y_m: float, u: np.ndarray, n: np.ndarray, length_m: float,
-                       width_m: float, ego_speed_mps: float | None) -> None:  # fmt: skip
+                       width_m: float, ego_speed_mps: float | None, time_s: float) -> None:  # fmt: skip
         """Stop the background vehicles about to drive into the slow ego in a junction
-        (``ego_speed_mps``; None = the rule is off); release the others."""
+        (``ego_speed_mps``; None = the rule is off); release the others ``VEH_HOLD_MIN_S`` after
+        they last were about to. A held one stays held while its front is in the margin around the
+        ego (released there, town02 busy route 0 seed 0: it drove on into the waiting ego)."""
         sumo = self._sumo
         results = sumo.vehicle.getAllSubscriptionResults()
         half_l, half_w = length_m / 2.0 + VEH_YIELD_MARGIN_M, width_m / 2.0 + VEH_YIELD_MARGIN_M
@@ -359,8 +373,13 @@ class Traffic:
                     continue  # ahead of the ego going its way: the ego follows it
                 pts = front + times[:, None] * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS) * d - ego_path
                 inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
-                if inside[1:].any() and not inside[0]:
-                    hold_now.add(vid)
+                if (inside[1:].any() and not inside[0]) or (vid in self._held_vehicles and inside.any()):
+                    self._hold_until[vid] = time_s + VEH_HOLD_MIN_S
+        for vid, until in list(self._hold_until.items()):
+            if ego_speed_mps is not None and time_s <= until + 1e-9 and vid in self._vehicles:
+                hold_now.add(vid)
+            else:
+                del self._hold_until[vid]
         for vid in hold_now - self._held_vehicles:
             sumo.vehicle.setSpeed(vid, 0.0)
         for vid in self._held_vehicles - hold_now:

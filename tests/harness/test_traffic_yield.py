@@ -45,7 +45,7 @@ def _traffic(vehicles=None, persons=None) -> T.Traffic:
     tr._scripted = set()
     tr._persons = list(persons or {})
     tr._held, tr._walk_speed, tr._standing_ahead = {}, {}, {}
-    tr._held_vehicles = set()
+    tr._held_vehicles, tr._hold_until = set(), {}
     tr.replaced_people: list[str] = []
     tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
     return tr
@@ -105,6 +105,30 @@ def test_a_vehicle_about_to_hit_a_slow_ego_in_a_junction_stops():
     tr2 = _traffic(vehicles={"v0": dict(vehicles["v0"])})
     tr2.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=False)
     assert tr2._held_vehicles == set()  # outside junctions SUMO's own rules see the ego
+
+
+def test_a_held_vehicle_stays_held_when_its_prediction_swings_off_or_it_is_already_close():
+    # v0 comes from the right towards the ego's side and is held
+    vehicles = {"v0": {POS: (0.0, -5.0), ANGLE: _angle(math.pi / 2), SPEED: 5.0}}
+    tr = _traffic(vehicles=vehicles)
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == {"v0"}
+    # it turns away (its straight-line prediction now misses the ego): still held for VEH_HOLD_MIN_S
+    vehicles["v0"][ANGLE] = _angle(0.0)
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.VEH_HOLD_MIN_S - 0.1, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == {"v0"} and tr._sumo.vehicle.speed_set["v0"] == 0.0
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.VEH_HOLD_MIN_S + 0.1, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == set() and tr._sumo.vehicle.speed_set["v0"] == -1.0
+    # a held vehicle whose front has reached the margin around the ego is not let go into it ...
+    vehicles["v0"].update({POS: (0.0, -4.0), ANGLE: _angle(math.pi / 2)})
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 10.0, speed_mps=0.0, in_junction=True)
+    vehicles["v0"][POS] = (0.0, -1.6)  # front in the margin: inside the footprint + margin now
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 20.0, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == {"v0"}
+    # ... but one the ego reaches without having held it first is not (the ego drove into it)
+    tr3 = _traffic(vehicles={"v0": {POS: (0.0, -1.6), ANGLE: _angle(math.pi / 2), SPEED: 5.0}})
+    tr3.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
+    assert tr3._held_vehicles == set()
 
 
 def test_swept_overhang_grows_with_curvature():
