@@ -484,8 +484,11 @@ class ExpertAgent:
         lo, hi = max(c.entry - 2, 0), min(len(self._route.xy), c.exit + 1 + int(self.p.exit_clear_m))
         s_hold = self._hold_point(c)
         if (from_wait or to_wait) and s_hold is not None:
+            # from the waiting point on; or up to where the front bumper waits (``_junction_speed``:
+            # points past it, as far as the oncoming lane, kept left turns at the line all green)
             k_wait = int(np.searchsorted(self._cum, s_hold))
-            lo, hi = (k_wait, hi) if from_wait else (lo, k_wait + 1)
+            k_front = int(np.searchsorted(self._cum, s_hold - 0.5, side="right"))
+            lo, hi = (k_wait, hi) if from_wait else (lo, max(k_front, lo + 1))
         path = self._route.xy[lo:hi]
         path_h = self._route.heading[lo:hi]
         entry_h = self._route.heading[max(c.entry - 1, 0)]

@@ -94,6 +94,12 @@ PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen sta
 # the ego's path waited until replaced, and then the next one did (town02 busy route 16 seed 0: the
 # ego stood 180 s at its left-turn waiting point, agent blocked).
 STUCK_AFTER_S = 90.0  # [s]
+# Background vehicles roam: at every junction the next edge is drawn uniformly among the turns
+# (the CARLA autopilot's behaviour), ``RANDOM_WALK_EDGES`` edges ahead. Shortest routes to random
+# destinations (before) sent most of town02's traffic through its two central crossings j11/j21 and
+# queued it there: SUMO's own driver in the ego's place reached the goal within NoCrash's timeout
+# on only 90.7 % of town02 busy routes (benchmarks/sumo_pace.py, seeds 0-2).
+RANDOM_WALK_EDGES = 4
 STUCK_IN_JUNCTION_AFTER_S = 30.0  # [s]
 STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
 RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
@@ -107,6 +113,11 @@ class Traffic:
         self._keep_clear = keep_clear
         self._drive = [ln for ln in mapinfo.drivable_lanes() if ln.length_m > 12.0]
         self._drive_edges = sorted({ln.edge for ln in self._drive})
+        self._drive_edge_set = {ln.edge for ln in mapinfo.drivable_lanes() if not ln.internal}
+        self._lanes_of: dict[str, list[str]] = {}
+        for ln in mapinfo.drivable_lanes():
+            self._lanes_of.setdefault(ln.edge, []).append(ln.id)
+        self._next_edges: dict[str, list[str]] = {}
         self._walk = [ln for ln in mapinfo.lanes if ln.kind == LANE_SIDEWALK and not ln.internal and ln.length_m > 6]
         self._walk_edges = sorted({ln.edge for ln in self._walk})
         # pedestrians stand on the raised surface except on crossings (road level)
@@ -183,7 +194,36 @@ class Traffic:
         px, py = np.interp(pos, d, lane.shape[:, 0]), np.interp(pos, d, lane.shape[:, 1])
         return bool(np.hypot(px - x, py - y) < r)
 
+    def _successors(self, edge: str) -> list[str]:
+        """The drive edges a vehicle can turn into at the end of ``edge`` (sorted: draws are seeded)."""
+        if edge not in self._next_edges:
+            nxt = set()
+            for lane in self._lanes_of.get(edge, ()):
+                for link in self._sumo.lane.getLinks(lane):
+                    to_edge = str(link[0]).rsplit("_", 1)[0]
+                    if to_edge in self._drive_edge_set and to_edge != edge:
+                        nxt.add(to_edge)
+            self._next_edges[edge] = sorted(nxt)
+        return self._next_edges[edge]
+
+    def _random_walk(self, from_edge: str, vtype: str, n_edges: int) -> list[str]:
+        """``n_edges`` edges after ``from_edge``, each turn drawn uniformly at the junction (as the
+        CARLA autopilot roams); fewer where a turn is not allowed for ``vtype`` or nothing follows."""
+        walk = [from_edge]
+        for _ in range(n_edges):
+            options = self._successors(walk[-1])
+            if not options:
+                break
+            nxt = options[int(self._rng.integers(len(options)))]
+            if len(self._sumo.simulation.findRoute(walk[-1], nxt, vType=vtype).edges) != 2:
+                break  # not a direct turn for this vehicle class
+            walk.append(nxt)
+        return walk[1:]
+
     def _random_route(self, from_edge: str, vtype: str, min_edges: int = 2):
+        walk = self._random_walk(from_edge, vtype, RANDOM_WALK_EDGES)
+        if len(walk) + 1 >= min_edges:
+            return [from_edge, *walk]
         for _ in range(20):
             to_edge = self._drive_edges[int(self._rng.integers(len(self._drive_edges)))]
             if to_edge == from_edge:
@@ -258,9 +298,14 @@ class Traffic:
             if r is None or vid in self._scripted:
                 continue
             if r[_ROUTE_INDEX] >= self._route_len[vid] - 2:
-                target = self._drive_edges[int(self._rng.integers(len(self._drive_edges)))]
+                ahead = list(sumo.vehicle.getRoute(vid))[int(r[_ROUTE_INDEX]) :]
+                walk = self._random_walk(ahead[-1], self._vtype[vid], RANDOM_WALK_EDGES)
                 try:
-                    sumo.vehicle.changeTarget(vid, target)
+                    if walk:
+                        sumo.vehicle.setRoute(vid, ahead + walk)
+                    else:  # a dead end: a random destination instead
+                        target = self._drive_edges[int(self._rng.integers(len(self._drive_edges)))]
+                        sumo.vehicle.changeTarget(vid, target)
                 except sumo.TraCIException:
                     continue  # unreachable from here, or inside a junction: retry at the next check
                 self._route_len[vid] = len(sumo.vehicle.getRoute(vid))
