@@ -52,14 +52,17 @@ RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
 # (town02 busy routes 6, 9, 20: released after 10 s, they walked into the standing ego). Moving
 # them past the car (person.moveToXY) ends SUMO with "Disconnected walk" on walking areas. So is a
 # person standing for ``PED_YIELD_MAX_S`` just ahead of a standing ego (within ``PED_AHEAD_M`` of
-# its bumper, ``PED_YIELD_MARGIN_M`` of its sides): SUMO makes people on a walking area wait while
-# the ego stands on the crossing's link, and the ego waits for them (town02 busy route 9).
+# its bumper, ``PED_AHEAD_SIDE_M`` beyond its sides' margin): SUMO makes people on a walking area
+# wait while the ego stands on the crossing's link, and the ego waits for them (town02 busy route
+# 9; town01 dense route 12 seed 2: a person on the corner 1.8 m right of a right-turning ego's
+# centre, 4.2 m ahead of its bumper, and the ego waited 180 s, agent blocked).
 PED_YIELD_LOOK_S = 1.5  # [s]
 PED_YIELD_MARGIN_M = 0.4  # [m]
 PED_YIELD_MAX_S = 10.0  # [s]
 PED_EGO_STANDING_MPS = 0.1  # [m/s]
 PED_RESPAWN_MIN_EGO_M = 40.0  # [m]
-PED_AHEAD_M = 4.0  # [m]
+PED_AHEAD_M = 6.0  # [m]
+PED_AHEAD_SIDE_M = 1.0  # [m]
 # Background vehicles do not drive into a standing ego either: SUMO's junction logic does not see
 # an ego placed with moveToXY on an internal lane, so a car given green on a crossing link drove
 # into the side of the ego standing in the junction for a pedestrian (town02 busy routes 4, 8).
@@ -118,6 +121,12 @@ class Traffic:
         for ln in mapinfo.drivable_lanes():
             self._lanes_of.setdefault(ln.edge, []).append(ln.id)
         self._next_edges: dict[str, list[str]] = {}
+        # person positions after the last two steps (a person's speed is what it moved: town01 dense
+        # route 23 seed 0, SUMO reported 1.2 m/s for a person who stood 165 s beside the ego's path,
+        # and the expert waited for it to walk in front: agent blocked)
+        self._dt = float(sumo.simulation.getDeltaT())
+        self._ped_prev: dict[str, tuple[float, float]] = {}
+        self._ped_now: dict[str, tuple[float, float]] = {}
         self._walk = [ln for ln in mapinfo.lanes if ln.kind == LANE_SIDEWALK and not ln.internal and ln.length_m > 6]
         self._walk_edges = sorted({ln.edge for ln in self._walk})
         # pedestrians stand on the raised surface except on crossings (road level)
@@ -278,6 +287,8 @@ class Traffic:
     def after_step(self) -> None:
         self._steps += 1
         sumo = self._sumo
+        self._ped_prev = self._ped_now
+        self._ped_now = {pid: r[_POSITION] for pid, r in sumo.person.getAllSubscriptionResults().items()}
         ours = set(self._vehicles) - self._scripted
         for c in sumo.simulation.getCollisions():
             if c.collider in ours and c.victim in ours:
@@ -371,7 +382,8 @@ class Traffic:
                 hold = bool(inside.any()) and not inside_now
                 if hold and time_s - since >= PED_YIELD_MAX_S:
                     replace, hold = standing, False
-                ahead = -half_l < float(rel @ u) < half_l + PED_AHEAD_M and abs(float(rel @ n)) < half_w
+                fwd, side = float(rel @ u), abs(float(rel @ n))
+                ahead = -half_l < fwd < half_l + PED_AHEAD_M and side < half_w + PED_AHEAD_SIDE_M
                 if standing and ahead and not hold and r[_SPEED] < 0.1:
                     first = self._standing_ahead.setdefault(pid, time_s)
                     replace = replace or time_s - first >= PED_YIELD_MAX_S
@@ -506,6 +518,10 @@ class Traffic:
                 xyz[i, 2] = CURB_HEIGHT_M
             heading[i] = np.radians(90.0 - r[_ANGLE])
             speed[i] = r[_SPEED]
+            prev = self._ped_prev.get(pid)
+            if prev is not None:  # the speed it moves at: SUMO reports a jammed walker's walking speed
+                moved = float(np.hypot(r[_POSITION][0] - prev[0], r[_POSITION][1] - prev[1]))
+                speed[i] = min(speed[i], moved / self._dt)
         heading = (heading + np.pi) % (2 * np.pi) - np.pi
         size = np.tile(np.asarray(PEDESTRIAN_SIZE), (n, 1))
         return (np.asarray(ids, dtype=object), xyz, heading, speed, size)

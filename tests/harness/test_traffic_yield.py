@@ -76,11 +76,17 @@ def test_a_person_held_by_a_moving_ego_is_released_after_the_limit():
 
 
 def test_a_person_standing_just_ahead_of_a_standing_ego_is_replaced_after_the_limit():
-    tr = _traffic(persons={"p0": {POS: (5.0, 0.3), ANGLE: _angle(math.pi / 2), SPEED: 0.0}})
+    # p0 straight ahead, p1 on the corner ahead right (where a right turn goes), p2 well off to the side
+    persons = {
+        "p0": {POS: (5.0, 0.3), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
+        "p1": {POS: (6.6, -1.8), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
+        "p2": {POS: (5.0, 3.0), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
+    }
+    tr = _traffic(persons=persons)
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
     assert not tr.replaced_people
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
-    assert tr.replaced_people == ["p0"]
+    assert tr.replaced_people == ["p0", "p1"]
 
 
 def test_a_vehicle_about_to_hit_a_slow_ego_in_a_junction_stops():
@@ -135,3 +141,15 @@ def test_swept_overhang_grows_with_curvature():
     v = VehicleParams()
     out = swept_overhang_m(np.array([0.0, 1 / 30.0, 1 / 8.0]), v)
     assert out[0] < 0.01 and 0.0 < out[1] < out[2] < 1.0
+
+
+def test_a_person_who_does_not_move_has_speed_zero_whatever_sumo_reports():
+    # SUMO reported a jammed walker's walking speed (1.2 m/s) while it stood for minutes
+    persons = {"p0": {POS: (3.0, 4.0), ANGLE: _angle(0.0), SPEED: 1.2, T._LANE_ID: "e_0"},
+               "p1": {POS: (9.0, 0.0), ANGLE: _angle(0.0), SPEED: 1.3, T._LANE_ID: "e_0"}}  # fmt: skip
+    tr = _traffic(persons=persons)
+    tr._raised_lanes, tr._dt = frozenset(), 0.1
+    tr._ped_prev = {"p0": (3.0, 4.0), "p1": (8.87, 0.0)}  # p1 walked 0.13 m in the last step
+    ids, _xyz, _heading, speed, _size = tr.pedestrian_arrays()
+    assert list(ids) == ["p0", "p1"]
+    assert speed[0] == 0.0 and abs(speed[1] - 1.3) < 1e-9
