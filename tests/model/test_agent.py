@@ -85,7 +85,8 @@ def test_preprocessing_equals_the_training_samples(data, checkpoint):
 def test_policy_drives_a_real_quickstart_episode(checkpoint):
     agent = resolve_agent(str(checkpoint))
     assert isinstance(agent, PolicyAgent)
-    suite = load_suite("quickstart")
+    # Leaderboard rules: a collision of the (barely trained) policy is charged, the episode goes on
+    suite = replace(load_suite("quickstart"), protocol="leaderboard")
     res = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=60)
     assert res.steps == 60 and res.status == "Running"
     log = res.log

@@ -173,12 +173,13 @@ def test_frame_stride_moves_with_the_epoch(data):
 
 
 def test_standstill_frames_are_thinned_per_epoch_and_start_offs_are_kept(data):
-    # the short fixture episodes never wait: make every 3rd frame a wait (standing, braking) and
-    # every 3rd + 1 a start-off (standing, accelerating)
+    # make every 3rd frame a wait (standing, braking), every 3rd + 1 a start-off (standing,
+    # accelerating) and the others moving (the fixture episodes may wait here and there)
     def edited(ds):
         ds._speed = ds._speed.copy()
         ds._action = ds._action.copy()
         ds._speed[0::3] = ds._speed[1::3] = 0.0
+        ds._speed[2::3] = np.maximum(ds._speed[2::3], 2.0)
         ds._action[0::3, 1], ds._action[1::3, 1] = -1.0, 0.5
         return ds
 
