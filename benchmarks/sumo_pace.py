@@ -8,7 +8,8 @@ reference for the expert's pace: background traffic and the ego's junction right
 them, no harness holds. (The traffic diverges from an expert episode's after the first step.)
 
 Usage: python benchmarks/sumo_pace.py [--suite nocrash-town02-busy-newweather] [--seed 0] [--routes 0-4]
-The last line is a JSON object: metric within_timeout (fraction of routes reached in time),
+The last line is a JSON object: metric within_timeout (fraction of routes reached in time), ratio
+the mean of timeout / time over the routes reached (> 1: faster than the timeout),
 mean_time_over_timeout, and the per-route times.
 """
 
@@ -75,7 +76,20 @@ def main() -> None:
     within = sum(r["ok"] for r in rows) / len(rows)
     head = f"{args.suite} seed {args.seed}"
     print(f"{head}: SUMO's driver in time on {100 * within:.0f} % of the routes; time/timeout {ratio:.2f}")
-    print(json.dumps({"metric": "within_timeout", "value": within, "mean_time_over_timeout": ratio, "routes": rows}))
+    slack = sum(r["timeout_s"] / r["time_s"] for r in done) / max(len(done), 1)
+    print(
+        json.dumps(
+            {
+                "metric": "within_timeout",
+                "value": within,
+                "unit": "fraction of routes",
+                "baseline": "the route timeout",
+                "ratio": slack,  # mean timeout / time (> 1: in time)
+                "mean_time_over_timeout": ratio,
+                "routes": rows,
+            }
+        )  # fmt: skip
+    )
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Background traffic: seeded vehicles and pedestrians kept at a constant count.
 
-Vehicles pick a new random destination before they arrive (like autopilot traffic); pedestrians
+Vehicles roam: each turn is drawn at the junction a few edges ahead (like autopilot traffic); pedestrians
 walk sidewalks and cross at crossings, always with a next walk queued. Both obey the lights
 (SUMO's own models). Every draw comes from the generator handed in by the World. The libsumo
 module is handed in too: only ``harness/world`` imports it.
