@@ -37,6 +37,8 @@ class ExpertParams:
     lateral_accel_mps2: float = 2.5  # [m/s^2] curvature speed limit
     comfort_decel_mps2: float = 2.5  # [m/s^2] speed-profile and yellow-light braking
     obstacle_decel_mps2: float = 3.5  # [m/s^2] braking assumed behind obstacles
+    hard_decel_mps2: float = 6.0  # [m/s^2] braking for a yellow light the ego could not clear in time
+    yellow_s: float = 3.0  # [s] yellow duration assumed (the towns' netconvert --tls.yellow.time)
     stop_margin_m: float = 1.2  # [m] front bumper stops this far before a stop line
     min_gap_m: float = 3.0  # [m] standstill gap to the vehicle ahead
     time_gap_s: float = 1.0  # [s] time gap to the vehicle ahead
@@ -284,6 +286,19 @@ class ExpertAgent:
         goal_gap = self._cum[-1] + 3.0 - s_front  # drive a little past the goal waypoint
         return float(min(allowed.min(), math.sqrt(2.0 * b * max(goal_gap, 0.0))))
 
+    def _time_to_reach(self, s_front: float, s_target: float, v: float) -> float:
+        """Seconds until the front bumper is at ``s_target`` if the ego keeps its speed ``v`` but
+        slows for the speed profile ahead (with comfortable braking, as ``_profile_speed``)."""
+        b = self.p.comfort_decel_mps2
+        k0 = max(0, self._index)
+        k1 = min(len(self._cum), int(np.searchsorted(self._cum, s_target)) + 2)
+        s = self._cum[k0:k1]
+        lim = self._vlim[k0:k1] ** 2 + 2.0 * b * s  # the braking curve for each limit, in v² + 2bs
+        allowed = np.sqrt(np.maximum(np.minimum.accumulate(lim[::-1])[::-1] - 2.0 * b * s, 0.0))
+        speed = np.maximum(np.minimum(allowed, v), 0.5)
+        ds = np.diff(np.clip(s, s_front, s_target), prepend=s_front)
+        return float(np.sum(ds / speed))
+
     def _safe_speed(self, gap_m: float, lead_speed_mps: float, own_speed_mps: float, standstill_m: float,
                     time_gap_s: float) -> float:  # fmt: skip
         """Speed from which the ego can still stop behind an obstacle ``gap_m`` ahead that itself
@@ -389,11 +404,18 @@ class ExpertAgent:
                     # decided once, when the yellow is first seen: stop if that is possible with
                     # firm braking; later steps keep the decision (the speed controller lags the
                     # braking curve, so re-deciding each step would turn every stop into a go)
+                    # ... and, where it cannot, whether the tail would still be short of the line
+                    # when the light turns red (slowing for a turn after the line, leaderboard-town05
+                    # route 5: a red light every seed): then it stops with hard braking if it can
                     if key not in self._yellow_go and key not in self._yellow_stop:
-                        can_stop = v * v / (2.0 * self.p.obstacle_decel_mps2) <= max(gap, 0.0) + 0.5
+                        room = max(gap, 0.0) + 0.5
+                        can_stop = v * v / (2.0 * self.p.obstacle_decel_mps2) <= room
+                        if not can_stop and v * v / (2.0 * self.p.hard_decel_mps2) <= room:
+                            tail_clear = c.s_entry_m + self.vehicle.length_m + REAR_SEGMENT_TAIL_M
+                            can_stop = self._time_to_reach(s_front, tail_clear, v) > self.p.yellow_s - 0.3
                         (self._yellow_stop if can_stop else self._yellow_go).add(key)
                     if key in self._yellow_stop:
-                        best = min(best, stop)
+                        best = min(best, stop)  # below the speed: the controller brakes as hard as it needs
                         continue
                 else:
                     self._yellow_stop.discard(key)

@@ -117,3 +117,23 @@ def test_expert_stops_behind_a_vehicle_that_halts_ahead():
     # behind a standing car the expert ends standing, with a gap
     assert r.log.speed_mps[-1] < 0.1
     assert agent.last_reason == "vehicle"
+
+
+def test_the_time_to_the_line_counts_the_slowing_for_a_turn_beyond_it():
+    # j02 -> j01 -> j00 -> left at j10: at 8 m/s the stretch up to the turn at j00 is driven at speed,
+    # the stretch through the turn only at the curve limit (the yellow-light decision uses this)
+    from harness.types import EpisodeInfo
+
+    route = plan_route("town02", "j02_j01_1", 40.0, "j10_j11_1", 30.0)
+    expert = ExpertAgent()
+    expert.reset(EpisodeInfo("t", "town02", 0, "ClearNoon", 0, 4, 0.1, route.xy))
+    expert._prepare(route)
+    turn = [c for c in route_crossings("town02", route) if c.junction == "j00"][0]
+    k0 = int(np.searchsorted(expert._cum, turn.s_entry_m - 60.0))
+    expert._index = k0
+    s0 = float(expert._cum[k0])
+    straight = expert._time_to_reach(s0, s0 + 20.0, 8.0)
+    through = expert._time_to_reach(s0, turn.s_entry_m + 10.0, 8.0)
+    assert straight == pytest.approx(20.0 / 8.0, rel=0.05)  # far from the turn: at speed
+    assert through > (turn.s_entry_m + 10.0 - s0) / 8.0 * 1.15  # it slows for the turn
+    assert expert._time_to_reach(s0, s0 + 40.0, 8.0) < through
