@@ -97,15 +97,15 @@ PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen sta
 # the ego's path waited until replaced, and then the next one did (town02 busy route 16 seed 0: the
 # ego stood 180 s at its left-turn waiting point, agent blocked).
 STUCK_AFTER_S = 90.0  # [s]
+STUCK_IN_JUNCTION_AFTER_S = 30.0  # [s]
+STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
+RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
 # Background vehicles roam: at every junction the next edge is drawn uniformly among the turns
 # (the CARLA autopilot's behaviour), ``RANDOM_WALK_EDGES`` edges ahead. Shortest routes to random
 # destinations (before) sent most of town02's traffic through its two central crossings j11/j21 and
 # queued it there: SUMO's own driver in the ego's place reached the goal within NoCrash's timeout
 # on only 90.7 % of town02 busy routes (benchmarks/sumo_pace.py, seeds 0-2).
 RANDOM_WALK_EDGES = 4
-STUCK_IN_JUNCTION_AFTER_S = 30.0  # [s]
-STUCK_MIN_EGO_DISTANCE_M = 40.0  # [m]
-RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
 
 
 class Traffic:

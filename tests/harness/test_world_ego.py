@@ -102,3 +102,31 @@ def test_background_vehicles_that_collide_or_stand_for_ever_are_replaced():
         assert c not in set(w.snapshot().vehicle_ids)
         assert (c, "stuck") in w._traffic.removed
         assert counts == {6}
+
+
+def test_background_vehicles_roam_with_a_uniform_turn_at_each_junction():
+    # j10_j11 ends at the 4-way crossing j11: left, straight and right are drawn alike, each walk is
+    # a chain of direct turns, and the draws are the seeded generator's
+    from harness.traffic import RANDOM_WALK_EDGES
+
+    with World("town02", (4, 0), seed=5) as w:
+        w.step()
+        tr = w._traffic
+        assert tr._successors("j10_j11") == ["j11_j01", "j11_j12", "j11_j21"]
+        walks = [tr._random_walk("j10_j11", "car", RANDOM_WALK_EDGES) for _ in range(300)]
+        firsts = [walk[0] for walk in walks]
+        assert {e: firsts.count(e) for e in set(firsts)}.keys() == {"j11_j01", "j11_j12", "j11_j21"}
+        assert min(firsts.count(e) for e in set(firsts)) > 70  # ~100 each
+        sumo = w._require()
+        for walk in walks[:20]:
+            assert len(walk) == RANDOM_WALK_EDGES
+            chain = ["j10_j11", *walk]
+            pairs = zip(chain[:-1], chain[1:], strict=True)
+            assert all(len(sumo.simulation.findRoute(a, b).edges) == 2 for a, b in pairs)
+        # every background vehicle's route is such a chain from where it started
+        for vid in w.snapshot().vehicle_ids:
+            route = list(sumo.vehicle.getRoute(vid))
+            assert all(b in tr._successors(a) for a, b in zip(route[:-1], route[1:], strict=True))
+    with World("town02", (4, 0), seed=5) as w2:
+        w2.step()
+        assert [w2._traffic._random_walk("j10_j11", "car", RANDOM_WALK_EDGES) for _ in range(300)] == walks
