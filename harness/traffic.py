@@ -38,7 +38,7 @@ TYPE_SIZE = {  # length, width, height [m] — as in sumo_scenarios/vtypes.add.x
 PEDESTRIAN_SIZE = (0.5, 0.6, 1.75)
 CURB_HEIGHT_M = 0.15  # [m] sidewalks and walking areas are raised by this much (the renderer's curb)
 SPAWN_GAP_M = 14.0  # [m] minimum distance between spawned vehicles on one lane
-RECHECK_STEPS = 10  # destinations and walks are topped up every this many steps
+RECHECK_STEPS = 10  # routes and walks are topped up every this many steps
 # Pedestrians do not walk into the ego: SUMO's striping model ignores vehicles on walking areas
 # (and an ego standing inside a junction), and its walking-area paths can cut across the corner of
 # the carriageway, so a person would walk straight into the side of a car standing there. Like
