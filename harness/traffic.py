@@ -298,8 +298,10 @@ class Traffic:
             return
         results = sumo.vehicle.getAllSubscriptionResults()
         for vid in [v for v in self._vehicles if v in ours and v in results]:
-            if results[vid][_SPEED] < 0.1 and sumo.vehicle.getWaitingTime(vid) > STUCK_IN_JUNCTION_AFTER_S:
-                waited = sumo.vehicle.getWaitingTime(vid)
+            if results[vid][_SPEED] >= 0.1:
+                continue
+            waited = sumo.vehicle.getWaitingTime(vid)
+            if waited > STUCK_IN_JUNCTION_AFTER_S:
                 in_junction = sumo.vehicle.getLaneID(vid).startswith(":")
                 far = self._far_from_ego(results[vid][_POSITION], STUCK_MIN_EGO_DISTANCE_M)
                 if in_junction or (far and waited > STUCK_AFTER_S):
