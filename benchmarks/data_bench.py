@@ -1,6 +1,6 @@
 """Data pipeline rates at the CPU training resolution: collection frames/s, loader samples/s.
 
-1. Collection: ``harness.collect`` with the expert driving town01 (busy), rendering the three
+1. Collection: ``harness.data.collect`` with the expert driving town01 (busy), rendering the three
    cameras (RGB + segmentation + depth) at the cpu preset's image size and writing the PNGs and
    rows; frames per second of wall time (SUMO start, route planning and episode writes included;
    the renderer's one-off scene load and numba compilation are excluded by a warm-up episode).
@@ -52,7 +52,7 @@ def main() -> None:
     ap.add_argument("--data", help="keep the collection here (default: a temporary folder)")
     args = ap.parse_args()
 
-    from harness.collect import CollectConfig, collect
+    from harness.data.collect import CollectConfig, collect
     from model.dataset import DrivingDataset
     from model.presets import CPU
 

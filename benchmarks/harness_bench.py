@@ -25,10 +25,10 @@ from pathlib import Path  # noqa: E402
 def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float, int]:
     """Wall seconds and steps of ``steps`` closed-loop steps of the expert (with or without the
     three RGB cameras rendered and handed to it)."""
-    from harness.episode import run_episode
-    from harness.expert import ExpertAgent
-    from harness.runner import _renderer
-    from harness.types import Sensors, default_rig
+    from harness.agents.expert import ExpertAgent
+    from harness.core.types import Sensors, default_rig
+    from harness.eval.episode import run_episode
+    from harness.runs.runner import _renderer
 
     class CameraExpert(ExpertAgent):
         def sensors(self) -> Sensors:
@@ -42,9 +42,9 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
 
 def sumo_only(suite, route_id: int, steps: int) -> float:
     """Wall seconds of ``steps`` World steps with the same traffic and the ego parked at its start."""
-    from harness.episode import KEEP_CLEAR_RADIUS_M, STEP_S
-    from harness.mapinfo import plan_route
-    from harness.world import World
+    from harness.eval.episode import KEEP_CLEAR_RADIUS_M, STEP_S
+    from harness.maps.mapinfo import plan_route
+    from harness.sim.world import World
 
     spec = suite.routes[route_id]
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
@@ -61,7 +61,7 @@ def sumo_only(suite, route_id: int, steps: int) -> float:
 
 def pool_speedup(seeds: list[int]) -> tuple[float, float]:
     """Wall seconds of the quickstart episodes x ``seeds`` with 1 and with 2 workers."""
-    from harness.runner import RunConfig, evaluate
+    from harness.runs.runner import RunConfig, evaluate
 
     times = []
     for workers in (1, 2):
@@ -80,7 +80,7 @@ def main() -> None:
     ap.add_argument("--episodes-seeds", default="0,1,2,3,4", help="seeds of the quickstart episodes for the speed-up")
     args = ap.parse_args()
 
-    from harness.config import load_suite
+    from harness.core.config import load_suite
 
     suite = load_suite(args.suite)
     closed_loop(suite, args.route, 5, cameras=True)  # warm up: numba kernels, scene, caches

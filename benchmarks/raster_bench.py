@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from harness.types import Pose, default_rig
+from harness.core.types import Pose, default_rig
 from render.camera import intrinsics, world_to_camera
 from render.raster import rasterize, transform_points
 

@@ -19,10 +19,10 @@ import time
 
 import numpy as np
 
-from harness.config import get_weather
-from harness.render_tool import choose_ego_pose
-from harness.types import CameraSpec, Pose, default_rig
-from harness.world import World
+from harness.core.config import get_weather
+from harness.core.types import CameraSpec, Pose, default_rig
+from harness.runs.render_tool import choose_ego_pose
+from harness.sim.world import World
 
 
 def _raycast_frame(verts, faces, rig, pose) -> float:
@@ -53,7 +53,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
 
-    from harness.mapinfo import plan_route
+    from harness.maps.mapinfo import plan_route
     from render.renderer import Renderer
     from render.shading import add_rain, lighting_from_weather, shade
 

@@ -21,7 +21,7 @@ def main() -> None:
 
     import libsumo
 
-    from harness.world import World
+    from harness.sim.world import World
 
     timings = {}
     for mode in ("bare", "world"):

@@ -19,11 +19,11 @@ import argparse
 import json
 
 from harness.cli import _int_list
-from harness.config import load_suite
-from harness.criteria import route_timeout_s
-from harness.episode import KEEP_CLEAR_RADIUS_M, STEP_S
-from harness.mapinfo import plan_route
-from harness.world import EGO_ID, World
+from harness.core.config import load_suite
+from harness.eval.criteria import route_timeout_s
+from harness.eval.episode import KEEP_CLEAR_RADIUS_M, STEP_S
+from harness.maps.mapinfo import plan_route
+from harness.sim.world import EGO_ID, World
 
 
 def drive(suite, route_id: int, seed: int) -> tuple[float | None, float, float]:

@@ -10,11 +10,11 @@ import argparse
 import dataclasses
 import sys
 
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
 
 
 def _towns(args) -> int:
-    from harness.towns import TOWN_NAMES, build_town
+    from harness.maps.towns import TOWN_NAMES, build_town
 
     if args.action == "build":
         names = [args.name] if args.name else list(TOWN_NAMES)
@@ -25,14 +25,14 @@ def _towns(args) -> int:
             path = build_town(n)
             print(f"built {n}: {path}")
         return 0
-    from harness.towninfo import town_table
+    from harness.maps.towninfo import town_table
 
     print(town_table())
     return 0
 
 
 def _suites(args) -> int:
-    from harness.config import load_suite, suite_names
+    from harness.core.config import load_suite, suite_names
 
     rows = [("suite", "town", "protocol", "routes", "density", "weathers")]
     for name in suite_names():
@@ -43,14 +43,14 @@ def _suites(args) -> int:
 
 
 def _render(args) -> int:
-    from harness.config import get_weather, load_weathers
-    from harness.towns import TOWN_NAMES
+    from harness.core.config import get_weather, load_weathers
+    from harness.maps.towns import TOWN_NAMES
 
     if args.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {args.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
     if args.weather not in load_weathers():
         get_weather(args.weather)  # raises with the list of valid names
-    from harness.render_tool import render_to_folder
+    from harness.runs.render_tool import render_to_folder
 
     paths = render_to_folder(
         args.town, args.weather, args.seed, args.density, args.warmup, args.out, dump_scene=args.dump_scene
@@ -60,8 +60,8 @@ def _render(args) -> int:
 
 
 def _evaluate(args) -> int:
-    from harness.agents import DEFAULT_AGENT
-    from harness.runner import RunConfig, evaluate
+    from harness.runs.agents import DEFAULT_AGENT
+    from harness.runs.runner import RunConfig, evaluate
 
     cfg = RunConfig(
         suite=args.suite,
@@ -103,10 +103,10 @@ def _pm(mean: float, std: float, digits: int = 1) -> str:
 
 
 def _replay(args) -> int:
-    from harness.replay import replay
+    from harness.runs.replay import replay
 
     try:
-        from harness.results import EpisodeKey
+        from harness.runs.results import EpisodeKey
 
         key = EpisodeKey.parse(args.episode)
     except ValueError:
@@ -133,8 +133,8 @@ def _replay(args) -> int:
 
 
 def _rescore(args) -> int:
-    from harness.replay import read_manifest
-    from harness.results import rescore
+    from harness.runs.replay import read_manifest
+    from harness.runs.results import rescore
 
     manifest = read_manifest(args.run_dir)
     ep_path, sum_path = rescore(args.run_dir, args.scoring, manifest["weathers"])
@@ -147,7 +147,7 @@ def _rescore(args) -> int:
 def _collect(args) -> int:
     from pathlib import Path
 
-    from harness.collect import CollectConfig, collect
+    from harness.data.collect import CollectConfig, collect
 
     weathers = tuple(w.strip() for w in args.weathers.split(",") if w.strip())
     config = CollectConfig(

@@ -25,8 +25,8 @@ import cv2
 import numpy as np
 import torch
 
-from harness.errors import SumodriveError
-from harness.types import Control, EpisodeInfo, Observation, Sensors, default_rig
+from harness.core.errors import SumodriveError
+from harness.core.types import Control, EpisodeInfo, Observation, Sensors, default_rig
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
 from model.cilpp import CILpp, command_onehot, normalise_speed
 from model.dataset import CAMERAS, normalise_images_np

@@ -20,8 +20,8 @@ import cv2
 import numpy as np
 import torch
 
-from harness.atomic import atomic_write_bytes
-from harness.errors import SumodriveError
+from harness.core.atomic import atomic_write_bytes
+from harness.core.errors import SumodriveError
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
 from model.cilpp import token_grid
 from model.dataset import CAMERAS, DrivingDataset

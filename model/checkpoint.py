@@ -21,21 +21,21 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
 
-from harness.atomic import atomic_file
+from harness.core.atomic import atomic_file
+from harness.core.versions import head_commit
 from model.cilpp import CILpp, CILppConfig
 
 FORMAT_NAME = "sumodrive-cilpp"
 FORMAT_VERSION = 1
 #: Keys the caller's ``meta`` must provide.
 REQUIRED_META_KEYS = ("method", "preprocessing", "appearance_version")
-#: Command codes per command-set size (CIL++ codes, ``harness.types``).
+#: Command codes per command-set size (CIL++ codes, ``harness.core.types``).
 COMMAND_CODES = {4: (1, 2, 3, 4), 6: (1, 2, 3, 4, 5, 6)}
 _TOP_LEVEL_KEYS = ("format", "format_version", "state_dict", "meta_json")
 
@@ -56,22 +56,6 @@ class CheckpointContents:
     config: CILppConfig
     meta: dict
     extra_state: dict = field(default_factory=dict)
-
-
-def current_git_commit(cwd: str | os.PathLike | None = None) -> str | None:
-    """The HEAD commit of the git checkout holding this package (or ``cwd``), or None."""
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "HEAD"],
-            cwd=cwd or Path(__file__).resolve().parent,
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        )
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None
 
 
 def save_checkpoint(
@@ -103,7 +87,7 @@ def save_checkpoint(
     full_meta = {"config": config.to_dict(), "command_codes": list(COMMAND_CODES[config.n_commands])}
     full_meta.update(meta)
     if full_meta.get("git_commit") is None:
-        full_meta["git_commit"] = current_git_commit()
+        full_meta["git_commit"] = head_commit()
     try:
         meta_json = json.dumps(full_meta, sort_keys=True)
     except (TypeError, ValueError) as exc:

@@ -51,7 +51,7 @@ def command_onehot(commands: torch.Tensor, n_commands: int) -> torch.Tensor:
     commands = commands.long()
     if commands.numel() and (commands.min() < 1 or commands.max() > n_commands):
         raise ValueError(
-            f"command codes must be in 1..{n_commands} (CIL++ codes, harness.types), got "
+            f"command codes must be in 1..{n_commands} (CIL++ codes, harness.core.types), got "
             f"{sorted(set(commands.tolist()))}"
         )
     return torch.nn.functional.one_hot(commands - 1, n_commands).float()

@@ -53,7 +53,7 @@ import pandas as pd
 import torch
 from torch.utils.data import Dataset
 
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
 from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
 from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
 

@@ -14,7 +14,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
 from model.dataset import CAMERAS, EpisodeRef, frame_masks, list_episodes
 
 CELL_PX = 256  # [px] side of one figure cell

@@ -44,9 +44,10 @@ import numpy as np
 import torch
 from torch.utils.data import DataLoader, Sampler
 
-from harness.atomic import atomic_write_text
-from harness.errors import SumodriveError
-from model.checkpoint import CheckpointError, current_git_commit, read_checkpoint, save_checkpoint
+from harness.core.atomic import atomic_write_text
+from harness.core.errors import SumodriveError
+from harness.core.versions import head_commit
+from model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from model.cilpp import (
     IMAGENET_MEAN,
     IMAGENET_STD,
@@ -359,7 +360,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         "dataset": str(data),
         "preprocessing": preprocessing_meta(model_cfg, render_px),
         "appearance_version": appearance,
-        "git_commit": current_git_commit(),
+        "git_commit": head_commit(),
         "backbone_weights_sha256": file_sha256(cfg.backbone_weights) if cfg.backbone_weights else None,
         "mask_predictor_sha256": file_sha256(cfg.mask_predictor) if cfg.mask_predictor else None,
         "mask_predictor": mask_meta,

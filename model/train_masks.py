@@ -22,7 +22,7 @@ from pathlib import Path
 import torch
 from torch.utils.data import DataLoader
 
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
 from model.dataset import DrivingDataset, list_episodes, split_episodes
 from model.presets import TrainPreset
 from model.train import EpochSampler, atomic_write_text, check_appearance, read_manifest

@@ -30,8 +30,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from harness.atomic import atomic_file
-from harness.errors import SumodriveError
+from harness.core.atomic import atomic_file
+from harness.core.errors import SumodriveError
 
 FORMAT_NAME = "sumodrive-u2net"
 FORMAT_VERSION = 1

@@ -14,7 +14,7 @@ from functools import cache, lru_cache
 import numpy as np
 from numba import njit
 
-from harness.types import Snapshot
+from harness.core.types import Snapshot
 from render import labels as L
 from render.scene import (
     LAMP_GREEN,

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-from harness.types import CameraSpec, Pose
+from harness.core.types import CameraSpec, Pose
 
 
 def camera_yaw_world_rad(pose: Pose, spec: CameraSpec) -> float:

@@ -14,7 +14,7 @@ import os
 import cv2
 import numpy as np
 
-from harness.atomic import atomic_write_bytes
+from harness.core.atomic import atomic_write_bytes
 from render.labels import CARLA_PALETTE, NUM_LABELS
 
 #: CARLA's depth encoding: far plane and the largest 24-bit value.

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from harness.config import Weather
-from harness.mapinfo import MapInfo, load_map
-from harness.types import CameraSpec, Pose, Snapshot
+from harness.core.config import Weather
+from harness.core.types import CameraSpec, Pose, Snapshot
+from harness.maps.mapinfo import MapInfo, load_map
 from render import labels as L
 from render.actors import ActorMesh, build_actors, lamp_colors
 from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera

@@ -26,7 +26,7 @@ from pathlib import Path
 import mapbox_earcut
 import numpy as np
 
-from harness.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
+from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
 from render import labels as L
 
 log = logging.getLogger(__name__)
@@ -617,7 +617,7 @@ def cache_dir() -> Path:
 
 
 def _source_digest(town: str) -> str:
-    from harness.towns import net_file, scenery_file
+    from harness.maps.towns import net_file, scenery_file
 
     h = hashlib.sha256()
     for p in (net_file(town), scenery_file(town)):

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from harness.config import Weather
+from harness.core.config import Weather
 
 SKY_DEPTH_M = 1000.0
 

@@ -31,5 +31,5 @@ def test_wheel_ships_scenarios(tmp_path):
     shipped = [*(ROOT / "sumo_scenarios").rglob("*"), *(ROOT / "model" / "policies").glob("*")]
     expected = {p.relative_to(ROOT).as_posix() for p in shipped if p.is_file() and "__pycache__" not in p.parts}
     assert expected and expected <= names, sorted(expected - names)[:5]
-    for pkg in ("harness/world.py", "render/raster.py", "model/cilpp.py"):
+    for pkg in ("harness/sim/world.py", "harness/eval/criteria/__init__.py", "render/raster.py", "model/cilpp.py"):
         assert pkg in names

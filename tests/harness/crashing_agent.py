@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harness.expert import ExpertAgent
+from harness.agents.expert import ExpertAgent
 
 CRASH_STEP = 5
 

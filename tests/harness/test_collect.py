@@ -15,7 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.collect import (
+from harness.core.errors import SumodriveError
+from harness.core.types import Control
+from harness.data.collect import (
     CAMERAS,
     DEFAULT_IMAGE_SIZE_PX,
     FRAME_COLUMNS,
@@ -27,8 +29,6 @@ from harness.collect import (
     encode_depth_cm,
     split_frames,
 )
-from harness.errors import SumodriveError
-from harness.types import Control
 
 # 144 frames = 72 per weather, episodes capped at 24 frames -> 3 episodes per weather
 CONFIG = dict(town="town01", density="regular", weathers=("ClearNoon", "WetNoon"), hours=0.004, seed=3,
@@ -226,14 +226,14 @@ def test_depth_encoding_round_trip():
 
 
 def test_config_replace_keeps_validation(tmp_path):
-    from harness.collect import validate_config
+    from harness.data.collect import validate_config
 
     with pytest.raises(SumodriveError, match="repeats"):
         validate_config(replace(_config(tmp_path), weathers=("ClearNoon", "ClearNoon")))
 
 
 def test_stall_rule():
-    from harness.collect import _stalled
+    from harness.data.collect import _stalled
 
     h: list[float] = []
     assert not any(_stalled(h, 0.04 * i, 100) for i in range(100))  # 4 m in the first 100 steps: too early

@@ -2,8 +2,8 @@
 
 import pytest
 
-from harness.config import NEW_WEATHERS, TRAINING_WEATHERS, load_suite, load_weathers
-from harness.errors import SumodriveError
+from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, load_suite, load_weathers
+from harness.core.errors import SumodriveError
 
 
 def test_six_weathers_split_as_in_the_paper():

@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.criteria import (
+from harness.eval.criteria import (
     AgentBlockedTracker,
     CollisionSettings,
     CollisionTracker,
@@ -377,7 +377,7 @@ def test_route_timeouts():
 
 
 def test_ego_contacts_lists_everything_touched():
-    from harness.criteria import ego_contacts
+    from harness.eval.criteria import ego_contacts
 
     ego = np.array([0.0, 0.0, 0.0, 4.9, 2.1])
     vehicles = np.array([[4.5, 0.0, 0.0, 4.5, 1.8], [5.0, 0.0, 0.0, 4.5, 1.8]])  # 4.5 < 4.7 <= 5.0

@@ -4,7 +4,8 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from harness.dynamics import (
+from harness.core.types import Control, Pose
+from harness.sim.dynamics import (
     GRAVITY_MPS2,
     EgoState,
     VehicleParams,
@@ -12,7 +13,6 @@ from harness.dynamics import (
     step,
     wrap_angle,
 )
-from harness.types import Control, Pose
 
 FRICTIONLESS = replace(VehicleParams(), rolling_resistance=0.0, drag_coefficient=0.0)
 

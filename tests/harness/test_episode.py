@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.agents import AgentError, BrakeAgent
-from harness.episode import run_episode, trajectory_sha256
-from harness.expert import ExpertAgent
-from harness.mapinfo import plan_route
-from harness.types import Sensors
+from harness.agents.base import AgentError, BrakeAgent
+from harness.agents.expert import ExpertAgent
+from harness.core.types import Sensors
+from harness.eval.episode import run_episode, trajectory_sha256
+from harness.maps.mapinfo import plan_route
 from tests.harness.test_infractions import PathAgent, check_scores, make_suite
 
 SHORT = ("j00_j10_1", 5.0, "j00_j10_1", 45.0)  # 40 m: NoCrash timeout 40 / (5 / 3.6) + 20 = 48.8 s

@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.agents import BrakeAgent, resolve_agent
-from harness.criteria import REAR_SEGMENT_TAIL_M
-from harness.episode import run_episode
-from harness.errors import SumodriveError
-from harness.expert import ExpertAgent, route_crossings
-from harness.mapinfo import plan_route
-from harness.types import Control
+from harness.agents.base import BrakeAgent
+from harness.agents.expert import ExpertAgent, route_crossings
+from harness.core.errors import SumodriveError
+from harness.core.types import Control
+from harness.eval.criteria import REAR_SEGMENT_TAIL_M
+from harness.eval.episode import run_episode
+from harness.maps.mapinfo import plan_route
+from harness.runs.agents import resolve_agent
 from tests.harness.test_infractions import STRAIGHT_THROUGH_LIGHT, check_scores, light_state, make_suite
 
 
@@ -122,7 +123,7 @@ def test_expert_stops_behind_a_vehicle_that_halts_ahead():
 def test_the_time_to_the_line_counts_the_slowing_for_a_turn_beyond_it():
     # j02 -> j01 -> j00 -> left at j10: at 8 m/s the stretch up to the turn at j00 is driven at speed,
     # the stretch through the turn only at the curve limit (the yellow-light decision uses this)
-    from harness.types import EpisodeInfo
+    from harness.core.types import EpisodeInfo
 
     route = plan_route("town02", "j02_j01_1", 40.0, "j10_j11_1", 30.0)
     expert = ExpertAgent()

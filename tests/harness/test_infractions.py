@@ -12,11 +12,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from harness.config import RouteSpec, Suite
-from harness.episode import EpisodeResult, run_episode
-from harness.expert import ExpertAgent, route_crossings
-from harness.mapinfo import plan_route
-from harness.types import Control, Sensors
+from harness.agents.expert import ExpertAgent, route_crossings
+from harness.core.config import RouteSpec, Suite
+from harness.core.types import Control, Sensors
+from harness.eval.episode import EpisodeResult, run_episode
+from harness.maps.mapinfo import plan_route
 
 OTHER_COUNTS = ("collision_pedestrian", "collision_vehicle", "collision_layout", "red_light", "stop_sign")
 
@@ -223,7 +223,7 @@ def test_ramming_a_building_is_one_layout_collision():
     spec = ("j00_j10_1", 5.0, "j00_j10_1", 60.0)
     suite = make_suite("town02", [spec])
     route = plan_route("town02", *spec)
-    from harness.mapinfo import load_map
+    from harness.maps.mapinfo import load_map
 
     buildings = load_map("town02").scenery.buildings
     centres = np.array([b[0].mean(axis=0) for b in buildings])

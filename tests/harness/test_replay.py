@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from harness.cli import main
-from harness.results import EpisodeKey, read_episodes
-from harness.runner import RunConfig, evaluate
-from harness.video import BevLayer, box_corners, draw_bev
+from harness.runs.results import EpisodeKey, read_episodes
+from harness.runs.runner import RunConfig, evaluate
+from harness.runs.video import BevLayer, box_corners, draw_bev
 
 
 @pytest.fixture(scope="module")

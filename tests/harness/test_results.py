@@ -13,9 +13,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness import results as R
 from harness.cli import main
-from harness.runner import RunConfig, evaluate
+from harness.runs import results as R
+from harness.runs.runner import RunConfig, evaluate
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "results.md"
 

@@ -15,10 +15,10 @@ import pytest
 import yaml
 
 from harness.cli import main
-from harness.config import load_suite
-from harness.errors import SumodriveError
-from harness.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
-from harness.runner import RunConfig, evaluate, plan
+from harness.core.config import load_suite
+from harness.core.errors import SumodriveError
+from harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
+from harness.runs.runner import RunConfig, evaluate, plan
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -174,7 +174,7 @@ def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path)
 
 
 def test_a_weather_blind_agent_runs_each_route_and_seed_once(tmp_path, monkeypatch):
-    import harness.runner as runner
+    import harness.runs.runner as runner
 
     calls = []
     real = runner.run_task

@@ -4,8 +4,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.criteria import EVENT_TYPES, Event
-from harness.scoring import (
+from harness.eval.criteria import EVENT_TYPES, Event
+from harness.eval.scoring import (
     SCORING_VERSIONS,
     aggregate_per_seed,
     driving_score,

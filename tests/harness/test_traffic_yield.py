@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from harness import traffic as T
-from harness.dynamics import VehicleParams
-from harness.expert import swept_overhang_m
+from harness.agents.expert import swept_overhang_m
+from harness.sim import traffic as T
+from harness.sim.dynamics import VehicleParams
 
 POS, ANGLE, SPEED = T._POSITION, T._ANGLE, T._SPEED
 

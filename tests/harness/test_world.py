@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from harness.config import DENSITIES
-from harness.mapinfo import LANE_CROSSING, load_map, plan_route
-from harness.world import World
+from harness.core.config import DENSITIES
+from harness.maps.mapinfo import LANE_CROSSING, load_map, plan_route
+from harness.sim.world import World
 
 
 @pytest.mark.parametrize("town", ["town01", "town02", "town05"])

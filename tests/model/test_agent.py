@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 import torch
 
-from harness.agents import resolve_agent
 from harness.cli import main
-from harness.config import load_suite
-from harness.episode import run_episode
-from harness.errors import SumodriveError
-from harness.types import Observation
+from harness.core.config import load_suite
+from harness.core.errors import SumodriveError
+from harness.core.types import Observation
+from harness.eval.episode import run_episode
+from harness.runs.agents import resolve_agent
 from model.agent import PolicyAgent, controls_from_actions, load_policy_agent
 from model.attention_fig import figure_size
 from model.checkpoint import read_checkpoint, save_checkpoint

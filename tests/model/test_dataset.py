@@ -10,8 +10,8 @@ import pandas as pd
 import pytest
 import torch
 
-from harness.collect import CollectConfig, collect
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
+from harness.data.collect import CollectConfig, collect
 from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
 from model.dataset import (
     STANDSTILL_MPS,

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from harness.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent
-from harness.config import load_suite
-from harness.episode import run_episode
+from harness.core.config import load_suite
+from harness.eval.episode import run_episode
+from harness.runs.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent
 from model.agent import PolicyAgent
 from render.version import APPEARANCE_VERSION
 

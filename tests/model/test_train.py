@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 import torch
 
-from harness.collect import CollectConfig, collect
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
+from harness.data.collect import CollectConfig, collect
 from model.checkpoint import read_checkpoint
 from model.presets import CPU
 from model.train import METRIC_COLUMNS, TrainConfig, train

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 import torch
 
-from harness.agents import resolve_agent
 from harness.cli import main
-from harness.config import load_suite
-from harness.episode import run_episode
-from harness.errors import SumodriveError
+from harness.core.config import load_suite
+from harness.core.errors import SumodriveError
+from harness.eval.episode import run_episode
+from harness.runs.agents import resolve_agent
 from model.agent import PolicyAgent
 from model.checkpoint import read_checkpoint
 from model.train import TrainConfig, train

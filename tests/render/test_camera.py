@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.types import CameraSpec, Pose, default_rig
+from harness.core.types import CameraSpec, Pose, default_rig
 from render.camera import (
     aabb_in_frustum,
     camera_position_world,

@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from harness.config import NEW_WEATHERS, TRAINING_WEATHERS, get_weather
-from harness.mapinfo import load_map
-from harness.render_tool import choose_ego_pose
-from harness.types import CameraSpec, Pose, default_rig
-from harness.world import World
+from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, get_weather
+from harness.core.types import CameraSpec, Pose, default_rig
+from harness.maps.mapinfo import load_map
+from harness.runs.render_tool import choose_ego_pose
+from harness.sim.world import World
 from render import labels as L
 from render.renderer import Renderer
 from render.version import APPEARANCE_VERSION

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.mapinfo import load_map
-from harness.types import Snapshot
+from harness.core.types import Snapshot
+from harness.maps.mapinfo import load_map
 from render import labels as L
 from render import scene as S
 from render.actors import LAMP_OFF_RGB, LAMP_ON_RGB, build_actors, lamp_colors, lamp_states

@@ -23,8 +23,9 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from harness.atomic import atomic_write_text
-from harness.errors import SumodriveError
+from harness.core.atomic import atomic_write_text
+from harness.core.config import TOWN_NAMES
+from harness.core.errors import SumodriveError
 from sumo_scenarios import TOWNS_DIR
 
 LANE_WIDTH_M = 3.5
@@ -176,7 +177,7 @@ def _town05() -> Layout:
 
 
 LAYOUTS = {"town01": _town01, "town02": _town02, "town05": _town05}
-TOWN_NAMES = tuple(LAYOUTS)
+assert tuple(LAYOUTS) == TOWN_NAMES, "harness.core.config.TOWN_NAMES must name the layouts"
 
 
 def layout(name: str) -> Layout:

@@ -17,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.atomic import atomic_write_bytes
-from harness.config import get_weather
-from harness.errors import SumodriveError
-from harness.mapinfo import MapInfo
-from harness.types import Pose, Snapshot, default_rig
+from harness.core.atomic import atomic_write_bytes
+from harness.core.config import get_weather
+from harness.core.errors import SumodriveError
+from harness.core.types import Pose, Snapshot, default_rig
+from harness.maps.mapinfo import MapInfo
 
 EGO_LANE_FRACTION = 0.4
 MIN_CLEARANCE_M = 7.0  # [m] no vehicle centre this close to the ego camera's spot
@@ -99,7 +99,7 @@ def render_to_folder(
 ) -> list[Path]:
     """Run ``town`` with ``density`` traffic for ``warmup_steps`` steps, render the default rig and
     write the frames into ``out_dir``; returns the paths written."""
-    from harness.world import World
+    from harness.sim.world import World
     from render import io as rio
     from render.camera import intrinsics
     from render.renderer import BACKFACE_CULLING, Renderer

@@ -1,9 +1,9 @@
 """Expert demonstrations for training: ``sumodrive collect``.
 
-The privileged expert (``harness.expert.ExpertAgent``) drives episodes in one town, density and a
+The privileged expert (``harness.agents.expert.ExpertAgent``) drives episodes in one town, density and a
 list of weathers; every 0.1 s step (10 FPS) the collector renders the three cameras (RGB,
 segmentation, depth) at the training resolution and writes them with one measurement row. The
-loop mirrors ``harness.episode.run_episode`` (observe, act, step, check, record) with two
+loop mirrors ``harness.eval.episode.run_episode`` (observe, act, step, check, record) with two
 differences: the expert's clean control is the recorded label while the collector may *execute*
 a perturbed one (noise injection, flagged per frame), and an episode ends at the goal, after a
 time cap, when stalled (less than 5 m of route progress in 60 s), off the route, or at a
@@ -53,7 +53,6 @@ import logging
 import math
 import os
 import shutil
-import subprocess
 import sys
 import threading
 import zlib
@@ -63,8 +62,9 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.atomic import atomic_write_text
-from harness.errors import SumodriveError
+from harness.core.atomic import atomic_write_text
+from harness.core.errors import SumodriveError
+from harness.core.versions import git_commit_label, sumodrive_version
 
 log = logging.getLogger(__name__)
 
@@ -162,8 +162,8 @@ def episode_stream(town: str, weather: str, density: str, index: int) -> int:
 
 def validate_config(config: CollectConfig) -> None:
     """Raise ``SumodriveError`` naming the bad option and its fix."""
-    from harness.config import DENSITY_NAMES, get_weather
-    from harness.towns import TOWN_NAMES
+    from harness.core.config import DENSITY_NAMES, get_weather
+    from harness.maps.towns import TOWN_NAMES
 
     if config.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {config.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
@@ -251,7 +251,7 @@ def draw_route(town: str, rng: np.random.Generator, min_m: float = ROUTE_MIN_M, 
     """A random route between two drivable-lane positions, ``min_m`` .. ``max_m`` long.
 
     Returns (RouteChoice, Route)."""
-    from harness.mapinfo import load_map, plan_route
+    from harness.maps.mapinfo import load_map, plan_route
 
     lanes = [ln for ln in load_map(town).drivable_lanes() if ln.length_m >= 30.0]
     if not lanes:
@@ -301,7 +301,7 @@ class NoiseInjector:
 
     def apply(self, step: int, clean) -> tuple[object, bool]:
         """(executed Control, perturbed?) for the expert's ``clean`` Control at ``step``."""
-        from harness.types import Control
+        from harness.core.types import Control
 
         if self.current is not None and step >= self.current.start_step + self.current.n_steps:
             self.current = None
@@ -367,32 +367,6 @@ def read_episode_meta(folder: Path) -> dict | None:
     return json.loads(p.read_text())
 
 
-# ------------------------------------------------------------------ versions
-
-
-def git_commit() -> str | None:
-    """The checkout's commit (``+dirty`` when tracked files differ), or None outside git."""
-    root = Path(__file__).resolve().parent.parent
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
-        if out.returncode != 0:
-            return None
-        dirty = subprocess.run(["git", "diff", "--quiet", "HEAD", "--", "harness", "render", "sumo_scenarios"],
-                               cwd=root, capture_output=True, timeout=10)  # fmt: skip
-        return out.stdout.strip() + ("+dirty" if dirty.returncode == 1 else "")
-    except (OSError, subprocess.SubprocessError):
-        return None
-
-
-def sumodrive_version() -> str:
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("sumodrive")
-    except PackageNotFoundError:
-        return "unknown"
-
-
 # ------------------------------------------------------------------ one episode
 
 _RENDERERS: dict[str, object] = {}
@@ -400,7 +374,7 @@ _RENDERERS: dict[str, object] = {}
 
 def _renderer(town: str):
     if town not in _RENDERERS:
-        from harness.mapinfo import load_map
+        from harness.maps.mapinfo import load_map
         from render.renderer import Renderer
 
         _RENDERERS[town] = Renderer(load_map(town))
@@ -412,14 +386,14 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     """Drive and record one episode into ``data_dir/episodes/<name>/`` (atomically).
 
     ``on_frame(n)`` is called as frames are written. Returns the episode's metadata."""
-    from harness import criteria as C
-    from harness import dynamics
-    from harness.config import get_weather
-    from harness.episode import _ego_facts, render_seed
-    from harness.expert import ExpertAgent
-    from harness.mapinfo import load_map
-    from harness.types import EpisodeInfo, Observation, default_rig
-    from harness.world import World
+    from harness.agents.expert import ExpertAgent
+    from harness.core.config import get_weather
+    from harness.core.types import EpisodeInfo, Observation, default_rig
+    from harness.eval import criteria as C
+    from harness.eval.episode import _ego_facts, render_seed
+    from harness.maps.mapinfo import load_map
+    from harness.sim import dynamics
+    from harness.sim.world import World
     from model.masks import max_depth_for_town
     from render.version import APPEARANCE_VERSION
 
@@ -500,7 +474,7 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     writer.writerow(FRAME_COLUMNS)
     writer.writerows(rows)
     (tmp / "frames.csv").write_text(buf.getvalue(), encoding="utf-8")
-    v = versions or {"git_commit": git_commit(), "sumodrive_version": sumodrive_version()}
+    v = versions or {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
     meta = {
         "name": plan.name,
         "town": plan.town,
@@ -661,7 +635,7 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     data_dir = Path(config.out)
     (data_dir / "episodes").mkdir(parents=True, exist_ok=True)
     check_appendable(data_dir, config.image_size_px)
-    versions = {"git_commit": git_commit(), "sumodrive_version": sumodrive_version()}
+    versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
     planners = [ConditionPlanner(config, w) for w in config.weathers]
 
     from tqdm import tqdm

@@ -149,3 +149,36 @@ class Observation:
     snapshot: Snapshot | None = None
     route: object | None = None
     ego: object | None = None
+
+
+# ------------------------------------------------------------------ privileged facts (obs.ego)
+
+
+@dataclass(frozen=True)
+class NextLink:
+    """One upcoming junction link of the ego, as SUMO sees it (``vehicle.getNextLinks``).
+
+    ``lane`` the lane after the junction, ``via`` the first internal lane, ``has_priority`` whether
+    the ego has the right of way there, ``is_open`` whether SUMO would let it pass now, ``has_foe``
+    whether a foe vehicle approaches, ``state`` the link state char, ``direction`` s/l/r/t/L/R."""
+
+    lane: str
+    via: str
+    has_priority: bool
+    is_open: bool
+    has_foe: bool
+    state: str
+    direction: str
+
+
+@dataclass(frozen=True)
+class EgoFacts:
+    """Ground truth about the ego for privileged agents (``Observation.ego``): the pose of its
+    centre (metres, radians), its speed [m/s], the lane SUMO maps it on, and its next links."""
+
+    x_m: float
+    y_m: float
+    heading_rad: float
+    speed_mps: float
+    lane: str
+    next_links: tuple[NextLink, ...]

@@ -50,7 +50,7 @@ def _pts(layer: BevLayer, xy) -> np.ndarray:
 
 @lru_cache(maxsize=4)
 def _static_layer_cached(town: str, ppm: float, route_key: bytes) -> BevLayer:
-    from harness.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, load_map
+    from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, load_map
 
     m = load_map(town)
     route_xy = np.frombuffer(route_key, dtype=np.float64).reshape(-1, 2)
@@ -93,7 +93,7 @@ def box_corners(x: float, y: float, heading: float, length: float, width: float)
 def draw_bev(layer: BevLayer, snapshot, ego, trail_xy: np.ndarray, size_px: int) -> np.ndarray:
     """(size_px, size_px, 3) BGR bird's-eye view around ``ego`` (x_m, y_m, heading_rad) for one
     ``snapshot``; ``trail_xy`` (K, 2) the ego's past positions."""
-    from harness.world import EGO_LENGTH_M, EGO_WIDTH_M
+    from harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M
 
     half = int(round(BEV_RANGE_M * layer.ppm / 2))
     cx, cy = np.round(layer.px([ego.x_m, ego.y_m])[0]).astype(int)
@@ -166,14 +166,14 @@ def write_replay_video(
     scale: float = 0.5,
     step_s: float = 0.1,
 ) -> Path:
-    """Render and encode an MP4 of captured ``steps`` (``harness.replay.StepCapture``).
+    """Render and encode an MP4 of captured ``steps`` (``harness.runs.replay.StepCapture``).
 
     ``scale`` resizes the 300 x 300 cameras (0.5 -> 150 px each; the BEV is as wide as the three);
     one frame every ``round(1 / (fps * step_s))`` steps, so the video plays in real time."""
-    from harness.config import get_weather
-    from harness.episode import render_seed
-    from harness.mapinfo import load_map
-    from harness.types import Pose, default_rig
+    from harness.core.config import get_weather
+    from harness.core.types import Pose, default_rig
+    from harness.eval.episode import render_seed
+    from harness.maps.mapinfo import load_map
     from render.renderer import Renderer
 
     renderer = Renderer(load_map(suite.town))

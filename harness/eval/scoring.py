@@ -1,6 +1,6 @@
 """Leaderboard and NoCrash scores from recorded events: pure functions, no state.
 
-* Route Completion (RC, 0-100) comes from ``harness.criteria.RouteProgress``.
+* Route Completion (RC, 0-100) comes from ``harness.eval.criteria.RouteProgress``.
 * Infraction Score (IS, 0-1) per scoring version (``SCORING_VERSIONS``):
 
   - ``lb1`` / ``lb2`` multiplicative: IS = prod(coefficient ** count) * (1 - pct / 100), lb2 also
@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from harness.criteria import COLLISION_TYPES, EVENT_TYPES, Event
+from harness.eval.criteria import COLLISION_TYPES, EVENT_TYPES, Event
 
 SCORING_VERSIONS = ("lb1", "lb2", "lb21")
 PROTOCOLS = ("leaderboard", "nocrash")

@@ -14,12 +14,12 @@ import math
 
 import numpy as np
 
-from harness.config import density_counts
-from harness.errors import SumodriveError
-from harness.mapinfo import MapInfo, Route, load_map
-from harness.towns import net_file
-from harness.traffic import Traffic
-from harness.types import Snapshot
+from harness.core.config import density_counts
+from harness.core.errors import SumodriveError
+from harness.core.types import Snapshot
+from harness.maps.mapinfo import MapInfo, Route, load_map
+from harness.maps.towns import net_file
+from harness.sim.traffic import Traffic
 from sumo_scenarios import ROOT as SCENARIO_ROOT
 
 log = logging.getLogger(__name__)

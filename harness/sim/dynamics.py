@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from harness.types import Control, Pose
+from harness.core.types import Control, Pose
 
 GRAVITY_MPS2 = 9.81  # [m/s^2]
 
@@ -92,7 +92,7 @@ class EgoState:
 
     def box(self, params: VehicleParams | None = None) -> tuple[float, float, float, float, float]:
         """Footprint as ``(x_m, y_m, heading_rad, length_m, width_m)``, the box format of
-        ``harness.criteria``."""
+        ``harness.eval.criteria``."""
         p = params or VehicleParams()
         return (self.x_m, self.y_m, self.heading_rad, p.length_m, p.width_m)
 

@@ -16,9 +16,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from harness.errors import SumodriveError
-from harness.towns import layout, net_file, scenery_file
-from harness.types import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, CMD_FOLLOW, CMD_LEFT, CMD_RIGHT, CMD_STRAIGHT
+from harness.core.errors import SumodriveError
+from harness.core.types import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, CMD_FOLLOW, CMD_LEFT, CMD_RIGHT, CMD_STRAIGHT
+from harness.maps.towns import layout, net_file, scenery_file
 
 COMMAND_LEAD_M = 6.0  # [m] a turn command is announced this far before the junction
 LANE_CHANGE_LENGTH_M = 18.0  # [m] length of one lane change along the road
@@ -154,13 +154,25 @@ def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
 
 
 @lru_cache(maxsize=8)
-def _read_net(town: str):
+def read_net(town: str):
     import sumolib
 
     path = net_file(town)
     if not path.exists():
         raise SumodriveError(f"network of {town} missing at {path}; rebuild it with: sumodrive towns build {town}")
     return sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
+
+
+@lru_cache(maxsize=8)
+def light_link_table(town: str) -> dict[tuple[str, str], tuple[str, int]]:
+    """(incoming lane, first internal lane) -> (traffic light id, link index) of a town."""
+    table = {}
+    for edge in read_net(town).getEdges(withInternal=False):
+        for lane in edge.getLanes():
+            for conn in lane.getOutgoing():
+                if conn.getTLSID():
+                    table[(lane.getID(), conn.getViaLaneID())] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
+    return table
 
 
 def _lane_kind(lane, edge) -> str:
@@ -190,7 +202,7 @@ def _offset_polyline(shape: np.ndarray, offset_m: float) -> np.ndarray:
 def load_map(town: str) -> MapInfo:
     """Read a town's network and scenery (cached per process)."""
     lay = layout(town)
-    net = _read_net(town)
+    net = read_net(town)
     lanes: list[Lane] = []
     for edge in sorted(net.getEdges(withInternal=True), key=lambda e: e.getID()):
         for ln in edge.getLanes():
@@ -373,7 +385,7 @@ _DIR_COMMAND = {
 
 def plan_route(town: str, start_lane: str, start_pos_m: float, goal_lane: str, goal_pos_m: float) -> Route:
     """Shortest drivable route between two lane positions, with lane choice and commands."""
-    net = _read_net(town)
+    net = read_net(town)
     for lane_id in (start_lane, goal_lane):
         if not _is_drive_lane(net, lane_id):
             raise SumodriveError(f"{lane_id!r} is not a drivable lane of {town}")
@@ -485,7 +497,7 @@ def _is_drive_lane(net, lane_id: str) -> bool:
 
 def lane_position_xy(town: str, lane_id: str, pos_m: float) -> tuple[float, float, float]:
     """(x, y, heading_rad) of a position along a lane."""
-    net = _read_net(town)
+    net = read_net(town)
     shape = np.asarray(net.getLane(lane_id).getShape(), float)[:, :2]
     d = np.r_[0.0, np.cumsum(np.hypot(*np.diff(shape, axis=0).T))]
     s = float(np.clip(pos_m, 0.0, d[-1]))

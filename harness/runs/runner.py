@@ -2,7 +2,7 @@
 
 ``evaluate(RunConfig(...))`` plans the episodes, skips those already recorded in the run folder
 (resume), runs the rest — one task per episode, each in a fresh agent and a fresh SUMO — and
-rebuilds the result tables (``harness.results``) after every finished episode.
+rebuilds the result tables (``harness.runs.results``) after every finished episode.
 
 * **Backends.** ``local``: a pool of *spawned* processes (one SUMO per process); ``workers=0``
   runs in this process (debugging, benchmarks). ``ray``: one Ray task per episode, on a local
@@ -26,10 +26,8 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
-import importlib.metadata
 import logging
 import os
-import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -39,10 +37,11 @@ from pathlib import Path
 
 import numpy as np
 
-from harness import results as R
-from harness.config import Suite, load_suite, load_weathers
-from harness.errors import SumodriveError
-from harness.results import EpisodeKey
+from harness.core.config import Suite, load_suite, load_weathers
+from harness.core.errors import SumodriveError
+from harness.core.versions import git_state, package_version
+from harness.runs import results as R
+from harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
 
@@ -169,7 +168,7 @@ _RENDERERS: dict[str, object] = {}
 
 def _renderer(town: str):
     if town not in _RENDERERS:
-        from harness.mapinfo import load_map
+        from harness.maps.mapinfo import load_map
         from render.renderer import Renderer
 
         _RENDERERS[town] = Renderer(load_map(town))
@@ -180,8 +179,9 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
     Never raises for an agent or simulation error: the error becomes the episode's status."""
-    from harness.agents import AgentError, agent_name, resolve_agent
-    from harness.episode import run_episode
+    from harness.agents.base import AgentError, agent_name
+    from harness.eval.episode import run_episode
+    from harness.runs.agents import resolve_agent
 
     _single_thread()
     wall = time.perf_counter()
@@ -218,7 +218,7 @@ def _failed(suite: Suite, task: EpisodeTask, agent: str, kind: str, exc: BaseExc
 def _route_length(suite: Suite, route_id: int) -> float:
     """Planned length of a route [m] (NaN if it cannot be planned)."""
     try:
-        from harness.mapinfo import plan_route
+        from harness.maps.mapinfo import plan_route
 
         spec = suite.routes[route_id]
         return plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
@@ -339,29 +339,9 @@ def _lost(task: EpisodeTask, message: str) -> dict:
 # ------------------------------------------------------------------ manifest
 
 
-def _version(dist: str) -> str | None:
-    try:
-        return importlib.metadata.version(dist)
-    except importlib.metadata.PackageNotFoundError:
-        return None
-
-
-def _git_commit() -> dict:
-    root = Path(__file__).resolve().parents[1]
-    try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                               capture_output=True, text=True, timeout=10)  # fmt: skip
-    except (OSError, subprocess.SubprocessError):
-        return {"commit": None, "dirty": None}
-    if commit.returncode != 0:
-        return {"commit": None, "dirty": None}
-    return {"commit": commit.stdout.strip(), "dirty": bool(dirty.stdout.strip())}
-
-
 def detection_settings(suite: Suite, scoring: str) -> dict:
     """The detection parameters fixed when a run is made (rescoring does not change them)."""
-    from harness import episode as E
+    from harness.eval import episode as E
 
     lb1 = scoring == "lb1"
     return {
@@ -393,15 +373,15 @@ def build_manifest(cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[Epi
         "command": cfg.command,
         "detection": detection_settings(suite, cfg.scoring),
         "versions": {
-            "sumodrive": _version("sumodrive"),
-            "sumo": _version("libsumo") or _version("eclipse-sumo"),
+            "sumodrive": package_version("sumodrive"),
+            "sumo": package_version("libsumo") or package_version("eclipse-sumo"),
             "python": sys.version.split()[0],
-            "numpy": _version("numpy"),
-            "pandas": _version("pandas"),
-            "torch": _version("torch"),
-            "ray": _version("ray"),
+            "numpy": package_version("numpy"),
+            "pandas": package_version("pandas"),
+            "torch": package_version("torch"),
+            "ray": package_version("ray"),
         },
-        "git": _git_commit(),
+        "git": git_state(),
         "created_unix_s": time.time(),
     }  # fmt: skip
 
@@ -455,13 +435,13 @@ def evaluate(cfg: RunConfig) -> RunReport:
         raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
-    from harness.scoring import SCORING_VERSIONS
+    from harness.eval.scoring import SCORING_VERSIONS
 
     if cfg.scoring not in SCORING_VERSIONS:
         raise SumodriveError(f"--scoring must be one of {', '.join(SCORING_VERSIONS)}; got {cfg.scoring!r}")
     suite = load_suite(cfg.suite)
     agent = agent_identity(cfg.agent)
-    from harness.agents import resolve_agent
+    from harness.runs.agents import resolve_agent
 
     probe = resolve_agent(cfg.agent)  # fails early, with the CLI's message, on a bad --agent
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe.sensors().cameras

@@ -25,15 +25,14 @@ from functools import lru_cache
 
 import numpy as np
 
-from harness import criteria as C
-from harness import dynamics
-from harness.agents import Agent, AgentError, EgoFacts, NextLink, agent_name
-from harness.config import Suite, get_weather
-from harness.expert import light_link_table
-from harness.mapinfo import MapInfo, Route, load_map, plan_route
-from harness.scoring import score_episode
-from harness.types import EpisodeInfo, Observation, Pose, Snapshot
-from harness.world import EGO_LENGTH_M, EGO_WIDTH_M, World
+from harness.agents.base import Agent, AgentError, agent_name
+from harness.core.config import Suite, get_weather
+from harness.core.types import EgoFacts, EpisodeInfo, NextLink, Observation, Pose, Snapshot
+from harness.eval import criteria as C
+from harness.eval.scoring import score_episode
+from harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map, plan_route
+from harness.sim import dynamics
+from harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M, World
 
 log = logging.getLogger(__name__)
 

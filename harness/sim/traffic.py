@@ -12,7 +12,7 @@ import logging
 
 import numpy as np
 
-from harness.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
+from harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
 
 log = logging.getLogger(__name__)
 

@@ -28,9 +28,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from harness.atomic import atomic_write_bytes, atomic_write_text
-from harness.criteria import EVENT_TYPES, Event
-from harness.scoring import aggregate_per_seed, infraction_score, infractions_per_km
+from harness.core.atomic import atomic_write_bytes, atomic_write_text
+from harness.eval.criteria import EVENT_TYPES, Event
+from harness.eval.scoring import aggregate_per_seed, infraction_score, infractions_per_km
 
 # ------------------------------------------------------------------ schemas (mirrored in docs/results.md)
 
@@ -103,7 +103,7 @@ def is_error_status(status: str) -> bool:
 
 
 def episode_record(result) -> dict:
-    """The journal record (JSON-able dict) of a ``harness.episode.EpisodeResult``."""
+    """The journal record (JSON-able dict) of a ``harness.eval.episode.EpisodeResult``."""
     row = {
         "suite": result.suite,
         "route_id": int(result.route_id),

@@ -1,7 +1,7 @@
 """Replay one recorded episode from its seed: check it is bit-identical, film it, export it as FCD.
 
 ``replay(run_dir, key)`` reads the run's manifest (suite file, agent, scoring), runs the episode
-again through ``harness.episode.run_episode`` and compares the trajectory with the recorded one:
+again through ``harness.eval.episode.run_episode`` and compares the trajectory with the recorded one:
 the ``trajectory_sha256`` of ``episodes.csv`` and the step log ``steps/<tag>.csv.gz``.
 
 To see every step, the agent is wrapped in ``CaptureAgent``: it asks for ground truth
@@ -21,10 +21,10 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from harness import results as R
-from harness.errors import SumodriveError
-from harness.results import EpisodeKey
-from harness.types import Control, Observation, Sensors
+from harness.core.errors import SumodriveError
+from harness.core.types import Control, Observation, Sensors
+from harness.runs import results as R
+from harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
 
@@ -49,7 +49,7 @@ class CaptureAgent:
     """Wraps an agent, records every step (see the module docstring)."""
 
     def __init__(self, agent) -> None:
-        from harness.agents import agent_name
+        from harness.agents.base import agent_name
 
         self.agent = agent
         self.name = agent_name(agent)
@@ -110,10 +110,10 @@ def replay(
     scale: float = 0.5,
 ) -> ReplayResult:
     """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it."""
-    from harness.agents import resolve_agent
-    from harness.config import load_suite
-    from harness.episode import STEP_S, run_episode, trajectory_sha256
-    from harness.runner import _renderer, _single_thread
+    from harness.core.config import load_suite
+    from harness.eval.episode import STEP_S, run_episode, trajectory_sha256
+    from harness.runs.agents import resolve_agent
+    from harness.runs.runner import _renderer, _single_thread
 
     run_dir = Path(run_dir)
     manifest = read_manifest(run_dir)
@@ -143,7 +143,7 @@ def replay(
         result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
                              renderer=renderer)  # fmt: skip
     except Exception as exc:  # an errored episode replays as the same error (and films up to it)
-        from harness.agents import AgentError
+        from harness.agents.base import AgentError
 
         kind = R.AGENT_ERROR if isinstance(exc, AgentError) else R.SIMULATION_ERROR
         status, n_steps, replayed, events = f"{kind}: {' '.join(str(exc).split())}", 0, "", ()
@@ -152,7 +152,7 @@ def replay(
         status, n_steps, replayed, events = result.status, result.steps, result.trajectory_sha256, result.events
         log_sha, mismatch = _compare_log(R.Journal(run_dir).steps_path(key), result.log, trajectory_sha256)
     if video and capture.steps:
-        from harness.video import write_replay_video
+        from harness.runs.video import write_replay_video
 
         write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
                            step_s=STEP_S)  # fmt: skip
@@ -162,9 +162,9 @@ def replay(
 
 
 def _code_note(manifest: dict) -> str:
-    from harness.runner import _git_commit
+    from harness.core.versions import git_state
 
-    then, now = manifest.get("git", {}), _git_commit()
+    then, now = manifest.get("git", {}), git_state()
     if not then.get("commit") or not now.get("commit"):
         return ""
     if then["commit"] != now["commit"] or then.get("dirty") or now.get("dirty"):
@@ -198,7 +198,7 @@ def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:
     """SUMO floating-car-data XML: one ``<timestep>`` per step with the ego, every vehicle and
     every person. Vehicle ``x``/``y`` are the front bumper's centre (SUMO's convention), persons'
     their centre; ``angle`` in SUMO degrees; ``speed`` m/s."""
-    from harness.world import EGO_LENGTH_M
+    from harness.sim.world import EGO_LENGTH_M
 
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<fcd-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '

@@ -13,9 +13,10 @@ from pathlib import Path
 
 import yaml
 
-from harness.errors import SumodriveError
+from harness.core.errors import SumodriveError
 from sumo_scenarios import SUITES_DIR, WEATHERS_FILE
 
+STEP_S = 0.1  # [s] the simulation step of every closed loop (10 Hz); datasets record one frame per step
 TRAINING_WEATHERS = ("ClearNoon", "WetNoon", "HardRainNoon", "ClearSunset")
 NEW_WEATHERS = ("SoftRainSunset", "WetSunset")
 
@@ -26,6 +27,7 @@ DENSITIES: dict[str, dict[str, tuple[int, int]]] = {
     "town05": {"empty": (0, 0), "regular": (60, 60), "dense": (200, 250), "busy": (120, 120)},
 }
 DENSITY_NAMES = ("empty", "regular", "dense", "busy")
+TOWN_NAMES = tuple(DENSITIES)  # every town has a layout in ``harness.maps.towns``
 PROTOCOLS = ("nocrash", "leaderboard")
 TIMEOUT_RULES = ("nocrash", "lb1", "lb2")
 
@@ -154,8 +156,6 @@ def load_suite(name_or_path: str | Path, folder: Path = SUITES_DIR) -> Suite:
 
 
 def parse_suite(path: Path) -> Suite:
-    from harness.towns import TOWN_NAMES
-
     raw = _read_yaml(path)
     where = str(path)
     if not isinstance(raw, dict):

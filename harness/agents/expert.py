@@ -1,7 +1,7 @@
 """The privileged rule-based expert driver.
 
 It sees ground truth (``Sensors(privileged=True)``, no cameras): the snapshot, the planned route and
-the ego's facts (``harness.agents.EgoFacts``). Each step it
+the ego's facts (``harness.core.types.EgoFacts``). Each step it
 
 1. tracks the route with pure pursuit from the rear axle (the route already blends lane changes);
 2. builds a target speed as the minimum of: the lane speed limit and curvature limit ahead
@@ -19,15 +19,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from harness.agents import EgoFacts
-from harness.criteria import REAR_SEGMENT_TAIL_M
-from harness.dynamics import GRAVITY_MPS2, VehicleParams
-from harness.mapinfo import MapInfo, Route, load_map
-from harness.types import Control, EpisodeInfo, Observation, Sensors
+from harness.core.rules import REAR_SEGMENT_TAIL_M
+from harness.core.types import Control, EgoFacts, EpisodeInfo, Observation, Sensors
+from harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map
+from harness.sim.dynamics import GRAVITY_MPS2, VehicleParams
 
 
 @dataclass(frozen=True)
@@ -65,20 +63,6 @@ class ExpertParams:
 
 
 # ------------------------------------------------------------------ static route facts
-
-
-@lru_cache(maxsize=8)
-def light_link_table(town: str) -> dict[tuple[str, str], tuple[str, int]]:
-    """(incoming lane, first internal lane) -> (traffic light id, link index) of a town."""
-    from harness.mapinfo import _read_net  # the parsed network (cached there)
-
-    table = {}
-    for edge in _read_net(town).getEdges(withInternal=False):
-        for lane in edge.getLanes():
-            for conn in lane.getOutgoing():
-                if conn.getTLSID():
-                    table[(lane.getID(), conn.getViaLaneID())] = (conn.getTLSID(), int(conn.getTLLinkIndex()))
-    return table
 
 
 @dataclass(frozen=True)
@@ -476,7 +460,7 @@ class ExpertAgent:
     def _hold_point(self, c: JunctionCrossing) -> float | None:
         """Where a turn waiting inside the junction stops its front bumper: SUMO's internal junction,
         or farther where that leaves the tail (and the metre behind it, as the red-light rule
-        counts: ``harness.criteria.rear_segment``) short of the stop line (moving on after the
+        counts: ``harness.eval.criteria.rear_segment``) short of the stop line (moving on after the
         light turned red would run it); None where the route has no internal junction there."""
         if c.s_wait_m is None:
             return None

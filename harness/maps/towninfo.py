@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harness.mapinfo import load_map
-from harness.towns import TOWN_NAMES, layout
+from harness.maps.mapinfo import load_map
+from harness.maps.towns import TOWN_NAMES, layout
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,49 @@
+"""The agent interface and the simplest built-in agent.
+
+An agent declares what it wants to see (``sensors``), is told about each new episode (``reset``)
+and turns each ``Observation`` into a ``Control`` (``act``). What ``--agent`` accepts is resolved
+by ``harness.runs.agents.resolve_agent``.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+from harness.core.types import Control, EpisodeInfo, Observation, Sensors
+
+
+class AgentError(Exception):
+    """An exception raised inside an agent's ``reset`` or ``act``; the original is ``__cause__``."""
+
+
+@runtime_checkable
+class Agent(Protocol):
+    """What the episode loop needs from a driver."""
+
+    def sensors(self) -> Sensors: ...
+
+    def reset(self, info: EpisodeInfo) -> None: ...
+
+    def act(self, obs: Observation) -> Control: ...
+
+
+class BrakeAgent:
+    """Stands still: full brake every step, no cameras."""
+
+    name = "brake"
+    weather_independent = True  # the runner may share one episode between weathers
+
+    def sensors(self) -> Sensors:
+        return Sensors(cameras=(), modalities=frozenset(), privileged=False)
+
+    def reset(self, info: EpisodeInfo) -> None:
+        del info
+
+    def act(self, obs: Observation) -> Control:
+        del obs
+        return Control(steer=0.0, throttle=0.0, brake=1.0)
+
+
+def agent_name(agent: object) -> str:
+    """A short name for result rows: the agent's ``name`` attribute or its class name."""
+    return str(getattr(agent, "name", type(agent).__name__))

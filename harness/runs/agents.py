@@ -1,0 +1,71 @@
+"""``resolve_agent``: what the ``--agent`` option names, built into an agent. It accepts:
+
+* ``expert`` — the privileged rule-based driver (``harness.agents.expert.ExpertAgent``);
+* ``brake`` — stands still (brake 1), a baseline for the failure rules;
+* a path to an existing file — a model checkpoint, via ``model.agent.load_policy_agent``;
+* ``pkg.module:Class`` — a user class built with no arguments.
+
+This is the one place of the harness that imports ``model/`` (the runs layer sits above it).
+"""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+from harness.agents.base import Agent, BrakeAgent
+from harness.core.errors import SumodriveError
+
+#: The learned policy shipped with sumodrive: CIL++ trained with the Attention Loss (cpu preset) on
+#: one hour of town01 busy expert data (report: ``model/policies/README.md``). It is the default
+#: agent when present; ``expert`` otherwise.
+SHIPPED_POLICY = Path(__file__).resolve().parents[2] / "model" / "policies" / "cilpp-att-loss_town01-busy-1h.pt"
+DEFAULT_AGENT = str(SHIPPED_POLICY) if SHIPPED_POLICY.is_file() else "expert"
+AGENT_FORMS = "'expert', 'brake', a checkpoint file path, or 'pkg.module:Class'"
+
+
+def resolve_agent(spec: str = DEFAULT_AGENT) -> Agent:
+    """Build the agent named by ``spec`` (see the module docstring for the accepted forms)."""
+    spec = str(spec).strip()
+    if spec == "expert":
+        from harness.agents.expert import ExpertAgent
+
+        return ExpertAgent()
+    if spec == "brake":
+        return BrakeAgent()
+    if spec and Path(spec).is_file():
+        return _load_checkpoint_agent(Path(spec))
+    if ":" in spec:
+        module_name, _, class_name = spec.partition(":")
+        if module_name and class_name.isidentifier():
+            return _load_user_agent(module_name, class_name)
+    raise SumodriveError(f"unknown agent {spec!r}; valid forms: {AGENT_FORMS}")
+
+
+def _load_checkpoint_agent(path: Path) -> Agent:
+    try:
+        from model.agent import load_policy_agent
+    except ImportError as exc:
+        raise SumodriveError(
+            f"cannot load checkpoint {path}: the policy agent (model.agent.load_policy_agent) is not "
+            f"available ({exc}); use --agent expert"
+        ) from None
+    return load_policy_agent(path)
+
+
+def _load_user_agent(module_name: str, class_name: str) -> Agent:
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise SumodriveError(f"cannot import agent module {module_name!r}: {exc}") from None
+    cls = getattr(module, class_name, None)
+    if cls is None:
+        raise SumodriveError(f"module {module_name!r} has no class {class_name!r}")
+    try:
+        agent = cls()
+    except Exception as exc:  # a user constructor can raise anything
+        raise SumodriveError(f"could not build {module_name}:{class_name}() with no arguments: {exc}") from None
+    missing = [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]
+    if missing:
+        raise SumodriveError(f"{module_name}:{class_name} lacks agent method(s) {', '.join(missing)}")
+    return agent
