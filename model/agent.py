@@ -25,11 +25,12 @@ import cv2
 import numpy as np
 import torch
 
+from harness.core.dataformat import CAMERAS
 from harness.core.errors import SumodriveError
 from harness.core.types import Control, EpisodeInfo, Observation, Sensors, default_rig
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
 from model.cilpp import CILpp, command_onehot, normalise_speed
-from model.dataset import CAMERAS, normalise_images_np
+from model.dataset import normalise_images_np
 
 #: Commands a 4-command network does not know (lane changes) are given as "follow lane".
 CMD_FOLLOW = 4

@@ -21,11 +21,12 @@ import numpy as np
 import torch
 
 from harness.core.atomic import atomic_write_bytes
+from harness.core.dataformat import CAMERAS
 from harness.core.errors import SumodriveError
 from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
 from model.cilpp import token_grid
-from model.dataset import CAMERAS, DrivingDataset
-from model.maskfig import _find, parse_frame
+from model.dataset import DrivingDataset
+from model.maskfig import find_episode, parse_frame
 
 CELL_PX = 256  # [px]
 HEADER_PX = 40  # [px]
@@ -89,7 +90,7 @@ def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike,
                      out: str | os.PathLike) -> Path:  # fmt: skip
     """Write the figure for ``frame`` (``EPISODE:FRAME``) of ``data_dir`` to ``out`` (PNG); returns it."""
     name, index = parse_frame(frame)
-    ep = _find(data_dir, name)
+    ep = find_episode(data_dir, name)
     if index >= ep.frames:
         raise SumodriveError(f"episode {name} has frames 0..{ep.frames - 1}; got frame {index}")
     try:

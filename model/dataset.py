@@ -53,17 +53,22 @@ import pandas as pd
 import torch
 from torch.utils.data import Dataset
 
+from harness.core.dataformat import (
+    CAMERAS,
+    EPISODES_DIR,
+    FPS,
+    FRAMES_TABLE,
+    read_episode_meta,
+    read_frame_images,
+)
 from harness.core.errors import SumodriveError
 from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
 from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
 
-FPS = 10  # [Hz] the collection's frame rate
-CAMERAS = ("left", "central", "right")
 CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
 CLEAN_FILES = ("images", "target", "masks")
 NOISY_FILES = ("noisy_target", "noisy_masks")  # built only for datasets that ask for f(M): it is the slow part
 CACHE_FILES = CLEAN_FILES + NOISY_FILES
-DEPTH_PNG_MAX = 65535  # uint16 depth value meaning "at least 655.35 m or sky"
 
 
 # ------------------------------------------------------------------ episodes
@@ -93,15 +98,18 @@ class EpisodeRef:
 
 def list_episodes(data_dir: str | os.PathLike) -> list[EpisodeRef]:
     """Every complete episode of a collection, sorted by name."""
-    root = Path(data_dir) / "episodes"
+    root = Path(data_dir) / EPISODES_DIR
     if not root.is_dir():
-        raise SumodriveError(f"{data_dir} is not a collection (no episodes/ folder); run `sumodrive collect` first")
+        raise SumodriveError(
+            f"{data_dir} is not a collection (no {EPISODES_DIR}/ folder); run `sumodrive collect` first"
+        )
     out = []
     for p in sorted(root.iterdir()):
-        meta_path = p / "episode.json"
-        if p.name.startswith(".") or not meta_path.is_file():
+        if p.name.startswith("."):
             continue
-        m = json.loads(meta_path.read_text())
+        m = read_episode_meta(p)  # None: not complete yet (its metadata is written last)
+        if m is None:
+            continue
         out.append(EpisodeRef(m["name"], m["town"], m["weather"], m["density"], int(m["seed"]), int(m["index"]),
                               int(m["stream"]), int(m["frames"]), int(m["image_size_px"]),
                               float(m["mask_max_depth_m"]), int(m["n_commands"]), p))  # fmt: skip
@@ -178,24 +186,10 @@ def split_episodes(
 
 
 def read_frame_pngs(ep: EpisodeRef, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The recorded frame: rgb (K, H0, W0, 3) uint8, seg (K, H0, W0) uint8, depth (K, H0, W0)
-    float32 metres (sky and >= 655.35 m read as 1000 m)."""
-    rgb, seg, depth = [], [], []
-    for cam in CAMERAS:
-        rgb.append(_imread(ep.folder / f"rgb_{cam}_{frame:05d}.png", cv2.IMREAD_COLOR)[:, :, ::-1])
-        seg.append(_imread(ep.folder / f"seg_{cam}_{frame:05d}.png", cv2.IMREAD_UNCHANGED))
-        d = _imread(ep.folder / f"depth_{cam}_{frame:05d}.png", cv2.IMREAD_UNCHANGED)
-        m = d.astype(np.float32) / np.float32(100.0)
-        m[d == DEPTH_PNG_MAX] = 1000.0
-        depth.append(m)
-    return np.stack(rgb), np.stack(seg), np.stack(depth)
-
-
-def _imread(path: Path, flags: int) -> np.ndarray:
-    image = cv2.imread(str(path), flags)
-    if image is None:
-        raise SumodriveError(f"cannot read {path}; the collection is damaged: re-collect that episode")
-    return image
+    """The recorded frame (``harness.core.dataformat.read_frame_images``): rgb (K, H0, W0, 3) uint8,
+    seg (K, H0, W0) uint8, depth (K, H0, W0) float32 metres (``DEPTH_PNG_MAX``, i.e. sky and
+    >= 655.35 m, reads as ``SKY_DEPTH_M``)."""
+    return read_frame_images(ep.folder, frame)
 
 
 def frame_masks(ep: EpisodeRef, frame: int, noisy: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
@@ -240,7 +234,7 @@ def cache_root(data_dir: str | os.PathLike, image_size: tuple[int, int], grid: t
 
 
 def _cache_key(ep: EpisodeRef, image_size, grid, noisy: bool = True) -> dict:
-    digest = hashlib.sha256((ep.folder / "frames.csv").read_bytes()).hexdigest()
+    digest = hashlib.sha256((ep.folder / FRAMES_TABLE).read_bytes()).hexdigest()
     return {
         "cache_version": CACHE_VERSION,
         "episode": ep.name,
@@ -458,9 +452,11 @@ class DrivingDataset(Dataset):
         cols = ["frame", "speed_mps", "command", "steer", "acceleration", "noise"]
         tables = []
         for i, ep in enumerate(self.episodes):
-            t = pd.read_csv(ep.folder / "frames.csv", usecols=cols)
+            t = pd.read_csv(ep.folder / FRAMES_TABLE, usecols=cols)
             if len(t) != ep.frames or not np.array_equal(t["frame"].to_numpy(), np.arange(ep.frames)):
-                raise SumodriveError(f"{ep.folder}/frames.csv does not hold frames 0..{ep.frames - 1}; re-collect it")
+                raise SumodriveError(
+                    f"{ep.folder}/{FRAMES_TABLE} does not hold frames 0..{ep.frames - 1}; re-collect it"
+                )
             t["episode"] = i
             tables.append(t)
         t = pd.concat(tables, ignore_index=True)

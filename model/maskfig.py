@@ -14,8 +14,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from harness.core.dataformat import CAMERAS, FPS
 from harness.core.errors import SumodriveError
-from model.dataset import CAMERAS, EpisodeRef, frame_masks, list_episodes
+from model.dataset import EpisodeRef, frame_masks, list_episodes
 
 CELL_PX = 256  # [px] side of one figure cell
 HEADER_PX = 56  # [px] title and column titles
@@ -33,7 +34,7 @@ def parse_frame(spec: str) -> tuple[str, int]:
     return name, int(frame)
 
 
-def _find(data_dir, name: str) -> EpisodeRef:
+def find_episode(data_dir, name: str) -> EpisodeRef:
     eps = list_episodes(data_dir)
     for e in eps:
         if e.name == name:
@@ -66,7 +67,7 @@ def mask_figure_array(ep: EpisodeRef, frames: list[int]) -> np.ndarray:
         rgb, m, fm = frame_masks(ep, f)
         y = HEADER_PX + r * (CELL_PX + GAP_PX)
         _text(canvas, f"frame {f}", 8, y + CELL_PX // 2)
-        _text(canvas, f"t = {f / 10:.1f} s", 8, y + CELL_PX // 2 + 24, 0.5)
+        _text(canvas, f"t = {f / FPS:.1f} s", 8, y + CELL_PX // 2 + 24, 0.5)
         for c, image in enumerate((rgb[cam], m[cam].astype(np.float32), fm[cam])):
             x = LABEL_PX + GAP_PX + c * (CELL_PX + GAP_PX)
             canvas[y : y + CELL_PX, x : x + CELL_PX] = _cell(image)
@@ -82,7 +83,7 @@ def mask_figure(data_dir: str | os.PathLike, frame: str, out: str | os.PathLike,
     if n_frames < 1 or step < 1:
         raise SumodriveError(f"--n-frames and --step must be >= 1, got {n_frames} and {step}")
     name, first = parse_frame(frame)
-    ep = _find(data_dir, name)
+    ep = find_episode(data_dir, name)
     if first >= ep.frames:
         raise SumodriveError(f"episode {name} has frames 0..{ep.frames - 1}; got frame {first}")
     frames = [f for f in range(first, first + n_frames * step, step) if f < ep.frames]

@@ -45,6 +45,7 @@ import torch
 from torch.utils.data import DataLoader, Sampler
 
 from harness.core.atomic import atomic_write_text
+from harness.core.dataformat import CAMERAS, MANIFEST
 from harness.core.errors import SumodriveError
 from harness.core.versions import head_commit
 from model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
@@ -56,7 +57,7 @@ from model.cilpp import (
     CILpp,
     CILppConfig,
 )
-from model.dataset import CAMERAS, DrivingDataset, list_episodes, select_episodes, split_episodes
+from model.dataset import DrivingDataset, list_episodes, select_episodes, split_episodes
 from model.losses import action_loss, attention_loss
 from model.presets import TrainPreset
 
@@ -176,9 +177,9 @@ def file_sha256(path: str | os.PathLike) -> str:
 
 def read_manifest(data: Path) -> tuple[dict, str]:
     """The collection's manifest and the sha256 of its bytes."""
-    path = Path(data) / "manifest.json"
+    path = Path(data) / MANIFEST
     if not path.is_file():
-        raise SumodriveError(f"{data} is not a collection (no manifest.json); run `sumodrive collect --out {data}`")
+        raise SumodriveError(f"{data} is not a collection (no {MANIFEST}); run `sumodrive collect --out {data}`")
     raw = path.read_bytes()
     try:
         return json.loads(raw), hashlib.sha256(raw).hexdigest()

@@ -14,6 +14,7 @@ import torch
 
 from harness.cli import main
 from harness.core.config import load_suite
+from harness.core.dataformat import CAMERAS
 from harness.core.errors import SumodriveError
 from harness.core.types import Observation
 from harness.eval.episode import run_episode
@@ -22,7 +23,7 @@ from model.agent import PolicyAgent, controls_from_actions, load_policy_agent
 from model.attention_fig import figure_size
 from model.checkpoint import read_checkpoint, save_checkpoint
 from model.cilpp import CILpp
-from model.dataset import CAMERAS, DrivingDataset, list_episodes, read_frame_pngs
+from model.dataset import DrivingDataset, list_episodes, read_frame_pngs
 from model.train import TrainConfig, train
 from render.version import APPEARANCE_VERSION
 from tests.model.test_train import TINY, collect_tiny
