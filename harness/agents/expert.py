@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.core.rules import REAR_SEGMENT_TAIL_M
-from harness.core.types import Control, EgoFacts, EpisodeInfo, Observation, Sensors
+from harness.core.types import Control, EgoFacts, EpisodeInfo, LightStates, Observation, Sensors
 from harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map
 from harness.sim.dynamics import GRAVITY_MPS2, VehicleParams
 
@@ -189,7 +189,7 @@ class ExpertAgent:
         self._sweep = swept_overhang_m(route_curvature(route), self.vehicle)
         self._crossings = route_crossings(self._info.town, route)
         self._junction_poly = {j.id: j for j in self._map.junctions}
-        self._light_pos: dict[tuple[str, int], int] | None = None
+        self._lights = LightStates()
 
     # -------------------------------------------------------------- act
     def act(self, obs: Observation) -> Control:
@@ -361,7 +361,7 @@ class ExpertAgent:
             key = f"{c.in_lane}>{c.via}"
             inside = s_front > c.s_entry_m + 0.5
             tail_short = s_front - self.vehicle.length_m - REAR_SEGMENT_TAIL_M < c.s_entry_m
-            if inside and tail_short and c.tls and v < 2.0 and self._light_state(snap, c.tls, c.link_index) in "rRuyY":
+            if inside and tail_short and c.tls and v < 2.0 and self._lights.state(snap, c.tls, c.link_index) in "rRuyY":
                 # stopped just past the line (for a pedestrian) when the light turned yellow or red: moving
                 # on would still run it (the red-light rule looks at the tail), so wait for green
                 best = 0.0
@@ -380,7 +380,7 @@ class ExpertAgent:
                 continue  # far away
             stop = math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(gap, 0.0))
             if c.tls:
-                state = self._light_state(snap, c.tls, c.link_index)
+                state = self._lights.state(snap, c.tls, c.link_index)
                 if state in "rRu":
                     best = min(best, stop)
                     continue
@@ -448,14 +448,6 @@ class ExpertAgent:
             if d.min() < (self.p.pedestrian_half_width_m if sp > 0.2 else self.p.standing_half_width_m):
                 return True
         return False
-
-    def _light_state(self, snap, tls: str, link_index: int) -> str:
-        if self._light_pos is None:
-            self._light_pos = {
-                (str(t), int(i)): n for n, (t, i) in enumerate(zip(snap.light_tls, snap.light_link_index, strict=True))
-            }
-        n = self._light_pos.get((tls, link_index))
-        return "G" if n is None else str(snap.light_state[n])
 
     def _hold_point(self, c: JunctionCrossing) -> float | None:
         """Where a turn waiting inside the junction stops its front bumper: SUMO's internal junction,

@@ -1,6 +1,6 @@
 """Data that crosses package lines: frozen dataclasses of numpy arrays.
 
-Conventions (the contract in ``architecture.md``):
+Conventions (``docs/architecture.md``):
 
 * World frame = the SUMO network's coordinates: x east, y north, z up, metres.
 * Headings are mathematical radians in the world frame: 0 = east (+x), counter-clockwise positive.
@@ -182,3 +182,20 @@ class EgoFacts:
     speed_mps: float
     lane: str
     next_links: tuple[NextLink, ...]
+
+
+class LightStates:
+    """Reads the state of one traffic-light link from the snapshots of one World: the links keep
+    their order for the whole run, so the (light, link index) -> row map is built once."""
+
+    def __init__(self) -> None:
+        self._row: dict[tuple[str, int], int] | None = None
+
+    def state(self, snap: Snapshot, tls: str, link_index: int) -> str:
+        """The link's SUMO state character; ``G`` for a link no light controls."""
+        if self._row is None:
+            self._row = {
+                (str(t), int(i)): n for n, (t, i) in enumerate(zip(snap.light_tls, snap.light_link_index, strict=True))
+            }
+        n = self._row.get((tls, link_index))
+        return "G" if n is None else str(snap.light_state[n])

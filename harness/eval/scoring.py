@@ -24,10 +24,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from harness.core.config import PROTOCOLS
 from harness.eval.criteria import COLLISION_TYPES, EVENT_TYPES, Event
-
-SCORING_VERSIONS = ("lb1", "lb2", "lb21")
-PROTOCOLS = ("leaderboard", "nocrash")
+from harness.eval.profiles import SCORING_VERSIONS
 
 #: Multiplicative coefficients (LB1.0 and LB2.0). The two scenario terms exist only in lb2.
 PENALTY_COEFFICIENTS = {

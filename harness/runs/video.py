@@ -17,11 +17,12 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from harness.core.types import COMMAND_NAMES
+from harness.eval.criteria.geometry import box_corners
+
 log = logging.getLogger(__name__)
 
 BEV_RANGE_M = 70.0  # [m] side of the square the bird's-eye view shows
-COMMAND_NAMES = {1: "turn left", 2: "turn right", 3: "go straight", 4: "follow lane", 5: "change left",
-                 6: "change right"}  # fmt: skip
 # BGR colours
 GROUND, ROAD, SIDEWALK, CROSSING = (70, 92, 70), (80, 80, 80), (150, 150, 150), (185, 185, 185)
 BUILDING, TREE, ROUTE, TRAIL = (60, 90, 140), (40, 120, 40), (200, 120, 30), (0, 220, 255)
@@ -83,13 +84,6 @@ def static_layer(town: str, ppm: float, route_xy: np.ndarray) -> BevLayer:
     return _static_layer_cached(town, float(ppm), np.ascontiguousarray(route_xy, np.float64).tobytes())
 
 
-def box_corners(x: float, y: float, heading: float, length: float, width: float) -> np.ndarray:
-    """(4, 2) corners of a box centred at (x, y), ``heading`` radians CCW from east."""
-    c, s = math.cos(heading), math.sin(heading)
-    local = np.array([[0.5, 0.5], [0.5, -0.5], [-0.5, -0.5], [-0.5, 0.5]]) * [length, width]
-    return local @ np.array([[c, s], [-s, c]]) + [x, y]
-
-
 def draw_bev(layer: BevLayer, snapshot, ego, trail_xy: np.ndarray, size_px: int) -> np.ndarray:
     """(size_px, size_px, 3) BGR bird's-eye view around ``ego`` (x_m, y_m, heading_rad) for one
     ``snapshot``; ``trail_xy`` (K, 2) the ego's past positions."""
@@ -110,15 +104,15 @@ def draw_bev(layer: BevLayer, snapshot, ego, trail_xy: np.ndarray, size_px: int)
         cv2.polylines(img, [pts(trail_xy)], False, TRAIL, max(1, int(0.3 * layer.ppm)), cv2.LINE_AA)
     for i in range(len(snapshot.vehicle_ids)):
         x, y, _z = snapshot.vehicle_xyz[i]
-        corners = box_corners(x, y, snapshot.vehicle_heading[i], *snapshot.vehicle_size[i, :2])
+        corners = box_corners([x, y, snapshot.vehicle_heading[i], *snapshot.vehicle_size[i, :2]])
         colour = tuple(int(c) for c in snapshot.vehicle_color[i][::-1])
         cv2.fillPoly(img, [pts(corners)], colour, cv2.LINE_AA)
         cv2.polylines(img, [pts(corners)], True, (20, 20, 20), 1, cv2.LINE_AA)
     for i in range(len(snapshot.pedestrian_ids)):
         x, y, _z = snapshot.pedestrian_xyz[i]
         size = np.maximum(snapshot.pedestrian_size[i, :2], 0.5)
-        cv2.fillPoly(img, [pts(box_corners(x, y, snapshot.pedestrian_heading[i], *size))], PEDESTRIAN)
-    ego_box = box_corners(ego.x_m, ego.y_m, ego.heading_rad, EGO_LENGTH_M, EGO_WIDTH_M)
+        cv2.fillPoly(img, [pts(box_corners([x, y, snapshot.pedestrian_heading[i], *size]))], PEDESTRIAN)
+    ego_box = box_corners([ego.x_m, ego.y_m, ego.heading_rad, EGO_LENGTH_M, EGO_WIDTH_M])
     cv2.fillPoly(img, [pts(ego_box)], EGO, cv2.LINE_AA)
     nose = [
         ego.x_m + math.cos(ego.heading_rad) * EGO_LENGTH_M / 2,
@@ -172,11 +166,10 @@ def write_replay_video(
     one frame every ``round(1 / (fps * step_s))`` steps, so the video plays in real time."""
     from harness.core.config import get_weather
     from harness.core.types import Pose, default_rig
-    from harness.eval.episode import render_seed
-    from harness.maps.mapinfo import load_map
-    from render.renderer import Renderer
+    from harness.eval.loop import render_seed
+    from render.renderer import renderer_for
 
-    renderer = Renderer(load_map(suite.town))
+    renderer = renderer_for(suite.town)
     weather = get_weather(key.weather)
     rig = default_rig()
     cam_px = max(2, int(round(300 * scale / 2)) * 2)
@@ -197,14 +190,15 @@ def write_replay_video(
         bev = draw_bev(layer, s.snapshot, s, np.asarray(trail[-600:]), bev_px)
         so_far = [e for e in events if e.time_s <= s.time_s + 1e-9]
         c = s.control
+        command = str(COMMAND_NAMES.get(int(s.command), s.command)).replace("_", " ")
         lines = [
             f"{suite.name} route {key.route_id} {key.weather} seed {key.seed}   t={s.time_s:5.1f} s",
-            f"command: {COMMAND_NAMES.get(int(s.command), s.command)}   speed {s.speed_mps * 3.6:5.1f} km/h",
+            f"command: {command}   speed {s.speed_mps * 3.6:5.1f} km/h",
             f"steer {c.steer:+.2f}  throttle {c.throttle:.2f}  brake {c.brake:.2f}",
             f"infractions: {len(so_far)}",
         ] + [f"  {e.time_s:5.1f} s {e.type} {e.other}" for e in so_far[-4:]]  # fmt: skip
         overlay_text(bev, lines, scale=0.4 * bev_px / 450)
-        for cam, name in zip(cams, ("left", "central", "right"), strict=True):
+        for cam, name in zip(cams, (c.name for c in rig), strict=True):
             overlay_text(cam, [name], scale=0.33)
         frames.append(compose_frame(cams, bev))
     return encode_mp4(path, frames, fps)
@@ -232,6 +226,3 @@ def encode_mp4(path: str | Path, frames: list[np.ndarray], fps: float) -> Path:
         vw.release()
     tmp.replace(path)
     return path
-
-
-__all__ = ["write_replay_video", "draw_bev", "static_layer", "compose_frame", "encode_mp4", "box_corners"]

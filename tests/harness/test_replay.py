@@ -11,9 +11,10 @@ import numpy as np
 import pytest
 
 from harness.cli import main
+from harness.eval.criteria.geometry import box_corners
 from harness.runs.results import EpisodeKey, read_episodes
 from harness.runs.runner import RunConfig, evaluate
-from harness.runs.video import BevLayer, box_corners, draw_bev
+from harness.runs.video import BevLayer, draw_bev
 
 
 @pytest.fixture(scope="module")
@@ -116,7 +117,7 @@ def test_bev_draws_actors_where_they_are():
     assert tuple(img[centre, centre - 40]) == (0, 0, 0)  # nothing 10 m west
     assert tuple(img[centre + 40, centre]) == (0, 0, 255)  # red stop line 10 m south
     assert img[centre, centre, 2] > 200  # the ego, red
-    assert box_corners(0, 0, np.pi / 2, 4, 2)[0] == pytest.approx([-1.0, 2.0])
+    assert box_corners([0, 0, np.pi / 2, 4, 2])[0] == pytest.approx([-1.0, 2.0])
 
 
 def test_episode_key_round_trip():
