@@ -66,8 +66,8 @@ def _evaluate(args) -> int:
     cfg = RunConfig(
         suite=args.suite,
         agent=args.agent or DEFAULT_AGENT,
-        seeds=tuple(_int_list(args.seeds, "--seeds")) if args.seeds else None,
-        routes=tuple(_int_list(args.routes, "--routes")) if args.routes else None,
+        seeds=tuple(int_list(args.seeds, "--seeds")) if args.seeds else None,
+        routes=tuple(int_list(args.routes, "--routes")) if args.routes else None,
         weathers=tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None,
         workers=args.workers,
         backend=args.backend,
@@ -232,7 +232,7 @@ def _attention(args) -> int:
     return 0
 
 
-def _int_list(text: str, flag: str) -> list[int]:
+def int_list(text: str, flag: str) -> list[int]:
     """Parse '0,1,2' or '0-4,7' into a list of integers."""
     out: list[int] = []
     try:
@@ -253,6 +253,8 @@ def _table(rows) -> str:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from harness.eval.profiles import SCORING_VERSIONS
+
     p = argparse.ArgumentParser(
         prog="sumodrive",
         description="Closed-loop evaluation of vision-based driving policies on SUMO.",
@@ -290,7 +292,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--workers", type=int, default=1, help="parallel episodes (0: in this process)")
     e.add_argument("--backend", default="local", choices=["local", "ray"])
     e.add_argument("--ray-address", help="address of an existing Ray cluster (default: a local ray.init())")
-    e.add_argument("--scoring", default="lb1", choices=["lb1", "lb2", "lb21"])
+    e.add_argument("--scoring", default="lb1", choices=list(SCORING_VERSIONS))
     e.add_argument("--out", help="run folder (default: results/runs/<suite>/<agent>/)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
@@ -307,7 +309,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     rs = sub.add_parser("rescore", help="recompute scores of a run with another scoring version")
     rs.add_argument("run_dir", help="a run folder written by evaluate")
-    rs.add_argument("--scoring", required=True, choices=["lb1", "lb2", "lb21"])
+    rs.add_argument("--scoring", required=True, choices=list(SCORING_VERSIONS))
     rs.set_defaults(func=_rescore)
     co = sub.add_parser("collect", help="record expert demonstrations (images, masks' inputs, measurements)")
     co.add_argument("--town", default="town01")

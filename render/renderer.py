@@ -88,7 +88,7 @@ def _raster_camera(chunk_aabb, vstart, fstart, verts, faces, a_verts, a_faces, a
 
 
 @njit(cache=True)
-def _seg_depth(fidx, depth, s_label, a_label, want_seg, want_depth, seg, depth_m):
+def seg_depth(fidx, depth, s_label, a_label, want_seg, want_depth, seg, depth_m):
     """seg (label of the face, Sky where none) and depth_m (z, SKY_DEPTH_M where none) of the buffers."""
     n_static = s_label.shape[0]
     sky_depth = np.float32(SKY_DEPTH_M)
@@ -259,7 +259,7 @@ class Renderer:
             if want_seg or want_depth:
                 seg = np.empty(fidx.shape, np.uint8) if want_seg else self._no_seg
                 dm = np.empty(fidx.shape, np.float32) if want_depth else self._no_depth
-                _seg_depth(fidx, depth, sc.label, a.label, want_seg, want_depth, seg, dm)
+                seg_depth(fidx, depth, sc.label, a.label, want_seg, want_depth, seg, dm)
                 if want_seg:
                     frames["seg"] = seg
                 if want_depth:
@@ -272,3 +272,13 @@ class Renderer:
                 frames["rgb"] = rgb
             out[spec.name] = frames
         return out
+
+
+_RENDERERS: dict[str, Renderer] = {}
+
+
+def renderer_for(town: str) -> Renderer:
+    """The renderer of ``town``, built once per process (its static scene is the expensive part)."""
+    if town not in _RENDERERS:
+        _RENDERERS[town] = Renderer(load_map(town))
+    return _RENDERERS[town]

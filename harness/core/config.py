@@ -20,7 +20,7 @@ STEP_S = 0.1  # [s] the simulation step of every closed loop (10 Hz); datasets r
 TRAINING_WEATHERS = ("ClearNoon", "WetNoon", "HardRainNoon", "ClearSunset")
 NEW_WEATHERS = ("SoftRainSunset", "WetSunset")
 
-#: (vehicles, pedestrians) per town and density name — the table of ``metrics.md``.
+#: (vehicles, pedestrians) per town and density name — the table of ``docs/metrics.md``.
 DENSITIES: dict[str, dict[str, tuple[int, int]]] = {
     "town01": {"empty": (0, 0), "regular": (20, 50), "dense": (100, 250), "busy": (120, 120)},
     "town02": {"empty": (0, 0), "regular": (15, 50), "dense": (70, 150), "busy": (70, 70)},

@@ -33,12 +33,14 @@ import numpy as np
 
 from harness.core.config import STEP_S
 from harness.core.errors import SumodriveError
+from harness.core.types import MODALITIES as RENDERED
+from harness.core.types import default_rig
 
 FORMAT_NAME = "sumodrive-expert-data"
 FORMAT_VERSION = 1
 FPS = int(round(1.0 / STEP_S))  # [Hz] one frame per simulation step
-CAMERAS = ("left", "central", "right")
-MODALITIES = ("rgb", "seg", "depth")
+CAMERAS = tuple(c.name for c in default_rig())  # left, central, right
+MODALITIES = RENDERED  # every modality the renderer draws is recorded
 EPISODES_DIR = "episodes"
 EPISODE_META = "episode.json"
 FRAMES_TABLE = "frames.csv"

@@ -17,24 +17,7 @@ the frame: the target is split into rounds of episodes whose frame caps fill the
 the previous rounds (episodes that reach their goal early leave one), so the set of episodes and
 their caps depends only on the command line, never on ``--workers`` or on interruptions.
 
-On-disk format (``DATA/``)::
-
-    manifest.json                       totals (frames, hours) overall and per town / weather /
-                                        density, seeds, code and appearance versions
-    episodes/<town>_<weather>_<density>_s<seed>_e<index>/
-        episode.json                    the episode's conditions, route, frames, end reason
-        frames.csv                      one measurement row per frame (FRAME_COLUMNS)
-        rgb_<cam>_<frame:05d>.png       (H, W, 3) uint8 RGB colour PNG
-        seg_<cam>_<frame:05d>.png       (H, W) uint8 CARLA label ids, 8-bit grey PNG
-        depth_<cam>_<frame:05d>.png     (H, W) uint16 depth in centimetres, 16-bit grey PNG
-
-Why these formats: PNG is lossless, so masks rebuilt from the files equal the ones from the
-renderer's arrays. Label maps are mostly flat regions and compress to ~1 kB. Depth as 16-bit
-centimetres (0 .. 655.34 m, 65535 = farther or sky) keeps 1 cm resolution where the saliency
-threshold acts (20 / 40 m) at a third of CARLA's 24-bit RGB encoding and compresses better than
-float32 ``.npy``. Per-frame files (rather than packed arrays) let a collection be inspected with
-an image viewer and written incrementally; the training loader never reads them per sample: it
-reads the pre-decoded memory-mapped cache of ``model.dataset``.
+On-disk format: ``harness.core.dataformat`` (shared with the training loader, ``model.dataset``).
 
 Atomicity and resume: an episode is written into ``episodes/.tmp-<name>/`` and renamed into place
 once complete; re-running the same command skips complete episodes and redoes an incomplete one;
@@ -63,36 +46,40 @@ from pathlib import Path
 import numpy as np
 
 from harness.core.atomic import atomic_write_text
+from harness.core.config import STEP_S
+from harness.core.dataformat import (
+    CAMERAS,
+    DEPTH_ENCODING,
+    EPISODE_META,
+    EPISODES_DIR,
+    FORMAT_NAME,
+    FORMAT_VERSION,
+    FPS,
+    FRAME_COLUMNS,
+    FRAMES_TABLE,
+    MANIFEST,
+    MODALITIES,
+    episode_name,
+    read_episode_meta,
+    write_frame_images,
+)
 from harness.core.errors import SumodriveError
+from harness.core.types import Control, EpisodeInfo, default_rig
 from harness.core.versions import git_commit_label, sumodrive_version
+from harness.eval.criteria import RouteProgress
+from harness.eval.criteria.events import StepState
+from harness.eval.criteria.route import RouteDeviationRule
+from harness.eval.loop import Episode, LoopStep, Rig, render_seed, run_loop
+from harness.eval.profiles import LEADERBOARD_GOAL_RADIUS_M
+from harness.maps.mapinfo import draw_route_between, load_map
 
 log = logging.getLogger(__name__)
 
-FPS = 10  # [Hz] recording rate = one frame per simulation step
-STEP_S = 1.0 / FPS  # [s]
 MAX_EPISODE_S = 240.0  # [s] an episode is capped at this duration
 ROUTE_MIN_M, ROUTE_MAX_M = 300.0, 1500.0  # [m] route length range
 STALL_WINDOW_S = 60.0  # [s] an episode ends when the ego advanced less than STALL_MIN_PROGRESS_M along
 STALL_MIN_PROGRESS_M = 5.0  # [m] its route in the last STALL_WINDOW_S (waiting too long, or stuck)
-GOAL_RADIUS_M = 10.0  # [m]
-KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
-DEPTH_UNITS_PER_M = 100.0  # depth PNGs hold centimetres
-DEPTH_PNG_MAX = 65535  # uint16 value for "at least 655.35 m" (sky)
 DEFAULT_IMAGE_SIZE_PX = 96  # the cpu preset's image size (model.presets.CPU)
-FORMAT_NAME = "sumodrive-expert-data"
-FORMAT_VERSION = 1
-MODALITIES = ("rgb", "seg", "depth")
-CAMERAS = ("left", "central", "right")
-
-#: Columns of ``frames.csv``, in order. ``steer``/``throttle``/``brake`` are the expert's clean
-#: control (the label), ``acceleration`` = throttle if throttle > 0 else -brake; ``exec_*`` is what
-#: the ego executed (differs from the label only on frames with ``noise`` = 1); x/y/heading are the
-#: ego's centre in the world frame before the control is applied.
-FRAME_COLUMNS = (
-    "town", "weather", "density", "episode", "frame", "time_s", "speed_mps", "command",
-    "steer", "throttle", "brake", "acceleration", "x_m", "y_m", "heading_rad", "noise",
-    "exec_steer", "exec_throttle", "exec_brake",
-)  # fmt: skip
 
 
 # ------------------------------------------------------------------ configuration
@@ -146,10 +133,6 @@ class EpisodePlan:
     @property
     def stream(self) -> int:
         return episode_stream(self.town, self.weather, self.density, self.index)
-
-
-def episode_name(town: str, weather: str, density: str, seed: int, index: int) -> str:
-    return f"{town}_{weather}_{density}_s{seed}_e{index}"
 
 
 def episode_stream(town: str, weather: str, density: str, index: int) -> int:
@@ -251,20 +234,13 @@ def draw_route(town: str, rng: np.random.Generator, min_m: float = ROUTE_MIN_M, 
     """A random route between two drivable-lane positions, ``min_m`` .. ``max_m`` long.
 
     Returns (RouteChoice, Route)."""
-    from harness.maps.mapinfo import load_map, plan_route
-
     lanes = [ln for ln in load_map(town).drivable_lanes() if ln.length_m >= 30.0]
     if not lanes:
         raise SumodriveError(f"{town} has no drivable lane of 30 m or more to start a route on")
     for _ in range(2000):
         a, b = lanes[int(rng.integers(len(lanes)))], lanes[int(rng.integers(len(lanes)))]
-        pa = round(float(rng.uniform(8.0, a.length_m - 12.0)), 1)
-        pb = round(float(rng.uniform(10.0, b.length_m - 8.0)), 1)
-        try:
-            route = plan_route(town, a.id, pa, b.id, pb)
-        except SumodriveError:
-            continue
-        if min_m <= route.length_m <= max_m:
+        pa, pb, route = draw_route_between(town, rng, a, b)
+        if route is not None and min_m <= route.length_m <= max_m:
             return RouteChoice(a.id, pa, b.id, pb), route
     raise SumodriveError(f"found no route of {min_m:.0f}..{max_m:.0f} m in {town} after 2000 draws")
 
@@ -301,8 +277,6 @@ class NoiseInjector:
 
     def apply(self, step: int, clean) -> tuple[object, bool]:
         """(executed Control, perturbed?) for the expert's ``clean`` Control at ``step``."""
-        from harness.core.types import Control
-
         if self.current is not None and step >= self.current.start_step + self.current.n_steps:
             self.current = None
         if self.current is None and self.p_step > 0.0 and self.rng.random() < self.p_step:
@@ -318,67 +292,76 @@ class NoiseInjector:
         return executed, True
 
 
-# ------------------------------------------------------------------ file formats
-
-
-def encode_depth_cm(depth_m: np.ndarray) -> np.ndarray:
-    """(H, W) float metres -> (H, W) uint16 centimetres; >= 655.35 m, inf and NaN -> 65535."""
-    d = np.nan_to_num(np.asarray(depth_m, dtype=np.float64), nan=np.inf, posinf=np.inf) * DEPTH_UNITS_PER_M
-    return np.clip(np.rint(d), 0, DEPTH_PNG_MAX).astype(np.uint16)
-
-
-def decode_depth_cm(depth_cm: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`encode_depth_cm`: uint16 centimetres -> float32 metres (65535 -> 1000 m,
-    the renderer's sky depth)."""
-    d = np.asarray(depth_cm).astype(np.float32) / np.float32(DEPTH_UNITS_PER_M)
-    d[np.asarray(depth_cm) == DEPTH_PNG_MAX] = 1000.0
-    return d
-
-
-def frame_file(modality: str, camera: str, frame: int) -> str:
-    return f"{modality}_{camera}_{frame:05d}.png"
-
-
-def _write_png(path: Path, image: np.ndarray) -> None:
-    import cv2
-
-    if not cv2.imwrite(str(path), image):
-        raise OSError(f"cannot write {path}")
-
-
-def write_frame_images(folder: Path, frame: int, frames: dict) -> None:
-    """Write one frame's ``frames[camera][modality]`` arrays (the renderer's output)."""
-    for cam in CAMERAS:
-        f = frames[cam]
-        _write_png(folder / frame_file("rgb", cam, frame), np.ascontiguousarray(f["rgb"][:, :, ::-1]))
-        _write_png(folder / frame_file("seg", cam, frame), np.asarray(f["seg"], dtype=np.uint8))
-        _write_png(folder / frame_file("depth", cam, frame), encode_depth_cm(f["depth"]))
-
-
 def _fmt(x: float) -> str:
     return repr(float(x))
 
 
-def read_episode_meta(folder: Path) -> dict | None:
-    """A complete episode's ``episode.json``, or None if absent."""
-    p = Path(folder) / "episode.json"
-    if not p.is_file():
-        return None
-    return json.loads(p.read_text())
-
-
 # ------------------------------------------------------------------ one episode
 
-_RENDERERS: dict[str, object] = {}
+
+class CollectionChecks:
+    """The collector's end rules, checked after every step of the loop: the goal (Leaderboard
+    radius), a route deviation, a stall (less than ``STALL_MIN_PROGRESS_M`` of route progress over
+    ``STALL_WINDOW_S``) or a SUMO-reported ego collision. ``end_reason`` names the first that
+    fired (``max_frames`` when the episode ran to its frame cap)."""
+
+    def __init__(self, route_xy: np.ndarray):
+        self.progress = RouteProgress(route_xy, goal_radius_m=LEADERBOARD_GOAL_RADIUS_M)
+        self.deviation = RouteDeviationRule(route_xy)
+        self.window = int(round(STALL_WINDOW_S * FPS))
+        self.completed_m: list[float] = []  # route progress after each step
+        self.end_reason = "max_frames"
+        self.finished = False
+
+    def update(self, time_s: float, ego, snapshot, sumo_contacts) -> None:
+        xy = np.array([ego.x_m, ego.y_m])
+        self.progress.update(xy)
+        step = StepState(time_s, ego, xy, snapshot, tuple(sumo_contacts), self.progress)
+        if self.progress.done:
+            self.end_reason = "goal"
+        elif self.deviation.update(step):
+            self.end_reason = "route_deviation"
+        elif stalled(self.completed_m, self.progress.completed_m, self.window):
+            self.end_reason = "stalled"
+        elif sumo_contacts:
+            self.end_reason = "collision"
+        else:
+            return
+        self.finished = True
 
 
-def _renderer(town: str):
-    if town not in _RENDERERS:
-        from harness.maps.mapinfo import load_map
-        from render.renderer import Renderer
+def stalled(history: list[float], completed_m: float, window: int) -> bool:
+    """Append this step's route progress; True when it grew less than ``STALL_MIN_PROGRESS_M``
+    over the last ``window`` steps."""
+    history.append(completed_m)
+    return len(history) > window and history[-1] - history[-1 - window] < STALL_MIN_PROGRESS_M
 
-        _RENDERERS[town] = Renderer(load_map(town))
-    return _RENDERERS[town]
+
+class FrameWriter:
+    """The loop's recorder for a dataset: each step's images and its ``frames.csv`` row."""
+
+    def __init__(self, plan: EpisodePlan, folder: Path, on_frame: Callable[[int], None] | None):
+        self.plan, self.folder, self.on_frame = plan, folder, on_frame
+        self.rows: list[list[str]] = []
+
+    def add(self, step: LoopStep) -> None:
+        plan, ego, label, executed = self.plan, step.before, step.label, step.executed
+        write_frame_images(self.folder, step.index, step.frames)
+        acc = label.throttle if label.throttle > 0 else -label.brake
+        self.rows.append([plan.town, plan.weather, plan.density, str(plan.index), str(step.index), _fmt(step.time_s),
+                          _fmt(ego.speed_mps), str(step.command), _fmt(label.steer), _fmt(label.throttle),
+                          _fmt(label.brake), _fmt(acc), _fmt(ego.x_m), _fmt(ego.y_m), _fmt(ego.heading_rad),
+                          str(int(step.perturbed)), _fmt(executed.steer), _fmt(executed.throttle),
+                          _fmt(executed.brake)])  # fmt: skip
+        if self.on_frame is not None:
+            self.on_frame(1)
+
+    def write_table(self) -> None:
+        buf = io.StringIO()
+        writer = csv.writer(buf, lineterminator="\n")
+        writer.writerow(FRAME_COLUMNS)
+        writer.writerows(self.rows)
+        (self.folder / FRAMES_TABLE).write_text(buf.getvalue(), encoding="utf-8")
 
 
 def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], None] | None = None,
@@ -387,17 +370,10 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
 
     ``on_frame(n)`` is called as frames are written. Returns the episode's metadata."""
     from harness.agents.expert import ExpertAgent
-    from harness.core.config import get_weather
-    from harness.core.types import EpisodeInfo, Observation, default_rig
-    from harness.eval import criteria as C
-    from harness.eval.episode import _ego_facts, render_seed
-    from harness.maps.mapinfo import load_map
-    from harness.sim import dynamics
-    from harness.sim.world import World
     from model.masks import max_depth_for_town
     from render.version import APPEARANCE_VERSION
 
-    episodes = Path(data_dir) / "episodes"
+    episodes = Path(data_dir) / EPISODES_DIR
     final = episodes / plan.name
     tmp = episodes / f".tmp-{plan.name}"
     if tmp.exists():
@@ -407,73 +383,18 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     mapinfo = load_map(plan.town)
     choice, route = draw_route(plan.town, np.random.default_rng([plan.seed, plan.stream, 1]))
     noise = NoiseInjector(plan.noise_injection, np.random.default_rng([plan.seed, plan.stream, 2]))
-    cameras = default_rig(plan.image_size_px, plan.image_size_px)
-    modalities = frozenset(MODALITIES)
-    renderer = _renderer(plan.town)
-    weather = get_weather(plan.weather)
     noise_seed = render_seed(plan.seed, plan.stream, plan.weather)
     n_commands = 6 if mapinfo.multi_lane else 4
-    expert = ExpertAgent()
-    expert.reset(EpisodeInfo("collect", plan.town, plan.index, plan.weather, plan.seed, n_commands, STEP_S, route.xy))
-    progress = C.RouteProgress(route.xy, goal_radius_m=GOAL_RADIUS_M)
-    deviation = C.RouteDeviationTracker(route.xy)
-    stall_frames = int(round(STALL_WINDOW_S * FPS))
-    completed_m: list[float] = []  # route progress after each step
+    info = EpisodeInfo("collect", plan.town, plan.index, plan.weather, plan.seed, n_commands, STEP_S, route.xy)
+    episode = Episode(plan.town, plan.density, plan.seed, plan.stream, route, choice.start_lane, choice.start_pos_m,
+                      plan.weather, noise_seed, info)  # fmt: skip
+    rig = Rig(default_rig(plan.image_size_px, plan.image_size_px), frozenset(MODALITIES))
+    checks = CollectionChecks(route.xy)
+    writer = FrameWriter(plan, tmp, on_frame)
+    run_loop(episode, ExpertAgent(), checks, injection=noise, rig=rig, on_step=writer.add, max_steps=plan.max_frames)
+    writer.write_table()
+    rows = writer.rows
 
-    rows: list[list[str]] = []
-    start = route.xy[0]
-    end_reason = "max_frames"
-    world = World(plan.town, plan.density, plan.seed, stream=plan.stream, step_s=STEP_S,
-                  keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
-    with world:
-        snapshot = world.insert_ego(route, choice.start_lane, choice.start_pos_m)
-        ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
-        world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, 0.0)
-        frame = 0
-        while frame < plan.max_frames:
-            # observe
-            command = int(route.command[progress.index])
-            frames = renderer.render(snapshot, ego.pose, weather, cameras, modalities, noise_seed, frame)
-            obs = Observation(frame * STEP_S, ego.speed_mps, command, {}, snapshot, route, _ego_facts(world, ego))
-            # act: the expert's clean control is the label; the collector may execute another
-            clean = expert.act(obs).clipped()
-            executed, perturbed = noise.apply(frame, clean)
-            # record
-            write_frame_images(tmp, frame, frames)
-            acc = clean.throttle if clean.throttle > 0 else -clean.brake
-            rows.append([plan.town, plan.weather, plan.density, str(plan.index), str(frame), _fmt(frame * STEP_S),
-                         _fmt(ego.speed_mps), str(command), _fmt(clean.steer), _fmt(clean.throttle),
-                         _fmt(clean.brake), _fmt(acc), _fmt(ego.x_m), _fmt(ego.y_m), _fmt(ego.heading_rad),
-                         str(int(perturbed)), _fmt(executed.steer), _fmt(executed.throttle),
-                         _fmt(executed.brake)])  # fmt: skip
-            if on_frame is not None:
-                on_frame(1)
-            # step
-            ego = dynamics.step(ego, executed, STEP_S)
-            world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps)
-            snapshot = world.step()
-            frame += 1
-            # check
-            t = frame * STEP_S
-            xy = np.array([ego.x_m, ego.y_m])
-            progress.update(xy)
-            if progress.done:
-                end_reason = "goal"
-            elif deviation.update(t, xy):
-                end_reason = "route_deviation"
-            elif _stalled(completed_m, progress.completed_m, stall_frames):
-                end_reason = "stalled"
-            elif world.ego_collisions(snapshot):
-                end_reason = "collision"
-            else:
-                continue
-            break
-
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(FRAME_COLUMNS)
-    writer.writerows(rows)
-    (tmp / "frames.csv").write_text(buf.getvalue(), encoding="utf-8")
     v = versions or {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
     meta = {
         "name": plan.name,
@@ -488,9 +409,9 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
         "target_frames": plan.target_frames,
         "noise_injection": plan.noise_injection,
         "noise_frames": sum(r[15] == "1" for r in rows),
-        "end_reason": end_reason,
+        "end_reason": checks.end_reason,
         "route": {**asdict(choice), "length_m": round(float(route.length_m), 3)},
-        "route_completion_pct": round(float(progress.route_completion_pct), 3),
+        "route_completion_pct": round(float(checks.progress.route_completion_pct), 3),
         "image_size_px": plan.image_size_px,
         "cameras": list(CAMERAS),
         "fps": FPS,
@@ -499,19 +420,12 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
         "mask_max_depth_m": max_depth_for_town(bool(mapinfo.multi_lane)),
         "render_seed": noise_seed,
         "appearance_version": APPEARANCE_VERSION,
-        "depth_encoding": "uint16 PNG, centimetres, 65535 = >= 655.35 m or sky",
+        "depth_encoding": DEPTH_ENCODING,
         **v,
     }
-    (tmp / "episode.json").write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+    (tmp / EPISODE_META).write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n", encoding="utf-8")
     os.replace(tmp, final)
     return meta
-
-
-def _stalled(history: list[float], completed_m: float, window: int) -> bool:
-    """Append this step's route progress; True when it grew less than STALL_MIN_PROGRESS_M over
-    the last ``window`` steps."""
-    history.append(completed_m)
-    return len(history) > window and history[-1] - history[-1 - window] < STALL_MIN_PROGRESS_M
 
 
 # ------------------------------------------------------------------ manifest
@@ -519,7 +433,7 @@ def _stalled(history: list[float], completed_m: float, window: int) -> bool:
 
 def scan_episodes(data_dir: Path) -> list[dict]:
     """Metadata of every complete episode under ``data_dir/episodes``, sorted by name."""
-    root = Path(data_dir) / "episodes"
+    root = Path(data_dir) / EPISODES_DIR
     if not root.is_dir():
         return []
     out = []
@@ -564,14 +478,14 @@ def build_manifest(data_dir: Path) -> dict:
         "image_size_px": sizes[0] if len(sizes) == 1 else sizes,
         "cameras": list(CAMERAS),
         "code_versions": sorted({f"{e['sumodrive_version']} {e['git_commit']}" for e in eps}),
-        "depth_encoding": "uint16 PNG, centimetres, 65535 = >= 655.35 m or sky",
+        "depth_encoding": DEPTH_ENCODING,
         "columns": list(FRAME_COLUMNS),
     }
 
 
 def write_manifest(data_dir: Path) -> dict:
     manifest = build_manifest(data_dir)
-    atomic_write_text(Path(data_dir) / "manifest.json", json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    atomic_write_text(Path(data_dir) / MANIFEST, json.dumps(manifest, indent=1, sort_keys=True) + "\n")
     return manifest
 
 
@@ -613,7 +527,7 @@ def _worker_run(plan: EpisodePlan, data_dir: str, versions: dict) -> dict:
 
 
 def _existing(plan: EpisodePlan, data_dir: Path) -> dict | None:
-    meta = read_episode_meta(Path(data_dir) / "episodes" / plan.name)
+    meta = read_episode_meta(Path(data_dir) / EPISODES_DIR / plan.name)
     if meta is None:
         return None
     want = {"max_frames": plan.max_frames, "target_frames": plan.target_frames,
@@ -633,7 +547,7 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     main process after each newly recorded episode (tests use it to interrupt a run)."""
     validate_config(config)
     data_dir = Path(config.out)
-    (data_dir / "episodes").mkdir(parents=True, exist_ok=True)
+    (data_dir / EPISODES_DIR).mkdir(parents=True, exist_ok=True)
     check_appendable(data_dir, config.image_size_px)
     versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
     planners = [ConditionPlanner(config, w) for w in config.weathers]
@@ -727,4 +641,4 @@ def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> 
 
 def frames_table_sha256(folder: Path) -> str:
     """SHA-256 of an episode's ``frames.csv`` (tests and tools compare collections with it)."""
-    return hashlib.sha256((Path(folder) / "frames.csv").read_bytes()).hexdigest()
+    return hashlib.sha256((Path(folder) / FRAMES_TABLE).read_bytes()).hexdigest()

@@ -505,3 +505,15 @@ def lane_position_xy(town: str, lane_id: str, pos_m: float) -> tuple[float, floa
     k = int(np.clip(np.searchsorted(d, s, side="right") - 1, 0, len(shape) - 2))
     v = shape[k + 1] - shape[k]
     return float(p[0]), float(p[1]), math.atan2(v[1], v[0])
+
+
+def draw_route_between(town: str, rng: np.random.Generator, a: Lane, b: Lane) -> tuple[float, float, Route | None]:
+    """A random start on lane ``a`` (8 m from its start .. 12 m from its end) and goal on lane ``b``
+    (10 m .. 8 m), to 0.1 m, and the route between them: (start_pos_m, goal_pos_m, route or None
+    where none exists). Suite generation and data collection draw their routes with it."""
+    pa = round(float(rng.uniform(8.0, a.length_m - 12.0)), 1)
+    pb = round(float(rng.uniform(10.0, b.length_m - 8.0)), 1)
+    try:
+        return pa, pb, plan_route(town, a.id, pa, b.id, pb)
+    except SumodriveError:
+        return pa, pb, None

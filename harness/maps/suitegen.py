@@ -17,7 +17,7 @@ import yaml
 from harness.core.atomic import atomic_write_text
 from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS
 from harness.core.errors import SumodriveError
-from harness.maps.mapinfo import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, load_map, plan_route
+from harness.maps.mapinfo import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, draw_route_between, load_map
 from sumo_scenarios import SUITES_DIR
 
 
@@ -35,11 +35,8 @@ def draw_routes(town: str, n: int, min_m: float, max_m: float, min_junctions: in
         a, b = lanes[int(rng.integers(len(lanes)))], lanes[int(rng.integers(len(lanes)))]
         if a.edge == b.edge or a.edge in starts:
             continue
-        pa = round(float(rng.uniform(8.0, a.length_m - 12.0)), 1)
-        pb = round(float(rng.uniform(10.0, b.length_m - 8.0)), 1)
-        try:
-            r = plan_route(town, a.id, pa, b.id, pb)
-        except SumodriveError:
+        pa, pb, r = draw_route_between(town, rng, a, b)
+        if r is None:
             continue
         dirs = [d for _j, d in r.turns]
         if not (min_m <= r.length_m <= max_m) or len(r.turns) < min_junctions:

@@ -110,10 +110,11 @@ def replay(
     scale: float = 0.5,
 ) -> ReplayResult:
     """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it."""
-    from harness.core.config import load_suite
-    from harness.eval.episode import STEP_S, run_episode, trajectory_sha256
+    from harness.core.config import STEP_S, load_suite
+    from harness.eval.episode import run_episode, trajectory_sha256
     from harness.runs.agents import resolve_agent
-    from harness.runs.runner import _renderer, _single_thread
+    from harness.runs.runner import single_thread
+    from render.renderer import renderer_for
 
     run_dir = Path(run_dir)
     manifest = read_manifest(run_dir)
@@ -134,11 +135,11 @@ def replay(
 
         if hashlib.sha256(Path(agent_spec).read_bytes()).hexdigest() != manifest["agent"]["sha256"]:
             raise SumodriveError(f"checkpoint {agent_spec} changed since the run (sha256 differs)")
-    _single_thread()
+    single_thread()
     agent = resolve_agent(agent_spec)
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
-    renderer = _renderer(suite.town) if agent.sensors().cameras else None
+    renderer = renderer_for(suite.town) if agent.sensors().cameras else None
     try:
         result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
                              renderer=renderer)  # fmt: skip
@@ -226,6 +227,3 @@ def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:
         lines.append("    </timestep>")
     lines.append("</fcd-export>")
     R.atomic_write_text(Path(path), "\n".join(lines) + "\n")
-
-
-__all__ = ["replay", "ReplayResult", "CaptureAgent", "StepCapture", "write_fcd", "read_manifest"]

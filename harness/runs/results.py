@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from harness.core.atomic import atomic_write_bytes, atomic_write_text
-from harness.eval.criteria import EVENT_TYPES, Event
+from harness.eval.criteria import Event
 from harness.eval.scoring import aggregate_per_seed, infraction_score, infractions_per_km
 
 # ------------------------------------------------------------------ schemas (mirrored in docs/results.md)
@@ -476,10 +476,3 @@ def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = No
     write_csv(ep_path, out)
     write_csv(sum_path, summary)
     return ep_path, sum_path
-
-
-__all__ = [
-    "EPISODE_COLUMNS", "INFRACTION_COLUMNS", "PER_SEED_COLUMNS", "SUMMARY_COLUMNS", "STEP_COLUMNS", "EpisodeKey",
-    "Journal", "episode_record", "failed_record", "episodes_frame", "infractions_frame", "per_seed_frame",
-    "summary_frame", "leaderboard_json", "write_tables", "rescore", "rescored_episodes", "EVENT_TYPES",
-]  # fmt: skip

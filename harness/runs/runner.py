@@ -40,6 +40,7 @@ import numpy as np
 from harness.core.config import Suite, load_suite, load_weathers
 from harness.core.errors import SumodriveError
 from harness.core.versions import git_state, package_version
+from harness.eval.profiles import get_profile
 from harness.runs import results as R
 from harness.runs.results import EpisodeKey
 
@@ -156,23 +157,11 @@ def _thread_vars() -> dict[str, str]:
     return dict(THREAD_ENV)
 
 
-def _single_thread() -> None:
+def single_thread() -> None:
     """Pin every numeric library of this process to one thread (idempotent)."""
     os.environ.update(_thread_vars())
     if "torch" in sys.modules:
         sys.modules["torch"].set_num_threads(1)
-
-
-_RENDERERS: dict[str, object] = {}
-
-
-def _renderer(town: str):
-    if town not in _RENDERERS:
-        from harness.maps.mapinfo import load_map
-        from render.renderer import Renderer
-
-        _RENDERERS[town] = Renderer(load_map(town))
-    return _RENDERERS[town]
 
 
 def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
@@ -182,8 +171,9 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     from harness.agents.base import AgentError, agent_name
     from harness.eval.episode import run_episode
     from harness.runs.agents import resolve_agent
+    from render.renderer import renderer_for
 
-    _single_thread()
+    single_thread()
     wall = time.perf_counter()
     suite = load_suite(task.suite_path)
     key = task.key
@@ -194,8 +184,8 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
         except Exception as exc:  # a user constructor or checkpoint loader can raise anything
             raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
         agent_label = agent_name(agent)
-        _single_thread()  # the agent may have imported torch or numba
-        renderer = _renderer(suite.town) if agent.sensors().cameras else None
+        single_thread()  # the agent may have imported torch or numba
+        renderer = renderer_for(suite.town) if agent.sensors().cameras else None
         result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
                              renderer=renderer)  # fmt: skip
     except AgentError as exc:
@@ -227,7 +217,7 @@ def _route_length(suite: Suite, route_id: int) -> float:
 
 
 def _worker_init() -> None:
-    _single_thread()
+    single_thread()
 
 
 @contextlib.contextmanager
@@ -340,21 +330,9 @@ def _lost(task: EpisodeTask, message: str) -> dict:
 
 
 def detection_settings(suite: Suite, scoring: str) -> dict:
-    """The detection parameters fixed when a run is made (rescoring does not change them)."""
-    from harness.eval import episode as E
-
-    lb1 = scoring == "lb1"
-    return {
-        "lane_margin_m": E.OUTSIDE_MARGIN_M[scoring],
-        "collision_dedup_distance_m": 3.0 if lb1 else 5.0,
-        "collision_same_actor_s": 5.0,
-        "collisions_ignored_when_stopped": not lb1,
-        "timeout_rule": suite.timeout,
-        "agent_blocked_after_s": E.BLOCKED_AFTER_S,
-        "goal_radius_m": E.NOCRASH_GOAL_RADIUS_M if suite.protocol == "nocrash" else E.LB_GOAL_RADIUS_M,
-        "step_s": E.STEP_S,
-        "protocol": suite.protocol,
-    }
+    """The detection parameters fixed when a run is made (rescoring does not change them): the
+    scoring profile's, with the suite's timeout rule and protocol."""
+    return get_profile(scoring).detection(suite.protocol, suite.timeout)
 
 
 def build_manifest(cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey]) -> dict:
@@ -435,10 +413,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
         raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
-    from harness.eval.scoring import SCORING_VERSIONS
-
-    if cfg.scoring not in SCORING_VERSIONS:
-        raise SumodriveError(f"--scoring must be one of {', '.join(SCORING_VERSIONS)}; got {cfg.scoring!r}")
+    get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
     suite = load_suite(cfg.suite)
     agent = agent_identity(cfg.agent)
     from harness.runs.agents import resolve_agent
@@ -521,7 +496,3 @@ def _advance(bar, records: dict, keys: Sequence[EpisodeKey], step: int = 1) -> N
     ds = float(np.mean([r["driving_score"] for r in rows])) if rows else 0.0
     bar.set_postfix_str(f"failed={failed} SR={sr:.1f} DS={ds:.1f}", refresh=False)
     bar.update(step)
-
-
-__all__ = ["RunConfig", "RunReport", "EpisodeTask", "evaluate", "plan", "run_task", "agent_identity",
-           "build_manifest", "detection_settings", "BACKENDS"]  # fmt: skip

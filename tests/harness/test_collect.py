@@ -15,18 +15,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from harness.core.dataformat import CAMERAS, FRAME_COLUMNS, decode_depth_cm, encode_depth_cm
 from harness.core.errors import SumodriveError
 from harness.core.types import Control
 from harness.data.collect import (
-    CAMERAS,
     DEFAULT_IMAGE_SIZE_PX,
-    FRAME_COLUMNS,
     CollectConfig,
     NoiseInjector,
     Perturbation,
     collect,
-    decode_depth_cm,
-    encode_depth_cm,
     split_frames,
 )
 
@@ -233,7 +230,7 @@ def test_config_replace_keeps_validation(tmp_path):
 
 
 def test_stall_rule():
-    from harness.data.collect import _stalled
+    from harness.data.collect import stalled as _stalled
 
     h: list[float] = []
     assert not any(_stalled(h, 0.04 * i, 100) for i in range(100))  # 4 m in the first 100 steps: too early

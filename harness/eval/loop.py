@@ -1,0 +1,232 @@
+"""The closed loop: the one loop that evaluation, collection and replay all drive.
+
+Every 0.1 s step (``STEP_S``) it goes **observe → act → step → check → record**:
+
+* observe — the cameras each role asked for are rendered (one render per distinct rig), and each
+  role gets the ``Observation`` its ``Sensors`` ask for (ground truth only if privileged);
+* act — the **driver** chooses the control; a **labeller**, when there is one, says what it would
+  have done in the same state (the label); an **injection**, when there is one, may change what
+  is executed (the collector's noise injection);
+* step — the ego's bicycle model executes the control, SUMO steps the world;
+* check — the ``checks`` (``EpisodeChecks`` for evaluation, the collector's end rules for data)
+  update and say whether the episode is over;
+* record — ``on_step`` receives the whole step (``LoopStep``).
+
+The roles: evaluation — the agent drives, no labeller; expert collection — the expert drives and
+labels (its clean control), the noise injection between them; on-policy collection — a policy
+drives and the expert labels every frame.
+
+The ego is placed by ``World.insert_ego`` and not moved again before the first step: libsumo 1.28
+crashes on the next start when a World is closed with a ``moveToXY`` still pending, as it would be
+if an agent raised in its first ``act``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
+
+from harness.agents.base import Agent, AgentError
+from harness.core.config import STEP_S, get_weather
+from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Snapshot
+from harness.maps.mapinfo import Route
+from harness.sim import dynamics
+from harness.sim.world import World
+
+KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
+
+
+class Checks(Protocol):
+    """What the loop needs from the checks: the route progress (for the command), ``finished``,
+    and one ``update`` per step."""
+
+    progress: object
+    finished: bool
+
+    def update(self, time_s: float, ego: dynamics.EgoState, snapshot: Snapshot, sumo_contacts) -> None: ...
+
+
+class Injection(Protocol):
+    """Turns the driver's control at a step into the executed one: (executed, perturbed?)."""
+
+    def apply(self, step: int, control: Control) -> tuple[Control, bool]: ...
+
+
+@dataclass(frozen=True)
+class Episode:
+    """Where an episode runs: town, traffic (density, seed, stream), the route and where the ego
+    starts on it, the weather, the render-noise seed, and what the agents are told (``info``)."""
+
+    town: str
+    density: str
+    seed: int
+    stream: int
+    route: Route
+    start_lane: str
+    start_pos_m: float
+    weather: str
+    render_seed: int
+    info: EpisodeInfo
+
+
+@dataclass(frozen=True)
+class Rig:
+    """Cameras and modalities to render every step for a recorder (e.g. a dataset)."""
+
+    cameras: tuple[CameraSpec, ...]
+    modalities: frozenset[str]
+
+
+@dataclass(frozen=True)
+class LoopStep:
+    """One step, handed to ``on_step`` after the check.
+
+    ``index`` the step (0-based: the frame number), ``time_s`` the time of the observation,
+    ``before``/``after`` the ego's state before and after the step, ``command`` the route command
+    given, ``frames`` what was rendered for the recorder's rig ({} without one), ``control`` the
+    driver's clipped control, ``label`` the labeller's (the driver's when there is none),
+    ``executed`` what the ego executed and ``perturbed`` whether it differs by a perturbation,
+    ``snapshot`` the world after the step; ``checks`` after their update."""
+
+    index: int
+    time_s: float
+    before: dynamics.EgoState
+    after: dynamics.EgoState
+    command: int
+    frames: dict
+    control: Control
+    label: Control
+    executed: Control
+    perturbed: bool
+    snapshot: Snapshot
+    checks: Checks
+
+
+@dataclass(frozen=True)
+class LoopEnd:
+    steps: int
+    ego: dynamics.EgoState
+
+
+def render_seed(seed: int, route_id: int, weather: str) -> int:
+    """Render-noise seed of an episode; the renderer combines it with the step index."""
+    digest = hashlib.sha256(f"{seed}/{route_id}/{weather}".encode()).digest()
+    return int.from_bytes(digest[:4], "little")
+
+
+def run_loop(
+    episode: Episode,
+    driver: Agent,
+    checks: Checks,
+    *,
+    labeller: Agent | None = None,
+    injection: Injection | None = None,
+    rig: Rig | None = None,
+    renderer=None,
+    on_step: Callable[[LoopStep], None] | None = None,
+    max_steps: int | None = None,
+    setup: Callable[[World], None] | None = None,
+) -> LoopEnd:
+    """Drive ``episode`` until ``checks.finished`` or ``max_steps`` steps; see the module docstring.
+
+    An exception raised by the driver's or the labeller's ``reset``/``act`` becomes an
+    ``AgentError``. ``setup(world)`` runs once the ego is in the world, before the first observation
+    (scripted scenes)."""
+    route = episode.route
+    roles = [(driver, driver.sensors())]
+    if labeller is not None:
+        roles.append((labeller, labeller.sensors()))
+    requests = _render_requests([s.cameras and (s.cameras, s.modalities) for _a, s in roles] + [
+        rig and (rig.cameras, rig.modalities)])  # fmt: skip
+    if requests and renderer is None:
+        from render.renderer import renderer_for  # heavy: only when something is rendered
+
+        renderer = renderer_for(episode.town)
+    weather = get_weather(episode.weather)
+    privileged = any(s.privileged for _a, s in roles)
+    for agent, _s in roles:
+        _call(agent.reset, episode.info)
+
+    start = route.xy[0]
+    world = World(episode.town, episode.density, episode.seed, stream=episode.stream, step_s=STEP_S,
+                  keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
+    with world:
+        snapshot = world.insert_ego(route, episode.start_lane, episode.start_pos_m)
+        ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
+        if setup is not None:
+            setup(world)
+        step = 0
+        while not checks.finished and (max_steps is None or step < max_steps):
+            # observe
+            time_s = step * STEP_S
+            command = int(route.command[checks.progress.index])
+            rendered = {
+                cams: renderer.render(snapshot, ego.pose, weather, cams, mods, episode.render_seed, step)
+                for cams, mods in requests.items()
+            }
+            facts = _ego_facts(world, ego) if privileged else None
+
+            seen = (time_s, ego.speed_mps, command, rendered, snapshot, route, facts)
+            # act
+            control = _call(driver.act, _observation(roles[0][1], *seen)).clipped()
+            label = _call(labeller.act, _observation(roles[1][1], *seen)).clipped() if labeller is not None else control
+            executed, perturbed = injection.apply(step, control) if injection is not None else (control, False)
+            # step
+            before = ego
+            ego = dynamics.step(ego, executed, STEP_S)
+            world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps)
+            snapshot = world.step()
+            step += 1
+            # check
+            checks.update(step * STEP_S, ego, snapshot, world.ego_collisions(snapshot))
+            # record
+            if on_step is not None:
+                frames = rendered[rig.cameras] if rig is not None else {}
+                on_step(LoopStep(step - 1, time_s, before, ego, command, frames, control, label, executed, perturbed,
+                                 snapshot, checks))  # fmt: skip
+    return LoopEnd(step, ego)
+
+
+def _observation(sensors, time_s, speed_mps, command, rendered, snapshot, route, facts) -> Observation:
+    """What an agent with ``sensors`` sees: its cameras' frames, and ground truth if privileged."""
+    frames = rendered[sensors.cameras] if sensors.cameras else {}
+    if sensors.privileged:
+        return Observation(time_s, speed_mps, command, frames, snapshot, route, facts)
+    return Observation(time_s, speed_mps, command, frames)
+
+
+def _render_requests(wanted) -> dict[tuple[CameraSpec, ...], frozenset[str]]:
+    """One render per distinct camera rig, with the union of the modalities asked of it."""
+    out: dict[tuple[CameraSpec, ...], frozenset[str]] = {}
+    for w in wanted:
+        if w:
+            cams, mods = w
+            out[tuple(cams)] = out.get(tuple(cams), frozenset()) | frozenset(mods)
+    return out
+
+
+def _call(fn, *args):
+    try:
+        return fn(*args)
+    except Exception as exc:
+        raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc}") from exc
+
+
+def _ego_facts(world: World, ego: dynamics.EgoState) -> EgoFacts:
+    # libsumo's getNextLinks rows: (lane, hasPriority, isOpen, hasFoe, via, state, direction, length)
+    links = tuple(
+        NextLink(
+            lane=str(x[0]),
+            via=str(x[4]),
+            has_priority=bool(x[1]),
+            is_open=bool(x[2]),
+            has_foe=bool(x[3]),
+            state=str(x[5]),
+            direction=str(x[6]),
+        )  # fmt: skip
+        for x in world.ego_next_links()
+    )
+    lane, _pos = world.ego_lane()
+    return EgoFacts(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps, lane, links)
