@@ -28,13 +28,13 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
     from harness.agents.expert import ExpertAgent
     from harness.core.types import Sensors, default_rig
     from harness.eval.episode import run_episode
-    from harness.runs.runner import _renderer
+    from render.renderer import renderer_for
 
     class CameraExpert(ExpertAgent):
         def sensors(self) -> Sensors:
             return Sensors(default_rig(), frozenset({"rgb"}), True) if cameras else super().sensors()
 
-    renderer = _renderer(suite.town)  # scene built outside the timing
+    renderer = renderer_for(suite.town)  # scene built outside the timing
     t0 = time.perf_counter()
     res = run_episode(suite, route_id, suite.weathers[0], 0, CameraExpert(), renderer=renderer, max_steps=steps)
     return time.perf_counter() - t0, res.steps
@@ -42,7 +42,8 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
 
 def sumo_only(suite, route_id: int, steps: int) -> float:
     """Wall seconds of ``steps`` World steps with the same traffic and the ego parked at its start."""
-    from harness.eval.episode import KEEP_CLEAR_RADIUS_M, STEP_S
+    from harness.core.config import STEP_S
+    from harness.eval.loop import KEEP_CLEAR_RADIUS_M
     from harness.maps.mapinfo import plan_route
     from harness.sim.world import World
 

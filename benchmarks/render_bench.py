@@ -6,7 +6,10 @@ frame's triangles (``Renderer.scene_triangles``) through every pixel centre, in 
 Also a breakdown (actors + lamps, culling + transform + rasterization, seg/depth, shading + rain)
 and whole render calls at 96 x 96 and 192 x 192, all modalities and seg + depth only.
 
-    /work/venv/bin/python benchmarks/render_bench.py [--frames 12] [--repeats 3]
+    python benchmarks/render_bench.py [--frames 12] [--repeats 3]
+
+from the repository root, in the environment the README installs (``pip install -e ".[test]"`` brings
+embreex for the baseline).
 
 Last line: {"metric": "render_ms_per_3cam_frame", "value", "unit": "ms", "baseline", "ratio", ...}.
 """
@@ -98,7 +101,7 @@ def main() -> None:
     # breakdown (same work, timed stage by stage)
     from render.actors import build_actors, lamp_colors
     from render.camera import intrinsics, world_to_camera
-    from render.renderer import _seg_depth
+    from render.renderer import seg_depth
 
     light = lighting_from_weather(weather)
     sc = r.scene
@@ -116,7 +119,7 @@ def main() -> None:
             depth, fidx = r.rasterize_view(a, spec, w2c, K)
             c = time.perf_counter()
             seg, dm = np.empty(fidx.shape, np.uint8), np.empty(fidx.shape, np.float32)
-            _seg_depth(fidx, depth, sc.label, a.label, True, True, seg, dm)
+            seg_depth(fidx, depth, sc.label, a.label, True, True, seg, dm)
             d = time.perf_counter()
             rgb = shade(fidx, depth, sc.n_faces, (sc.color, sc.material, sc.normal), (a.color, a.material, a.normal),
                         sc.lamp, lamp_rgb, np.linalg.inv(w2c), K, light)  # fmt: skip

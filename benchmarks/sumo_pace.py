@@ -18,10 +18,10 @@ from __future__ import annotations
 import argparse
 import json
 
-from harness.cli import _int_list
-from harness.core.config import load_suite
+from harness.cli import int_list
+from harness.core.config import STEP_S, load_suite
 from harness.eval.criteria import route_timeout_s
-from harness.eval.episode import KEEP_CLEAR_RADIUS_M, STEP_S
+from harness.eval.loop import KEEP_CLEAR_RADIUS_M
 from harness.maps.mapinfo import plan_route
 from harness.sim.world import EGO_ID, World
 
@@ -38,7 +38,7 @@ def drive(suite, route_id: int, seed: int) -> tuple[float | None, float, float]:
     standing = 0.0
     with world:
         world.insert_ego(route, spec.start_lane, spec.start_pos_m)
-        sumo = world._require()
+        sumo = world.sumo
         sumo.vehicle.setSpeedMode(EGO_ID, 31)  # SUMO's own safe driving
         for k in range(int(2 * timeout / STEP_S)):
             world.step()
@@ -60,7 +60,7 @@ def main() -> None:
     ap.add_argument("--routes", default=None, help="route ids, e.g. 0-4,7 (default: all)")
     args = ap.parse_args()
     suite = load_suite(args.suite)
-    ids = _int_list(args.routes, "--routes") if args.routes else list(range(len(suite.routes)))
+    ids = int_list(args.routes, "--routes") if args.routes else list(range(len(suite.routes)))
     rows = []
     for rid in ids:
         t, timeout, standing = drive(suite, rid, args.seed)

@@ -112,18 +112,12 @@ def saliency_mask(
     return salient & (depth < max_depth_m)
 
 
-def saliency_masks(
-    seg: np.ndarray,
-    depth: np.ndarray,
-    max_depth_m: float = SINGLE_LANE_MAX_DEPTH_M,
-    border_px: int = 3,
-    classes: tuple[int, ...] = DEFAULT_SALIENT,
-) -> np.ndarray:
-    """:func:`saliency_mask` for a stack of cameras: seg, depth (K, H, W) -> (K, H, W) bool."""
-    seg, depth = _check_seg_depth(seg, depth)
-    if seg.ndim != 3:
-        raise ValueError(f"seg must be (K, H, W), got shape {seg.shape}")
-    return saliency_mask(seg, depth, max_depth_m, border_px, classes)
+def saliency_masks(seg: np.ndarray, depth: np.ndarray, **options) -> np.ndarray:
+    """:func:`saliency_mask` for a stack of cameras: seg, depth (K, H, W) -> (K, H, W) bool;
+    ``options`` as for :func:`saliency_mask`."""
+    if np.ndim(seg) != 3:
+        raise ValueError(f"seg must be (K, H, W), got shape {np.shape(seg)}")
+    return saliency_mask(seg, depth, **options)
 
 
 # --------------------------------------------------------------------------------------------

@@ -1,0 +1,10 @@
+"""Layer 6: runs of many episodes — what ``--agent`` names (``agents``, the one place that imports
+``model``), the runner and its backends (``runner``), the result files (``results``), replay and
+video (``replay``, ``video``) and the ``sumodrive render`` tool (``render_tool``)."""
+
+from harness.runs.agents import DEFAULT_AGENT, resolve_agent
+from harness.runs.replay import replay
+from harness.runs.results import EpisodeKey, rescore
+from harness.runs.runner import RunConfig, RunReport, evaluate
+
+__all__ = ["DEFAULT_AGENT", "EpisodeKey", "RunConfig", "RunReport", "evaluate", "replay", "rescore", "resolve_agent"]

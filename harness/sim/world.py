@@ -132,6 +132,12 @@ class World:
             raise SumodriveError("the World is not running; call start() first")
         return self._sumo
 
+    @property
+    def sumo(self):
+        """The running libsumo module, for tools that talk to SUMO directly (``benchmarks/sumo_pace.py``
+        hands the ego back to SUMO's own driver)."""
+        return self._require()
+
     # ------------------------------------------------------------------ stepping
     @property
     def time_s(self) -> float:
