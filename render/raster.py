@@ -120,27 +120,9 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
         r1 = dx1 * (py - ay1)
         r2 = dx2 * (py - ay2)
         # Float estimate of the row's span; the exact tests below decide coverage.
-        lo = -np.inf
-        hi = np.inf
-        empty = False
-        if dy0 == 0.0:
-            empty = empty or s0 * r0 < 0.0
-        elif s0 * dy0 < 0.0:
-            lo = max(lo, ax0 + r0 * rdy0)
-        else:
-            hi = min(hi, ax0 + r0 * rdy0)
-        if dy1 == 0.0:
-            empty = empty or s1 * r1 < 0.0
-        elif s1 * dy1 < 0.0:
-            lo = max(lo, ax1 + r1 * rdy1)
-        else:
-            hi = min(hi, ax1 + r1 * rdy1)
-        if dy2 == 0.0:
-            empty = empty or s2 * r2 < 0.0
-        elif s2 * dy2 < 0.0:
-            lo = max(lo, ax2 + r2 * rdy2)
-        else:
-            hi = min(hi, ax2 + r2 * rdy2)
+        lo, hi, empty = _narrow_span(-np.inf, np.inf, False, dy0, s0, r0, ax0, rdy0)
+        lo, hi, empty = _narrow_span(lo, hi, empty, dy1, s1, r1, ax1, rdy1)
+        lo, hi, empty = _narrow_span(lo, hi, empty, dy2, s2, r2, ax2, rdy2)
         if empty:
             continue
         lo_f = max(lo - 1.5, x_lo)
@@ -165,6 +147,17 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
             take = d < old
             drow[x] = d if take else old
             frow[x] = face_id if take else frow[x]
+
+
+@njit(cache=True, inline="always")
+def _narrow_span(lo, hi, empty, dy, s, r, ax, rdy):
+    """The row's float span [lo, hi] narrowed by one edge (a row that a horizontal edge leaves
+    outside is ``empty``)."""
+    if dy == 0.0:
+        return lo, hi, empty or s * r < 0.0
+    if s * dy < 0.0:
+        return max(lo, ax + r * rdy), hi, empty
+    return lo, min(hi, ax + r * rdy), empty
 
 
 @njit(cache=True)
