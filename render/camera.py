@@ -1,6 +1,6 @@
 """Camera geometry: world -> camera transforms, intrinsics and frustum culling.
 
-Frames (``harness/types.py``):
+Frames (``harness/core/types.py``):
 
 * world: x east, y north, z up, metres;
 * ego: x forward, y left, z up, origin at the car's centre on the ground;

@@ -26,20 +26,19 @@ from model.cilpp import CILpp
 from model.dataset import DrivingDataset, list_episodes, read_frame_pngs
 from model.train import TrainConfig, train
 from render.version import APPEARANCE_VERSION
-from tests.model.test_train import TINY, collect_tiny
 
 torch.set_num_threads(1)
 
 
 @pytest.fixture(scope="module")
-def data(tmp_path_factory) -> Path:
+def data(tmp_path_factory, collect_tiny) -> Path:
     return collect_tiny(tmp_path_factory.mktemp("agent") / "DATA")
 
 
 @pytest.fixture(scope="module")
-def checkpoint(data, tmp_path_factory) -> Path:
+def checkpoint(data, tmp_path_factory, tiny_preset) -> Path:
     out = tmp_path_factory.mktemp("policy")
-    return train(TrainConfig(data=data, out=out, preset=TINY, method="att-loss", epochs=1, progress=False)).best
+    return train(TrainConfig(data=data, out=out, preset=tiny_preset, method="att-loss", epochs=1, progress=False)).best
 
 
 def _obs(ep, frame: int, speed: float = 3.0, command: int = 4) -> Observation:
@@ -57,7 +56,7 @@ def test_controls_follow_the_cilpp_mapping():
     assert (c.throttle, c.brake) == (1.0, 0.0)
 
 
-def test_preprocessing_equals_the_training_samples(data, checkpoint):
+def test_preprocessing_equals_the_training_samples(data, checkpoint, tiny_preset):
     """The agent's network input for a recorded frame is the dataset's sample, also when the
     network's size differs from the recording (area resize)."""
     ep = list_episodes(data)[0]
@@ -66,7 +65,7 @@ def test_preprocessing_equals_the_training_samples(data, checkpoint):
     assert {(c.width_px, c.height_px) for c in agent.sensors().cameras} == {(48, 48)}
     assert agent.sensors().modalities == frozenset({"rgb"})
     images, _ = agent.preprocess(_obs(ep, 7))
-    sample = DrivingDataset(data, [ep], image_size=(48, 48), grid=TINY.token_grid, progress=False)[7]
+    sample = DrivingDataset(data, [ep], image_size=(48, 48), grid=tiny_preset.token_grid, progress=False)[7]
     assert torch.equal(images[0], sample["images"])
     # speed and command as in training: the agent's actions are the model's on the dataset sample
     speed_mps = float(sample["speed"]) * 12.0 - 1.0

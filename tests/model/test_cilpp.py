@@ -18,11 +18,14 @@ from model.cilpp import (
     token_grid,
 )
 from model.presets import PRESETS, get_preset
-from tests.model.small import small_config
 
 torch.set_num_threads(1)
 
-SMALL = small_config(n_commands=4)
+
+@pytest.fixture
+def small(small_config):
+    """The shared small configuration, 4 commands."""
+    return small_config(n_commands=4)
 
 
 def make_inputs(config: CILppConfig, batch: int = 2, seed: int = 0, masks: bool = False):
@@ -37,8 +40,8 @@ def make_inputs(config: CILppConfig, batch: int = 2, seed: int = 0, masks: bool 
 
 @pytest.mark.parametrize("n_cameras", [1, 3])
 @pytest.mark.parametrize("n_commands", [4, 6])
-def test_output_and_attention_shapes(n_cameras, n_commands):
-    cfg = replace(SMALL, n_cameras=n_cameras, n_commands=n_commands, n_layers=4)
+def test_output_and_attention_shapes(n_cameras, n_commands, small):
+    cfg = replace(small, n_cameras=n_cameras, n_commands=n_commands, n_layers=4)
     torch.manual_seed(0)
     model = CILpp(cfg)
     images, speed, commands, _ = make_inputs(cfg)
@@ -53,15 +56,15 @@ def test_output_and_attention_shapes(n_cameras, n_commands):
         assert (a >= 0).all()
 
 
-def test_token_grid():
+def test_token_grid(small):
     assert token_grid(PRESETS["paper"].model) == (10, 10)
     assert PRESETS["paper"].model.n_tokens == 300
-    assert token_grid(replace(SMALL, backbone_cut="layer3", image_size=(96, 128))) == (6, 8)
+    assert token_grid(replace(small, backbone_cut="layer3", image_size=(96, 128))) == (6, 8)
 
 
-def test_projection_only_when_widths_differ():
-    assert CILpp(SMALL).token_proj is not None  # 8 * 8 = 64 channels -> 32
-    same = replace(SMALL, d_model=64)
+def test_projection_only_when_widths_differ(small):
+    assert CILpp(small).token_proj is not None  # 8 * 8 = 64 channels -> 32
+    same = replace(small, d_model=64)
     assert not same.projects_tokens and CILpp(same).token_proj is None
 
 
@@ -80,11 +83,11 @@ def test_flatten_camera_major_index():
                 assert tokens[0, cam * h * w + r * w + col, 0] == 100 * cam + 10 * r + col
 
 
-def test_model_token_order_is_camera_major():
+def test_model_token_order_is_camera_major(small):
     # 160 px, cut after layer3 -> 10x10 tokens per camera, 16 px per cell. The receptive field of
     # a layer3 cell reaches ~105 px from its centre, so a change in the top-right corner cannot
     # reach the bottom-left cell.
-    cfg = replace(SMALL, backbone_cut="layer3", image_size=(160, 160))
+    cfg = replace(small, backbone_cut="layer3", image_size=(160, 160))
     torch.manual_seed(0)
     model = CILpp(cfg).eval()
     images, _, _, _ = make_inputs(cfg, batch=2)
@@ -101,8 +104,8 @@ def test_model_token_order_is_camera_major():
     assert diff[2 * h * w + (h - 1) * w + 0] == 0  # camera 2, last row, column 0: out of reach
 
 
-def test_soft_mask_half_equals_rgb_only_net():
-    cfg = replace(SMALL, mask_mode="soft")
+def test_soft_mask_half_equals_rgb_only_net(small):
+    cfg = replace(small, mask_mode="soft")
     torch.manual_seed(0)
     soft = CILpp(cfg).eval()
     assert soft.backbone.conv1.weight.shape[1] == 4
@@ -120,8 +123,8 @@ def test_soft_mask_half_equals_rgb_only_net():
     assert not torch.allclose(other, ref)
 
 
-def test_hard_mask_multiplies_images():
-    cfg = replace(SMALL, mask_mode="hard")
+def test_hard_mask_multiplies_images(small):
+    cfg = replace(small, mask_mode="hard")
     torch.manual_seed(0)
     hard = CILpp(cfg).eval()
     plain = CILpp(replace(cfg, mask_mode="none")).eval()
@@ -136,10 +139,10 @@ def test_hard_mask_multiplies_images():
         )
 
 
-def test_speed_and_command_change_actions():
+def test_speed_and_command_change_actions(small):
     torch.manual_seed(0)
-    model = CILpp(SMALL).eval()
-    images, speed, commands, _ = make_inputs(SMALL)
+    model = CILpp(small).eval()
+    images, speed, commands, _ = make_inputs(small)
     with torch.no_grad():
         base, _ = model(images, speed, commands)
         faster, _ = model(images, speed + 0.5, commands)
@@ -148,8 +151,8 @@ def test_speed_and_command_change_actions():
     assert not torch.allclose(base, other_cmd)
 
 
-def test_init():
-    model = CILpp(SMALL)
+def test_init(small):
+    model = CILpp(small)
     assert torch.count_nonzero(model.pos_embed) == 0
     for name, m in model.named_modules():
         if isinstance(m, torch.nn.Linear):
@@ -157,9 +160,9 @@ def test_init():
     assert model.backbone.conv1.bias is None
 
 
-def test_input_errors():
-    model = CILpp(SMALL)
-    images, speed, commands, _ = make_inputs(SMALL)
+def test_input_errors(small):
+    model = CILpp(small)
+    images, speed, commands, _ = make_inputs(small)
     with pytest.raises(ValueError, match="images must be"):
         model(images[:, :2], speed, commands)
     with pytest.raises(ValueError, match="command_onehot"):
@@ -168,15 +171,15 @@ def test_input_errors():
         model(images, speed[:1], commands)
     with pytest.raises(ValueError, match="mask_mode is 'none'"):
         model(images, speed, commands, torch.zeros(2, 3, 64, 64))
-    soft = CILpp(replace(SMALL, mask_mode="soft"))
+    soft = CILpp(replace(small, mask_mode="soft"))
     with pytest.raises(ValueError, match="needs masks"):
         soft(images, speed, commands)
 
 
-def test_config_json_round_trip_and_validation():
-    d = json.loads(json.dumps(SMALL.to_dict()))
+def test_config_json_round_trip_and_validation(small):
+    d = json.loads(json.dumps(small.to_dict()))
     assert d["image_size"] == [64, 64]
-    assert CILppConfig.from_dict(d) == SMALL
+    assert CILppConfig.from_dict(d) == small
     with pytest.raises(ValueError, match="unknown CILppConfig keys"):
         CILppConfig.from_dict({**d, "dropout": 0.1})
     for bad in (
@@ -188,7 +191,7 @@ def test_config_json_round_trip_and_validation():
         {"n_cameras": 0},
     ):
         with pytest.raises(ValueError):
-            replace(SMALL, **bad)
+            replace(small, **bad)
 
 
 def test_presets():

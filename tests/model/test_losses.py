@@ -12,11 +12,14 @@ import torch.nn.functional as F
 from model.cilpp import CILpp, flatten_camera_major, token_grid
 from model.losses import action_loss, attention_loss
 from model.masks import area_resize, attention_target
-from tests.model.small import small_config
 
 torch.set_num_threads(1)
 
-SMALL = small_config(n_commands=4)
+
+@pytest.fixture
+def small(small_config):
+    """The shared small configuration, 4 commands."""
+    return small_config(n_commands=4)
 
 
 def test_action_loss_hand_case():
@@ -77,10 +80,10 @@ def test_mask_target_uses_model_token_order():
     torch.testing.assert_close(target, tokens / tokens.sum(dim=1, keepdim=True))
 
 
-def test_attention_target_picks_changed_camera_tokens():
+def test_attention_target_picks_changed_camera_tokens(small):
     # A mask only in camera 2's top-right region must put its mass exactly on the tokens that a
     # change of camera 2's top-right pixels moves first in the real model.
-    cfg = replace(SMALL, backbone_cut="layer3", image_size=(64, 64))  # 4x4 grid, 16 px cells
+    cfg = replace(small, backbone_cut="layer3", image_size=(64, 64))  # 4x4 grid, 16 px cells
     h, w = token_grid(cfg)
     masks = torch.zeros(1, 3, 64, 64)
     masks[0, 2, :16, -16:] = 1.0
@@ -96,12 +99,12 @@ def test_attention_target_picks_changed_camera_tokens():
     assert changed[t.argmax()] > 0
 
 
-def test_attention_loss_alone_reaches_backbone():
+def test_attention_loss_alone_reaches_backbone(small):
     torch.manual_seed(0)
-    model = CILpp(SMALL)
+    model = CILpp(small)
     g = torch.Generator().manual_seed(0)
     images = torch.randn(2, 3, 3, 64, 64, generator=g)
-    target = torch.rand(2, SMALL.n_tokens, generator=g)
+    target = torch.rand(2, small.n_tokens, generator=g)
     target = target / target.sum(dim=1, keepdim=True)
     _, attentions = model(images, torch.rand(2, generator=g), torch.eye(4)[:2])
     attention_loss(attentions[-1], target).backward()
@@ -110,16 +113,16 @@ def test_attention_loss_alone_reaches_backbone():
     assert model.action_head[0].weight.grad is None  # the action head is not on this path
 
 
-def test_adamw_steps_lower_both_losses():
+def test_adamw_steps_lower_both_losses(small):
     torch.manual_seed(0)
-    model = CILpp(SMALL).train()
+    model = CILpp(small).train()
     g = torch.Generator().manual_seed(3)
     images = torch.randn(4, 3, 3, 64, 64, generator=g)
     speed = torch.rand(4, generator=g)
     commands = torch.eye(4)[torch.tensor([0, 1, 2, 3])]
     actions = torch.rand(4, 2, generator=g) * 2 - 1
     masks = (torch.rand(4, 3, 64, 64, generator=g) > 0.7).float()
-    target = torch.from_numpy(attention_target(masks.numpy(), token_grid(SMALL)))
+    target = torch.from_numpy(attention_target(masks.numpy(), token_grid(small)))
     opt = torch.optim.AdamW(model.parameters(), lr=1e-3)
     history = []
     for _ in range(25):

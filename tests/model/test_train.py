@@ -12,39 +12,28 @@ import pytest
 import torch
 
 from harness.core.errors import SumodriveError
-from harness.data.collect import CollectConfig, collect
 from model.checkpoint import read_checkpoint
-from model.presets import CPU
 from model.train import METRIC_COLUMNS, TrainConfig, train
 from render.version import APPEARANCE_VERSION
 
 torch.set_num_threads(1)
 
-#: A tiny architecture on 48 px images: 3x3 tokens per camera, N = 27.
-TINY = replace(
-    CPU,
-    model=replace(CPU.model, backbone_width=8, image_size=(48, 48), d_model=32, n_layers=2, n_heads=2, ffn_dim=64,
-                  mlp_dims=(32,)),
-    batch_size=8, frame_stride=1, lr=1e-3,
-)  # fmt: skip
-
-
-def collect_tiny(out: Path, image_size_px: int = 48) -> Path:
-    """108 frames of town01 (3 episodes of 36 frames), regular traffic, ClearNoon."""
-    collect(CollectConfig(town="town01", density="regular", weathers=("ClearNoon",), hours=0.003, out=out, seed=1,
-                          image_size_px=image_size_px, max_episode_s=3.6, progress=False))  # fmt: skip
-    return out
-
 
 @pytest.fixture(scope="module")
-def data(tmp_path_factory) -> Path:
+def data(tmp_path_factory, collect_tiny) -> Path:
     return collect_tiny(tmp_path_factory.mktemp("train") / "DATA")
 
 
-def _cfg(data: Path, out: Path, **kw) -> TrainConfig:
-    base = dict(data=data, out=out, preset=TINY, method="att-loss", epochs=3, seed=0, val_fraction=0.34,
-                progress=False)  # fmt: skip
-    return TrainConfig(**{**base, **kw})
+@pytest.fixture(scope="module")
+def cfg(tiny_preset):
+    """``cfg(data, out, **kw)``: the training configuration of these tests (tiny preset, att-loss)."""
+
+    def make(data: Path, out: Path, **kw) -> TrainConfig:
+        base = dict(data=data, out=out, preset=tiny_preset, method="att-loss", epochs=3, seed=0, val_fraction=0.34,
+                    progress=False)  # fmt: skip
+        return TrainConfig(**{**base, **kw})
+
+    return make
 
 
 def _rows(path: Path) -> list[dict]:
@@ -53,10 +42,10 @@ def _rows(path: Path) -> list[dict]:
 
 
 @pytest.fixture(scope="module")
-def run3(data, tmp_path_factory):
+def run3(data, tmp_path_factory, cfg):
     """A fresh 3-epoch att-loss run."""
     out = tmp_path_factory.mktemp("run3")
-    return train(_cfg(data, out))
+    return train(cfg(data, out))
 
 
 def test_att_loss_training_lowers_both_losses_and_writes_outputs(run3):
@@ -98,44 +87,44 @@ def _weights(path: Path) -> dict:
     return read_checkpoint(path).state_dict
 
 
-def test_resume_continues_and_gives_the_same_weights_as_one_run(run3, data, tmp_path):
+def test_resume_continues_and_gives_the_same_weights_as_one_run(run3, data, tmp_path, cfg):
     out = tmp_path / "resumed"
-    first = train(_cfg(data, out, epochs=2))
+    first = train(cfg(data, out, epochs=2))
     assert first.start_epoch == 0
-    second = train(_cfg(data, out, epochs=3))
+    second = train(cfg(data, out, epochs=3))
     assert second.start_epoch == 2
     assert [int(r["epoch"]) for r in _rows(out / "metrics.csv")] == [0, 1, 2]
     a, b = _weights(out / "last.pt"), _weights(run3.last)
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
     assert read_checkpoint(out / "last.pt").meta["epoch"] == 2
-    again = train(_cfg(data, out, epochs=3))  # nothing left to do
+    again = train(cfg(data, out, epochs=3))  # nothing left to do
     assert again.start_epoch == 3 and len(_rows(out / "metrics.csv")) == 3
 
 
-def test_same_seed_same_weights_other_seed_other_weights(data, tmp_path):
-    a = train(_cfg(data, tmp_path / "a", epochs=1, method="cilpp"))
-    b = train(_cfg(data, tmp_path / "b", epochs=1, method="cilpp"))
-    c = train(_cfg(data, tmp_path / "c", epochs=1, method="cilpp", seed=1))
+def test_same_seed_same_weights_other_seed_other_weights(data, tmp_path, cfg):
+    a = train(cfg(data, tmp_path / "a", epochs=1, method="cilpp"))
+    b = train(cfg(data, tmp_path / "b", epochs=1, method="cilpp"))
+    c = train(cfg(data, tmp_path / "c", epochs=1, method="cilpp", seed=1))
     wa, wb, wc = _weights(a.last), _weights(b.last), _weights(c.last)
     assert all(torch.equal(wa[k], wb[k]) for k in wa)
     assert not all(torch.equal(wa[k], wc[k]) for k in wa)
 
 
-def test_a_different_configuration_in_the_same_out_is_refused(run3, data):
+def test_a_different_configuration_in_the_same_out_is_refused(run3, data, cfg):
     with pytest.raises(SumodriveError, match="another configuration.*method"):
-        train(_cfg(data, run3.out, method="cilpp", epochs=4))
+        train(cfg(data, run3.out, method="cilpp", epochs=4))
 
 
-def test_data_of_another_appearance_version_is_refused_unless_allowed(data, tmp_path):
+def test_data_of_another_appearance_version_is_refused_unless_allowed(data, tmp_path, cfg):
     other = tmp_path / "OTHER"
     shutil.copytree(data / "episodes", other / "episodes")
     manifest = json.loads((data / "manifest.json").read_text())
     manifest["appearance_version"] = APPEARANCE_VERSION + 1
     (other / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(SumodriveError, match="appearance version") as err:
-        train(_cfg(other, tmp_path / "run", epochs=1))
+        train(cfg(other, tmp_path / "run", epochs=1))
     assert "\n" not in str(err.value)
-    res = train(_cfg(other, tmp_path / "run", epochs=1, allow_appearance_mismatch=True))
+    res = train(cfg(other, tmp_path / "run", epochs=1, allow_appearance_mismatch=True))
     assert read_checkpoint(res.best).meta["appearance_version"] == APPEARANCE_VERSION + 1
 
 
@@ -150,8 +139,8 @@ def test_bad_options_are_one_line_errors(data, tmp_path, capsys):
     assert len(err) == 3 and all(line.startswith("error: ") for line in err)
 
 
-def test_an_hours_subset_without_validation_episodes(data, tmp_path):
-    res = train(_cfg(data, tmp_path / "sub", epochs=1, hours=0.002, weathers=("ClearNoon",), val_fraction=0.0))
+def test_an_hours_subset_without_validation_episodes(data, tmp_path, cfg):
+    res = train(cfg(data, tmp_path / "sub", epochs=1, hours=0.002, weathers=("ClearNoon",), val_fraction=0.0))
     meta = read_checkpoint(res.best).meta
     assert meta["hours"] == 0.002 and meta["hours_used"] == pytest.approx(0.002)
     assert len(meta["train_episodes"]) == 2 and meta["val_episodes"] == []
@@ -162,11 +151,11 @@ def test_an_hours_subset_without_validation_episodes(data, tmp_path):
     )
 
 
-def test_frame_stride_epochs_of_different_lengths(data, tmp_path):
+def test_frame_stride_epochs_of_different_lengths(data, tmp_path, cfg, tiny_preset):
     """With a frame stride each epoch trains on other frames; 36-frame episodes with stride 5 give
     8 frames in even epochs and 7 in odd ones, and both epochs run."""
-    preset = replace(TINY, frame_stride=5)
-    res = train(_cfg(data, tmp_path / "strided", preset=preset, epochs=2))
+    preset = replace(tiny_preset, frame_stride=5)
+    res = train(cfg(data, tmp_path / "strided", preset=preset, epochs=2))
     rows = _rows(tmp_path / "strided" / "metrics.csv")
     assert [int(r["epoch"]) for r in rows] == [0, 1]
     assert res is not None

@@ -19,7 +19,6 @@ from model.checkpoint import read_checkpoint
 from model.train import TrainConfig, train
 from model.train_masks import MaskTrainConfig, train_masks
 from model.u2net import RSU, U2Net, U2NetConfig, load_mask_predictor, mask_loss
-from tests.model.test_train import TINY, collect_tiny
 
 torch.set_num_threads(1)
 
@@ -46,14 +45,14 @@ def test_mask_loss_is_lower_for_the_right_mask():
 
 
 @pytest.fixture(scope="module")
-def data(tmp_path_factory) -> Path:
+def data(tmp_path_factory, collect_tiny) -> Path:
     return collect_tiny(tmp_path_factory.mktemp("u2net") / "DATA")
 
 
 @pytest.fixture(scope="module")
-def predictor(data, tmp_path_factory):
+def predictor(data, tmp_path_factory, tiny_preset):
     out = tmp_path_factory.mktemp("masks")
-    cfg = MaskTrainConfig(data=data, out=out, preset=TINY, epochs=4, batch_size=8, val_fraction=0.34,
+    cfg = MaskTrainConfig(data=data, out=out, preset=tiny_preset, epochs=4, batch_size=8, val_fraction=0.34,
                           net=U2NetConfig(width=4, heights=(4, 3)), progress=False)  # fmt: skip
     return train_masks(cfg)
 
@@ -74,9 +73,9 @@ def test_train_masks_lowers_its_loss_and_writes_a_loadable_predictor(predictor):
 
 
 @pytest.mark.parametrize("method,noisy", [("hard-mask", False), ("soft-mask", True)])
-def test_mask_baselines_carry_their_predictor_and_drive(data, predictor, tmp_path, method, noisy):
+def test_mask_baselines_carry_their_predictor_and_drive(data, predictor, tmp_path, method, noisy, tiny_preset):
     out = tmp_path / method
-    res = train(TrainConfig(data=data, out=out, preset=TINY, method=method, epochs=1, noisy_masks=noisy,
+    res = train(TrainConfig(data=data, out=out, preset=tiny_preset, method=method, epochs=1, noisy_masks=noisy,
                             mask_predictor=predictor.best, val_fraction=0.34, progress=False))  # fmt: skip
     contents = read_checkpoint(res.best)
     assert contents.config.mask_mode == method.split("-")[0]
@@ -93,8 +92,8 @@ def test_mask_baselines_carry_their_predictor_and_drive(data, predictor, tmp_pat
     assert np.all(np.abs(ep.log.steer) <= 1) and np.all((ep.log.throttle >= 0) & (ep.log.brake <= 1))
 
 
-def test_a_mask_checkpoint_without_predictor_cannot_drive(data, tmp_path):
-    res = train(TrainConfig(data=data, out=tmp_path / "hm", preset=TINY, method="hard-mask", epochs=1,
+def test_a_mask_checkpoint_without_predictor_cannot_drive(data, tmp_path, tiny_preset):
+    res = train(TrainConfig(data=data, out=tmp_path / "hm", preset=tiny_preset, method="hard-mask", epochs=1,
                             val_fraction=0.34, progress=False))  # fmt: skip
     with pytest.raises(SumodriveError, match="needs a mask predictor"):
         resolve_agent(str(res.best))

@@ -16,7 +16,6 @@ from harness.sim.world import World
 from render import labels as L
 from render.renderer import Renderer
 from render.version import APPEARANCE_VERSION
-from tests.render.test_scene import snapshot
 
 CENTRAL = CameraSpec("central", 300, 300, 60.0, 0.0, 0.0, 0.0, 2.0)
 FOCAL_PX = 150.0 / math.tan(math.radians(30.0))
@@ -52,7 +51,7 @@ def ahead(pose: Pose, dist_m: float) -> tuple[float, float]:
     return pose.x_m + dist_m * math.cos(pose.heading_rad), pose.y_m + dist_m * math.sin(pose.heading_rad)
 
 
-def test_car_ahead_lands_in_its_pixels_at_its_depth(town02, street):
+def test_car_ahead_lands_in_its_pixels_at_its_depth(town02, street, snapshot):
     x, y = ahead(street, 10.0)
     snap = snapshot(vehicles=[("c", "car", x, y, street.heading_rad, (4.6, 1.85, 1.5), (200, 30, 30))])
     out = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,))["central"]
@@ -72,7 +71,7 @@ def test_car_ahead_lands_in_its_pixels_at_its_depth(town02, street):
     np.testing.assert_array_equal(gone["seg"], empty["seg"])
 
 
-def test_pedestrian_ahead_lands_in_its_pixels(town02, street):
+def test_pedestrian_ahead_lands_in_its_pixels(town02, street, snapshot):
     x, y = ahead(street, 6.0)
     snap = snapshot(pedestrians=[("p", x, y, street.heading_rad)])
     out = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"seg", "depth"}))
@@ -84,7 +83,7 @@ def test_pedestrian_ahead_lands_in_its_pixels(town02, street):
     assert seg[row, 150 + 40] != L.PEDESTRIAN
 
 
-def test_sky_and_ground_far_from_everything(town02, street):
+def test_sky_and_ground_far_from_everything(town02, street, snapshot):
     out = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,))["central"]
     # the top row looks 30 deg up: sky at 1000 m; the bottom row looks down onto the road
     assert np.all(out["seg"][0, 100:200] == L.SKY) and np.all(out["depth"][0, 100:200] == 1000.0)
@@ -150,7 +149,7 @@ def test_the_six_weathers_look_different(real_frame):
     assert stats["HardRainNoon"][3] < stats["ClearNoon"][3]
 
 
-def test_modalities_and_version(town02, street):
+def test_modalities_and_version(town02, street, snapshot):
     out = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,), modalities=frozenset({"depth"}))
     assert set(out["central"]) == {"depth"}
     with pytest.raises(ValueError):

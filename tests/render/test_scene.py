@@ -5,40 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.core.types import Snapshot
 from harness.maps.mapinfo import load_map
 from render import labels as L
 from render import scene as S
 from render.actors import LAMP_OFF_RGB, LAMP_ON_RGB, build_actors, lamp_colors, lamp_states
-
-
-def snapshot(vehicles=(), pedestrians=(), lights=()) -> Snapshot:
-    """vehicles: (id, type, x, y, heading, (l, w, h), (r, g, b)); pedestrians: (id, x, y, heading);
-    lights: (tls, lane, state)."""
-    v = list(vehicles)
-    p = list(pedestrians)
-    li = list(lights)
-    return Snapshot(
-        time_s=0.0,
-        vehicle_ids=np.array([a[0] for a in v], dtype=object),
-        vehicle_types=np.array([a[1] for a in v], dtype=object),
-        vehicle_xyz=np.array([[a[2], a[3], 0.0] for a in v], float).reshape(-1, 3),
-        vehicle_heading=np.array([a[4] for a in v], float),
-        vehicle_size=np.array([a[5] for a in v], float).reshape(-1, 3),
-        vehicle_speed=np.zeros(len(v)),
-        vehicle_color=np.array([a[6] for a in v], np.uint8).reshape(-1, 3),
-        pedestrian_ids=np.array([a[0] for a in p], dtype=object),
-        pedestrian_xyz=np.array([[a[1], a[2], 0.0] for a in p], float).reshape(-1, 3),
-        pedestrian_heading=np.array([a[3] for a in p], float),
-        pedestrian_speed=np.zeros(len(p)),
-        pedestrian_size=np.tile([0.5, 0.6, 1.75], (len(p), 1)),
-        light_tls=np.array([a[0] for a in li], dtype=object),
-        light_link_index=np.arange(len(li), dtype=np.int32),
-        light_in_lane=np.array([a[1] for a in li], dtype=object),
-        light_state=np.array([a[2] for a in li], dtype="<U1"),
-        light_stop_line=np.zeros((len(li), 2, 2)),
-    )
-
 
 # ----------------------------------------------------------------------------------- helpers
 
@@ -167,7 +137,7 @@ def test_disk_cache_round_trip(monkeypatch, tmp_path):
 # ----------------------------------------------------------------------------------- actors
 
 
-def test_actor_mesh_has_true_size_pose_and_colour():
+def test_actor_mesh_has_true_size_pose_and_colour(snapshot):
     snap = snapshot(vehicles=[("v0", "car", 10.0, 5.0, np.pi / 2, (4.6, 1.85, 1.5), (200, 10, 20)),
                               ("v1", "bus", -20.0, 0.0, 0.0, (11.0, 2.5, 3.1), (10, 200, 20))],
                     pedestrians=[("p0", 3.0, 4.0, 0.0)])  # fmt: skip
@@ -184,7 +154,7 @@ def test_actor_mesh_has_true_size_pose_and_colour():
     assert len(excl.aabb) == 2
 
 
-def test_pedestrian_clothes_are_a_stable_function_of_the_id():
+def test_pedestrian_clothes_are_a_stable_function_of_the_id(snapshot):
     s1 = snapshot(pedestrians=[("p7", 0.0, 0.0, 0.0), ("p8", 5.0, 0.0, 0.0)])
     s2 = snapshot(pedestrians=[("p8", 5.0, 0.0, 0.0), ("p7", 0.0, 0.0, 0.0)])
     a1, a2 = build_actors(s1), build_actors(s2)
@@ -194,7 +164,7 @@ def test_pedestrian_clothes_are_a_stable_function_of_the_id():
         np.testing.assert_array_equal(c1[k], c2[k])
 
 
-def test_lamps_follow_the_light_state(town02):
+def test_lamps_follow_the_light_state(town02, snapshot):
     sc = town02
     tls, lane = str(sc.lamp_tls[0]), str(sc.lamp_lane[0])
     heads = (sc.lamp_tls == tls) & (sc.lamp_lane == lane)
@@ -249,7 +219,7 @@ def test_curbs_and_lamps_face_outwards():
     np.testing.assert_allclose(lamp_n, np.tile([-1.0, 0.0, 0.0], (len(lamp_n), 1)), atol=1e-9)
 
 
-def test_build_actors_kernel_matches_numpy_reference():
+def test_build_actors_kernel_matches_numpy_reference(snapshot):
     from render.actors import build_actors_reference
 
     rng = np.random.default_rng(4)

@@ -17,7 +17,7 @@ from harness.cli import main
 from harness.runs import results as R
 from harness.runs.runner import RunConfig, evaluate
 
-DOC = Path(__file__).resolve().parents[2] / "docs" / "results.md"
+DOC = Path(__file__).resolve().parents[3] / "docs" / "results.md"
 
 
 def documented_tables() -> dict[str, list[str]]:

@@ -13,7 +13,6 @@ from harness.eval.criteria import REAR_SEGMENT_TAIL_M
 from harness.eval.episode import run_episode
 from harness.maps.mapinfo import plan_route
 from harness.runs.agents import resolve_agent
-from tests.harness.test_infractions import STRAIGHT_THROUGH_LIGHT, check_scores, light_state, make_suite
 
 
 def test_resolve_agent_forms():
@@ -42,7 +41,7 @@ def test_expert_sensors_are_privileged_without_cameras():
     assert s.privileged and s.cameras == ()
 
 
-def test_expert_completes_a_route_with_turns_a_light_and_a_stop_sign_without_infractions():
+def test_expert_completes_a_route_with_turns_a_light_and_a_stop_sign_without_infractions(make_suite, check_scores):
     # j02 -> j01 (all-way stop, straight) -> j00 -> left to j10 (traffic light)
     spec = ("j02_j01_1", 40.0, "j10_j11_1", 30.0)
     suite = make_suite("town02", [spec])
@@ -60,10 +59,10 @@ def test_expert_completes_a_route_with_turns_a_light_and_a_stop_sign_without_inf
     check_scores(r)
 
 
-def test_left_turns_at_lights_wait_inside_at_the_internal_junction_with_the_tail_past_the_line():
+def test_left_turns_at_lights_wait_inside_at_the_internal_junction_with_the_tail_past_the_line(straight_through_light):
     # j00 -> j01 -> j00 -> left at the light of j10 (across the oncoming lane); straight through j10
     left = route_crossings("town02", plan_route("town02", "j02_j01_1", 40.0, "j10_j11_1", 30.0))
-    straight = route_crossings("town02", plan_route("town02", *STRAIGHT_THROUGH_LIGHT))
+    straight = route_crossings("town02", plan_route("town02", *straight_through_light))
     turn = [c for c in left if c.junction == "j10"][0]
     assert turn.tls == "j10" and turn.s_wait_m is not None and turn.s_entry_m < turn.s_wait_m < turn.s_entry_m + 15
     assert straight[0].tls == "j10" and straight[0].s_wait_m is None  # nothing to wait for inside
@@ -77,21 +76,22 @@ def test_left_turns_at_lights_wait_inside_at_the_internal_junction_with_the_tail
 class WaitForRedThenExpert(ExpertAgent):
     """Holds still until the light ahead turns red, then hands over to the expert."""
 
-    def __init__(self, tls, link):
+    def __init__(self, tls, link, light_state):
         super().__init__()
         self.tls, self.link, self.go = tls, link, False
+        self.light_state = light_state
 
     def act(self, obs):
         control = super().act(obs)
-        self.go = self.go or light_state(obs, self.tls, self.link) == "r"
+        self.go = self.go or self.light_state(obs, self.tls, self.link) == "r"
         return control if self.go else Control(0.0, 0.0, 1.0)
 
 
-def test_expert_stops_at_a_red_light_and_goes_on_green():
-    suite = make_suite("town02", [STRAIGHT_THROUGH_LIGHT])
-    route = plan_route("town02", *STRAIGHT_THROUGH_LIGHT)
+def test_expert_stops_at_a_red_light_and_goes_on_green(make_suite, check_scores, light_state, straight_through_light):
+    suite = make_suite("town02", [straight_through_light])
+    route = plan_route("town02", *straight_through_light)
     c = route_crossings("town02", route)[0]
-    agent = WaitForRedThenExpert(c.tls, c.link_index)
+    agent = WaitForRedThenExpert(c.tls, c.link_index, light_state)
     r = run_episode(suite, 0, "ClearNoon", 0, agent)
     assert r.status == "Completed"
     assert r.counts["red_light"] == 0
@@ -103,7 +103,7 @@ def test_expert_stops_at_a_red_light_and_goes_on_green():
     check_scores(r)
 
 
-def test_expert_stops_behind_a_vehicle_that_halts_ahead():
+def test_expert_stops_behind_a_vehicle_that_halts_ahead(make_suite):
     spec = ("j00_j10_1", 5.0, "j10_j20_1", 50.0)
     suite = make_suite("town02", [spec])
 

@@ -7,83 +7,23 @@ given by a small rule; the episode loop, dynamics, SUMO and the criteria are the
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from harness.agents.expert import ExpertAgent, route_crossings
-from harness.core.config import RouteSpec, Suite
-from harness.core.types import Control, Sensors
-from harness.eval.episode import EpisodeResult, run_episode
+from harness.core.types import Control
+from harness.eval.episode import run_episode
 from harness.maps.mapinfo import plan_route
 
 OTHER_COUNTS = ("collision_pedestrian", "collision_vehicle", "collision_layout", "red_light", "stop_sign")
 
 
-def make_suite(town, routes, density="empty", protocol="nocrash", timeout="nocrash") -> Suite:
-    specs = tuple(RouteSpec(*r) for r in routes)
-    return Suite("test", protocol, town, density, ("ClearNoon",), (0,), timeout, specs, Path(__file__))
-
-
-def check_scores(r: EpisodeResult) -> None:
-    """DS = RC x IS holds for every episode."""
-    assert r.driving_score == pytest.approx(r.route_completion * r.infraction_score)
-
-
-class PathAgent:
-    """Follows ``path_xy`` (K, 2) with pure pursuit; ``speed_rule(obs, s_m)`` gives the target speed
-    at arc length ``s_m`` along the path (default: a constant ``speed_mps``)."""
-
-    name = "path"
-
-    def __init__(self, path_xy, speed_mps=6.0, speed_rule=None, lookahead_m=4.0):
-        self.path = np.asarray(path_xy, float)
-        self.cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(self.path, axis=0).T))]
-        self.rule = speed_rule or (lambda obs, s: speed_mps)
-        self.lookahead_m = lookahead_m
-
-    def sensors(self):
-        return Sensors(privileged=True)
-
-    def reset(self, info):
-        self.k = 0
-
-    def act(self, obs):
-        e = obs.ego
-        lo, hi = max(0, self.k - 3), min(len(self.path), self.k + 30)
-        self.k = lo + int(np.argmin(np.hypot(*(self.path[lo:hi] - [e.x_m, e.y_m]).T)))
-        s = self.cum[self.k] + self.lookahead_m
-        tx = np.interp(s, self.cum, self.path[:, 0])
-        ty = np.interp(s, self.cum, self.path[:, 1])
-        if s > self.cum[-1]:  # beyond the end: straight on
-            d = self.path[-1] - self.path[-2]
-            d = d / np.linalg.norm(d) * (s - self.cum[-1])
-            tx, ty = self.path[-1] + d
-        alpha = math.atan2(ty - e.y_m, tx - e.x_m) - e.heading_rad
-        alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
-        wheel = math.atan2(2 * 2.9 * math.sin(alpha), self.lookahead_m)
-        steer = float(np.clip(-wheel / math.radians(35.0), -1, 1))
-        err = self.rule(obs, self.cum[self.k]) - obs.speed_mps
-        if err >= 0:
-            return Control(steer, min(1.0, 0.3 + err), 0.0)
-        return Control(steer, 0.0, min(1.0, -0.5 * err))
-
-
-def light_state(obs, tls, link):
-    s = obs.snapshot
-    k = np.nonzero((s.light_tls == tls) & (s.light_link_index == link))[0][0]
-    return str(s.light_state[k])
-
-
 # town02: j00 (0, 0) -> j10 (70, 0) -> j20 (135, 0); j10 has a traffic light; j01 (0, 95) all-way stop
-STRAIGHT_THROUGH_LIGHT = ("j00_j10_1", 20.0, "j10_j20_1", 25.0)
-
-
-def _light_agent(stop: bool) -> PathAgent:
+def _light_agent(spec, path_agent, light_state, stop: bool):
     """Waits at the start until the light turns red, then drives on; ``stop``: halts before the
     stop line until the light is green again."""
-    route = plan_route("town02", *STRAIGHT_THROUGH_LIGHT)
+    route = plan_route("town02", *spec)
     c = route_crossings("town02", route)[0]
     state = {"go": False, "was_red_at_line": False}
 
@@ -96,17 +36,23 @@ def _light_agent(stop: bool) -> PathAgent:
             return max(0.0, min(6.0, 0.8 * (c.s_entry_m - 3.0 - (s + 2.45))))
         return 6.0
 
-    return PathAgent(route.xy, speed_rule=rule)
+    return path_agent(route.xy, speed_rule=rule)
 
 
-def test_running_a_red_light_is_one_infraction_and_stopping_none():
-    suite = make_suite("town02", [STRAIGHT_THROUGH_LIGHT])
-    ran = run_episode(suite, 0, "ClearNoon", 0, _light_agent(stop=False))
+def test_running_a_red_light_is_one_infraction_and_stopping_none(
+    make_suite, check_scores, path_agent, light_state, straight_through_light
+):
+    suite = make_suite("town02", [straight_through_light])
+    ran = run_episode(
+        suite, 0, "ClearNoon", 0, _light_agent(straight_through_light, path_agent, light_state, stop=False)
+    )
     assert ran.counts["red_light"] == 1
     assert ran.status == "Completed"
     assert ran.infraction_score == pytest.approx(0.7)
     check_scores(ran)
-    stopped = run_episode(suite, 0, "ClearNoon", 0, _light_agent(stop=True))
+    stopped = run_episode(
+        suite, 0, "ClearNoon", 0, _light_agent(straight_through_light, path_agent, light_state, stop=True)
+    )
     assert stopped.counts["red_light"] == 0
     assert stopped.status == "Completed"
     assert stopped.log.speed_mps.min() < 0.05  # it really waited at the line
@@ -116,10 +62,10 @@ def test_running_a_red_light_is_one_infraction_and_stopping_none():
 STOP_SIGN_ROUTE = ("j00_j01_1", 50.0, "j01_j02_1", 20.0)
 
 
-def test_rolling_through_a_stop_sign_is_one_infraction_and_a_full_stop_none():
+def test_rolling_through_a_stop_sign_is_one_infraction_and_a_full_stop_none(make_suite, check_scores, path_agent):
     suite = make_suite("town02", [STOP_SIGN_ROUTE])
     route = plan_route("town02", *STOP_SIGN_ROUTE)
-    rolled = run_episode(suite, 0, "ClearNoon", 0, PathAgent(route.xy, speed_mps=4.0))
+    rolled = run_episode(suite, 0, "ClearNoon", 0, path_agent(route.xy, speed_mps=4.0))
     assert rolled.counts["stop_sign"] == 1
     assert rolled.infraction_score == pytest.approx(0.8)
     check_scores(rolled)
@@ -137,18 +83,18 @@ def _offset_path(route, s0, s1, ramp_m=5.0, offset_m=3.5):
     return route.xy + left * (offset_m * w)[:, None], w
 
 
-def test_driving_on_the_opposite_lane_gives_its_share_as_outside_lanes_pct():
+def test_driving_on_the_opposite_lane_gives_its_share_as_outside_lanes_pct(make_suite, check_scores, path_agent):
     spec = ("j00_j10_1", 5.0, "j00_j10_1", 60.0)
     suite = make_suite("town02", [spec])
     route = plan_route("town02", *spec)
     path, w = _offset_path(route, 15.0, 45.0)
-    wrong = run_episode(suite, 0, "ClearNoon", 0, PathAgent(path, speed_mps=5.0))
+    wrong = run_episode(suite, 0, "ClearNoon", 0, path_agent(path, speed_mps=5.0))
     expected = 100.0 * np.mean(w[:-1] * 3.5 > 1.75)  # past the lane boundary: nearest lane is the opposite one
     assert wrong.status == "Completed"
     assert wrong.outside_route_lanes_pct == pytest.approx(expected, abs=6.0)
     assert wrong.infraction_score == pytest.approx(1 - wrong.outside_route_lanes_pct / 100)
     check_scores(wrong)
-    right = run_episode(suite, 0, "ClearNoon", 0, PathAgent(route.xy, speed_mps=5.0))
+    right = run_episode(suite, 0, "ClearNoon", 0, path_agent(route.xy, speed_mps=5.0))
     assert right.outside_route_lanes_pct == 0.0
     assert right.driving_score == pytest.approx(100.0)
 
@@ -162,10 +108,12 @@ def _park(world):
     world.stop_vehicle("parked")
 
 
-def test_ramming_a_parked_vehicle_is_one_vehicle_collision_and_the_expert_stops_behind():
+def test_ramming_a_parked_vehicle_is_one_vehicle_collision_and_the_expert_stops_behind(
+    make_suite, check_scores, path_agent
+):
     suite = make_suite("town02", [PARKED_ROUTE])
     route = plan_route("town02", *PARKED_ROUTE)
-    hit = run_episode(suite, 0, "ClearNoon", 0, PathAgent(route.xy, speed_mps=6.0), setup=_park)
+    hit = run_episode(suite, 0, "ClearNoon", 0, path_agent(route.xy, speed_mps=6.0), setup=_park)
     assert hit.status == "Failed - Collision"
     assert hit.counts["collision_vehicle"] == 1
     assert sum(hit.counts[k] for k in OTHER_COUNTS) == 1
@@ -177,26 +125,32 @@ def test_ramming_a_parked_vehicle_is_one_vehicle_collision_and_the_expert_stops_
     assert kept.log.x_m[-1] + 2.45 < 40.0 - 4.6 + route.xy[0, 0] - 5.0
 
 
-class RamAgent(PathAgent):
-    """Drives at whatever ``target(obs)`` returns (an (x, y) point), at a constant speed."""
+@pytest.fixture
+def ram_agent(path_agent):
+    """The ``RamAgent`` class, a ``PathAgent`` that steers at a moving target."""
 
-    name = "ram"
+    class RamAgent(path_agent):
+        """Drives at whatever ``target(obs)`` returns (an (x, y) point), at a constant speed."""
 
-    def __init__(self, target, speed_mps=4.0):
-        super().__init__(np.zeros((2, 2)), speed_mps)
-        self.target = target
+        name = "ram"
 
-    def act(self, obs):
-        e = obs.ego
-        tx, ty = self.target(obs)
-        alpha = math.atan2(ty - e.y_m, tx - e.x_m) - e.heading_rad
-        alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
-        steer = float(np.clip(-alpha / math.radians(35.0), -1, 1))
-        err = 4.0 - obs.speed_mps
-        return Control(steer, min(1.0, max(0.0, 0.3 + err)), 0.0 if err > 0 else min(1.0, -err))
+        def __init__(self, target, speed_mps=4.0):
+            super().__init__(np.zeros((2, 2)), speed_mps)
+            self.target = target
+
+        def act(self, obs):
+            e = obs.ego
+            tx, ty = self.target(obs)
+            alpha = math.atan2(ty - e.y_m, tx - e.x_m) - e.heading_rad
+            alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
+            steer = float(np.clip(-alpha / math.radians(35.0), -1, 1))
+            err = 4.0 - obs.speed_mps
+            return Control(steer, min(1.0, max(0.0, 0.3 + err)), 0.0 if err > 0 else min(1.0, -err))
+
+    return RamAgent
 
 
-def test_ramming_a_pedestrian_is_one_pedestrian_collision():
+def test_ramming_a_pedestrian_is_one_pedestrian_collision(make_suite, check_scores, ram_agent):
     spec = ("j00_j10_1", 5.0, "j10_j20_1", 40.0)
     suite = make_suite("town02", [spec], density=(0, 60))
     chosen = {}
@@ -209,7 +163,7 @@ def test_ramming_a_pedestrian_is_one_pedestrian_collision():
         k = int(np.nonzero(s.pedestrian_ids == chosen["id"])[0][0])
         return s.pedestrian_xyz[k, :2]
 
-    hit = run_episode(suite, 0, "ClearNoon", 0, RamAgent(target), max_steps=600)
+    hit = run_episode(suite, 0, "ClearNoon", 0, ram_agent(target), max_steps=600)
     assert hit.status == "Failed - Collision"
     assert hit.counts["collision_pedestrian"] == 1
     assert sum(hit.counts[k] for k in OTHER_COUNTS) == 1
@@ -219,7 +173,7 @@ def test_ramming_a_pedestrian_is_one_pedestrian_collision():
     assert calm.status == "Completed", calm.status
 
 
-def test_ramming_a_building_is_one_layout_collision():
+def test_ramming_a_building_is_one_layout_collision(make_suite, check_scores, path_agent, ram_agent):
     spec = ("j00_j10_1", 5.0, "j00_j10_1", 60.0)
     suite = make_suite("town02", [spec])
     route = plan_route("town02", *spec)
@@ -228,11 +182,11 @@ def test_ramming_a_building_is_one_layout_collision():
     buildings = load_map("town02").scenery.buildings
     centres = np.array([b[0].mean(axis=0) for b in buildings])
     nearest = centres[int(np.argmin(np.hypot(*(centres - route.xy[10]).T)))]
-    hit = run_episode(suite, 0, "ClearNoon", 0, RamAgent(lambda obs: nearest), max_steps=600)
+    hit = run_episode(suite, 0, "ClearNoon", 0, ram_agent(lambda obs: nearest), max_steps=600)
     assert hit.status == "Failed - Collision"
     assert hit.counts["collision_layout"] == 1
     assert sum(hit.counts[k] for k in OTHER_COUNTS) == 1
     assert hit.infraction_score == pytest.approx(0.65 * (1 - hit.outside_route_lanes_pct / 100))
     check_scores(hit)
-    clear = run_episode(suite, 0, "ClearNoon", 0, PathAgent(route.xy, speed_mps=6.0))
+    clear = run_episode(suite, 0, "ClearNoon", 0, path_agent(route.xy, speed_mps=6.0))
     assert clear.counts["collision_layout"] == 0 and clear.status == "Completed"

@@ -124,7 +124,7 @@ def test_labels_are_the_clean_control_and_noise_is_flagged(data):
 
 def test_interrupted_collection_resumes_to_identical_data(data, tmp_path):
     out = tmp_path / "DATA"
-    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
     proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--out", str(out)], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)  # fmt: skip
     deadline = time.monotonic() + 120

@@ -1,4 +1,4 @@
-"""Test agent: the expert, but it raises on route 1 (``--agent tests.harness.crashing_agent:CrashOnRoute1``)."""
+"""Test agent: the expert, but it raises on route 1 (``--agent tests.harness.runs.crashing_agent:CrashOnRoute1``)."""
 
 from __future__ import annotations
 

@@ -20,7 +20,7 @@ from harness.core.errors import SumodriveError
 from harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
 from harness.runs.runner import RunConfig, evaluate, plan
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 
 
 def write_suite(path: Path, seeds=(0, 1), description: str = "test suite") -> Path:
@@ -125,7 +125,7 @@ def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, 
 
 
 def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, capsys):
-    agent = "tests.harness.crashing_agent:CrashOnRoute1"
+    agent = "tests.harness.runs.crashing_agent:CrashOnRoute1"
     rc = main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "2",
                "--seeds", "0", "--no-progress"])  # fmt: skip
     assert rc == 1
@@ -162,7 +162,7 @@ def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
 
 
 def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path):
-    agent = "tests.harness.crashing_agent:DieOnRoute1"
+    agent = "tests.harness.runs.crashing_agent:DieOnRoute1"
     report = evaluate(RunConfig(suite=str(suite_file), agent=agent, seeds=(0,), workers=1, out=tmp_path))
     assert [str(k) for k, _ in report.failed] == ["1:ClearNoon:0"]
     assert report.failed[0][1].startswith("Failed - Simulation error: the worker process died")

@@ -10,13 +10,12 @@ from harness.agents.expert import ExpertAgent
 from harness.core.types import Sensors
 from harness.eval.episode import run_episode, trajectory_sha256
 from harness.maps.mapinfo import plan_route
-from tests.harness.test_infractions import PathAgent, check_scores, make_suite
 
 SHORT = ("j00_j10_1", 5.0, "j00_j10_1", 45.0)  # 40 m: NoCrash timeout 40 / (5 / 3.6) + 20 = 48.8 s
 LONG = ("j00_j10_1", 5.0, "j21_j22_1", 30.0)  # 250 m: timeout 200 s, so blocked (180 s) fires first
 
 
-def test_brake_agent_times_out_on_a_short_route_and_is_blocked_on_a_long_one():
+def test_brake_agent_times_out_on_a_short_route_and_is_blocked_on_a_long_one(make_suite, check_scores):
     suite = make_suite("town02", [SHORT, LONG])
     short = run_episode(suite, 0, "ClearNoon", 0, BrakeAgent())
     assert short.status == "Failed - Timeout"
@@ -30,22 +29,22 @@ def test_brake_agent_times_out_on_a_short_route_and_is_blocked_on_a_long_one():
     check_scores(long)
 
 
-def test_leaving_the_route_ends_with_route_deviation_and_following_it_does_not():
+def test_leaving_the_route_ends_with_route_deviation_and_following_it_does_not(make_suite, check_scores, path_agent):
     spec = ("j00_j10_1", 5.0, "j10_j11_1", 40.0)  # turns left at j10
     suite = make_suite("town02", [spec])
     route = plan_route("town02", *spec)
     straight = np.stack([route.xy[0, 0] + np.arange(200.0), np.full(200, route.xy[0, 1])], axis=1)
-    off = run_episode(suite, 0, "ClearNoon", 0, PathAgent(straight, speed_mps=6.0))
+    off = run_episode(suite, 0, "ClearNoon", 0, path_agent(straight, speed_mps=6.0))
     assert off.status == "Failed - Route deviation"
     assert off.counts["route_deviation"] == 1
     assert 0 < off.route_completion < 100
     check_scores(off)
-    on = run_episode(suite, 0, "ClearNoon", 0, PathAgent(route.xy, speed_mps=6.0))
+    on = run_episode(suite, 0, "ClearNoon", 0, path_agent(route.xy, speed_mps=6.0))
     assert on.status == "Completed" and on.counts["route_deviation"] == 0
     check_scores(on)
 
 
-def test_same_seed_same_trajectory_hash_and_another_seed_differs():
+def test_same_seed_same_trajectory_hash_and_another_seed_differs(make_suite):
     suite = make_suite("town02", [LONG], density="regular")
     a = run_episode(suite, 0, "ClearNoon", 0, ExpertAgent(), max_steps=400)
     b = run_episode(suite, 0, "ClearNoon", 0, ExpertAgent(), max_steps=400)
@@ -59,7 +58,7 @@ def test_same_seed_same_trajectory_hash_and_another_seed_differs():
     assert d.trajectory_sha256 == a.trajectory_sha256
 
 
-def test_result_record_of_a_completed_route():
+def test_result_record_of_a_completed_route(make_suite):
     suite = make_suite("town02", [SHORT], protocol="leaderboard", timeout="lb1")
     r = run_episode(suite, 0, "ClearNoon", 0, ExpertAgent())
     assert r.status == "Completed" and r.success
@@ -83,7 +82,7 @@ class Broken:
         raise ZeroDivisionError("bad policy")
 
 
-def test_an_exception_in_the_agent_propagates_as_agent_error():
+def test_an_exception_in_the_agent_propagates_as_agent_error(make_suite):
     suite = make_suite("town02", [SHORT])
     with pytest.raises(AgentError, match="bad policy") as info:
         run_episode(suite, 0, "ClearNoon", 0, Broken())
