@@ -276,6 +276,21 @@ def raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_off
 # ---------------------------------------------------------------------------------------------
 
 
+def _out_buffer(buf, name: str, empty, dtype, height_px: int, width_px: int) -> np.ndarray:
+    """A caller's output buffer, checked, or a new one filled with ``empty``."""
+    if buf is None:
+        return np.full((height_px, width_px), empty, dtype=dtype)
+    if (
+        not isinstance(buf, np.ndarray)
+        or buf.shape != (height_px, width_px)
+        or buf.dtype != dtype
+        or not buf.flags.c_contiguous
+        or not buf.flags.writeable
+    ):
+        raise RasterError(f"{name} must be a writeable C-contiguous (H, W) {np.dtype(dtype).name} array")
+    return buf
+
+
 def _check_inputs(vertices_cam, faces, K, width_px, height_px, near_m, depth_out, face_out, face_offset):
     v = np.ascontiguousarray(vertices_cam, dtype=np.float64)
     if v.ndim != 2 or v.shape[1] != 3:
@@ -300,26 +315,8 @@ def _check_inputs(vertices_cam, faces, K, width_px, height_px, near_m, depth_out
         raise RasterError(f"face_offset must be >= 0, got {face_offset}")
     if f.shape[0] and face_offset + f.shape[0] - 1 > np.iinfo(np.int32).max:
         raise RasterError("face indices overflow int32")
-    if depth_out is None:
-        depth_out = np.full((height_px, width_px), EMPTY_DEPTH, dtype=np.float32)
-    elif (
-        not isinstance(depth_out, np.ndarray)
-        or depth_out.shape != (height_px, width_px)
-        or depth_out.dtype != np.float32
-        or not depth_out.flags.c_contiguous
-        or not depth_out.flags.writeable
-    ):
-        raise RasterError("depth_out must be a writeable C-contiguous (H, W) float32 array")
-    if face_out is None:
-        face_out = np.full((height_px, width_px), EMPTY_FACE, dtype=np.int32)
-    elif (
-        not isinstance(face_out, np.ndarray)
-        or face_out.shape != (height_px, width_px)
-        or face_out.dtype != np.int32
-        or not face_out.flags.c_contiguous
-        or not face_out.flags.writeable
-    ):
-        raise RasterError("face_out must be a writeable C-contiguous (H, W) int32 array")
+    depth_out = _out_buffer(depth_out, "depth_out", EMPTY_DEPTH, np.float32, height_px, width_px)
+    face_out = _out_buffer(face_out, "face_out", EMPTY_FACE, np.int32, height_px, width_px)
     return v, f, k, width_px, height_px, depth_out, face_out
 
 
