@@ -26,12 +26,14 @@ repeat walks the frames and, per frame, times each of the contenders below in a 
   (``embree_build_ms``: Trimesh + embree scene + commit, plus the face planes). Timed: one
   first-hit query through every pixel centre of the three cameras, and depth (z along the optical
   axis, from the hit face's plane) and labels derived from the hit faces. Embree does not cull back
-  faces and has no near plane, so where those matter it sees something else than ours.
+  faces and has no near plane, so where those matter it sees something other than ours.
 
 For each anchor the agreement with our depth and labels is printed: the fraction of pixels whose
 label matches and whose depth is within max(1 cm, 0.1 %) of ours (``agree_*``), and the fraction
-whose label matches (``label_agree_*``), pooled over the frames. CPU time / wall time per contender
-tells whether it ran on one thread. Also a breakdown of ours (actors + lamps, culling + transform +
+whose label matches (``label_agree_*``), pooled over the frames. Everything runs on one thread
+(OMP / MKL / OpenBLAS / numba one thread, as the runner's workers; ``--lp-threads`` sets
+``LP_NUM_THREADS``); CPU time / wall time per contender (``cpu_over_wall``, all the process's
+threads) tells whether it did. Also a breakdown of ours (actors + lamps, culling + transform +
 rasterization, seg/depth, shading + rain).
 
     python benchmarks/render_bench.py [--frames N] [--repeats R]
@@ -41,27 +43,35 @@ the bench extra moderngl). Without moderngl or a working EGL one line says so, a
 embree.
 
 Last line: {"metric": "render_ms_per_3cam_frame", "value", "unit": "ms", "baseline" (llvmpipe,
-else embree), "ratio" (baseline / ours, > 1: ours is faster), "ratio_embree", "embree_ms",
+else embree), "ratio" (baseline / ours, > 1: ours is faster), "ratio_seg_depth" (baseline / ours
+seg + depth only: the like-for-like one, the anchors do no shading), "ratio_embree", "ratio_paired"
+(medians of the per-iteration ratios), "embree_ms",
 "embree_build_ms", "llvmpipe_ms", "seg_depth_ms", "ms_96px_*", agreements, "triangles_per_frame", ...}.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import os
-import time
 
-import numpy as np
+# One thread for every numeric library, as the runner's workers (harness.runs.runner.THREAD_ENV): OpenBLAS
+# threads left spinning after a matrix product would otherwise take the second core from whatever runs next.
+for _k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    os.environ[_k] = "1"
 
-from harness.core.config import get_weather
-from harness.core.types import CameraSpec, Pose, default_rig
-from harness.runs.render_tool import choose_ego_pose
-from harness.sim.world import World
-from render import labels as L
-from render.camera import aabb_in_frustum, intrinsics, world_to_camera
-from render.renderer import BACKFACE_CULLING, FAR_M, NEAR_M
-from render.shading import SKY_DEPTH_M
+import argparse  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from harness.core.config import get_weather  # noqa: E402
+from harness.core.types import CameraSpec, Pose, default_rig  # noqa: E402
+from harness.runs.render_tool import choose_ego_pose  # noqa: E402
+from harness.sim.world import World  # noqa: E402
+from render import labels as L  # noqa: E402
+from render.camera import aabb_in_frustum, intrinsics, world_to_camera  # noqa: E402
+from render.renderer import BACKFACE_CULLING, FAR_M, NEAR_M  # noqa: E402
+from render.shading import SKY_DEPTH_M  # noqa: E402
 
 DEPTH_TOL_M, DEPTH_TOL_REL = 0.01, 1e-3
 
@@ -84,7 +94,7 @@ def _runs(idx: np.ndarray, start: np.ndarray) -> list[tuple[int, int]]:
 
 # ------------------------------------------------------------------ embree anchor
 class EmbreeFrame:
-    """The BVH of one frame's triangles (built at construction, ``build_ms``) and its queries."""
+    """The BVH of one frame's triangles and their planes and labels, built at construction (``build_ms``)."""
 
     def __init__(self, verts, faces, labels):
         import trimesh
@@ -466,10 +476,15 @@ def main() -> None:
           f"static scene {sc.n_faces} in {sc.n_chunks} chunks; agreement = label equal and depth within "
           f"max({DEPTH_TOL_M} m, {DEPTH_TOL_REL:g} x), pooled over {len(frames)} frames x 3 cameras")  # fmt: skip
     baseline = med["llvmpipe"] if gl is not None else embree_ms
+    # median of the per-iteration ratios (same frame, timed back to back): steadier on shared cores
+    pairs = [("llvmpipe", "ours"), ("llvmpipe", "ours_seg_depth"), ("embree", "ours"), ("embree", "ours_seg_depth")]
+    paired = {f"{a}/{b}": _med(np.divide(times[a], times[b])) for a, b in pairs if a in times}
+    print(f"paired ratios (median over the {n} iterations of anchor / ours): {paired}")
     result = {
         "metric": "render_ms_per_3cam_frame", "value": value, "unit": "ms",
         "baseline": baseline, "baseline_is": "llvmpipe" if gl is not None else "embree",
-        "ratio": round(baseline / value, 2), "ratio_embree": round(embree_ms / value, 2),
+        "ratio": round(baseline / value, 2), "ratio_seg_depth": round(baseline / med["ours_seg_depth"], 2),
+        "ratio_embree": round(embree_ms / value, 2), "ratio_paired": paired,
         "embree_ms": embree_ms, "embree_build_ms": build_ms,
         "llvmpipe_ms": med.get("llvmpipe"), "llvmpipe_gl_ms": med.get("llvmpipe_gl"),
         "seg_depth_ms": med["ours_seg_depth"],
