@@ -53,7 +53,14 @@ def _render(args) -> int:
     from harness.runs.render_tool import render_to_folder
 
     paths = render_to_folder(
-        args.town, args.weather, args.seed, args.density, args.warmup, args.out, dump_scene=args.dump_scene
+        args.town,
+        args.weather,
+        args.seed,
+        args.density,
+        args.warmup,
+        args.out,
+        dump_scene=args.dump_scene,
+        export_scene=args.export_scene,
     )
     print(f"wrote {len(paths)} files to {args.out}")
     return 0
@@ -277,6 +284,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--warmup", type=int, default=100, help="traffic steps before the frame")
     r.add_argument("--out", default="results/runs/render", help="output folder")
     r.add_argument("--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles")
+    r.add_argument("--export-scene", metavar="FILE.glb", help="also write the town and the frame's actors as glTF")
     r.set_defaults(func=_render)
 
     e = sub.add_parser("evaluate", help="evaluate an agent on a suite (resumes an interrupted run)")

@@ -96,15 +96,19 @@ def render_to_folder(
     warmup_steps: int,
     out_dir: str | Path,
     dump_scene: bool = False,
+    export_scene: str | Path | None = None,
 ) -> list[Path]:
     """Run ``town`` with ``density`` traffic for ``warmup_steps`` steps, render the default rig and
-    write the frames into ``out_dir``; returns the paths written."""
+    write the frames into ``out_dir``; returns the paths written. ``export_scene``: also write the
+    static town and the frame's actors as binary glTF there (``render.export``)."""
     from harness.sim.world import World
     from render import io as rio
     from render.camera import intrinsics
     from render.renderer import BACKFACE_CULLING, Renderer
 
     w = get_weather(weather)
+    if export_scene is not None and Path(export_scene).suffix.lower() != ".glb":
+        raise SumodriveError(f"--export-scene writes binary glTF: give a .glb file name, got {export_scene}")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     with World(town, density, seed=seed) as world:
@@ -143,4 +147,12 @@ def render_to_folder(
         np.savez(buf, **arrays)
         atomic_write_bytes(out / "scene.npz", buf.getvalue())
         written.append(out / "scene.npz")
+    if export_scene is not None:
+        from render.actors import build_actors
+        from render.export import scene_glb
+
+        path = Path(export_scene)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_bytes(path, scene_glb(renderer.scene, build_actors(snap)))
+        written.append(path)
     return written
