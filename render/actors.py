@@ -1,8 +1,11 @@
 """Dynamic actors of one frame as triangles: vehicles, pedestrians, and traffic-lamp colours.
 
 Every actor kind has a template mesh in normalised coordinates (x in [-0.5, 0.5] along the heading,
-y in [-0.5, 0.5] to the left, z in [0, 1] up) that is scaled by the actor's true size, turned by
-its heading and moved to its position with numpy, all actors of a kind at once.
+y in [-0.5, 0.5] to the left, z in [0, 1] up), assembled from trimesh boxes
+(``trimesh.creation.box``; a car's cabin is a box with its top face narrowed) with
+``trimesh.util.concatenate``, that is scaled by the actor's true size, turned by its heading and
+moved to its position by one numba kernel (``build_actors``; ``build_actors_reference`` is its numpy
+twin), all actors of a frame at once.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from dataclasses import dataclass
 from functools import cache, lru_cache
 
 import numpy as np
+import trimesh
 from numba import njit
 
 from harness.core.types import Snapshot
@@ -27,8 +31,6 @@ from render.scene import (
     MAT_SKIN,
     MAT_TIRE,
     StaticScene,
-    box_mesh,
-    face_normals,
 )  # fmt: skip
 
 GLASS_RGB = (38, 46, 56)
@@ -59,34 +61,39 @@ class Template:
 
 
 def _assemble(parts) -> Template:
-    """parts: iterable of (vertices, faces, paint, color, material)."""
-    vs, fs, ps, cs, ms, n = [], [], [], [], [], 0
-    for v, f, paint, color, mat in parts:
-        vs.append(v)
-        fs.append(f + n)
-        n += len(v)
-        m = len(f)
-        ps.append(np.full(m, paint))
-        cs.append(np.broadcast_to(np.asarray(color, np.uint8), (m, 3)))
-        ms.append(np.full(m, mat, np.uint8))
-    return Template(np.concatenate(vs), np.concatenate(fs), np.concatenate(ps), np.concatenate(cs),
-                    np.concatenate(ms))  # fmt: skip
+    """parts: iterable of (trimesh.Trimesh, paint, color, material), concatenated in order."""
+    parts = list(parts)
+    mesh = trimesh.util.concatenate([p[0] for p in parts])
+    counts = [len(p[0].faces) for p in parts]
+    paint = np.repeat([bool(p[1]) for p in parts], counts)
+    color = np.repeat(np.array([np.asarray(p[2], np.uint8) for p in parts], np.uint8).reshape(-1, 3), counts, axis=0)
+    mat = np.repeat(np.array([p[3] for p in parts], np.uint8), counts)
+    return Template(np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64), paint, color, mat)
 
 
-def _box(x0, x1, y0, y1, z0, z1):
-    v, f = box_mesh(((x0 + x1) / 2, (y0 + y1) / 2, z0), (x1 - x0, y1 - y0, z1 - z0))
-    return v, f
+def _box(x0, x1, y0, y1, z0, z1) -> trimesh.Trimesh:
+    """The closed box [x0, x1] x [y0, y1] x [z0, z1] (``trimesh.creation.box``, wound outwards)."""
+    return trimesh.creation.box(bounds=((x0, y0, z0), (x1, y1, z1)))
 
 
-def _cabin(x0b, x1b, x0t, x1t, hw_b, hw_t, z0, z1):
-    """A tapered cabin: bottom rectangle x [x0b, x1b] half-width hw_b at z0, top at z1.
+def _cabin(x0b, x1b, x0t, x1t, hw_b, hw_t, z0, z1) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+    """A tapered cabin: bottom rectangle x [x0b, x1b] half-width hw_b at z0, top x [x0t, x1t] half-width
+    hw_t at z1, open at the bottom (it sits on the body): a trimesh box over the bottom rectangle
+    with its top face narrowed (every face stays planar and wound outwards).
 
-    Returns (vertices, side faces (glass), roof faces)."""
-    v = np.array([[x0b, -hw_b, z0], [x1b, -hw_b, z0], [x1b, hw_b, z0], [x0b, hw_b, z0],
-                  [x0t, -hw_t, z1], [x1t, -hw_t, z1], [x1t, hw_t, z1], [x0t, hw_t, z1]])  # fmt: skip
-    sides = np.array([(0, 1, 5), (0, 5, 4), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)])
-    roof = np.array([(4, 5, 6), (4, 6, 7)])
-    return v, sides, roof
+    Returns (the sides (glass), the roof)."""
+    box = _box(x0b, x1b, -hw_b, hw_b, z0, z1)
+    v = box.vertices.copy()
+    top = v[:, 2] > 0.5 * (z0 + z1)
+    front = v[:, 0] > 0.5 * (x0b + x1b)
+    lft = v[:, 1] > 0.0
+    v[:, 0] = np.where(top, np.where(front, x1t, x0t), np.where(front, x1b, x0b))
+    v[:, 1] = np.where(lft, 1.0, -1.0) * np.where(top, hw_t, hw_b)
+    v[:, 2] = np.where(top, z1, z0)
+    cabin = trimesh.Trimesh(v, box.faces, process=False)
+    nz = cabin.face_normals[:, 2]
+    sides, roof = cabin.submesh([np.flatnonzero(np.abs(nz) < 0.99), np.flatnonzero(nz >= 0.99)])
+    return sides, roof
 
 
 def _wheels(xs, z1, hw=0.5, thick=0.12, length=0.15):
@@ -94,8 +101,7 @@ def _wheels(xs, z1, hw=0.5, thick=0.12, length=0.15):
     for x in xs:
         for side in (-1, 1):
             y0 = side * hw - (thick if side > 0 else 0.0)
-            parts.append((*_box(x - length / 2, x + length / 2, y0, y0 + thick, 0.0, z1), False, TIRE_RGB,
-                          MAT_TIRE))  # fmt: skip
+            parts.append((_box(x - length / 2, x + length / 2, y0, y0 + thick, 0.0, z1), False, TIRE_RGB, MAT_TIRE))
     return parts
 
 
@@ -105,45 +111,45 @@ def template(kind: str) -> Template:
     if kind in ("car", "van"):
         if kind == "car":
             body = _box(-0.5, 0.5, -0.5, 0.5, 0.17, 0.55)
-            cv, cs, cr = _cabin(-0.33, 0.22, -0.25, 0.05, 0.48, 0.4, 0.55, 1.0)
+            glass, roof = _cabin(-0.33, 0.22, -0.25, 0.05, 0.48, 0.4, 0.55, 1.0)
         else:
             body = _box(-0.5, 0.5, -0.5, 0.5, 0.14, 0.5)
-            cv, cs, cr = _cabin(-0.5, 0.32, -0.5, 0.22, 0.5, 0.46, 0.5, 1.0)
-        parts = [(*body, True, (0, 0, 0), MAT_CAR_PAINT), (cv, cs, False, GLASS_RGB, MAT_GLASS),
-                 (cv, cr, True, (0, 0, 0), MAT_CAR_PAINT)]  # fmt: skip
+            glass, roof = _cabin(-0.5, 0.32, -0.5, 0.22, 0.5, 0.46, 0.5, 1.0)
+        parts = [(body, True, (0, 0, 0), MAT_CAR_PAINT), (glass, False, GLASS_RGB, MAT_GLASS),
+                 (roof, True, (0, 0, 0), MAT_CAR_PAINT)]  # fmt: skip
         parts += _wheels((-0.32, 0.32), 0.3)
         return _assemble(parts)
     if kind == "truck":
         parts = [
-            (*_box(0.3, 0.5, -0.5, 0.5, 0.12, 0.62), True, (0, 0, 0), MAT_CAR_PAINT),
-            (*_box(0.3, 0.5, -0.48, 0.48, 0.62, 0.8), False, GLASS_RGB, MAT_GLASS),
-            (*_box(0.3, 0.5, -0.5, 0.5, 0.8, 0.85), True, (0, 0, 0), MAT_CAR_PAINT),
-            (*_box(-0.5, 0.28, -0.5, 0.5, 0.15, 1.0), False, CARGO_RGB, MAT_METAL),
+            (_box(0.3, 0.5, -0.5, 0.5, 0.12, 0.62), True, (0, 0, 0), MAT_CAR_PAINT),
+            (_box(0.3, 0.5, -0.48, 0.48, 0.62, 0.8), False, GLASS_RGB, MAT_GLASS),
+            (_box(0.3, 0.5, -0.5, 0.5, 0.8, 0.85), True, (0, 0, 0), MAT_CAR_PAINT),
+            (_box(-0.5, 0.28, -0.5, 0.5, 0.15, 1.0), False, CARGO_RGB, MAT_METAL),
         ]
         parts += _wheels((-0.35, -0.2, 0.4), 0.17)
         return _assemble(parts)
     if kind == "bus":
         parts = [
-            (*_box(-0.5, 0.5, -0.5, 0.5, 0.1, 0.5), True, (0, 0, 0), MAT_CAR_PAINT),
-            (*_box(-0.5, 0.5, -0.49, 0.49, 0.5, 0.85), False, GLASS_RGB, MAT_GLASS),
-            (*_box(-0.5, 0.5, -0.5, 0.5, 0.85, 1.0), True, (0, 0, 0), MAT_CAR_PAINT),
+            (_box(-0.5, 0.5, -0.5, 0.5, 0.1, 0.5), True, (0, 0, 0), MAT_CAR_PAINT),
+            (_box(-0.5, 0.5, -0.49, 0.49, 0.5, 0.85), False, GLASS_RGB, MAT_GLASS),
+            (_box(-0.5, 0.5, -0.5, 0.5, 0.85, 1.0), True, (0, 0, 0), MAT_CAR_PAINT),
         ]
         parts += _wheels((-0.3, 0.35), 0.15)
         return _assemble(parts)
     if kind in ("motorcycle", "bicycle"):
         parts = [
-            (*_box(-0.5, 0.5, -0.12, 0.12, 0.0, 0.4), True, (0, 0, 0), MAT_CAR_PAINT),
-            (*_box(-0.2, 0.08, -0.3, 0.3, 0.4, 0.55), False, TROUSER_RGB[0], MAT_CLOTH),
-            (*_box(-0.2, 0.05, -0.3, 0.3, 0.55, 0.85), False, SHIRT_RGB[1], MAT_CLOTH),
-            (*_box(-0.15, 0.05, -0.14, 0.14, 0.86, 1.0), False, (30, 30, 30), MAT_METAL),
+            (_box(-0.5, 0.5, -0.12, 0.12, 0.0, 0.4), True, (0, 0, 0), MAT_CAR_PAINT),
+            (_box(-0.2, 0.08, -0.3, 0.3, 0.4, 0.55), False, TROUSER_RGB[0], MAT_CLOTH),
+            (_box(-0.2, 0.05, -0.3, 0.3, 0.55, 0.85), False, SHIRT_RGB[1], MAT_CLOTH),
+            (_box(-0.15, 0.05, -0.14, 0.14, 0.86, 1.0), False, (30, 30, 30), MAT_METAL),
         ]
         return _assemble(parts)
     if kind == "pedestrian":
         parts = [  # legs, torso, head; paint marks the shirt (the per-actor colour)
-            (*_box(-0.2, 0.2, -0.3, -0.02, 0.0, 0.5), False, TROUSER_RGB[0], MAT_CLOTH),
-            (*_box(-0.2, 0.2, 0.02, 0.3, 0.0, 0.5), False, TROUSER_RGB[0], MAT_CLOTH),
-            (*_box(-0.28, 0.28, -0.45, 0.45, 0.5, 0.82), True, (0, 0, 0), MAT_CLOTH),
-            (*_box(-0.22, 0.22, -0.16, 0.16, 0.84, 1.0), False, SKIN_RGB[0], MAT_SKIN),
+            (_box(-0.2, 0.2, -0.3, -0.02, 0.0, 0.5), False, TROUSER_RGB[0], MAT_CLOTH),
+            (_box(-0.2, 0.2, 0.02, 0.3, 0.0, 0.5), False, TROUSER_RGB[0], MAT_CLOTH),
+            (_box(-0.28, 0.28, -0.45, 0.45, 0.5, 0.82), True, (0, 0, 0), MAT_CLOTH),
+            (_box(-0.22, 0.22, -0.16, 0.16, 0.84, 1.0), False, SKIN_RGB[0], MAT_SKIN),
         ]
         return _assemble(parts)
     raise ValueError(f"no actor template for {kind!r}")
@@ -174,17 +180,21 @@ class ActorMesh:
         return int(self.faces.shape[0])
 
 
+def _face_normals(t: Template) -> np.ndarray:
+    """(M, 3) float64 unit face normals of a template (trimesh's)."""
+    return np.asarray(trimesh.Trimesh(t.vertices, t.faces, process=False).face_normals, np.float64)
+
+
 @cache
 def _template_normals_of(kind: str) -> np.ndarray:
-    t = template(kind)
-    return face_normals(t.vertices, t.faces).astype(np.float64)
+    return _face_normals(template(kind))
 
 
 def _template_normals(t: Template) -> np.ndarray:
     for kind in ("car", "van", "truck", "bus", "motorcycle", "bicycle", "pedestrian"):
         if template(kind) is t:
             return _template_normals_of(kind)
-    return face_normals(t.vertices, t.faces).astype(np.float64)
+    return _face_normals(t)
 
 
 def _place_normals(t: Template, heading: np.ndarray, size: np.ndarray) -> np.ndarray:

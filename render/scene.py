@@ -4,6 +4,12 @@ Built once per town from ``MapInfo`` (lanes, markings, junctions) and its scener
 poles, signs, traffic-light poles), cached in-process (``load_scene``) and on disk in the user's
 cache folder (keyed by town, ``GEOMETRY_VERSION`` and the town's source files).
 
+The geometry is built through trimesh: buildings are ``trimesh.creation.extrude_polygon`` of their
+footprints, junctions and walking areas ``triangulate_polygon`` (both with the earcut engine), poles,
+trunks and sign plates ``cylinder``, arms and light housings ``box``, tree crowns ``icosphere``, each
+placed by a 4 x 4 transform, and the face normals are trimesh's; lanes, markings and sidewalks are
+strips along their polylines and curbs walls along them (trimesh has no such primitive).
+
 Heights (world z, metres): terrain -0.02, road 0, paint 0.02 above the surface it lies on,
 sidewalks 0.15 with curb side faces. Winding: every face is counter-clockwise seen from the side a
 camera can see it from (closed solids wound outwards, flat ground-level surfaces facing up, curbs
@@ -23,16 +29,19 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-import mapbox_earcut
 import numpy as np
+import shapely
+import trimesh
+from shapely.geometry.polygon import orient
 
 from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
 from render import labels as L
 
 log = logging.getLogger(__name__)
 
-#: Bumped whenever the static geometry changes (invalidates the disk cache).
-GEOMETRY_VERSION = 2
+#: Bumped whenever the static geometry changes (invalidates the disk cache). 3: solids and flat
+#: polygons built through trimesh (extrude_polygon / triangulate_polygon, box, cylinder, icosphere).
+GEOMETRY_VERSION = 3
 CHUNK_M = 50.0  # [m] side of a chunk's grid cell
 MAX_SEGMENT_M = 8.0  # [m] long polylines are split so that faces stay inside one chunk
 
@@ -112,10 +121,18 @@ class StaticScene:
 
 
 # ----------------------------------------------------------------------------------- mesh pieces
+#
+# Closed solids and flat polygons come from trimesh (``trimesh.creation``: extrude_polygon and
+# triangulate_polygon with the earcut engine, box, cylinder, icosphere), placed by 4 x 4 transforms;
+# face normals are trimesh's. Hand-written stays only what trimesh has no primitive for: strips
+# (mitred ribbons along a polyline: lanes, markings, sidewalks), walls along an open polyline (curbs),
+# the dash pattern, the terrain grid (one quad per chunk cell) and the chunking.
+
+_EARCUT = "earcut"  # trimesh's triangulation engine (mapbox-earcut)
 
 
 class MeshBuilder:
-    """Accumulates mesh parts with per-face attributes; ``arrays()`` concatenates them."""
+    """Accumulates meshes with per-face attributes; ``arrays()`` concatenates them."""
 
     def __init__(self) -> None:
         self._verts: list[np.ndarray] = []
@@ -126,13 +143,22 @@ class MeshBuilder:
         self._lamp: list[np.ndarray] = []
         self._n = 0
 
-    def add(self, verts, faces, label, color, material, lamp=-1) -> None:
-        """Add ``verts (n, 3)`` and local ``faces (m, 3)``; attributes scalar or per face (m, ...)."""
+    def add(self, mesh, label, color, material, lamp=-1, transform=None) -> None:
+        """Add ``mesh``, a ``trimesh.Trimesh`` or a pair (vertices (n, 3), local faces (m, 3)), moved by
+        the 4 x 4 ``transform`` if given; attributes scalar or per face (m, ...)."""
+        if isinstance(mesh, trimesh.Trimesh):
+            verts, faces = mesh.vertices, mesh.faces
+        else:
+            verts, faces = mesh
         verts = np.asarray(verts, dtype=np.float64).reshape(-1, 3)
         faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
         m = faces.shape[0]
         if m == 0:
             return
+        if transform is not None:
+            verts = trimesh.transform_points(verts, transform)
+            if trimesh.transformations.flips_winding(transform):
+                faces = faces[:, ::-1]
         self._verts.append(verts)
         self._faces.append(faces + self._n)
         self._n += verts.shape[0]
@@ -154,6 +180,112 @@ class MeshBuilder:
             np.concatenate(self._mat),
             np.concatenate(self._lamp),
         )
+
+
+def face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(F, 3) float32 unit right-handed face normals, trimesh's (zero for degenerate faces)."""
+    return trimesh.Trimesh(vertices, faces, process=False).face_normals.astype(np.float32)
+
+
+def placement(xyz, scale=(1.0, 1.0, 1.0), yaw_rad: float = 0.0) -> np.ndarray:
+    """4 x 4 transform: scale by ``scale (3,)``, turn by ``yaw_rad`` about +z, move to ``xyz (3,)``."""
+    t = trimesh.transformations.rotation_matrix(yaw_rad, (0.0, 0.0, 1.0)) @ np.diag([*scale, 1.0])
+    t[:3, 3] = xyz
+    return t
+
+
+def facing(xyz, normal_xy, scale=(1.0, 1.0, 1.0)) -> np.ndarray:
+    """4 x 4 transform into an upright plane at ``xyz (3,)`` that faces the horizontal direction
+    ``normal_xy (2,)``: local +z goes to the normal, +y up, +x to the right seen from the front
+    (right-handed, so a mesh facing +z ends up facing ``normal_xy``); ``scale`` first."""
+    n = np.array([normal_xy[0], normal_xy[1], 0.0]) / np.hypot(normal_xy[0], normal_xy[1])
+    up = np.array([0.0, 0.0, 1.0])
+    t = np.eye(4)
+    t[:3, :3] = np.column_stack([np.cross(up, n), up, n]) @ np.diag(scale)
+    t[:3, 3] = xyz
+    return t
+
+
+def flat_polygon(poly: np.ndarray, z_m: float) -> trimesh.Trimesh:
+    """Simple polygon ``poly (n, 2)`` at height ``z_m`` triangulated by trimesh (earcut), every face
+    facing up (+z)."""
+    p = np.asarray(poly, dtype=np.float64)
+    if len(np.unique(p, axis=0)) < 3:
+        return trimesh.Trimesh()
+    v2, f = trimesh.creation.triangulate_polygon(shapely.Polygon(p), engine=_EARCUT)
+    v = np.column_stack([v2, np.full(len(v2), z_m)])
+    f = np.asarray(f, dtype=np.int64).reshape(-1, 3)
+    down = trimesh.Trimesh(v, f, process=False).face_normals[:, 2] < 0.0
+    f[down] = f[down][:, ::-1]
+    mesh = trimesh.Trimesh(v, f, process=False)
+    mesh.remove_unreferenced_vertices()  # the ring's closing point
+    return mesh
+
+
+def extrusion(poly: np.ndarray, z0_m: float, z1_m: float, bottom: bool = False) -> trimesh.Trimesh:
+    """Prism over ``poly (n, 2)`` from ``z0_m`` up to ``z1_m``: ``trimesh.creation.extrude_polygon``
+    (earcut caps, wound outwards); without ``bottom`` its bottom cap is left out (it stands on the
+    ground, where no camera sees it)."""
+    mesh = trimesh.creation.extrude_polygon(shapely.Polygon(np.asarray(poly, dtype=np.float64)), z1_m - z0_m,
+                                            transform=trimesh.transformations.translation_matrix((0.0, 0.0, z0_m)),
+                                            engine=_EARCUT, process=False)  # fmt: skip
+    v, f = mesh.vertices.copy(), mesh.faces
+    top = v[:, 2] > 0.5 * (z0_m + z1_m)
+    v[:, 2] = np.where(top, z1_m, z0_m)  # exactly at the two heights (z1 - z0 + z0 may round)
+    if not bottom:  # the bottom cap: the faces lying in z = z0
+        f = f[~np.all(~top[f], axis=1)]
+    return trimesh.Trimesh(v, f, process=False)
+
+
+@lru_cache(maxsize=1)
+def unit_box() -> trimesh.Trimesh:
+    """``trimesh.creation.box`` of [-0.5, 0.5]^2 x [0, 1] (bottom face centred on the origin)."""
+    return trimesh.creation.box(bounds=((-0.5, -0.5, 0.0), (0.5, 0.5, 1.0)))
+
+
+def box_placement(center, size, yaw_rad: float = 0.0) -> np.ndarray:
+    """The transform of :func:`unit_box` to a box whose bottom face is centred on ``center (3,)``, of
+    ``size (3,)`` (length along ``yaw_rad``, width, height)."""
+    return placement(center, size, yaw_rad)
+
+
+@lru_cache(maxsize=8)
+def unit_cylinder(sections: int, bottom: bool = False) -> trimesh.Trimesh:
+    """``trimesh.creation.cylinder`` of radius 1 from z = 0 to 1 with ``sections`` sides, its rim
+    vertices at angles (k + 0.5) 2 pi / sections (a flat side faces +x); without ``bottom`` its
+    bottom cap is left out (posts and trunks stand on the ground)."""
+    tf = trimesh.transformations.rotation_matrix(np.pi / sections, (0.0, 0.0, 1.0))
+    tf[2, 3] = 0.5
+    mesh = trimesh.creation.cylinder(radius=1.0, height=1.0, sections=sections, transform=tf)
+    if not bottom:
+        mesh.update_faces(mesh.face_normals[:, 2] > -0.5)
+        mesh.remove_unreferenced_vertices()
+    return mesh
+
+
+def post_placement(x_m: float, y_m: float, radius_m: float, z0_m: float, z1_m: float) -> np.ndarray:
+    """The transform of :func:`unit_cylinder` to an upright post of ``radius_m`` at (x, y), z0 to z1."""
+    return placement((x_m, y_m, z0_m), (radius_m, radius_m, z1_m - z0_m))
+
+
+@lru_cache(maxsize=1)
+def tree_crown() -> trimesh.Trimesh:
+    """Unit ``trimesh.creation.icosphere(1)`` (42 vertices, 80 faces), its vertices numbered the
+    classic way: the icosahedron's 12 vertices, then the edge midpoints in the order the edges first
+    appear in the icosahedron's faces. Each tree jitters the vertices with its own draws, so the
+    crowns depend on this numbering, which is not trimesh's internal one."""
+    base = trimesh.creation.icosahedron()
+    ico = trimesh.creation.icosphere(subdivisions=1, radius=1.0)
+    edges = base.edges  # (a, b), (b, c), (c, a) of each face, face after face
+    _, first = np.unique(np.sort(edges, axis=1), axis=0, return_index=True)
+    mid = base.vertices[edges[np.sort(first)]].sum(axis=1)
+    want = np.vstack([base.vertices, mid / np.linalg.norm(mid, axis=1, keepdims=True)])
+    order = np.linalg.norm(ico.vertices[None, :, :] - want[:, None, :], axis=2).argmin(axis=1)
+    if len(want) != len(ico.vertices) or len(np.unique(order)) != len(order):
+        raise RuntimeError("unexpected trimesh icosphere")
+    new_index = np.empty(len(order), np.int64)
+    new_index[order] = np.arange(len(order))
+    return trimesh.Trimesh(ico.vertices[order], new_index[ico.faces], process=False)
 
 
 def densify(polyline: np.ndarray, max_seg_m: float = MAX_SEGMENT_M) -> np.ndarray:
@@ -187,7 +319,8 @@ def _vertex_normals(p: np.ndarray) -> np.ndarray:
 
 
 def strip(polyline: np.ndarray, width_m: float, z_m: float) -> tuple[np.ndarray, np.ndarray]:
-    """Flat quad strip of ``width_m`` centred on ``polyline (n, 2)`` at height ``z_m``.
+    """Flat quad strip of ``width_m`` centred on ``polyline (n, 2)`` at height ``z_m`` (hand-written:
+    trimesh has no mitred ribbon along a polyline).
 
     Returns vertices (2n, 3) (left edge then right edge per point) and faces (2(n-1), 3), facing up."""
     p = np.asarray(polyline, dtype=np.float64)
@@ -208,7 +341,8 @@ def strip(polyline: np.ndarray, width_m: float, z_m: float) -> tuple[np.ndarray,
 
 def wall(polyline: np.ndarray, z0_m: float, z1_m: float) -> tuple[np.ndarray, np.ndarray]:
     """Vertical quads along ``polyline (n, 2)`` from ``z0_m`` to ``z1_m``: (2n, 3), (2(n-1), 3), facing
-    right of the direction of travel (outwards round a counter-clockwise ring)."""
+    right of the direction of travel (outwards round a counter-clockwise ring). Hand-written: curbs
+    run along open polylines, which trimesh cannot extrude."""
     p = np.asarray(polyline, dtype=np.float64)
     n = len(p)
     v = np.empty((2 * n, 3))
@@ -217,108 +351,6 @@ def wall(polyline: np.ndarray, z0_m: float, z1_m: float) -> tuple[np.ndarray, np
     i = 2 * np.arange(n - 1)
     faces = np.concatenate([np.stack([i, i + 2, i + 3], 1), np.stack([i, i + 3, i + 1], 1)])
     return v, faces
-
-
-def signed_area(poly: np.ndarray) -> float:
-    """Shoelace area of ``poly (n, 2)``: positive when counter-clockwise."""
-    p = np.asarray(poly, dtype=np.float64)
-    x, y = p[:, 0], p[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
-
-
-def ccw(poly: np.ndarray) -> np.ndarray:
-    """``poly (n, 2)`` in counter-clockwise order."""
-    p = np.asarray(poly, dtype=np.float64)
-    return p[::-1].copy() if signed_area(p) < 0.0 else p
-
-
-def polygon(poly: np.ndarray, z_m: float, up: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """Triangulated simple polygon ``poly (n, 2)`` (earcut) at height ``z_m``, its faces wound to face
-    up (``up=False``: down)."""
-    p = np.asarray(poly, dtype=np.float64)
-    if len(p) > 3 and np.allclose(p[0], p[-1]):
-        p = p[:-1]
-    if len(p) < 3:
-        return np.zeros((0, 3)), np.zeros((0, 3), np.int64)
-    idx = mapbox_earcut.triangulate_float64(p, np.array([len(p)], dtype=np.uint32))
-    v = np.column_stack([p, np.full(len(p), z_m)])
-    f = np.asarray(idx, dtype=np.int64).reshape(-1, 3)
-    a, b, c = (p[f[:, k]] for k in range(3))
-    nz = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-    flip = nz < 0.0 if up else nz > 0.0
-    f[flip] = f[flip][:, ::-1]
-    return v, f
-
-
-def prism(poly: np.ndarray, z0_m: float, z1_m: float, bottom: bool = False):
-    """Closed extrusion of ``poly (n, 2)``: side walls plus top (and bottom) caps, wound outwards.
-
-    Returns (vertices, faces, is_side (m,) bool)."""
-    p = ccw(poly)
-    ring = np.vstack([p, p[:1]])
-    wv, wf = wall(ring, z0_m, z1_m)
-    tv, tf = polygon(p, z1_m)
-    parts_v, parts_f, side = [wv, tv], [wf, tf + len(wv)], [np.ones(len(wf), bool), np.zeros(len(tf), bool)]
-    if bottom:
-        bv, bf = polygon(p, z0_m, up=False)
-        parts_v.append(bv)
-        parts_f.append(bf + len(wv) + len(tv))
-        side.append(np.zeros(len(bf), bool))
-    return np.concatenate(parts_v), np.concatenate(parts_f), np.concatenate(side)
-
-
-def circle(n: int, radius_m: float) -> np.ndarray:
-    """(n, 2) regular polygon of circumradius ``radius_m`` around the origin, CCW."""
-    a = 2.0 * np.pi * (np.arange(n) + 0.5) / n
-    return radius_m * np.stack([np.cos(a), np.sin(a)], axis=1)
-
-
-def box_mesh(center, size, yaw_rad: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Closed box: ``center (3,)`` of its bottom face, ``size (3,)`` (length along yaw, width, height)."""
-    cx, cy, cz = center
-    lx, ly, lz = size
-    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-    corners = np.array([[-lx, -ly], [lx, -ly], [lx, ly], [-lx, ly]]) / 2.0
-    rot = corners @ np.array([[c, s], [-s, c]]) + (cx, cy)
-    v, f, _ = prism(rot, cz, cz + lz, bottom=True)
-    return v, f
-
-
-@lru_cache(maxsize=4)
-def icosphere(subdivisions: int = 1) -> tuple[np.ndarray, np.ndarray]:
-    """Unit icosphere: vertices (V, 3), faces (F, 3) (20 * 4**subdivisions faces)."""
-    t = (1.0 + 5.0**0.5) / 2.0
-    v = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
-         (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]  # fmt: skip
-    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
-         (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
-         (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]  # fmt: skip
-    verts = [np.array(p, float) / np.linalg.norm(p) for p in v]
-    faces = list(f)
-    for _ in range(subdivisions):
-        mid: dict[tuple[int, int], int] = {}
-
-        def midpoint(a: int, b: int, mid: dict = mid) -> int:
-            key = (min(a, b), max(a, b))
-            if key not in mid:
-                m = verts[a] + verts[b]
-                verts.append(m / np.linalg.norm(m))
-                mid[key] = len(verts) - 1
-            return mid[key]
-
-        new = []
-        for a, b, c in faces:
-            ab, bc, ca = midpoint(a, b), midpoint(b, c), midpoint(c, a)
-            new += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        faces = new
-    return np.array(verts), np.array(faces, dtype=np.int64)
-
-
-def face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(F, 3) float32 unit normals ``(b - a) x (c - a)`` (zero for degenerate faces)."""
-    a, b, c = (vertices[faces[:, k]] for k in range(3))
-    n = np.cross(b - a, c - a)
-    return (n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)).astype(np.float32)
 
 
 def dashes(polyline: np.ndarray, on_m: float, off_m: float, phase_m: float = 0.0) -> list[np.ndarray]:
@@ -344,12 +376,10 @@ def dashes(polyline: np.ndarray, on_m: float, off_m: float, phase_m: float = 0.0
 def _add_roads(mb: MeshBuilder, m: MapInfo) -> None:
     for ln in m.lanes:
         if ln.kind == LANE_DRIVE:
-            v, f = strip(densify(ln.shape), ln.width_m, ROAD_Z_M)
-            mb.add(v, f, L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
+            mb.add(strip(densify(ln.shape), ln.width_m, ROAD_Z_M), L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
     for j in m.junctions:
         if len(j.polygon) >= 3:
-            v, f = polygon(j.polygon, ROAD_Z_M)
-            mb.add(v, f, L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
+            mb.add(flat_polygon(j.polygon, ROAD_Z_M), L.ROAD, ASPHALT_RGB, MAT_ASPHALT)
 
 
 def _add_sidewalks(mb: MeshBuilder, m: MapInfo) -> None:
@@ -357,18 +387,15 @@ def _add_sidewalks(mb: MeshBuilder, m: MapInfo) -> None:
         if ln.kind == LANE_SIDEWALK:
             p = densify(ln.shape)
             v, f = strip(p, ln.width_m, SIDEWALK_Z_M)
-            mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
+            mb.add((v, f), L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
             # curbs face away from the sidewalk: the left edge is walked backwards
             for edge in (v[0::2, :2][::-1], v[1::2, :2]):
-                wv, wf = wall(edge, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
-                mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
+                mb.add(wall(edge, ROAD_Z_M - 0.02, SIDEWALK_Z_M), L.SIDEWALK, CURB_RGB, MAT_CURB)
         elif ln.kind == LANE_WALKINGAREA and len(ln.shape) >= 3:
-            v, f = polygon(ln.shape, SIDEWALK_Z_M)
-            mb.add(v, f, L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
-            shape = ccw(ln.shape)
-            ring = densify(np.vstack([shape, shape[:1]]))
-            wv, wf = wall(ring, ROAD_Z_M - 0.02, SIDEWALK_Z_M)
-            mb.add(wv, wf, L.SIDEWALK, CURB_RGB, MAT_CURB)
+            mb.add(flat_polygon(ln.shape, SIDEWALK_Z_M), L.SIDEWALK, CONCRETE_RGB, MAT_CONCRETE)
+            # the curb round it, counter-clockwise so that it faces outwards
+            ring = np.asarray(orient(shapely.Polygon(ln.shape), sign=1.0).exterior.coords)
+            mb.add(wall(densify(ring), ROAD_Z_M - 0.02, SIDEWALK_Z_M), L.SIDEWALK, CURB_RGB, MAT_CURB)
 
 
 def _add_markings(mb: MeshBuilder, m: MapInfo) -> None:
@@ -377,16 +404,15 @@ def _add_markings(mb: MeshBuilder, m: MapInfo) -> None:
         color = YELLOW_PAINT_RGB if mk.kind == "solid_yellow" else WHITE_PAINT_RGB
         pieces = dashes(mk.polyline, DASH_ON_M, DASH_OFF_M) if mk.kind == "dashed_white" else [mk.polyline]
         for piece in pieces:
-            v, f = strip(densify(piece), mk.width_m, z)
-            mb.add(v, f, L.ROAD_LINE, color, MAT_PAINT)
+            mb.add(strip(densify(piece), mk.width_m, z), L.ROAD_LINE, color, MAT_PAINT)
     for ln in m.lanes:  # zebra crossings: bars along the traffic, repeated along the walk
         if ln.kind == LANE_CROSSING:
             for piece in dashes(ln.shape, 0.5, 0.55, phase_m=0.6):
-                v, f = strip(piece, ln.width_m * 0.8, z)
-                mb.add(v, f, L.ROAD_LINE, WHITE_PAINT_RGB, MAT_PAINT)
+                mb.add(strip(piece, ln.width_m * 0.8, z), L.ROAD_LINE, WHITE_PAINT_RGB, MAT_PAINT)
 
 
 def _add_terrain(mb: MeshBuilder, m: MapInfo) -> None:
+    """A grid with one quad per chunk cell (hand-written: trimesh has no subdivided plane)."""
     x0, y0, x1, y1 = m.bounds
     xs = np.r_[np.arange(x0, x1, CHUNK_M), x1]
     ys = np.r_[np.arange(y0, y1, CHUNK_M), y1]
@@ -396,35 +422,36 @@ def _add_terrain(mb: MeshBuilder, m: MapInfo) -> None:
     i, j = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1), indexing="ij")
     a = (i * ny + j).ravel()
     f = np.concatenate([np.stack([a, a + ny, a + ny + 1], 1), np.stack([a, a + ny + 1, a + 1], 1)])
-    mb.add(v, f, L.TERRAIN, GRASS_RGB, MAT_GRASS)
+    mb.add((v, f), L.TERRAIN, GRASS_RGB, MAT_GRASS)
 
 
 def _add_buildings(mb: MeshBuilder, m: MapInfo) -> None:
     for footprint, height_m, style in m.scenery.buildings:
         style = int(style) % N_FACADE_STYLES
-        v, f, side = prism(footprint, TERRAIN_Z_M, height_m)
+        mesh = extrusion(footprint, TERRAIN_Z_M, height_m)
+        side = np.ptp(mesh.vertices[mesh.faces][:, :, 2], axis=1) > 0.0  # the walls; the rest is the roof
         col = FACADE_COLORS[style]
         roof = (np.asarray(col, float) * 0.55 + 40).astype(np.uint8)
         colors = np.where(side[:, None], col[None, :], roof[None, :])
         mats = np.where(side, MAT_FACADE0 + style, MAT_ROOF)
-        mb.add(v, f, L.BUILDING, colors, mats)
+        mb.add(mesh, L.BUILDING, colors, mats)
 
 
 def _add_trees(mb: MeshBuilder, m: MapInfo, rng: np.random.Generator) -> None:
     trees = m.scenery.trees
     if not len(trees):
         return
-    sv, sf = icosphere(1)
-    ring = circle(6, 1.0)
+    crown_mesh = tree_crown()
+    sv = crown_mesh.vertices
+    trunk_mesh = unit_cylinder(6)
     for x, y, h, crown, trunk in trees:
         cz = h - crown * 0.95
-        v, f, _ = prism(ring * trunk + (x, y), TERRAIN_Z_M, cz)
-        mb.add(v, f, L.VEGETATION, BARK_RGB, MAT_BARK)
+        mb.add(trunk_mesh, L.VEGETATION, BARK_RGB, MAT_BARK, transform=post_placement(x, y, trunk, TERRAIN_Z_M, cz))
         jitter = 1.0 + 0.12 * rng.uniform(-1.0, 1.0, (len(sv), 1))
         cv = sv * jitter * (crown, crown, crown * 1.1) + (x, y, cz)
         shade = rng.uniform(0.8, 1.15)
         green = np.clip(np.array([62, 98, 40]) * shade, 0, 255).astype(np.uint8)
-        mb.add(cv, sf, L.VEGETATION, green, MAT_LEAVES)
+        mb.add((cv, crown_mesh.faces), L.VEGETATION, green, MAT_LEAVES)
 
 
 def _nearest_road_dir(m: MapInfo, xy: np.ndarray) -> np.ndarray:
@@ -444,53 +471,53 @@ def _add_poles(mb: MeshBuilder, m: MapInfo) -> None:
     if not len(poles):
         return
     dirs = _nearest_road_dir(m, poles[:, :2])
-    ring = circle(6, 1.0)
+    post, box = unit_cylinder(6), unit_box()
     for (x, y, h, r), (dx, dy) in zip(poles, dirs, strict=True):
-        v, f, _ = prism(ring * r + (x, y), TERRAIN_Z_M, h)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        mb.add(post, L.POLE, METAL_RGB, MAT_METAL, transform=post_placement(x, y, r, TERRAIN_Z_M, h))
         yaw = float(np.arctan2(dy, dx))
         arm = 1.8
-        v, f = box_mesh((x + dx * arm / 2, y + dy * arm / 2, h - 0.25), (arm, 0.1, 0.1), yaw)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
-        v, f = box_mesh((x + dx * arm, y + dy * arm, h - 0.4), (0.6, 0.3, 0.18), yaw)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        tf = box_placement((x + dx * arm / 2, y + dy * arm / 2, h - 0.25), (arm, 0.1, 0.1), yaw)
+        mb.add(box, L.POLE, METAL_RGB, MAT_METAL, transform=tf)
+        tf = box_placement((x + dx * arm, y + dy * arm, h - 0.4), (0.6, 0.3, 0.18), yaw)
+        mb.add(box, L.POLE, METAL_RGB, MAT_METAL, transform=tf)
+
+
+@lru_cache(maxsize=1)
+def _lamp_square() -> trimesh.Trimesh:
+    """The unit square [-1, 1]^2 at z = 0 facing +z (a lamp face before :func:`facing` places it)."""
+    return flat_polygon(np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]), 0.0)
 
 
 def _light_head(mb: MeshBuilder, base_xyz, heading_rad: float, lamp0: int) -> None:
     """A traffic-light housing whose front faces traffic arriving along ``heading_rad``, with three
     lamp faces ``lamp0 .. lamp0 + 2`` (red, yellow, green, top to bottom) on its front."""
     x, y, z = base_xyz
-    v, f = box_mesh((x, y, z), (0.3, 0.4, 1.0), heading_rad)
-    mb.add(v, f, L.TRAFFIC_LIGHT, HOUSING_RGB, MAT_METAL)
-    c, s = np.cos(heading_rad), np.sin(heading_rad)
-    fwd = np.array([c, s])  # the traffic's direction; the front looks back at it
-    left = np.array([-s, c])
+    mb.add(unit_box(), L.TRAFFIC_LIGHT, HOUSING_RGB, MAT_METAL, transform=box_placement((x, y, z), (0.3, 0.4, 1.0),
+                                                                                       heading_rad))  # fmt: skip
+    fwd = np.array([np.cos(heading_rad), np.sin(heading_rad)])  # the traffic's direction
     front = np.array([x, y]) - fwd * 0.16
     half = 0.12
     for slot in range(3):
         zc = z + 0.8 - 0.3 * slot
-        corners = [front + left * du for du in (-half, half, half, -half)]
-        zs = (zc - half, zc - half, zc + half, zc + half)
-        v = np.array([[p[0], p[1], zz] for p, zz in zip(corners, zs, strict=True)])
-        # wound to face -fwd, towards the arriving traffic
-        mb.add(v, [(0, 2, 1), (0, 3, 2)], L.TRAFFIC_LIGHT, (40, 40, 40), MAT_LAMP, lamp=lamp0 + slot)
+        # facing -fwd, towards the arriving traffic
+        tf = facing((front[0], front[1], zc), -fwd, (half, half, 1.0))
+        mb.add(_lamp_square(), L.TRAFFIC_LIGHT, (40, 40, 40), MAT_LAMP, lamp=lamp0 + slot, transform=tf)
 
 
 def _add_traffic_lights(mb: MeshBuilder, m: MapInfo):
     """Poles with an arm over the lanes and one head per controlled lane; returns the lamp table."""
     lamp_tls, lamp_lane, lamp_slot = [], [], []
-    ring = circle(8, 0.13)
+    post = unit_cylinder(8)
     arm_z = 5.6
     for lp in m.scenery.light_poles:
         x, y, h = float(lp["x"]), float(lp["y"]), float(lp["heading_rad"])
         c, s = np.cos(h), np.sin(h)
         left = np.array([-s, c])
-        v, f, _ = prism(ring + (x, y), TERRAIN_Z_M, arm_z + 0.2)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        mb.add(post, L.POLE, METAL_RGB, MAT_METAL, transform=post_placement(x, y, 0.13, TERRAIN_Z_M, arm_z + 0.2))
         arm = float(lp["arm_m"]) + 0.4
         mid = np.array([x, y]) + left * arm / 2
-        v, f = box_mesh((mid[0], mid[1], arm_z), (arm, 0.14, 0.14), h + np.pi / 2)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
+        tf = box_placement((mid[0], mid[1], arm_z), (arm, 0.14, 0.14), h + np.pi / 2)
+        mb.add(unit_box(), L.POLE, METAL_RGB, MAT_METAL, transform=tf)
         heads = []
         for lane_id in lp["lanes"]:
             end = m.lane(lane_id).shape[-1]
@@ -514,27 +541,15 @@ def _add_traffic_lights(mb: MeshBuilder, m: MapInfo):
 
 
 def _add_signs(mb: MeshBuilder, m: MapInfo) -> None:
-    oct_ = circle(8, 0.4)
+    post, plate = unit_cylinder(6), unit_cylinder(8, bottom=True)
     for x, y, h in m.scenery.signs:
-        v, f, _ = prism(circle(6, 0.04) + (x, y), TERRAIN_Z_M, 2.45)
-        mb.add(v, f, L.POLE, METAL_RGB, MAT_METAL)
-        c, s = np.cos(h), np.sin(h)
-        fwd, left = np.array([c, s]), np.array([-s, c])
-        centre = np.array([x, y]) - fwd * 0.06
-        # plate in the vertical plane facing the arriving traffic: (left, up) coordinates
-        pts = [(centre + left * a, 2.1 + b) for a, b in oct_]
-        front = np.array([[p[0], p[1], z] for p, z in pts])
-        back = front + np.r_[fwd * 0.03, 0.0]
-        fan = np.array([(0, k, k + 1) for k in range(1, 7)])
-        v = np.vstack([front, back])
-        n = len(front)
-        sides = []
-        for k in range(n):
-            k2 = (k + 1) % n
-            sides += [(k, k2, n + k2), (k, n + k2, n + k)]
-        # wound outwards: the front plate faces -fwd (the traffic), the back plate +fwd
-        faces = np.vstack([fan[:, ::-1], fan + n, np.array(sides)])
-        mb.add(v, faces, L.TRAFFIC_SIGN, SIGN_RED_RGB, MAT_SIGN)
+        mb.add(post, L.POLE, METAL_RGB, MAT_METAL, transform=post_placement(x, y, 0.04, TERRAIN_Z_M, 2.45))
+        fwd = np.array([np.cos(h), np.sin(h)])
+        # an octagonal plate 3 cm thick in the upright plane facing the arriving traffic (-fwd): its
+        # front at 6 cm before the post, its back 3 cm behind that
+        back = np.array([x, y]) - fwd * 0.03
+        tf = facing((back[0], back[1], 2.1), -fwd, (0.4, 0.4, 0.03))
+        mb.add(plate, L.TRAFFIC_SIGN, SIGN_RED_RGB, MAT_SIGN, transform=tf)
 
 
 def chunk_soup(verts, faces, chunk_m: float = CHUNK_M, origin=(0.0, 0.0)):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import trimesh
 
 from harness.maps.mapinfo import load_map
 from render import labels as L
@@ -36,24 +37,88 @@ def test_densify_and_dashes():
     assert spans == [(0.0, 3.0), (6.0, 9.0), (12.0, 15.0), (18.0, 20.0)]
 
 
-def test_polygon_and_prism():
+def test_flat_polygon_is_triangulated_by_trimesh_and_faces_up():
     sq = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]])
-    v, f = S.polygon(sq, 2.0)
-    area = 0.5 * np.abs(np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])[:, 2]).sum()
-    assert area == pytest.approx(12.0) and np.all(v[:, 2] == 2.0)
-    v, f, side = S.prism(sq, 0.0, 5.0, bottom=True)
-    import trimesh
+    for poly in (sq, sq[::-1]):  # counter-clockwise and clockwise input
+        mesh = S.flat_polygon(poly, 2.0)
+        assert isinstance(mesh, trimesh.Trimesh) and len(mesh.faces) == 2
+        assert mesh.area == pytest.approx(12.0) and np.all(mesh.vertices[:, 2] == 2.0)
+        np.testing.assert_allclose(mesh.face_normals, [[0.0, 0.0, 1.0]] * 2, atol=1e-12)
+    ell = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [1.0, 1.0], [1.0, 3.0], [0.0, 3.0]])  # concave
+    mesh = S.flat_polygon(ell[::-1], 0.0)
+    assert mesh.area == pytest.approx(6.0) and np.all(mesh.face_normals[:, 2] > 0.99)
+    assert len(S.flat_polygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0]]), 0.0).faces) == 0
 
-    mesh = trimesh.Trimesh(v, f, process=True)
-    assert mesh.is_watertight
-    assert abs(mesh.volume) == pytest.approx(60.0)
-    assert side.sum() == 8  # 4 walls x 2 triangles
+
+def test_extrusion_is_trimesh_and_wound_outwards():
+    sq = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]])
+    for poly in (sq, sq[::-1]):
+        closed = S.extrusion(poly, 0.0, 5.0, bottom=True)
+        merged = trimesh.Trimesh(closed.vertices, closed.faces, process=True)
+        assert merged.is_watertight and merged.is_winding_consistent
+        assert merged.volume == pytest.approx(60.0)  # positive: outwards
+        # standing on the ground: no bottom cap, the walls and the roof reach their heights
+        open_ = S.extrusion(poly, -0.02, 5.0)
+        z = open_.vertices[open_.faces][:, :, 2]
+        walls = np.ptp(z, axis=1) > 0.0
+        assert walls.sum() == 8 and (~walls).sum() == 2  # 4 walls x 2 triangles, a roof of 2
+        assert np.all(z[~walls] == 5.0) and z.min() == -0.02
+        assert open_.area_faces[~walls].sum() == pytest.approx(12.0)
+        assert open_.area_faces[walls].sum() == pytest.approx(14.0 * 5.02)
+        assert trimesh.Trimesh(open_.vertices, open_.faces, process=True).is_winding_consistent
 
 
-def test_icosphere_is_a_unit_sphere():
-    v, f = S.icosphere(1)
-    assert f.shape == (80, 3)
-    np.testing.assert_allclose(np.linalg.norm(v, axis=1), 1.0)
+def test_trimesh_primitives_are_wound_outwards():
+    box = S.unit_box()
+    assert box.is_watertight and box.volume == pytest.approx(1.0)
+    np.testing.assert_allclose(box.bounds, [[-0.5, -0.5, 0.0], [0.5, 0.5, 1.0]])
+    for n in (6, 8):
+        cyl = trimesh.Trimesh(S.unit_cylinder(n, bottom=True).vertices, S.unit_cylinder(n, bottom=True).faces)
+        assert cyl.is_watertight and cyl.is_winding_consistent
+        assert cyl.volume == pytest.approx(0.5 * n * np.sin(2.0 * np.pi / n))  # the n-gon's area x 1
+        post = S.unit_cylinder(n)
+        assert np.all(post.face_normals[:, 2] > -0.5)  # no bottom cap
+        assert trimesh.Trimesh(post.vertices, post.faces).is_winding_consistent
+        rim = post.vertices[np.hypot(post.vertices[:, 0], post.vertices[:, 1]) > 0.5]
+        angles = np.sort(np.unique(np.round(np.degrees(np.arctan2(rim[:, 1], rim[:, 0])) % 360.0, 6)))
+        np.testing.assert_allclose(angles, (np.arange(n) + 0.5) * 360.0 / n)  # a flat side faces +x
+        np.testing.assert_allclose(np.hypot(rim[:, 0], rim[:, 1]), 1.0)
+        assert post.vertices[:, 2].min() == 0.0 and post.vertices[:, 2].max() == 1.0
+    # placements (scale, turn, move) keep the winding: the placed box still has a positive volume
+    mb = S.MeshBuilder()
+    mb.add(box, 0, (0, 0, 0), 0, transform=S.box_placement((3.0, 4.0, 1.0), (2.0, 0.5, 0.25), 0.7))
+    v, f = mb.arrays()[:2]
+    placed = trimesh.Trimesh(v, f)
+    assert placed.volume == pytest.approx(0.25) and placed.is_winding_consistent
+    np.testing.assert_allclose(placed.vertices[:, 2].min(), 1.0)
+
+
+def test_tree_crown_is_trimeshs_unit_icosphere():
+    crown = S.tree_crown()
+    assert crown.faces.shape == (80, 3) and crown.vertices.shape == (42, 3)
+    np.testing.assert_allclose(np.linalg.norm(crown.vertices, axis=1), 1.0)
+    assert crown.is_watertight and crown.is_winding_consistent and crown.volume > 0.0
+    # numbered the classic way: the icosahedron, then its edge midpoints, edges in face order
+    ico = trimesh.creation.icosahedron()
+    np.testing.assert_allclose(crown.vertices[:12], ico.vertices)
+    a, b = ico.faces[0, :2]
+    mid = ico.vertices[a] + ico.vertices[b]
+    np.testing.assert_allclose(crown.vertices[12], mid / np.linalg.norm(mid), atol=1e-12)
+    ref = trimesh.creation.icosphere(1)
+    assert np.isclose(crown.volume, ref.volume) and np.isclose(crown.area, ref.area)
+
+
+def test_facing_turns_a_face_up_mesh_towards_a_direction():
+    sq = S.flat_polygon(np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]]), 0.0)
+    for d in ((1.0, 0.0), (0.0, -1.0), (-0.6, 0.8)):
+        tf = S.facing((5.0, 6.0, 2.0), d, (0.1, 0.2, 1.0))
+        assert np.linalg.det(tf[:3, :3]) > 0.0
+        mb = S.MeshBuilder()
+        mb.add(sq, 0, (0, 0, 0), 0, transform=tf)
+        v, f = mb.arrays()[:2]
+        np.testing.assert_allclose(S.face_normals(v, f), [[d[0], d[1], 0.0]] * 2, atol=1e-7)
+        np.testing.assert_allclose(np.ptp(v[:, 2]), 0.4)  # +y went up, scaled by 0.2
+        np.testing.assert_allclose(v.mean(axis=0), (5.0, 6.0, 2.0))
 
 
 def test_chunk_soup_keeps_every_triangle_and_bounds_chunks():
@@ -110,10 +175,40 @@ def test_town_scene_content(town02):
     assert zs[sc.label == L.BUILDING].max() == pytest.approx(max(b[1] for b in m.scenery.buildings))
 
 
+def test_buildings_and_signs_keep_their_sizes_and_places(town02):
+    """The extruded buildings cover their footprints up to their heights; each stop sign's octagonal
+    plate faces the traffic it stands for, 6 cm in front of its post at 2.1 m."""
+    import shapely
+
+    sc, m = town02, load_map("town02")
+    g = sc.global_faces()
+    tri = sc.vertices[g]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    bld = sc.label == L.BUILDING
+    roof = bld & (sc.material == S.MAT_ROOF)
+    fps = [shapely.Polygon(fp) for fp, _, _ in m.scenery.buildings]
+    assert area[roof].sum() == pytest.approx(sum(p.area for p in fps), rel=1e-9)
+    walls = sum(p.length * (h - S.TERRAIN_Z_M) for p, (_, h, _) in zip(fps, m.scenery.buildings, strict=True))
+    assert area[bld & ~roof].sum() == pytest.approx(walls, rel=1e-9)
+    assert np.all(np.abs(sc.normal[bld & ~roof, 2]) < 1e-6) and np.all(sc.normal[roof, 2] > 0.999)
+    assert tri[bld][:, :, 2].min() == pytest.approx(S.TERRAIN_Z_M)
+    plate = sc.label == L.TRAFFIC_SIGN
+    octagon = 2.0 * np.sqrt(2.0) * 0.4**2
+    for x, y, h in m.scenery.signs:
+        fwd = np.array([np.cos(h), np.sin(h), 0.0])
+        near = plate & (np.linalg.norm(tri.mean(axis=1)[:, :2] - (x, y), axis=1) < 0.5)
+        front = near & (sc.normal @ -fwd > 0.999)
+        assert area[front].sum() == pytest.approx(octagon)
+        np.testing.assert_allclose(tri[front].reshape(-1, 3) @ -fwd, np.dot((x, y, 0.0), -fwd) + 0.06, atol=1e-9)
+        np.testing.assert_allclose(tri[front].reshape(-1, 3)[:, 2].mean(), 2.1, atol=0.05)
+        assert tri[front].reshape(-1, 3)[:, 2].max() == pytest.approx(2.1 + 0.4 * np.sin(3 * np.pi / 8))  # flat top
+
+
 def test_scene_is_deterministic_and_town05_fits_the_budget(town02):
     again = S.build_scene(load_map("town02"))
-    np.testing.assert_array_equal(again.vertices, town02.vertices)
-    np.testing.assert_array_equal(again.color, town02.color)
+    for k in ("vertices", "faces", "chunk_vert_start", "chunk_face_start", "chunk_aabb", "label", "color", "material",
+              "normal", "lamp", "lamp_tls", "lamp_lane", "lamp_slot"):  # fmt: skip
+        np.testing.assert_array_equal(getattr(again, k), getattr(town02, k), err_msg=k)
     big = S.build_scene(load_map("town05"))
     assert big.n_faces < 150_000
     assert big.n_chunks > 20
@@ -183,8 +278,6 @@ def test_lamps_follow_the_light_state(town02, snapshot):
 def test_faces_are_wound_to_be_seen_from_outside(town02):
     """Back-face culling needs every visible face counter-clockwise from the camera: flat ground-level
     surfaces face up, solids are wound outwards (consistent winding, positive volume)."""
-    import trimesh
-
     sc = town02
     g = sc.global_faces()
     flat = np.ptp(sc.vertices[g][:, :, 2], axis=1) == 0.0
@@ -208,7 +301,8 @@ def test_faces_are_wound_to_be_seen_from_outside(town02):
 def test_curbs_and_lamps_face_outwards():
     v, f = S.strip(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 0.2], [0.0, 0.3]]), 2.0, 0.0)
     assert np.all(S.face_normals(v, f)[:, 2] > 0.0)  # even where the strip folds over
-    v, f, _ = S.prism(np.array([[0.0, 0.0], [0.0, 3.0], [4.0, 3.0], [4.0, 0.0]]), 0.0, 2.0, bottom=True)  # CW
+    mesh = S.extrusion(np.array([[0.0, 0.0], [0.0, 3.0], [4.0, 3.0], [4.0, 0.0]]), 0.0, 2.0, bottom=True)  # CW
+    v, f = mesh.vertices, mesh.faces
     n = S.face_normals(v, f)
     out = v[f].mean(axis=1) - (2.0, 1.5, 1.0)
     assert np.all(np.einsum("ij,ij->i", n, out) > 0.0)
@@ -217,6 +311,21 @@ def test_curbs_and_lamps_face_outwards():
     verts, faces, _, _, mat, _ = mb.arrays()
     lamp_n = S.face_normals(verts, faces[mat == S.MAT_LAMP])
     np.testing.assert_allclose(lamp_n, np.tile([-1.0, 0.0, 0.0], (len(lamp_n), 1)), atol=1e-9)
+
+
+def test_car_cabin_is_a_narrowed_trimesh_box():
+    from render.actors import GLASS_RGB, template
+
+    t = template("car")
+    glass = np.all(t.color == GLASS_RGB, axis=1) & (t.material == S.MAT_GLASS)
+    assert glass.sum() == 8  # four slanted sides, open at the bottom
+    v = t.vertices[t.faces[glass]]
+    assert v[:, :, 2].min() == pytest.approx(0.55) and v[:, :, 2].max() == pytest.approx(1.0)
+    roof = t.faces[np.all(t.vertices[t.faces][:, :, 2] == 1.0, axis=1)]
+    np.testing.assert_allclose(t.vertices[roof].reshape(-1, 3).min(axis=0), [-0.25, -0.4, 1.0])
+    np.testing.assert_allclose(t.vertices[roof].reshape(-1, 3).max(axis=0), [0.05, 0.4, 1.0])
+    n = trimesh.Trimesh(t.vertices, t.faces, process=False).face_normals
+    assert np.all(n[glass, 2] > 0.0)  # slanted inwards: the normals lean up
 
 
 def test_build_actors_kernel_matches_numpy_reference(snapshot):
