@@ -6,10 +6,25 @@ ms per step. Uses CUDA when available. The paper preset is slow on a CPU, so it 
 steps (``--paper-steps``). Figures are medians over the timed steps.
 
     python benchmarks/model_bench.py [--batch 16] [--steps 10] [--paper-steps 3] [--candidates]
+    python benchmarks/model_bench.py --policy-only [--policy-steps 60] [--policy-reps 5] [--policy-threads 1]
 
 ``--candidates`` also measures the CPU-preset candidates considered in ``model/presets.py``.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
 preset's samples/s measured in the same run.
+
+Policy ms per step (``--policy-only``, or after the training figures unless ``--no-policy``): the
+shipped policy's whole ``PolicyAgent.actions`` (the real preprocessing of the three 96 px cameras
++ the forward + the action read-back) on real frames: the first ``--policy-steps`` observations
+of quickstart route 0 (rendered, with their speeds and commands), driven by the shipped policy.
+Engines, timed interleaved (every observation goes through each in a rotating order, then the
+next; ``--policy-reps`` passes): ``eager fp32`` (the plain CIL++ forward under ``no_grad``, the
+path before ``model.inference``), ``fast fp32 nojit`` (``InferenceNet`` and the table-lookup
+preprocessing), ``fast fp32`` (the default: the same, frozen with TorchScript at the first step),
+``fast bf16`` (the option). Printed: median and quartiles of ms per step, the first step's ms
+(the freeze included), the speed-up over eager, the max |steer| and |acceleration| differences
+from eager over all observations, and whether a second load of each engine repeats its actions
+bit for bit. With ``--policy-only`` the last line is a
+JSON object with metric ``policy_ms_per_step`` (fast fp32) and baseline = eager fp32.
 """
 
 from __future__ import annotations
@@ -21,6 +36,7 @@ import time
 
 import torch
 
+from harness.runs.agents import SHIPPED_POLICY
 from model.cilpp import CILpp, CILppConfig, token_grid
 from model.losses import action_loss, attention_loss
 from model.presets import PRESETS
@@ -129,6 +145,131 @@ def inference_ms(config: CILppConfig, steps: int, device: torch.device) -> float
     return 1000.0 * statistics.median(times)
 
 
+#: (name, engine, precision, jit) of ``load_policy_agent``
+POLICY_ENGINES = (
+    ("eager fp32", "eager", "fp32", False),
+    ("fast fp32 nojit", "fast", "fp32", False),
+    ("fast fp32", "fast", "fp32", True),
+    ("fast bf16", "fast", "bf16", True),
+)
+#: |action difference| from eager float32 that a float32 engine must stay within
+FP32_TOLERANCE = 1e-3
+
+
+def record_observations(path: str, steps: int) -> list:
+    """The first ``steps`` observations of quickstart route 0, seed 0, driven by the policy at
+    ``path`` (eager engine): real renders at the checkpoint's resolution, speeds and commands."""
+    from harness.core.config import load_suite
+    from harness.eval.episode import run_episode
+    from model.agent import load_policy_agent
+    from render.renderer import renderer_for
+
+    agent = load_policy_agent(path, engine="eager")
+    seen: list = []
+
+    class Recorder:
+        name = "recorder"
+
+        def sensors(self):
+            return agent.sensors()
+
+        def reset(self, info):
+            agent.reset(info)
+
+        def act(self, obs):
+            seen.append(obs)
+            return agent.act(obs)
+
+    suite = load_suite("quickstart")
+    run_episode(suite, 0, suite.weathers[0], 0, Recorder(), renderer=renderer_for(suite.town), max_steps=steps)
+    return seen
+
+
+def policy_ms_per_step(path: str, steps: int, reps: int, threads: int = 1) -> dict:
+    """{engine: {"ms": [...], "max_d_steer", "max_d_acc", "repeatable"}} (see the module docstring)."""
+    from model.agent import load_policy_agent
+
+    observations = record_observations(path, steps)
+    torch.set_num_threads(threads)  # after the episode (its agent's reset pins 1 thread)
+    agents = {name: load_policy_agent(path, engine=e, precision=p, jit=j) for name, e, p, j in POLICY_ENGINES}
+    names = list(agents)
+    first_ms = {}
+    for n in names:
+        start = time.perf_counter()
+        agents[n].actions(observations[0])  # the first step: the fast engines freeze their net here
+        first_ms[n] = 1000.0 * (time.perf_counter() - start)
+    actions = {n: [agents[n].actions(o) for o in observations] for n in names}  # also the warm-up
+    again = {n: load_policy_agent(path, engine=e, precision=p, jit=j) for n, e, p, j in POLICY_ENGINES}
+    times: dict[str, list[float]] = {n: [] for n in names}
+    for rep in range(reps):
+        for i, obs in enumerate(observations):
+            k = (i + rep) % len(names)
+            for n in names[k:] + names[:k]:
+                start = time.perf_counter()
+                agents[n].actions(obs)
+                times[n].append(time.perf_counter() - start)
+    ref = actions["eager fp32"]
+    out = {}
+    for n in names:
+        got = actions[n]
+        out[n] = {
+            "ms": [1000.0 * t for t in times[n]],
+            "max_d_steer": max(abs(a[0] - r[0]) for a, r in zip(got, ref, strict=True)),
+            "max_d_acc": max(abs(a[1] - r[1]) for a, r in zip(got, ref, strict=True)),
+            "repeatable": all(again[n].actions(o) == a for o, a in zip(observations, got, strict=True)),
+            "first_ms": first_ms[n],
+        }
+    out["_jit_same_bits"] = actions["fast fp32"] == actions["fast fp32 nojit"]
+    out["_first_obs"] = observations[0]
+    out["_n_obs"] = len(observations)
+    return out
+
+
+def closed_loop_ms_per_step(path: str, steps: int, reps: int, first_obs) -> dict[str, list[float]]:
+    """{engine: [ms per closed-loop step of each episode]}: quickstart route 0 (up to ``steps``
+    steps: observe, render, act, step SUMO, check), eager and fast fp32 episodes alternating. Each
+    agent takes one step on ``first_obs`` before its episode, so that the fast engine's one-time
+    freeze (the "1st step" column) is not spread over this short episode."""
+    from harness.core.config import load_suite
+    from harness.eval.episode import run_episode
+    from harness.runs.runner import single_thread
+    from model.agent import load_policy_agent
+    from render.renderer import renderer_for
+
+    single_thread()
+    suite = load_suite("quickstart")
+    renderer = renderer_for(suite.town)
+    run_episode(suite, 0, suite.weathers[0], 0, load_policy_agent(path), renderer=renderer, max_steps=5)  # warm-up
+    out: dict[str, list[float]] = {"eager fp32": [], "fast fp32": []}
+    for rep in range(reps):
+        for name in list(out) if rep % 2 == 0 else list(out)[::-1]:
+            agent = load_policy_agent(path, engine=name.split()[0])
+            agent.actions(first_obs)
+            start = time.perf_counter()
+            res = run_episode(suite, 0, suite.weathers[0], 0, agent, renderer=renderer, max_steps=steps)
+            out[name].append(1000.0 * (time.perf_counter() - start) / res.steps)
+    return out
+
+
+def print_policy(res: dict, threads: int) -> None:
+    base = statistics.median(res["eager fp32"]["ms"])
+    print(f"\npolicy ms per step: shipped policy, {res['_n_obs']} real 96 px observations x 3 cameras, "
+          f"preprocessing + forward, {threads} torch thread(s), interleaved")  # fmt: skip
+    print(f"{'engine':<15} {'median ms':>10} {'p25':>7} {'p75':>7} {'1st step':>9} {'speed-up':>9} "
+          f"{'max|d steer|':>13} {'max|d acc|':>11} {'repeatable':>11}")  # fmt: skip
+    for name, r in res.items():
+        if name.startswith("_"):
+            continue
+        q = statistics.quantiles(r["ms"], n=4)
+        med = statistics.median(r["ms"])
+        print(f"{name:<15} {med:>10.2f} {q[0]:>7.2f} {q[2]:>7.2f} {r['first_ms']:>9.1f} {base / med:>8.2f}x "
+              f"{r['max_d_steer']:>13.2e} {r['max_d_acc']:>11.2e} {str(r['repeatable']):>11}")  # fmt: skip
+    fast = res["fast fp32"]
+    ok = max(fast["max_d_steer"], fast["max_d_acc"]) <= FP32_TOLERANCE
+    print(f"fast fp32 within the fp32 tolerance {FP32_TOLERANCE:g} of eager: {ok}; "
+          f"frozen = not frozen bit for bit: {res['_jit_same_bits']}")  # fmt: skip
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batch", type=int, default=16, help="training batch size")
@@ -136,7 +277,31 @@ def main() -> None:
     parser.add_argument("--paper-steps", type=int, default=3, help="timed training steps, paper preset")
     parser.add_argument("--infer-steps", type=int, default=20, help="timed inference steps (paper: /4)")
     parser.add_argument("--candidates", action="store_true", help="also measure the cpu-preset candidates")
+    parser.add_argument("--policy-only", action="store_true", help="only the shipped policy's ms per step")
+    parser.add_argument("--no-policy", action="store_true", help="skip the shipped policy's ms per step")
+    parser.add_argument("--policy-steps", type=int, default=60, help="recorded observations (quickstart route 0)")
+    parser.add_argument("--policy-reps", type=int, default=5, help="timed passes over the observations")
+    parser.add_argument("--policy-threads", type=int, default=1, help="torch threads (episodes run with 1)")
+    parser.add_argument("--closed-loop", type=int, default=0, metavar="REPS",
+                        help="with --policy-only: ms per whole closed-loop step too, REPS episodes each")  # fmt: skip
     args = parser.parse_args()
+    if args.policy_only:
+        res = policy_ms_per_step(str(SHIPPED_POLICY), args.policy_steps, args.policy_reps, args.policy_threads)
+        print_policy(res, args.policy_threads)
+        if args.closed_loop:
+            loop = closed_loop_ms_per_step(str(SHIPPED_POLICY), 150, args.closed_loop, res["_first_obs"])
+            print("closed-loop ms per step (quickstart route 0, render + SUMO + policy, 1 thread): "
+                  + ", ".join(f"{n} {statistics.median(v):.1f} (episodes {', '.join(f'{x:.1f}' for x in v)})"
+                              for n, v in loop.items()))  # fmt: skip
+        value, baseline = statistics.median(res["fast fp32"]["ms"]), statistics.median(res["eager fp32"]["ms"])
+        print(json.dumps({
+            "metric": "policy_ms_per_step", "value": round(value, 3), "unit": "ms", "baseline": round(baseline, 3),
+            "ratio": round(baseline / value, 3), "device": "cpu", "threads": args.policy_threads,
+            "max_abs_action_diff": max(res["fast fp32"]["max_d_steer"], res["fast fp32"]["max_d_acc"]),
+            "bf16_ms_per_step": round(statistics.median(res["fast bf16"]["ms"]), 3),
+            "bf16_max_abs_action_diff": max(res["fast bf16"]["max_d_steer"], res["fast bf16"]["max_d_acc"]),
+        }))  # fmt: skip
+        return
     device = torch.device("cuda" if torch.cuda.is_available() else "cpu")
     if device.type == "cuda":
         torch.backends.cudnn.benchmark = True
@@ -172,6 +337,12 @@ def main() -> None:
         "cpu_preset_infer_ms": round(by_name["cpu"][1], 2),
         "paper_preset_infer_ms": round(by_name["paper"][1], 2),
     }
+    if not args.no_policy:
+        res = policy_ms_per_step(str(SHIPPED_POLICY), args.policy_steps, args.policy_reps, args.policy_threads)
+        print_policy(res, args.policy_threads)
+        result["policy_ms_per_step"] = round(statistics.median(res["fast fp32"]["ms"]), 3)
+        result["policy_ms_per_step_eager"] = round(statistics.median(res["eager fp32"]["ms"]), 3)
+        result["policy_max_abs_action_diff"] = max(res["fast fp32"]["max_d_steer"], res["fast fp32"]["max_d_acc"])
     print(json.dumps(result))
 
 

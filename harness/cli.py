@@ -83,6 +83,7 @@ def _evaluate(args) -> int:
         out=args.out,
         command=" ".join(["sumodrive", *sys.argv[1:]]),
         progress=not args.no_progress,
+        device=args.device,
     )
     report = evaluate(cfg)
     ep = report.episodes
@@ -120,7 +121,7 @@ def _replay(args) -> int:
         raise SumodriveError(
             f"--episode must be ROUTE:WEATHER:SEED, e.g. 0:ClearNoon:0; got {args.episode!r}"
         ) from None
-    res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale)
+    res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale, device=args.device)
     print(f"episode {key}: {res.status}, {res.steps} steps")
     print(f"recorded trajectory_sha256 {res.recorded_sha256}")
     print(f"replayed trajectory_sha256 {res.replayed_sha256}")
@@ -204,7 +205,7 @@ def _train(args) -> int:
         backbone_weights=Path(args.backbone_weights) if args.backbone_weights else None,
         mask_predictor=Path(args.mask_predictor) if args.mask_predictor else None,
         allow_appearance_mismatch=args.allow_appearance_mismatch, loader_workers=args.loader_workers,
-        threads=args.threads, progress=not args.no_progress,
+        threads=args.threads, progress=not args.no_progress, device=args.device,
     )  # fmt: skip
     res = train(cfg)
     if os.environ.get("RANK", "0") != "0":  # torchrun: rank 0 reports
@@ -259,6 +260,9 @@ def _table(rows) -> str:
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows)
 
 
+DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or auto (cuda if available)"
+
+
 def build_parser() -> argparse.ArgumentParser:
     from harness.eval.profiles import SCORING_VERSIONS
 
@@ -302,6 +306,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--ray-address", help="address of an existing Ray cluster (default: a local ray.init())")
     e.add_argument("--scoring", default="lb1", choices=list(SCORING_VERSIONS))
     e.add_argument("--out", help="run folder (default: results/runs/<suite>/<agent>/)")
+    e.add_argument("--device", default="auto", help=DEVICE_HELP + " (default: auto, cuda where present)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
 
@@ -313,6 +318,7 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--fcd", help="write SUMO floating-car-data XML (sumo-gui can play it)")
     rp.add_argument("--fps", type=float, default=10.0, help="video frames per second (default 10)")
     rp.add_argument("--scale", type=float, default=0.5, help="video size factor (default 0.5)")
+    rp.add_argument("--device", help=DEVICE_HELP + " (default: the run's, as its manifest.json records)")
     rp.set_defaults(func=_replay)
 
     rs = sub.add_parser("rescore", help="recompute scores of a run with another scoring version")
@@ -364,6 +370,12 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
     tr.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
     tr.add_argument("--threads", type=int, help="torch CPU threads (default: one per core; 1 is faster on busy cores)")
+    tr.add_argument(
+        "--device",
+        default="auto",
+        help="where the model and batches go: cpu, cuda, cuda:N or auto "
+        "(cuda if available; under torchrun, cuda means each rank's LOCAL_RANK GPU) (default: auto)",
+    )
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_train)
 

@@ -104,13 +104,14 @@ def save_checkpoint(
     return path
 
 
-def read_checkpoint(path: str | os.PathLike) -> CheckpointContents:
-    """Read and validate a checkpoint file without building the model."""
+def read_checkpoint(path: str | os.PathLike, device: str | torch.device = "cpu") -> CheckpointContents:
+    """Read and validate a checkpoint file without building the model; its tensors are loaded
+    onto ``device`` (``torch.load(..., map_location=device, weights_only=True)``)."""
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"no checkpoint file at {str(path)!r}; pass the path of a .pt file from training")
     try:
-        payload = torch.load(path, map_location="cpu", weights_only=True)
+        payload = torch.load(path, map_location=torch.device(device), weights_only=True)
     except Exception as exc:  # noqa: BLE001 - any failure here means "not a readable torch file"
         raise CheckpointError(
             f"{str(path)!r} is not a readable torch file of plain tensors ({type(exc).__name__}: {exc}); "
@@ -139,14 +140,17 @@ def read_checkpoint(path: str | os.PathLike) -> CheckpointContents:
 
 
 def load_checkpoint(
-    path: str | os.PathLike, expected_appearance_version: str | int | None = None
+    path: str | os.PathLike,
+    expected_appearance_version: str | int | None = None,
+    device: str | torch.device = "cpu",
 ) -> tuple[CILpp, dict]:
-    """Rebuild the model from a checkpoint: returns (model in eval mode on CPU, meta dict).
+    """Rebuild the model from a checkpoint: returns (model in eval mode on ``device``, meta dict).
 
     With ``expected_appearance_version`` (the current renderer's), a checkpoint trained on images
     of another appearance version is refused: its policy would see images unlike its training data.
     """
-    contents = read_checkpoint(path)
+    device = torch.device(device)
+    contents = read_checkpoint(path, device)
     if expected_appearance_version is not None:
         found = contents.meta.get("appearance_version")
         if found != expected_appearance_version:
@@ -155,7 +159,7 @@ def load_checkpoint(
                 f"renderer is version {expected_appearance_version!r}; retrain on data rendered with the "
                 "current renderer, or run the renderer version the checkpoint was trained with"
             )
-    model = CILpp(contents.config)
+    model = CILpp(contents.config).to(device)
     try:
         model.load_state_dict(contents.state_dict, strict=True)
     except (RuntimeError, TypeError, AttributeError) as exc:

@@ -24,6 +24,13 @@ under DistributedDataParallel and rank 0 writes the outputs.
 
 Determinism: weights are initialised from ``seed``, and epoch ``e`` shuffles with a generator
 seeded by (seed, e), so the same seed and data give the same weights on CPU, resumed or not.
+
+Device (``device``, ``--device``): ``cpu`` (the default), ``cuda``, ``cuda:N`` or ``auto`` (CUDA
+when available). The model, the optimiser state and every batch live there; the initial weights
+are drawn on the CPU first, so they do not depend on the device. Under ``torchrun`` ``cuda``
+(or ``auto`` on a CUDA machine) gives each rank the GPU of its ``LOCAL_RANK`` (NCCL), ``cpu``
+trains on the CPUs (gloo). A run may be resumed on another device: the checkpoints hold CPU
+tensors and record the device only as information (``meta["device"]``).
 """
 
 from __future__ import annotations
@@ -105,6 +112,7 @@ class TrainConfig:
       shared cores 1 is often several times faster: intra-op threads of the small per-sample ops
       spin against other jobs.
     progress: show tqdm bars.
+    device: ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (see the module docstring).
     """
 
     data: Path
@@ -125,8 +133,12 @@ class TrainConfig:
     loader_workers: int = 0
     threads: int | None = None
     progress: bool = True
+    device: str = "cpu"
 
     def __post_init__(self) -> None:
+        from model.device import check_device_spec
+
+        object.__setattr__(self, "device", check_device_spec(self.device))
         if self.threads is not None and self.threads < 1:
             raise SumodriveError(f"--threads must be >= 1; got {self.threads}")
         if self.method not in METHODS:
@@ -280,19 +292,25 @@ class _Dist:
         return self.rank == 0
 
 
-def _init_distributed() -> tuple[_Dist, torch.device]:
+def _init_distributed(device_spec: str = "cpu") -> tuple[_Dist, torch.device]:
+    from model.device import resolve_device
+
     world = int(os.environ.get("WORLD_SIZE", "1"))
     if world <= 1:
-        return _Dist(), torch.device("cuda" if torch.cuda.is_available() else "cpu")
+        return _Dist(), resolve_device(device_spec)
     import torch.distributed as dist
 
     rank, local = int(os.environ.get("RANK", "0")), int(os.environ.get("LOCAL_RANK", "0"))
-    if torch.cuda.is_available():
+    if device_spec.startswith("cuda:"):
+        raise SumodriveError(f"--device {device_spec} under torchrun: pass --device cuda, and each rank trains on "
+                             "the GPU of its LOCAL_RANK")  # fmt: skip
+    device = resolve_device(device_spec)  # cpu, or the CUDA check (a clean error without it); then LOCAL_RANK's GPU
+    if device.type == "cuda":
         torch.cuda.set_device(local)
         device = torch.device("cuda", local)
         backend = "nccl"
     else:
-        device, backend = torch.device("cpu"), "gloo"
+        backend = "gloo"
     if not dist.is_initialized():
         dist.init_process_group(backend=backend)
     return _Dist(world, rank, local), device
@@ -313,7 +331,7 @@ def _all_reduce_sum(values: list[float], dist_info: _Dist, device: torch.device)
 
 def train(cfg: TrainConfig) -> TrainResult:
     """Train (or resume) one run; returns where its outputs are. See the module docstring."""
-    dist_info, device = _init_distributed()
+    dist_info, device = _init_distributed(cfg.device)
     if cfg.threads is not None:
         torch.set_num_threads(cfg.threads)
     data, out = Path(cfg.data), Path(cfg.out)
@@ -366,6 +384,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         "mask_predictor_sha256": file_sha256(cfg.mask_predictor) if cfg.mask_predictor else None,
         "mask_predictor": mask_meta,
         "batch_size": cfg.batch_size or preset.batch_size,
+        "device": str(device),  # information only: not a resume key
     }
 
     torch.manual_seed(cfg.seed)
@@ -417,7 +436,8 @@ def train(cfg: TrainConfig) -> TrainResult:
             sampler = EpochSampler(len(train_ds), cfg.seed)
         sampler.set_epoch(epoch)
         return DataLoader(train_ds, batch_size=batch, sampler=sampler, num_workers=cfg.loader_workers,
-                          drop_last=len(train_ds) > batch, persistent_workers=False)  # fmt: skip
+                          drop_last=len(train_ds) > batch, persistent_workers=False,
+                          pin_memory=device.type == "cuda")  # fmt: skip
 
     writer = None
     if dist_info.main:
@@ -490,6 +510,9 @@ def _preset_dict(preset: TrainPreset) -> dict:
 
 def _resume(last_path: Path, run_meta: dict, model: CILpp, optimizer, device) -> tuple[int, float]:
     try:
+        # read onto the CPU: load_state_dict copies the weights to the model's device, and the
+        # optimiser's load_state_dict moves its moments there but keeps Adam's step counts on the
+        # CPU, as a non-capturable AdamW needs them
         contents = read_checkpoint(last_path)
     except CheckpointError as exc:
         raise SumodriveError(f"cannot resume from {last_path}: {exc}") from None
@@ -556,7 +579,7 @@ def _evaluate(model: CILpp, dataset: DrivingDataset, batch: int, preset: TrainPr
     with_masks = model.config.mask_mode != "none"
     act_sum = att_sum = 0.0
     n = 0
-    for b in DataLoader(dataset, batch_size=batch, shuffle=False):
+    for b in DataLoader(dataset, batch_size=batch, shuffle=False, pin_memory=device.type == "cuda"):
         images, speed, command, masks = _batch_inputs(b, device, with_masks)
         pred, attentions = model(images, speed, command, masks)
         k = images.shape[0]

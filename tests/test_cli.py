@@ -18,7 +18,7 @@ def test_towns_and_suites_tables():
 
 
 def test_help_everywhere():
-    for cmd in ([], ["towns"], ["suites"], ["render"], ["evaluate"]):
+    for cmd in ([], ["towns"], ["suites"], ["render"], ["evaluate"], ["replay"], ["train"]):
         r = run(*cmd, "--help")
         assert r.returncode == 0 and "usage" in r.stdout
 
@@ -30,9 +30,24 @@ def test_unknown_names_give_one_line_errors():
         (["render", "--weather", "Fog"], "valid weathers"),
         (["evaluate", "--suite", "nope"], "valid suites"),
         (["evaluate", "--seeds", "a,b"], "--seeds"),
+        (["evaluate", "--device", "gpu"], "--device must be cpu, cuda, cuda:N or auto"),
+        (["train", "--data", "nowhere", "--device", "tpu"], "--device must be"),
     ):
         r = run(*args)
         assert r.returncode == 2, (args, r.stderr)
         err = r.stderr.strip().splitlines()
         assert len(err) == 1 and err[0].startswith("error:") and words in err[0], r.stderr
         assert "Traceback" not in r.stderr
+
+
+def test_device_cuda_without_cuda_is_one_line_naming_the_fix():
+    import pytest
+    import torch
+
+    if torch.cuda.is_available():
+        pytest.skip("needs a machine without CUDA")
+    r = run("evaluate", "--device", "cuda")  # the default agent, the shipped policy
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    err = r.stderr.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --device cuda: CUDA is not available")
+    assert "--device cpu" in err[0]

@@ -2,7 +2,8 @@
 
 * ``expert`` — the privileged rule-based driver (``harness.agents.expert.ExpertAgent``);
 * ``brake`` — stands still (brake 1), a baseline for the failure rules;
-* a path to an existing file — a model checkpoint, via ``model.agent.load_policy_agent``;
+* a path to an existing file — a model checkpoint, via ``model.agent.load_policy_agent``, its
+  network on ``device`` (``cpu``, ``cuda``, ``cuda:N`` or ``auto``; the other agents ignore it);
 * ``pkg.module:Class`` — a user class built with no arguments.
 
 This is the one place of the harness that imports ``model/`` (the runs layer sits above it).
@@ -24,8 +25,18 @@ DEFAULT_AGENT = str(SHIPPED_POLICY) if SHIPPED_POLICY.is_file() else "expert"
 AGENT_FORMS = "'expert', 'brake', a checkpoint file path, or 'pkg.module:Class'"
 
 
-def resolve_agent(spec: str = DEFAULT_AGENT) -> Agent:
-    """Build the agent named by ``spec`` (see the module docstring for the accepted forms)."""
+def check_device(device: str) -> str:
+    """``device`` normalised if it is ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (a spelling check,
+    without importing torch); otherwise a one-line SumodriveError."""
+    from model.device import check_device_spec
+
+    return check_device_spec(device)
+
+
+def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu") -> Agent:
+    """Build the agent named by ``spec`` (see the module docstring for the accepted forms); a
+    checkpoint's network goes to ``device``."""
+    device = check_device(device)
     spec = str(spec).strip()
     if spec == "expert":
         from harness.agents.expert import ExpertAgent
@@ -34,7 +45,7 @@ def resolve_agent(spec: str = DEFAULT_AGENT) -> Agent:
     if spec == "brake":
         return BrakeAgent()
     if spec and Path(spec).is_file():
-        return _load_checkpoint_agent(Path(spec))
+        return _load_checkpoint_agent(Path(spec), device)
     if ":" in spec:
         module_name, _, class_name = spec.partition(":")
         if module_name and class_name.isidentifier():
@@ -42,7 +53,7 @@ def resolve_agent(spec: str = DEFAULT_AGENT) -> Agent:
     raise SumodriveError(f"unknown agent {spec!r}; valid forms: {AGENT_FORMS}")
 
 
-def _load_checkpoint_agent(path: Path) -> Agent:
+def _load_checkpoint_agent(path: Path, device: str) -> Agent:
     try:
         from model.agent import load_policy_agent
     except ImportError as exc:
@@ -50,7 +61,7 @@ def _load_checkpoint_agent(path: Path) -> Agent:
             f"cannot load checkpoint {path}: the policy agent (model.agent.load_policy_agent) is not "
             f"available ({exc}); use --agent expert"
         ) from None
-    return load_policy_agent(path)
+    return load_policy_agent(path, device=device)
 
 
 def _load_user_agent(module_name: str, class_name: str) -> Agent:

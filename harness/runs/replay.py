@@ -83,7 +83,8 @@ class ReplayResult:
     replayed_sha256: str
     log_sha256: str | None  # hash of the trajectory in the step log file (None: no log)
     log_mismatch_step: int | None  # first step where the log differs from the replay
-    code_note: str = ""  # set when the code's git commit (or dirty state) differs from the run's
+    code_note: str = ""  # set when the git commit (or dirty state), or the policy's device, differs from the run's
+    device: str = "cpu"  # where the replay's policy ran
 
     @property
     def matches(self) -> bool:
@@ -108,15 +109,22 @@ def replay(
     fcd: str | Path | None = None,
     fps: float = 10.0,
     scale: float = 0.5,
+    device: str | None = None,
 ) -> ReplayResult:
-    """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it."""
+    """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it.
+
+    ``device``: where a checkpoint agent's network runs (``cpu``, ``cuda``, ``cuda:N``, ``auto``);
+    None = the run's own (its manifest's ``device``; ``cpu`` for runs that predate the field),
+    the one that can give a bit-identical trajectory."""
     from harness.core.config import STEP_S, load_suite
     from harness.eval.episode import run_episode, trajectory_sha256
-    from harness.runs.agents import resolve_agent
+    from harness.runs.agents import check_device, resolve_agent
     from harness.runs.runner import single_thread
     from render.renderer import renderer_for
 
     run_dir = Path(run_dir)
+    if device is not None:
+        check_device(device)
     manifest = read_manifest(run_dir)
     suite = load_suite(manifest["suite"]["path"])
     if suite.sha256 != manifest["suite"]["sha256"]:
@@ -136,7 +144,18 @@ def replay(
         if hashlib.sha256(Path(agent_spec).read_bytes()).hexdigest() != manifest["agent"]["sha256"]:
             raise SumodriveError(f"checkpoint {agent_spec} changed since the run (sha256 differs)")
     single_thread()
-    agent = resolve_agent(agent_spec)
+    recorded_device = manifest.get("device") or "cpu"
+    try:
+        agent = resolve_agent(agent_spec, device=recorded_device if device is None else device)
+    except SumodriveError as exc:
+        if device is not None or recorded_device == "cpu" or "CUDA" not in str(exc):
+            raise
+        raise SumodriveError(
+            f"{run_dir} was run on {recorded_device}, where it replays by default, but {exc}; pass --device cpu "
+            "to replay it on the CPU (the trajectory then need not be bit-identical)"
+        ) from None
+    replay_device = str(getattr(agent, "device", recorded_device)) if manifest["agent"].get("kind") == "checkpoint" \
+        else recorded_device  # fmt: skip
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
     renderer = renderer_for(suite.town) if agent.sensors().cameras else None
@@ -159,7 +178,18 @@ def replay(
                            step_s=STEP_S)  # fmt: skip
     if fcd:
         write_fcd(fcd, capture.steps)
-    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, _code_note(manifest))
+    note = "; ".join(n for n in (_code_note(manifest), _device_note(manifest, replay_device)) if n)
+    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device)
+
+
+def _device_note(manifest: dict, device: str) -> str:
+    """Set when the policy ran (or may have run) on another device than this replay's."""
+    if manifest["agent"].get("kind") != "checkpoint":
+        return ""
+    used = manifest.get("devices") or ["cpu"]
+    if used == [device]:
+        return ""
+    return f"the run's policy ran on {', '.join(used)}, this replay's on {device}: a mismatch may come from the device"
 
 
 def _code_note(manifest: dict) -> str:

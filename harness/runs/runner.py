@@ -20,11 +20,19 @@ rebuilds the result tables (``harness.runs.results``) after every finished episo
   weather (same trajectory_sha256; duration_system_s is that one run's).
 * **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
   version; anything else under the same folder is refused.
+* **Device.** A checkpoint agent's network runs on ``RunConfig.device`` (``cpu`` by default,
+  ``cuda``, ``cuda:N`` or ``auto``), resolved once in this process (``auto`` becomes ``cuda:0``
+  or ``cpu``) and handed to every worker, which keeps its policy there. The manifest records it
+  (``device``; ``devices``: those of every command that wrote to the folder). Resuming on another
+  device is allowed: every episode is driven on one device from start to end, and the device
+  changes the policy's actions only by float32 rounding, like a code change does (which resuming
+  allows too); the episode is still the same task.
 """
 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import hashlib
 import logging
 import os
@@ -77,16 +85,19 @@ class RunConfig:
     out: Path | None = None
     command: str = ""
     progress: bool = False
+    device: str = "cpu"
 
 
 @dataclass(frozen=True)
 class EpisodeTask:
-    """What a worker needs to run one episode (picklable, no handles)."""
+    """What a worker needs to run one episode (picklable, no handles). ``device``: where a
+    checkpoint agent's network runs (resolved: ``cpu`` or ``cuda:N``)."""
 
     suite_path: str
     key: EpisodeKey
     agent: str
     scoring: str
+    device: str = "cpu"
 
 
 @dataclass(frozen=True)
@@ -180,7 +191,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     agent_label = agent_identity(task.agent)["name"]
     try:
         try:
-            agent = resolve_agent(task.agent)
+            agent = resolve_agent(task.agent, device=task.device)
         except Exception as exc:  # a user constructor or checkpoint loader can raise anything
             raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
         agent_label = agent_name(agent)
@@ -283,7 +294,7 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                 raise
 
 
-def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done) -> None:
+def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
     try:
         import ray
     except ImportError:
@@ -295,7 +306,9 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
             ray.init(address=address, **kwargs)
         else:
             ray.init(num_cpus=max(workers, 1), **kwargs)
-    remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+    # Ray hides the GPUs from a task that asks for none (CUDA_VISIBLE_DEVICES=""); a CUDA policy
+    # asks for its share of one
+    remote = ray.remote(num_cpus=1, num_gpus=gpus, max_retries=0)(run_task)
     refs = {remote.remote(t): t for t in tasks}
     pending = list(refs)
     try:
@@ -335,7 +348,10 @@ def detection_settings(suite: Suite, scoring: str) -> dict:
     return get_profile(scoring).detection(suite.protocol, suite.timeout)
 
 
-def build_manifest(cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey]) -> dict:
+def build_manifest(
+    cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey], device: str | None = None
+) -> dict:
+    """``device``: where a checkpoint agent's network runs (None: the agent is no checkpoint)."""
     return {
         "manifest_version": MANIFEST_VERSION,
         "suite": {"name": suite.name, "path": str(suite.path), "sha256": suite.sha256, "town": suite.town,
@@ -348,6 +364,8 @@ def build_manifest(cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[Epi
         "n_planned": len(keys),
         "backend": cfg.backend,
         "workers": cfg.workers,
+        "device": device,
+        "devices": [device] if device is not None else [],
         "command": cfg.command,
         "detection": detection_settings(suite, cfg.scoring),
         "versions": {
@@ -394,6 +412,11 @@ def _check_manifest(folder: Path, new: dict) -> dict:
     merged["seeds"] = sorted(set(old["seeds"]) | set(new["seeds"]))
     merged["routes"] = sorted(set(old["routes"]) | set(new["routes"]))
     merged["weathers"] = list(dict.fromkeys([*old["weathers"], *new["weathers"]]))
+    old_devices = old.get("devices", ["cpu"] if old["agent"].get("kind") == "checkpoint" else [])  # before the field
+    merged["devices"] = list(dict.fromkeys([*old_devices, *new["devices"]]))
+    if new["device"] is not None and old_devices and new["device"] not in old_devices:
+        log.warning("%s: resuming on %s a run made on %s (the device is recorded in manifest.json)", folder,
+                    new["device"], ", ".join(old_devices))  # fmt: skip
     merged["created_unix_s"] = old.get("created_unix_s", new["created_unix_s"])
     merged["resumed_by"] = [*old.get("resumed_by", []), new["command"]] if old["command"] != new["command"] else \
         old.get("resumed_by", [])  # fmt: skip
@@ -416,14 +439,18 @@ def evaluate(cfg: RunConfig) -> RunReport:
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
     suite = load_suite(cfg.suite)
     agent = agent_identity(cfg.agent)
-    from harness.runs.agents import resolve_agent
+    from harness.runs.agents import check_device, resolve_agent
 
-    probe = resolve_agent(cfg.agent)  # fails early, with the CLI's message, on a bad --agent
+    check_device(cfg.device)
+    # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
+    probe = resolve_agent(cfg.agent, device=cfg.device)
+    device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe.sensors().cameras
+    del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
     out = Path(cfg.out) if cfg.out is not None else default_out(suite, agent)
     out.mkdir(parents=True, exist_ok=True)
-    manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys))
+    manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys, device))
     R.atomic_write_json(out / "manifest.json", manifest)
 
     for stale in [*out.glob(".*.tmp"), *out.glob("*/.*.tmp")]:  # left by a killed run
@@ -446,7 +473,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
     copies: dict[tuple, list[EpisodeKey]] = {}
     for k in todo:
         copies.setdefault(drive(k), []).append(k)
-    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring) for ks in copies.values()]
+    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu") for ks in copies.values()]
     ran: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)
 
@@ -466,7 +493,10 @@ def evaluate(cfg: RunConfig) -> RunReport:
         if not tasks:
             R.write_tables(out, records.values(), order, total)
         elif cfg.backend == "ray":
-            _run_ray(tasks, cfg.workers, cfg.ray_address, done)
+            cuda = (device or "cpu").startswith("cuda")
+            if cuda:  # Ray picks the GPU of each task and shows it as cuda:0
+                tasks = [dataclasses.replace(t, device="cuda") for t in tasks]
+            _run_ray(tasks, cfg.workers, cfg.ray_address, done, gpus=1.0 / max(cfg.workers, 1) if cuda else 0.0)
         elif cfg.workers == 0:
             _run_inline(tasks, done)
         else:

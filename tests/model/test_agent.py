@@ -19,6 +19,7 @@ from harness.core.errors import SumodriveError
 from harness.core.types import Observation
 from harness.eval.episode import run_episode
 from harness.runs.agents import resolve_agent
+from harness.runs.results import is_error_status, read_episodes
 from model.agent import PolicyAgent, controls_from_actions, load_policy_agent
 from model.attention_fig import figure_size
 from model.checkpoint import read_checkpoint, save_checkpoint
@@ -97,6 +98,104 @@ def test_policy_drives_a_real_quickstart_episode(checkpoint):
     # deterministic: the same episode again gives the same trajectory
     again = run_episode(suite, 0, suite.weathers[0], 0, resolve_agent(str(checkpoint)), max_steps=20)
     assert np.array_equal(again.log.steer, log.steer[:20])
+
+
+def test_fast_engine_gives_the_eager_actions_and_repeats_bit_for_bit(data, checkpoint):
+    """The default (fast) engine against the plain CIL++ forward on recorded frames: within the
+    float32 tolerance (1e-3; measured ~1e-6); a fresh load, and the net without the TorchScript
+    freeze, give the same actions bit for bit. bf16 is an option with a looser tolerance."""
+    ep = list_episodes(data)[0]
+    fast, eager = load_policy_agent(checkpoint), load_policy_agent(checkpoint, engine="eager")
+    bf16 = load_policy_agent(checkpoint, precision="bf16")
+    assert fast.net is not None and eager.net is None and str(fast.device) == "cpu"
+    again = load_policy_agent(checkpoint, device="cpu")
+    unfrozen = load_policy_agent(checkpoint, jit=False)
+    for frame, speed, command in ((3, 0.0, 4), (11, 4.5, 1), (20, 8.0, 3), (30, 2.0, 2)):
+        obs = _obs(ep, frame, speed, command)
+        got, ref = fast.actions(obs), eager.actions(obs)
+        assert max(abs(a - b) for a, b in zip(got, ref, strict=True)) <= 1e-5
+        assert fast._frozen is not None  # frozen with TorchScript at the first step (CPU)
+        assert again.actions(obs) == got and fast.actions(obs) == got and unfrozen.actions(obs) == got
+        assert max(abs(a - b) for a, b in zip(bf16.actions(obs), ref, strict=True)) <= 5e-2
+    with pytest.raises(SumodriveError, match="engine"):
+        load_policy_agent(checkpoint, engine="jit")
+    with pytest.raises(SumodriveError, match="fp32 only"):
+        load_policy_agent(checkpoint, engine="eager", precision="bf16")
+
+
+def _suite_one_route(path: Path) -> Path:
+    import yaml
+
+    raw = yaml.safe_load(load_suite("quickstart").path.read_text())
+    raw.update(routes=raw["routes"][:1], seeds=[0], protocol="nocrash")
+    path.write_text(yaml.safe_dump(raw))
+    return path
+
+
+def test_evaluate_a_checkpoint_on_device_cpu_end_to_end(checkpoint, tmp_path, capsys, monkeypatch):
+    """``--device cpu``: the runner hands the device to the worker's agent, the manifest records
+    it, and the episode replays bit for bit on the recorded device."""
+    import harness.runs.agents as agents
+
+    seen, real = [], agents.resolve_agent
+
+    def spy(spec, device="cpu"):
+        seen.append(device)
+        return real(spec, device)
+
+    monkeypatch.setattr(agents, "resolve_agent", spy)
+    suite, out = _suite_one_route(tmp_path / "one.yaml"), tmp_path / "run"
+    argv = ["evaluate", "--suite", str(suite), "--agent", str(checkpoint), "--device", "cpu", "--workers", "0",
+            "--out", str(out), "--no-progress"]  # fmt: skip
+    assert main(argv) == 0  # (1 would mean an errored episode)
+    assert seen == ["cpu", "cpu"]  # the probe, then the episode's worker
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["device"] == "cpu" and manifest["devices"] == ["cpu"] and manifest["agent"]["kind"] == "checkpoint"
+    row = read_episodes(out).iloc[0]
+    assert row.steps > 0 and not is_error_status(row.status)
+    assert main(["replay", str(out), "--episode", "0:ClearNoon:0", "--check"]) == 0  # the run's device: cpu
+    assert "check: identical" in capsys.readouterr().out
+    # a spawned worker process (the task carries the device) drives the same episode bit for bit
+    monkeypatch.undo()
+    pooled = tmp_path / "pooled"
+    assert main([*argv[:7], "--workers", "1", "--out", str(pooled), "--no-progress"]) == 0
+    assert read_episodes(pooled).trajectory_sha256.iloc[0] == row.trajectory_sha256
+    # resuming with --device auto on a CPU machine is the same device; nothing is refused
+    if not torch.cuda.is_available():
+        assert main([*argv[:5], "--device", "auto", *argv[7:]]) == 0
+        assert json.loads((out / "manifest.json").read_text())["devices"] == ["cpu"]
+    # a folder begun on another device is resumed, not refused; the manifest keeps both
+    (out / "manifest.json").write_text(json.dumps({**manifest, "device": "cuda:0", "devices": ["cuda:0"]}))
+    assert main(argv) == 0
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["device"] == "cpu" and manifest["devices"] == ["cuda:0", "cpu"]
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="needs a machine without CUDA")
+def test_device_cuda_without_cuda_fails_cleanly(checkpoint, tmp_path, capsys):
+    for argv in (
+        ["evaluate", "--agent", str(checkpoint), "--device", "cuda", "--out", str(tmp_path / "r")],
+        ["evaluate", "--agent", str(checkpoint), "--device", "cuda:1", "--out", str(tmp_path / "r")],
+        ["train", "--data", str(tmp_path), "--device", "cuda", "--out", str(tmp_path / "t")],
+    ):
+        line = _error_line(capsys, argv)
+        assert "CUDA is not available" in line and "--device cpu" in line, line
+    assert not (tmp_path / "r").exists()  # refused before the run folder is made
+    assert "--device must be" in _error_line(capsys, ["evaluate", "--agent", str(checkpoint), "--device", "gpu"])
+    with pytest.raises(SumodriveError, match="CUDA is not available"):
+        load_policy_agent(checkpoint, device="cuda")
+    # a run made on cuda (as its manifest says) replays there by default: a clean error naming --device cpu
+    run = tmp_path / "cudarun"
+    evaluate_run = ["evaluate", "--suite", str(_suite_one_route(tmp_path / "s.yaml")), "--agent", str(checkpoint),
+                    "--workers", "0", "--out", str(run), "--no-progress"]  # fmt: skip
+    assert main(evaluate_run) == 0
+    capsys.readouterr()
+    manifest = json.loads((run / "manifest.json").read_text())
+    (run / "manifest.json").write_text(json.dumps({**manifest, "device": "cuda:0", "devices": ["cuda:0"]}))
+    line = _error_line(capsys, ["replay", str(run), "--episode", "0:ClearNoon:0", "--check"])
+    assert "was run on cuda:0" in line and "--device cpu" in line
+    # on the CPU it replays, with a note if the trajectory differed
+    assert main(["replay", str(run), "--episode", "0:ClearNoon:0", "--device", "cpu"]) == 0
 
 
 def _error_line(capsys, argv) -> str:

@@ -73,7 +73,7 @@ def test_checkpoint_meta_records_the_run(run3, data):
     import hashlib
 
     assert meta["dataset_sha256"] == hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest()
-    assert meta["git_commit"]
+    assert meta["git_commit"] and meta["device"] == "cpu"
     assert contents.config.image_size == (48, 48) and contents.config.mask_mode == "none"
     assert "optimizer" in read_checkpoint(run3.last).extra_state  # last.pt can resume
     assert "optimizer" not in contents.extra_state
@@ -108,6 +108,11 @@ def test_same_seed_same_weights_other_seed_other_weights(data, tmp_path, cfg):
     wa, wb, wc = _weights(a.last), _weights(b.last), _weights(c.last)
     assert all(torch.equal(wa[k], wb[k]) for k in wa)
     assert not all(torch.equal(wa[k], wc[k]) for k in wa)
+    if not torch.cuda.is_available():  # --device auto is the CPU here: the same run
+        d = train(cfg(data, tmp_path / "d", epochs=1, method="cilpp", device="auto"))
+        assert all(torch.equal(wa[k], v) for k, v in _weights(d.last).items())
+    with pytest.raises(SumodriveError, match="--device must be"):
+        cfg(data, tmp_path / "e", device="gpu")
 
 
 def test_a_different_configuration_in_the_same_out_is_refused(run3, data, cfg):

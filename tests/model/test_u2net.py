@@ -11,11 +11,14 @@ import torch
 
 from harness.cli import main
 from harness.core.config import load_suite
+from harness.core.dataformat import CAMERAS
 from harness.core.errors import SumodriveError
+from harness.core.types import Observation
 from harness.eval.episode import run_episode
 from harness.runs.agents import resolve_agent
-from model.agent import PolicyAgent
+from model.agent import PolicyAgent, load_policy_agent
 from model.checkpoint import read_checkpoint
+from model.dataset import list_episodes, read_frame_pngs
 from model.train import TrainConfig, train
 from model.train_masks import MaskTrainConfig, train_masks
 from model.u2net import RSU, U2Net, U2NetConfig, load_mask_predictor, mask_loss
@@ -86,6 +89,14 @@ def test_mask_baselines_carry_their_predictor_and_drive(data, predictor, tmp_pat
     agent = resolve_agent(str(res.best))
     assert isinstance(agent, PolicyAgent) and agent.mask_predictor is not None
     assert agent.sensors().modalities == (frozenset({"rgb", "depth"}) if noisy else frozenset({"rgb"}))
+    # the fast engine (mask modes included) gives the plain CIL++ forward's actions
+    eager = load_policy_agent(res.best, engine="eager")
+    episode = list_episodes(data)[0]
+    for frame in (4, 17):
+        rgb, _, depth = read_frame_pngs(episode, frame)
+        obs = Observation(0.0, 3.0, 2, {cam: {"rgb": rgb[k], "depth": depth[k]} for k, cam in enumerate(CAMERAS)})
+        got, ref = agent.actions(obs), eager.actions(obs)
+        assert max(abs(a - b) for a, b in zip(got, ref, strict=True)) <= 1e-5
     suite = load_suite("quickstart")
     ep = run_episode(suite, 0, suite.weathers[0], 0, agent, max_steps=15)
     assert ep.steps == 15

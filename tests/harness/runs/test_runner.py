@@ -191,3 +191,21 @@ def test_a_weather_blind_agent_runs_each_route_and_seed_once(tmp_path, monkeypat
     alone = evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), weathers=("WetSunset",),
                                out=tmp_path / "w", workers=0, progress=False))  # fmt: skip
     assert alone.episodes.trajectory_sha256.iloc[0] == frame.trajectory_sha256.iloc[0]
+
+
+def test_device_is_recorded_and_checked(tmp_path):
+    """A non-checkpoint agent ignores ``--device`` (the manifest's device is null); a misspelt
+    device is refused before the run folder is made; the worker's task carries the device."""
+    import json
+
+    from harness.runs.runner import EpisodeTask
+
+    suite = write_suite(tmp_path / "s.yaml", seeds=(0,))
+    out = tmp_path / "run"
+    evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), out=out, workers=0, device="auto"))
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["device"] is None and manifest["devices"] == []
+    with pytest.raises(SumodriveError, match="--device must be cpu, cuda, cuda:N or auto"):
+        evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), out=tmp_path / "bad", workers=0, device="gpu"))
+    assert not (tmp_path / "bad").exists()
+    assert EpisodeTask("s", plan(load_suite(suite))[0], "brake", "lb1").device == "cpu"
