@@ -36,15 +36,24 @@ def main() -> None:
                 for _ in range(args.steps):
                     w.step()
             timings[mode] = (time.perf_counter() - t0) / args.steps
-        snap_cost = None
-    # the snapshot alone, on a fresh world, to split the cost
+    # the snapshot alone, timed inside World.step on a fresh world (the World fetches SUMO's results
+    # once per step: a snapshot is only fresh work after a step)
     with World(args.town, args.density, seed=0) as w:
         for _ in range(100):
             w.step()
-        t0 = time.perf_counter()
+        snapshot, spent = w.snapshot, [0.0]
+
+        def timed_snapshot():
+            t = time.perf_counter()
+            try:
+                return snapshot()
+            finally:
+                spent[0] += time.perf_counter() - t
+
+        w.snapshot = timed_snapshot  # World.step calls self.snapshot()
         for _ in range(args.steps):
-            w.snapshot()
-        snap_cost = (time.perf_counter() - t0) / args.steps
+            w.step()
+        snap_cost = spent[0] / args.steps
     bare_ms, world_ms, snap_ms = timings["bare"] * 1e3, timings["world"] * 1e3, snap_cost * 1e3
     print(f"town {args.town} density {args.density}, {args.steps} steps after 100 warm-up steps")
     print(f"bare libsumo.simulationStep : {bare_ms:8.3f} ms/step  ({1e3 / bare_ms:8.0f} steps/s)")

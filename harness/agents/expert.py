@@ -228,7 +228,7 @@ class ExpertAgent:
 
     def _point_at(self, s_m: float) -> np.ndarray:
         xy = self._route.xy
-        s = float(np.clip(s_m, 0.0, self._cum[-1]))
+        s = _clip(float(s_m), 0.0, float(self._cum[-1]))
         return np.array([np.interp(s, self._cum, xy[:, 0]), np.interp(s, self._cum, xy[:, 1])])
 
     def _steer(self, xy, u, heading, s_centre, v) -> float:
@@ -244,7 +244,7 @@ class ExpertAgent:
         alpha = (alpha + math.pi) % (2 * math.pi) - math.pi
         ld = max(math.hypot(*d), 1e-3)
         wheel = math.atan2(2.0 * veh.wheelbase_m * math.sin(alpha), ld)  # positive = left
-        return float(np.clip(-wheel / veh.max_steer_rad, -1.0, 1.0))
+        return _clip(-wheel / veh.max_steer_rad, -1.0, 1.0)
 
     def _route_coords(self, pts: np.ndarray, lo: int, hi: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Nearest waypoint in [lo, hi) of each point (K, 2): (index, route distance s, lateral)."""
@@ -258,6 +258,10 @@ class ExpertAgent:
         lateral = np.abs(-rel[:, 0] * np.sin(h) + rel[:, 1] * np.cos(h))
         lateral = np.where(np.abs(along) > 1.5, d[np.arange(len(k)), k], lateral)  # beyond the ends
         return idx, self._cum[idx] + along, lateral
+
+    def _ahead_waypoints(self, lo: int, hi: int, s_min_m: float) -> np.ndarray:
+        """The waypoints in [lo, hi) at route distance above ``s_min_m``."""
+        return self._route.xy[max(lo, int(np.searchsorted(self._cum, s_min_m, side="right"))) : hi]
 
     # -------------------------------------------------------------- speed limits
     def _profile_speed(self, s_front: float) -> float:
@@ -299,8 +303,15 @@ class ExpertAgent:
         if not near.any():
             return math.inf
         lo, hi = max(0, self._index - 3), min(len(xy), self._index + int(self.p.perception_m) + 5)
+        # only a vehicle with a footprint point in the corridor and not behind counts: that point
+        # is within hypot(1.5 m (``_route_coords``' end zone), the half width) of its nearest
+        # waypoint, which lies at most max(1.5 m, the half width) behind the point's route distance
+        ks = np.nonzero(near)[0]
+        half = self.p.corridor_half_width_m
+        wp = self._ahead_waypoints(lo, hi, s_front - 3.5 - max(1.5, half) - _SLACK_M)
+        cand = _rect_dist2(wp, snap.vehicle_xyz[ks, :2], snap.vehicle_heading[ks], snap.vehicle_size[ks, :2])
         best = math.inf
-        for k in np.nonzero(near)[0]:
+        for k in ks[cand < (math.hypot(1.5, half) + _SLACK_M) ** 2]:
             pts = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
             idx, s, lat = self._route_coords(pts, lo, hi)
             inside = (lat < self.p.corridor_half_width_m + snap.vehicle_size[k, 1] * 0.0) & (s > s_front - 3.5)
@@ -331,8 +342,26 @@ class ExpertAgent:
         n = np.array([-u[1], u[0]])
         front = self.vehicle.length_m / 2.0
         box_half_w = self.vehicle.width_m / 2.0 + self.p.pedestrian_box_margin_m
+        # only a pedestrian whose points (on the segment from where it is to where it would be at
+        # the horizon) can come into the corridor and not behind (as for vehicles, ``_vehicle_speed``)
+        # or into the box ahead of the bumper counts
+        ks = np.nonzero(near)[0]
+        widest = max(self.p.pedestrian_half_width_m + float(sweep[-1]), self.p.standing_half_width_m)
+        h_k, reach = snap.pedestrian_heading[ks], times[-1] * snap.pedestrian_speed[ks]
+        a = pos[ks]
+        b = a + reach[:, None] * np.stack([np.cos(h_k), np.sin(h_k)], 1)
+        wp = self._ahead_waypoints(lo, hi, s_front - 2.0 - max(1.5, widest) - _SLACK_M)
+        could = _segment_dist2(wp, a, b) < (math.hypot(1.5, widest) + _SLACK_M) ** 2
+        fa, fb = (a - (ego.x_m, ego.y_m)) @ u, (b - (ego.x_m, ego.y_m)) @ u
+        la, lb = (a - (ego.x_m, ego.y_m)) @ n, (b - (ego.x_m, ego.y_m)) @ n
+        could |= (
+            (np.maximum(fa, fb) > front - 0.5 - _SLACK_M)
+            & (np.minimum(fa, fb) < front + self.p.pedestrian_box_m + _SLACK_M)
+            & (np.maximum(la, lb) > -box_half_w - _SLACK_M)
+            & (np.minimum(la, lb) < box_half_w + _SLACK_M)
+        )
         best = math.inf
-        for k in np.nonzero(near)[0]:
+        for k in ks[could]:
             h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
             vel = sp * np.array([math.cos(h), math.sin(h)])
             pts = pos[k] + times[:, None] * vel
@@ -441,7 +470,13 @@ class ExpertAgent:
         pos = snap.pedestrian_xyz[:, :2]
         near = np.hypot(*(pos - path[len(path) // 2]).T) < 30.0
         times = np.arange(0.0, self.p.pedestrian_horizon_s + 1e-9, 0.5)
-        for k in np.nonzero(near)[0]:
+        ks = np.nonzero(near)[0]
+        # only one whose points (within its speed x the horizon of where it is) can come that close
+        reach = (
+            max(self.p.pedestrian_half_width_m, self.p.standing_half_width_m) + times[-1] * snap.pedestrian_speed[ks]
+        )
+        reach += _SLACK_M
+        for k in ks[_min_dist2(pos[ks], path) < reach * reach]:
             h, sp = snap.pedestrian_heading[k], snap.pedestrian_speed[k]
             pts = pos[k] + times[:, None] * (sp * np.array([math.cos(h), math.sin(h)]))
             d = np.hypot(pts[:, None, 0] - path[None, :, 0], pts[:, None, 1] - path[None, :, 1])
@@ -498,7 +533,19 @@ class ExpertAgent:
         # close beside the first part of a left turn)
         reach = self.vehicle.width_m / 2.0 + 0.3 if to_wait else self.p.conflict_distance_m
         footprint = self.vehicle.width_m / 2.0 + 0.3 if to_wait else self.p.foe_footprint_m
-        for k in np.nonzero(near)[0]:
+        # only a vehicle whose footprint is that close to the path now, or one moving whose
+        # predicted centres (on the segment to the farthest) come that close, can conflict
+        ks = np.nonzero(near)[0]
+        centre, head, speed = snap.vehicle_xyz[ks, :2], snap.vehicle_heading[ks], snap.vehicle_speed[ks]
+        size = snap.vehicle_size[ks, :2]
+        could = _rect_dist2(path, centre, head, size) < (footprint + _SLACK_M) ** 2
+        t_end = float(times[-1])
+        accel = np.where(speed >= self.p.foe_accel_from_mps, self.p.foe_accel_mps2, 0.0)
+        far = np.minimum(speed * t_end + 0.5 * accel * t_end**2, np.maximum(self.p.foe_max_mps, speed) * t_end)
+        ends = centre + far[:, None] * np.stack([np.cos(head), np.sin(head)], 1)
+        predicted = _segment_dist2(path, centre, ends) < (reach + 0.5 * size[:, 1] + _SLACK_M) ** 2
+        could |= (speed >= 0.3) & predicted
+        for k in ks[could]:
             p, h, sp = snap.vehicle_xyz[k, :2], float(snap.vehicle_heading[k]), float(snap.vehicle_speed[k])
             if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < same:
                 continue  # same direction as us: ahead or behind in our lane, gap keeping handles it
@@ -530,9 +577,9 @@ class ExpertAgent:
         veh = self.vehicle
         dt = self._info.step_s if self._info else 0.1
         err = target_mps - v
-        self._integral = float(np.clip(self._integral + err * dt, -2.0, 2.0))
+        self._integral = _clip(self._integral + err * dt, -2.0, 2.0)
         accel = self.p.kp * err + self.p.ki * self._integral
-        accel = float(np.clip(accel, -veh.max_brake_mps2, self.p.max_accel_mps2))
+        accel = _clip(accel, -veh.max_brake_mps2, self.p.max_accel_mps2)
         if target_mps < 0.05 and v < 0.5:
             self._integral = 0.0
             return Control(steer=steer, throttle=0.0, brake=1.0)
@@ -541,6 +588,51 @@ class ExpertAgent:
         if accel + resist >= 0.0:
             return Control(steer=steer, throttle=float(min(1.0, (accel + resist) / engine)), brake=0.0)
         return Control(steer=steer, throttle=0.0, brake=float(min(1.0, -(accel + resist) / veh.max_brake_mps2)))
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    """``float(np.clip(x, lo, hi))`` of one float, without numpy's overhead (the same number)."""
+    return float(min(max(x, lo), hi))
+
+
+_SLACK_M = 0.05  # [m] added to the bounds of the pre-filters (float rounding is far below it)
+
+
+def _min_dist2(pts: np.ndarray, wp: np.ndarray) -> np.ndarray:
+    """(K,) squared distance of each point (K, 2) to the nearest of the points ``wp`` (W, 2) (a
+    pre-filter: only compared with bounds that have slack)."""
+    if not len(wp):
+        return np.full(len(pts), np.inf)
+    dx = pts[:, None, 0] - wp[None, :, 0]
+    dy = pts[:, None, 1] - wp[None, :, 1]
+    return (dx * dx + dy * dy).min(axis=1)
+
+
+def _rect_dist2(wp: np.ndarray, centre: np.ndarray, heading: np.ndarray, size_lw: np.ndarray) -> np.ndarray:
+    """(K,) squared distance from the nearest of the points ``wp`` (W, 2) to each of K rectangles
+    (centres (K, 2), headings (K,), length/width (K, 2)) (a pre-filter, as ``_min_dist2``)."""
+    if not len(wp):
+        return np.full(len(centre), np.inf)
+    c, s = np.cos(heading)[:, None], np.sin(heading)[:, None]
+    dx = wp[None, :, 0] - centre[:, None, 0]
+    dy = wp[None, :, 1] - centre[:, None, 1]
+    ex = np.maximum(np.abs(dx * c + dy * s) - 0.5 * size_lw[:, :1], 0.0)
+    ey = np.maximum(np.abs(dy * c - dx * s) - 0.5 * size_lw[:, 1:], 0.0)
+    return (ex * ex + ey * ey).min(axis=1)
+
+
+def _segment_dist2(wp: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(K,) squared distance from the nearest of the points ``wp`` (W, 2) to each of K segments
+    ``a``-``b`` (K, 2) (a pre-filter, as ``_min_dist2``)."""
+    if not len(wp):
+        return np.full(len(a), np.inf)
+    d = b - a
+    dd = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12)[:, None]
+    rx = wp[None, :, 0] - a[:, None, 0]
+    ry = wp[None, :, 1] - a[:, None, 1]
+    t = np.clip((rx * d[:, :1] + ry * d[:, 1:]) / dd, 0.0, 1.0)
+    ex, ey = rx - t * d[:, :1], ry - t * d[:, 1:]
+    return (ex * ex + ey * ey).min(axis=1)
 
 
 def _footprint_points(centre: np.ndarray, heading: float, size_lw: np.ndarray) -> np.ndarray:

@@ -158,6 +158,7 @@ def run_loop(
         if setup is not None:
             setup(world)
         step = 0
+        links_memo: dict = {}
         while not checks.finished and (max_steps is None or step < max_steps):
             # observe
             time_s = step * STEP_S
@@ -166,7 +167,7 @@ def run_loop(
                 cams: renderer.render(snapshot, ego.pose, weather, cams, mods, episode.render_seed, step)
                 for cams, mods in requests.items()
             }
-            facts = _ego_facts(world, ego) if privileged else None
+            facts = _ego_facts(world, ego, links_memo) if privileged else None
 
             seen = (time_s, ego.speed_mps, command, rendered, snapshot, route, facts)
             # act
@@ -214,19 +215,27 @@ def _call(fn, *args):
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc}") from exc
 
 
-def _ego_facts(world: World, ego: dynamics.EgoState) -> EgoFacts:
+def _ego_facts(world: World, ego: dynamics.EgoState, memo: dict | None = None) -> EgoFacts:
+    """The ego's facts; ``memo`` (kept by the loop) holds the last step's links, reused while SUMO
+    reports the same rows (they are immutable)."""
     # libsumo's getNextLinks rows: (lane, hasPriority, isOpen, hasFoe, via, state, direction, length)
-    links = tuple(
-        NextLink(
-            lane=str(x[0]),
-            via=str(x[4]),
-            has_priority=bool(x[1]),
-            is_open=bool(x[2]),
-            has_foe=bool(x[3]),
-            state=str(x[5]),
-            direction=str(x[6]),
-        )  # fmt: skip
-        for x in world.ego_next_links()
-    )
+    rows = world.ego_next_links()
+    if memo is not None and memo.get("rows") == rows:
+        links = memo["links"]
+    else:
+        links = tuple(
+            NextLink(
+                lane=str(x[0]),
+                via=str(x[4]),
+                has_priority=bool(x[1]),
+                is_open=bool(x[2]),
+                has_foe=bool(x[3]),
+                state=str(x[5]),
+                direction=str(x[6]),
+            )  # fmt: skip
+            for x in rows
+        )
+        if memo is not None:
+            memo["rows"], memo["links"] = rows, links
     lane, _pos = world.ego_lane()
     return EgoFacts(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps, lane, links)

@@ -33,7 +33,7 @@ distances are exact for constant deceleration.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from harness.core.types import Control, Pose
 
@@ -175,12 +175,5 @@ def step(state: EgoState, control: Control, dt_s: float, params: VehicleParams |
     x = rear_x + b * math.cos(heading)
     y = rear_y + b * math.sin(heading)
 
-    return replace(
-        state,
-        x_m=x,
-        y_m=y,
-        heading_rad=wrap_angle(heading),
-        speed_mps=v1,
-        steer_rad=steer_rad,
-        accel_mps2=(v1 - state.speed_mps) / dt_s,
-    )
+    # type(state)(...) is what dataclasses.replace builds, without its field-by-field overhead
+    return type(state)(x, y, wrap_angle(heading), v1, steer_rad, (v1 - state.speed_mps) / dt_s)

@@ -9,6 +9,9 @@ module is handed in too: only ``harness/world`` imports it.
 from __future__ import annotations
 
 import logging
+import math
+from itertools import chain
+from operator import itemgetter
 
 import numpy as np
 
@@ -108,7 +111,28 @@ RESPAWN_MIN_EGO_DISTANCE_M = 60.0  # [m]
 RANDOM_WALK_EDGES = 4
 
 
+_PED_TIMES = np.linspace(0.25, PED_YIELD_LOOK_S, 6)  # [s] the person's look-ahead instants
+_VEH_TIMES = np.linspace(0.0, VEH_YIELD_LOOK_S, 11)  # [s] a vehicle's look-ahead instants
+
+
 class Traffic:
+    # Per-step caches (class defaults, so that a Traffic built without __init__ has them too). libsumo's
+    # getAllSubscriptionResults builds a new dict of every subscribed object at each call (about as
+    # long as a tenth of a simulation step), so the results are fetched once per step and kept until
+    # the next step or the next change of the subscribed set (``_changed``, ``_step_key``).
+    _steps = 0
+    _epoch = 0
+    _vres = None
+    _vres_key = None
+    _pres = None
+    _pres_key = None
+    _vstatic = None  # (vehicle ids, types, sizes, colours) of the last vehicle_arrays
+    _vtab = None
+    _vtab_key = None
+    _ptab = None
+    _ptab_key = None
+    _psize = None
+
     def __init__(self, sumo, mapinfo: MapInfo, rng: np.random.Generator, keep_clear=None):
         self._sumo = sumo
         self._map = mapinfo
@@ -167,6 +191,7 @@ class Traffic:
             self._append_walk(pid, None)
             self._sumo.person.subscribe(pid, _PERSON_VARS)
             self._persons.append(pid)
+        self._changed()
         self._next_person = max(self._next_person, n_pedestrians)
 
     def _try_spawn_vehicle(self, taken: dict[str, list[float]], away_from=None) -> bool:
@@ -251,6 +276,7 @@ class Traffic:
         )  # fmt: skip
         sumo.vehicle.setColor(vid, (*color, 255))
         sumo.vehicle.subscribe(vid, _VEHICLE_VARS)
+        self._changed()
         self._vehicles.append(vid)
         self._vtype[vid] = vtype
         self._vcolor[vid] = color
@@ -265,7 +291,52 @@ class Traffic:
         self._sumo.person.add(pid, edge, pos_m, depart=-3, typeID="pedestrian")
         self._sumo.person.appendWalkingStage(pid, [edge], to_pos_m)
         self._sumo.person.subscribe(pid, _PERSON_VARS)
+        self._changed()
         self._persons.append(pid)
+
+    # ------------------------------------------------------------------ subscription results
+    def _changed(self) -> None:
+        """The subscribed set changed (an object added, removed, (re)subscribed): fetch again."""
+        self._epoch += 1
+
+    def _step_key(self) -> tuple:
+        """What the kept results belong to: the simulation time (SUMO may be stepped directly, through
+        ``World.sumo``), the step and the subscribed set."""
+        return (self._sumo.simulation.getTime(), self._steps, self._epoch)
+
+    def _vehicle_results(self) -> dict:
+        """libsumo's vehicle subscription results of this step (fetched once per step)."""
+        key = self._step_key()
+        if self._vres_key != key:
+            self._vres, self._vres_key = self._sumo.vehicle.getAllSubscriptionResults(), key
+        return self._vres
+
+    def _person_results(self) -> dict:
+        """libsumo's person subscription results of this step (fetched once per step)."""
+        key = self._step_key()
+        if self._pres_key != key:
+            self._pres, self._pres_key = self._sumo.person.getAllSubscriptionResults(), key
+        return self._pres
+
+    def _vehicle_table(self) -> tuple[list[str], list[dict], np.ndarray]:
+        """This step's (ids of our vehicles SUMO reports, their results, positions (N, 2))."""
+        key = self._step_key()
+        if self._vtab_key != key:
+            results = self._vehicle_results()
+            ids = [v for v in self._vehicles if v in results]
+            rs = [results[v] for v in ids]
+            self._vtab, self._vtab_key = (ids, rs, _positions(rs)), key
+        return self._vtab
+
+    def _person_table(self) -> tuple[list[str], list[dict], np.ndarray]:
+        """This step's (ids of our persons SUMO reports, their results, positions (N, 2))."""
+        key = self._step_key()
+        if self._ptab_key != key:
+            results = self._person_results()
+            ids = [p for p in self._persons if p in results]
+            rs = [results[p] for p in ids]
+            self._ptab, self._ptab_key = (ids, rs, _positions(rs)), key
+        return self._ptab
 
     def _append_walk(self, pid: str, from_edge: str | None) -> None:
         sumo = self._sumo
@@ -288,15 +359,21 @@ class Traffic:
         self._steps += 1
         sumo = self._sumo
         self._ped_prev = self._ped_now
-        self._ped_now = {pid: r[_POSITION] for pid, r in sumo.person.getAllSubscriptionResults().items()}
-        ours = set(self._vehicles) - self._scripted
-        for c in sumo.simulation.getCollisions():
-            if c.collider in ours and c.victim in ours:
-                self._replace(c.collider, f"collided with {c.victim}")
-                ours.discard(c.collider)
+        ids, _rs, pos = self._person_table()
+        self._ped_now = _Positions(ids, pos)
+        collisions = sumo.simulation.getCollisions()
+        ours = None
+        if collisions:
+            ours = set(self._vehicles) - self._scripted
+            for c in collisions:
+                if c.collider in ours and c.victim in ours:
+                    self._replace(c.collider, f"collided with {c.victim}")
+                    ours.discard(c.collider)
         if self._steps % RECHECK_STEPS:
             return
-        results = sumo.vehicle.getAllSubscriptionResults()
+        if ours is None:
+            ours = set(self._vehicles) - self._scripted
+        results = self._vehicle_results()
         for vid in [v for v in self._vehicles if v in ours and v in results]:
             if results[vid][_SPEED] >= 0.1:
                 continue
@@ -323,8 +400,12 @@ class Traffic:
                     continue  # unreachable from here, or inside a junction: retry at the next check
                 self._route_len[vid] = len(sumo.vehicle.getRoute(vid))
                 sumo.vehicle.subscribe(vid, _VEHICLE_VARS)
+                self._changed()
+        persons = self._person_results()
         for pid in self._persons:
-            if sumo.person.getRemainingStages(pid) < 2:
+            r = persons.get(pid)
+            remaining = r[_STAGES_REMAINING] if r is not None else sumo.person.getRemainingStages(pid)
+            if remaining < 2:
                 self._append_walk(pid, None)
 
     def _far_from_ego(self, xy, distance_m: float) -> bool:
@@ -335,6 +416,7 @@ class Traffic:
         sumo = self._sumo
         sumo.vehicle.unsubscribe(vid)
         sumo.vehicle.remove(vid)
+        self._changed()
         self._vehicles.remove(vid)
         self._held_vehicles.discard(vid)
         self._hold_until.pop(vid, None)
@@ -357,40 +439,48 @@ class Traffic:
         others; walk the ones a standing ego has held too long around it (see ``PED_YIELD_LOOK_S``)."""
         sumo = self._sumo
         self._ego_xy = (float(x_m), float(y_m))
-        results = sumo.person.getAllSubscriptionResults()
+        pids, rs, pos = self._person_table()
         u = np.array([np.cos(heading_rad), np.sin(heading_rad)])
         n = np.array([-u[1], u[0]])
         half_l, half_w = length_m / 2.0 + PED_YIELD_MARGIN_M, width_m / 2.0 + PED_YIELD_MARGIN_M
-        times = np.linspace(0.25, PED_YIELD_LOOK_S, 6)
+        times = _PED_TIMES
         standing = speed_mps < PED_EGO_STANDING_MPS
         slow_in_junction = in_junction and speed_mps < VEH_YIELD_EGO_MPS
         self._hold_vehicles(x_m, y_m, u, n, length_m, width_m, speed_mps if slow_in_junction else None, time_s)
-        for pid in list(self._persons):
-            r = results.get(pid)
-            if r is None:
+        # only the persons near the ego can be held; the others are released (and forgotten) if held
+        rel_all = pos - (x_m, y_m)
+        near = np.hypot(rel_all[:, 0], rel_all[:, 1]) < length_m + 3.0
+        todo = set(np.nonzero(near)[0].tolist())
+        if self._held or self._standing_ahead:
+            row = {p: i for i, p in enumerate(pids)}
+            todo.update(row[p] for p in self._held.keys() | self._standing_ahead.keys() if p in row)
+        for i in sorted(todo):
+            pid = pids[i]
+            if not near[i]:
+                self._standing_ahead.pop(pid, None)
+                if pid in self._held:
+                    speed, _since = self._held.pop(pid)
+                    sumo.person.setSpeed(pid, speed)
                 continue
-            rel = np.asarray(r[_POSITION], float) - (x_m, y_m)
-            hold = False
+            r = rs[i]
+            rel = rel_all[i].copy()
+            if r[_SPEED] > 0.2:
+                self._walk_speed[pid] = float(r[_SPEED])
+            h = np.radians(90.0 - r[_ANGLE])
+            step = self._walk_speed.get(pid, PED_DEFAULT_SPEED_MPS) * np.array([np.cos(h), np.sin(h)])
+            pts = rel + times[:, None] * step  # (6, 2) relative to the ego centre
+            inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
+            inside_now = abs(float(rel @ u)) < half_l and abs(float(rel @ n)) < half_w
+            since = self._held.get(pid, (0.0, time_s))[1]
+            hold = bool(inside.any()) and not inside_now
             replace = False
-            if float(np.hypot(*rel)) < length_m + 3.0:
-                if r[_SPEED] > 0.2:
-                    self._walk_speed[pid] = float(r[_SPEED])
-                h = np.radians(90.0 - r[_ANGLE])
-                step = self._walk_speed.get(pid, PED_DEFAULT_SPEED_MPS) * np.array([np.cos(h), np.sin(h)])
-                pts = rel + times[:, None] * step  # (6, 2) relative to the ego centre
-                inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
-                inside_now = abs(float(rel @ u)) < half_l and abs(float(rel @ n)) < half_w
-                since = self._held.get(pid, (0.0, time_s))[1]
-                hold = bool(inside.any()) and not inside_now
-                if hold and time_s - since >= PED_YIELD_MAX_S:
-                    replace, hold = standing, False
-                fwd, side = float(rel @ u), abs(float(rel @ n))
-                ahead = -half_l < fwd < half_l + PED_AHEAD_M and side < half_w + PED_AHEAD_SIDE_M
-                if standing and ahead and not hold and r[_SPEED] < 0.1:
-                    first = self._standing_ahead.setdefault(pid, time_s)
-                    replace = replace or time_s - first >= PED_YIELD_MAX_S
-                else:
-                    self._standing_ahead.pop(pid, None)
+            if hold and time_s - since >= PED_YIELD_MAX_S:
+                replace, hold = standing, False
+            fwd, side = float(rel @ u), abs(float(rel @ n))
+            ahead = -half_l < fwd < half_l + PED_AHEAD_M and side < half_w + PED_AHEAD_SIDE_M
+            if standing and ahead and not hold and r[_SPEED] < 0.1:
+                first = self._standing_ahead.setdefault(pid, time_s)
+                replace = replace or time_s - first >= PED_YIELD_MAX_S
             else:
                 self._standing_ahead.pop(pid, None)
             if replace:
@@ -412,19 +502,31 @@ class Traffic:
         they last were about to. A held one stays held while its front is in the margin around the
         ego (released there, town02 busy route 0 seed 0: it drove on into the waiting ego)."""
         sumo = self._sumo
-        results = sumo.vehicle.getAllSubscriptionResults()
         half_l, half_w = length_m / 2.0 + VEH_YIELD_MARGIN_M, width_m / 2.0 + VEH_YIELD_MARGIN_M
-        times = np.linspace(0.0, VEH_YIELD_LOOK_S, 11)
+        times = _VEH_TIMES
         hold_now: set[str] = set()
         if ego_speed_mps is not None:
+            vids, rs, pos = self._vehicle_table()
             ego_path = times[:, None] * max(float(ego_speed_mps), 0.0) * u  # (11, 2) the ego's centre ahead
-            for vid in self._vehicles:
-                r = results.get(vid)
-                if r is None or vid in self._scripted:
+            fronts = pos - (x_m, y_m)  # SUMO's position: the front bumper
+            near = np.hypot(fronts[:, 0], fronts[:, 1]) <= 30.0
+            if near.any():
+                # only one whose front, moving relative to the ego over the look-ahead, comes within
+                # the box's half diagonal of the ego's centre can enter the box
+                k = np.nonzero(near)[0]
+                h = np.radians(90.0 - np.fromiter([rs[i][_ANGLE] for i in k], float, len(k)))
+                sp = np.maximum(np.fromiter([rs[i][_SPEED] for i in k], float, len(k)), VEH_YIELD_MIN_MPS)
+                rel_v = sp[:, None] * np.stack([np.cos(h), np.sin(h)], 1) - max(float(ego_speed_mps), 0.0) * u
+                near[k] = (
+                    _segment_dist2_to_origin(fronts[k], fronts[k] + times[-1] * rel_v)
+                    < (math.hypot(half_l, half_w) + 0.05) ** 2
+                )
+            for i in np.nonzero(near)[0]:
+                vid = vids[i]
+                if vid in self._scripted:
                     continue
-                front = np.asarray(r[_POSITION], float)[:2] - (x_m, y_m)  # SUMO's position: the front bumper
-                if float(np.hypot(*front)) > 30.0:
-                    continue
+                r = rs[i]
+                front = fronts[i].copy()
                 h = np.radians(90.0 - r[_ANGLE])
                 d = np.array([np.cos(h), np.sin(h)])
                 centre = front - d * (TYPE_SIZE[self._vtype.get(vid, "car")][0] / 2.0)
@@ -453,6 +555,7 @@ class Traffic:
         """Remove a person and start a new one walking somewhere away from the ego (same count)."""
         sumo = self._sumo
         sumo.person.remove(pid)
+        self._changed()
         self._persons.remove(pid)
         self._walk_speed.pop(pid, None)
         self.persons_replaced += 1
@@ -468,73 +571,103 @@ class Traffic:
         self._append_walk(new_id, lane.edge)
         self._append_walk(new_id, None)
         sumo.person.subscribe(new_id, _PERSON_VARS)
+        self._changed()
         self._persons.append(new_id)
 
     # ------------------------------------------------------------------ arrays
     def vehicle_arrays(self):
-        results = self._sumo.vehicle.getAllSubscriptionResults()
-        ids = [v for v in self._vehicles if v in results]
+        ids, rs, pos = self._vehicle_table()
         n = len(ids)
+        if self._vstatic is None or self._vstatic[0] != ids:
+            # what only changes with the set of vehicles: kept between steps (read-only, shared by snapshots)
+            types = [self._vtype[v] for v in ids]
+            size = np.array([TYPE_SIZE[t] for t in types], dtype=float).reshape(-1, 3)
+            color = np.array([self._vcolor[v] for v in ids], dtype=np.uint8).reshape(-1, 3)
+            types_arr = np.asarray(types, dtype=object)
+            ids_arr = np.asarray(ids, dtype=object)
+            for a in (size, color, types_arr, ids_arr):
+                a.setflags(write=False)
+            self._vstatic = (list(ids), types_arr, size, color, ids_arr)
+        _ids, types_arr, size, color, ids_arr = self._vstatic
+        heading = np.radians(90.0 - np.fromiter(map(_GET_ANGLE, rs), float, n))
+        speed = np.fromiter(map(_GET_SPEED, rs), float, n)
+        length = size[:, 0]
         xyz = np.zeros((n, 3))
-        heading = np.zeros(n)
-        speed = np.zeros(n)
-        size = np.zeros((n, 3))
-        color = np.zeros((n, 3), np.uint8)
-        types = []
-        for i, vid in enumerate(ids):
-            r = results[vid]
-            t = self._vtype[vid]
-            types.append(t)
-            length, width, height = TYPE_SIZE[t]
-            h = np.radians(90.0 - r[_ANGLE])
-            fx, fy = r[_POSITION]
-            xyz[i, 0] = fx - np.cos(h) * length / 2.0
-            xyz[i, 1] = fy - np.sin(h) * length / 2.0
-            heading[i] = h
-            speed[i] = r[_SPEED]
-            size[i] = (length, width, height)
-            color[i] = self._vcolor[vid]
+        xyz[:, 0] = pos[:, 0] - np.cos(heading) * length / 2.0  # SUMO's position is the front bumper
+        xyz[:, 1] = pos[:, 1] - np.sin(heading) * length / 2.0
         heading = (heading + np.pi) % (2 * np.pi) - np.pi
-        return (
-            np.asarray(ids, dtype=object),
-            np.asarray(types, dtype=object),
-            xyz,
-            heading,
-            size,
-            speed,
-            color,
-        )
+        return ids_arr, types_arr, xyz, heading, size, speed, color
 
     def pedestrian_arrays(self):
-        results = self._sumo.person.getAllSubscriptionResults()
-        ids = [p for p in self._persons if p in results]
+        ids, rs, pos = self._person_table()
         n = len(ids)
         xyz = np.zeros((n, 3))
-        heading = np.zeros(n)
-        speed = np.zeros(n)
+        xyz[:, :2] = pos
         raised = self._raised_lanes
-        for i, pid in enumerate(ids):
-            r = results[pid]
-            xyz[i, 0], xyz[i, 1] = r[_POSITION]
-            if r[_LANE_ID] in raised:
-                xyz[i, 2] = CURB_HEIGHT_M
-            heading[i] = np.radians(90.0 - r[_ANGLE])
-            speed[i] = r[_SPEED]
-            prev = self._ped_prev.get(pid)
-            if prev is not None:  # the speed it moves at: SUMO reports a jammed walker's walking speed
-                moved = float(np.hypot(r[_POSITION][0] - prev[0], r[_POSITION][1] - prev[1]))
-                speed[i] = min(speed[i], moved / self._dt)
+        xyz[np.fromiter([r[_LANE_ID] in raised for r in rs], bool, n), 2] = CURB_HEIGHT_M
+        heading = np.radians(90.0 - np.fromiter(map(_GET_ANGLE, rs), float, n))
+        speed = np.fromiter(map(_GET_SPEED, rs), float, n)
+        # the speed it moves at: SUMO reports a jammed walker's walking speed
+        prev_of = self._ped_prev
+        if isinstance(prev_of, _Positions) and prev_of.ids == ids:  # the same persons as a step ago
+            was = prev_of.pos
+            moved = np.hypot(pos[:, 0] - was[:, 0], pos[:, 1] - was[:, 1])
+            np.minimum(speed, moved / self._dt, out=speed)
+            prev = seen = ()
+        else:
+            prev = [prev_of.get(p) for p in ids]
+            seen = [i for i, q in enumerate(prev) if q is not None]
+        if seen:
+            was = np.fromiter(chain.from_iterable([prev[i] for i in seen]), float, 2 * len(seen)).reshape(-1, 2)
+            moved = np.hypot(pos[seen, 0] - was[:, 0], pos[seen, 1] - was[:, 1])
+            speed[seen] = np.minimum(speed[seen], moved / self._dt)
         heading = (heading + np.pi) % (2 * np.pi) - np.pi
-        size = np.tile(np.asarray(PEDESTRIAN_SIZE), (n, 1))
-        return (np.asarray(ids, dtype=object), xyz, heading, speed, size)
+        if self._psize is None or len(self._psize) != n:
+            self._psize = np.tile(np.asarray(PEDESTRIAN_SIZE), (n, 1))
+            self._psize.setflags(write=False)
+        return (np.asarray(ids, dtype=object), xyz, heading, speed, self._psize)
 
     def pedestrian_lanes(self) -> dict[str, str]:
-        results = self._sumo.person.getAllSubscriptionResults()
+        results = self._person_results()
         return {p: results[p][_LANE_ID] for p in self._persons if p in results}
 
 
+class _Positions:
+    """Where our persons were after a step: ``ids`` and their positions (N, 2); ``get`` as a dict
+    {person id: (x, y)} would."""
+
+    __slots__ = ("ids", "pos", "_row")
+
+    def __init__(self, ids: list[str], pos: np.ndarray):
+        self.ids, self.pos, self._row = ids, pos, None
+
+    def get(self, pid: str, default=None):
+        if self._row is None:
+            self._row = {p: i for i, p in enumerate(self.ids)}
+        i = self._row.get(pid)
+        return default if i is None else (self.pos[i, 0], self.pos[i, 1])
+
+
+def _segment_dist2_to_origin(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(K,) squared distance from the origin to each segment ``a``-``b`` (K, 2) (a pre-filter:
+    only compared with bounds that have slack)."""
+    d = b - a
+    dd = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12)
+    t = np.clip(-(a[:, 0] * d[:, 0] + a[:, 1] * d[:, 1]) / dd, 0.0, 1.0)
+    ex, ey = a[:, 0] + t * d[:, 0], a[:, 1] + t * d[:, 1]
+    return ex * ex + ey * ey
+
+
+def _positions(rs: list[dict]) -> np.ndarray:
+    """(N, 2) the subscribed positions in the results ``rs``."""
+    return np.fromiter(chain.from_iterable(map(_GET_POSITION, rs)), float, 2 * len(rs)).reshape(-1, 2)
+
+
 # libsumo variable ids (constants of the TraCI protocol)
-_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX, _LANE_ID = 0x42, 0x43, 0x40, 0x69, 0x51
+_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX, _LANE_ID, _STAGES_REMAINING = 0x42, 0x43, 0x40, 0x69, 0x51, 0xC2
 _VEHICLE_VARS = (_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX)
-_PERSON_VARS = (_POSITION, _ANGLE, _SPEED, _LANE_ID)
+# the remaining stages come with the results (their cost is per object, not per variable): the walks
+# are topped up without one call per person
+_PERSON_VARS = (_POSITION, _ANGLE, _SPEED, _LANE_ID, _STAGES_REMAINING)
 LANE_KINDS = (LANE_DRIVE, LANE_SIDEWALK)
+_GET_POSITION, _GET_ANGLE, _GET_SPEED = itemgetter(_POSITION), itemgetter(_ANGLE), itemgetter(_SPEED)

@@ -71,6 +71,8 @@ class World:
         self._ego_added = False
         self._tls: list[tuple[str, list[tuple[int, str, np.ndarray]]]] = []
         self._light_static = None
+        self._light_raw: list[str] | None = None
+        self._light_state: np.ndarray | None = None
 
     # ------------------------------------------------------------------ lifecycle
     @property
@@ -156,10 +158,12 @@ class World:
         veh = tr.vehicle_arrays()
         ped = tr.pedestrian_arrays()
         tls_ids, link_idx, in_lanes, stop_lines = self._light_static
-        states = []
-        for tls, links in self._tls:
-            s = sumo.trafficlight.getRedYellowGreenState(tls)
-            states.extend(s[i] for i, _lane, _seg in links)
+        raw = [sumo.trafficlight.getRedYellowGreenState(tls) for tls, _links in self._tls]
+        if raw != self._light_raw:  # a light changed: the link states again (else the last array)
+            states = [s[i] for s, (_tls, links) in zip(raw, self._tls, strict=True) for i, _lane, _seg in links]
+            self._light_state = np.asarray(states, dtype="<U1")
+            self._light_state.setflags(write=False)
+            self._light_raw = raw
         collisions = tuple((c.collider, c.victim, c.type) for c in sumo.simulation.getCollisions())
         return Snapshot(
             time_s=float(sumo.simulation.getTime()),
@@ -178,7 +182,7 @@ class World:
             light_tls=tls_ids,
             light_link_index=link_idx,
             light_in_lane=in_lanes,
-            light_state=np.asarray(states, dtype="<U1"),
+            light_state=self._light_state,
             light_stop_line=stop_lines,
             collisions=collisions,
         )
@@ -187,6 +191,7 @@ class World:
         sumo = self._sumo
         stop = {sl.lane: sl.segment for sl in self.map.stop_lines}
         self._tls = []
+        self._light_raw = None
         tls_col, idx_col, lane_col, seg_col = [], [], [], []
         for tls in sorted(sumo.trafficlight.getIDList()):
             links = []

@@ -25,8 +25,12 @@ from harness.eval.criteria.collisions import (
     VEHICLE_KINDS,
     CollisionSettings,
     CollisionTracker,
+    LocalLayout,
     collision_type,
     ego_contacts,
+    near_contacts,
+    snapshot_contacts,
+    static_layout,
 )
 from harness.eval.criteria.events import COLLISION_TYPES, EVENT_TYPES, Event
 from harness.eval.criteria.geometry import (
@@ -42,7 +46,7 @@ from harness.eval.criteria.geometry import (
     segments_intersect,
     wrap_angle,
 )
-from harness.eval.criteria.lanes import LaneSegments, OutsideLanesTracker, outside_lanes
+from harness.eval.criteria.lanes import LaneSegments, NearSegments, OutsideLanesTracker, outside_lanes
 from harness.eval.criteria.red_lights import RedLightTracker, crossed_stop_line, rear_segment, red_light_violations
 from harness.eval.criteria.route import (
     RouteDeviationTracker,
@@ -57,11 +61,11 @@ from harness.eval.criteria.termination import AgentBlockedTracker, route_timeout
 
 __all__ = [
     "COLLISION_TYPES", "EVENT_TYPES", "REAR_SEGMENT_TAIL_M", "STOPPED_SPEED_MPS", "TIMEOUT_RULES", "VEHICLE_KINDS",
-    "AgentBlockedTracker", "CollisionSettings", "CollisionTracker", "Event", "LaneSegments", "OutsideLanesTracker",
-    "PolygonSet", "RedLightTracker", "RouteDeviationTracker", "RouteProgress", "StopSignTracker",
-    "advance_route_index", "box_corners", "box_hits_circles", "box_hits_polygons", "collision_type",
-    "crossed_stop_line", "ego_contacts", "in_convex_quad", "nearest_segment", "oriented_boxes_overlap",
-    "outside_lanes", "points_in_box", "points_in_polygons", "rear_segment", "red_light_violations",
-    "route_completion_from_trajectory", "route_cumulative_m", "route_forward", "route_timeout_s",
-    "segments_intersect", "stop_zone", "wrap_angle",
+    "AgentBlockedTracker", "CollisionSettings", "CollisionTracker", "Event", "LaneSegments", "LocalLayout",
+    "NearSegments", "OutsideLanesTracker", "PolygonSet", "RedLightTracker", "RouteDeviationTracker", "RouteProgress",
+    "StopSignTracker", "advance_route_index", "box_corners", "box_hits_circles", "box_hits_polygons",
+    "collision_type", "crossed_stop_line", "ego_contacts", "in_convex_quad", "near_contacts", "nearest_segment",
+    "oriented_boxes_overlap", "outside_lanes", "points_in_box", "points_in_polygons", "rear_segment",
+    "red_light_violations", "route_completion_from_trajectory", "route_cumulative_m", "route_forward",
+    "route_timeout_s", "segments_intersect", "snapshot_contacts", "static_layout", "stop_zone", "wrap_angle",
 ]  # fmt: skip

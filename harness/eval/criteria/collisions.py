@@ -159,20 +159,107 @@ def snapshot_contacts(box: np.ndarray, snap, layout) -> list[tuple[str, str]]:
 class CollisionRule:
     """Collisions from our own geometry, each charged once (``CollisionTracker``); SUMO's own
     collision reports are a cross-check: where the two disagree (buildings and poles aside, which
-    SUMO does not know) the step is noted in ``disagreements`` as (time, other, which side)."""
+    SUMO does not know) the step is noted in ``disagreements`` as (time, other, which side).
+
+    Each step only what can touch the ego is tested (the same contacts as ``snapshot_contacts``):
+    actors whose bounding circle reaches the ego's, and the static objects of a neighbourhood kept
+    between steps (``LocalLayout``)."""
 
     def __init__(self, town: str, settings: CollisionSettings):
         self.layout = static_layout(town)
+        self.local = LocalLayout(self.layout)
         self.tracker = CollisionTracker(settings)
         self.disagreements: list[tuple[float, str, str]] = []
 
     def update(self, step: StepState) -> list[Event]:
         e = step.ego
         box = np.array([e.x_m, e.y_m, e.heading_rad, EGO_LENGTH_M, EGO_WIDTH_M])
-        contacts = snapshot_contacts(box, step.snapshot, self.layout)
+        contacts = near_contacts(box, step.snapshot, self.local)
         events = self.tracker.update(step.time_s, step.xy, e.speed_mps, contacts)
         ours = {o for o, k in contacts if k not in ("building", "pole")}
         theirs = {o for o, _k in step.sumo_contacts}
         for other in sorted(ours ^ theirs):
             self.disagreements.append((step.time_s, other, "geometry_only" if other in ours else "sumo_only"))
         return events
+
+
+_REACH_SLACK_M = 0.5  # [m] added to the bounding-circle tests (they only skip what cannot touch)
+
+
+def _reaching(box: np.ndarray, xyz: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """Indices of the actors (centres (N, 3), sizes (N, 3)) whose bounding circle reaches the box's
+    (a superset of those it can touch): first against the largest actor's circle, then each its own."""
+    if not len(xyz):
+        return _NO_INDEX
+    dx, dy = xyz[:, 0] - box[0], xyz[:, 1] - box[1]
+    ego_r = 0.5 * math.hypot(box[3], box[4]) + _REACH_SLACK_M
+    reach = ego_r + 0.5 * math.hypot(size[:, 0].max(), size[:, 1].max())
+    near = np.nonzero(dx * dx + dy * dy < reach * reach)[0]
+    if len(near):
+        reach = ego_r + 0.5 * np.hypot(size[near, 0], size[near, 1])
+        near = near[dx[near] ** 2 + dy[near] ** 2 < reach * reach]
+    return near
+
+
+_NO_INDEX = np.zeros(0, np.intp)
+
+
+def near_contacts(box: np.ndarray, snap, local: LocalLayout) -> list[tuple[str, str]]:
+    """``snapshot_contacts(box, snap, layout)`` (the same pairs in the same order), testing only the
+    actors that can touch the ego and the static objects near it (``local``, of that layout)."""
+    iv = _reaching(
+        box, np.asarray(snap.vehicle_xyz, float).reshape(-1, 3), np.asarray(snap.vehicle_size, float).reshape(-1, 3)
+    )
+    ip = _reaching(
+        box,
+        np.asarray(snap.pedestrian_xyz, float).reshape(-1, 3),
+        np.asarray(snap.pedestrian_size, float).reshape(-1, 3),
+    )
+    vb, v_ids, v_kinds, pb, p_ids = _NO_BOXES, (), (), _NO_BOXES, ()
+    if len(iv):
+        vb = np.column_stack([snap.vehicle_xyz[iv, :2], snap.vehicle_heading[iv], snap.vehicle_size[iv, :2]])
+        v_ids, v_kinds = np.asarray(snap.vehicle_ids, object)[iv], np.asarray(snap.vehicle_types, object)[iv]
+    if len(ip):
+        pb = np.column_stack([snap.pedestrian_xyz[ip, :2], snap.pedestrian_heading[ip], snap.pedestrian_size[ip, :2]])
+        p_ids = np.asarray(snap.pedestrian_ids, object)[ip]
+    buildings, centres, radii, ids = local.around(box[0], box[1])
+    near = np.hypot(*(centres - box[:2]).T) < NEAR_STATIC_M
+    return ego_contacts(
+        box, vb, v_ids, v_kinds, pb, p_ids, buildings, centres[near], radii[near], [ids[i] for i in np.nonzero(near)[0]]
+    )
+
+
+class LocalLayout:
+    """The part of a ``static_layout`` around a point, kept while the ego stays within
+    ``keep_m`` of where it was taken: buildings whose bounding circle comes within reach of an ego
+    box there, and the round objects within ``NEAR_STATIC_M`` of it, in the layout's order (so
+    tests on it give what tests on the whole layout give)."""
+
+    def __init__(self, layout, keep_m: float = 10.0):
+        self.layout = layout
+        self.keep_m = keep_m
+        self._at: tuple[float, float] | None = None
+        self._part = None
+
+    def around(self, x_m: float, y_m: float):
+        if self._at is None or math.hypot(x_m - self._at[0], y_m - self._at[1]) > self.keep_m:
+            self._at = (float(x_m), float(y_m))
+            self._part = self._take(self._at)
+        return self._part
+
+    def _take(self, at: tuple[float, float]):
+        buildings, centres, radii, ids = self.layout
+        xy = np.asarray(at)
+        ego_reach = 0.5 * math.hypot(EGO_LENGTH_M, EGO_WIDTH_M)
+        far = self.keep_m + 1.0
+        keep = np.linalg.norm(buildings.centre - xy, axis=1) <= buildings.radius + ego_reach + far
+        sel = np.nonzero(keep)[0]
+        edges = keep[buildings.edge_polygon]
+        renumber = np.full(len(buildings), -1)
+        renumber[sel] = np.arange(len(sel))
+        part = PolygonSet(
+            buildings.edge_a[edges], buildings.edge_b[edges], renumber[buildings.edge_polygon[edges]],
+            buildings.centre[sel], buildings.radius[sel], tuple(buildings.ids[k] for k in sel),
+        )  # fmt: skip
+        near = np.nonzero(np.hypot(*(centres - xy).T) < NEAR_STATIC_M + far)[0]
+        return part, centres[near], radii[near], tuple(ids[i] for i in near)

@@ -88,7 +88,10 @@ class OutsideLanesTracker:
 
 class OutsideLanesRule:
     """Outside lanes, judged against the nearest drivable lane (never wrong-way inside junctions);
-    no event per step: ``final_event`` carries the percentage once the episode ends."""
+    no event per step: ``final_event`` carries the percentage once the episode ends.
+
+    The nearest segment is searched among the segments near the ego (``NearSegments``): the same
+    segment, at the same distance, as a search of them all."""
 
     def __init__(self, town: str, margin_m: float):
         self.map = load_map(town)
@@ -96,13 +99,47 @@ class OutsideLanesRule:
         self.lanes = LaneSegments(m.seg_a, m.seg_b, m.seg_width_m, m.seg_lane)
         self.margin_m = margin_m
         self.tracker = OutsideLanesTracker()
+        self.near = NearSegments(self.lanes.a, self.lanes.b)
+        self._heading = self.lanes.heading_rad
 
     def update(self, step: StepState) -> list[Event]:
-        k, _d = nearest_segment(step.xy, self.lanes.a, self.lanes.b)
-        in_junction = bool(self.map.seg_internal[k])
-        outside = outside_lanes(step.xy, step.ego.heading_rad, self.lanes, self.margin_m, in_junction)
+        # outside_lanes(step.xy, heading, lanes, margin, in_junction of the nearest segment)
+        k, dist = self.near.nearest(step.xy)
+        if dist > self.lanes.width_m[k] / 2 + self.margin_m:
+            outside = True
+        elif self.map.seg_internal[k]:
+            outside = False
+        else:
+            outside = bool(abs(wrap_angle(step.ego.heading_rad - self._heading[k])) > math.radians(120.0))
         self.tracker.update(outside, step.progress.completed_m)
         return []
 
     def final_event(self, time_s: float, x_m: float, y_m: float) -> Event | None:
         return self.tracker.event(time_s, x_m, y_m)
+
+
+class NearSegments:
+    """``nearest_segment`` over segments (S, 2)-(S, 2), searching only those that can be nearest:
+    taken at a point p0 where the nearest is d0 away, the segments within d0 + 2 ``keep_m`` of p0
+    hold (in their order) every segment as near as the nearest one to any point within ``keep_m``
+    of p0 (the distance to a segment changes no faster than the point moves)."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray, keep_m: float = 5.0):
+        self.a, self.b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+        self.keep_m = keep_m
+        self._at: np.ndarray | None = None
+        self._sel = self._a = self._b = None
+
+    def nearest(self, xy: np.ndarray) -> tuple[int, float]:
+        xy = np.asarray(xy, dtype=float)
+        if not len(self.a):
+            raise ValueError("no segments")
+        if self._at is None or math.hypot(xy[0] - self._at[0], xy[1] - self._at[1]) > self.keep_m:
+            d = self.b - self.a
+            t = np.clip(np.einsum("ij,ij->i", xy - self.a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-12), 0, 1)
+            dist = np.linalg.norm(self.a + t[:, None] * d - xy, axis=1)
+            self._sel = np.nonzero(dist <= dist.min() + 2.0 * self.keep_m + 0.1)[0]
+            self._a, self._b = self.a[self._sel], self.b[self._sel]
+            self._at = xy.copy()
+        k, dist_k = nearest_segment(xy, self._a, self._b)
+        return int(self._sel[k]), dist_k

@@ -117,17 +117,30 @@ class RedLightRule:
         self.tracker = RedLightTracker()
         self._prev_rear: np.ndarray | None = None
         self.states = LightStates()
+        self._ids = [x[2] for x in self.lights]
+        self._lines = np.stack([x[3] for x in self.lights]).reshape(-1, 2, 2).astype(float) if self.lights else None
+        self._heads = np.array([x[4] for x in self.lights], dtype=float)
+        if self.lights:
+            self._lo, self._hi = self._lines.min(axis=1), self._lines.max(axis=1)  # (L, 2) each line's box
 
     def update(self, step: StepState) -> list[Event]:
         e = step.ego
         rear = rear_segment(e.x_m, e.y_m, e.heading_rad, EGO_LENGTH_M)
         events: list[Event] = []
         if self._prev_rear is not None and self.lights:
-            lights = self.lights
-            states = np.array([self.states.state(step.snapshot, t, i) for t, i, *_ in lights])
-            events = self.tracker.update(
-                step.time_s, self._prev_rear, rear, e.heading_rad, [x[2] for x in lights],
-                np.stack([x[3] for x in lights]), states, np.array([x[4] for x in lights]),
-            )  # fmt: skip
+            # only a stop line whose box meets the box of the area swept this step can be crossed
+            swept = np.concatenate([self._prev_rear, rear])
+            lo, hi = swept.min(axis=0) - _NEAR_SLACK_M, swept.max(axis=0) + _NEAR_SLACK_M
+            near = np.nonzero(np.all((self._hi >= lo) & (self._lo <= hi), axis=1))[0]
+            if len(near):
+                lights = self.lights
+                states = np.array([self.states.state(step.snapshot, lights[i][0], lights[i][1]) for i in near])
+                events = self.tracker.update(
+                    step.time_s, self._prev_rear, rear, e.heading_rad, [self._ids[i] for i in near],
+                    self._lines[near], states, self._heads[near],
+                )  # fmt: skip
         self._prev_rear = rear
         return events
+
+
+_NEAR_SLACK_M = 0.5  # [m] the boxes are compared with this much room (touching lines count as crossed)

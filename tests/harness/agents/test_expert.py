@@ -138,3 +138,77 @@ def test_the_time_to_the_line_counts_the_slowing_for_a_turn_beyond_it():
     assert straight == pytest.approx(20.0 / 8.0, rel=0.05)  # far from the turn: at speed
     assert through > (turn.s_entry_m + 10.0 - s0) / 8.0 * 1.15  # it slows for the turn
     assert expert._time_to_reach(s0, s0 + 40.0, 8.0) < through
+
+
+def _limits_and_conflicts(agent, snap, s_front, ego, crossings):
+    out = [agent._vehicle_speed(snap, s_front, ego.speed_mps), agent._pedestrian_speed(snap, s_front, ego)]
+    for c in crossings:
+        for from_wait, to_wait in ((False, False), (True, False), (False, True)):
+            agent.last_conflict = ""
+            out += [agent._conflict(c, snap, from_wait, to_wait), agent.last_conflict]
+        out.append(agent._exit_blocked(c, snap))
+    return out
+
+
+def _random_scene(rng, route, i):
+    """Vehicles and pedestrians around the route from a bit behind waypoint ``i`` to 70 ahead."""
+    import math
+    from types import SimpleNamespace
+
+    nv, np_ = int(rng.integers(1, 40)), int(rng.integers(1, 40))
+    vi = rng.integers(max(0, i - 10), min(len(route.xy), i + 70), nv)
+    pi = rng.integers(max(0, i - 10), min(len(route.xy), i + 70), np_)
+    v_xy = route.xy[vi] + rng.normal(0, rng.choice([0.5, 2.0, 5.0]), (nv, 2))
+    p_xy = route.xy[pi] + rng.normal(0, rng.choice([1.0, 3.0, 6.0]), (np_, 2))
+    return SimpleNamespace(
+        vehicle_ids=np.array([f"v{k}" for k in range(nv)], object),
+        vehicle_xyz=np.c_[v_xy, np.zeros(nv)],
+        vehicle_heading=np.where(rng.random(nv) < 0.5, route.heading[vi], rng.uniform(-math.pi, math.pi, nv)),
+        vehicle_size=np.c_[rng.uniform(1.8, 11, nv), rng.uniform(0.65, 2.5, nv), np.ones(nv)],
+        vehicle_speed=np.where(rng.random(nv) < 0.3, 0.0, rng.uniform(0, 14, nv)),
+        pedestrian_ids=np.array([f"p{k}" for k in range(np_)], object),
+        pedestrian_xyz=np.c_[p_xy, np.zeros(np_)],
+        pedestrian_heading=rng.uniform(-math.pi, math.pi, np_),
+        pedestrian_speed=np.where(rng.random(np_) < 0.3, 0.0, rng.uniform(0, 2.5, np_)),
+    )
+
+
+def test_the_pre_filters_never_drop_what_could_change_a_limit(monkeypatch):
+    # the expert tests in full only the vehicles and pedestrians its pre-filters keep; with the
+    # pre-filters keeping everything (distances 0) every limit and conflict must come out the same,
+    # on random scenes around random points of real routes
+    import math
+
+    import harness.agents.expert as X
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EgoFacts, EpisodeInfo
+
+    rng = np.random.default_rng(11)
+    seen = {"vehicle": 0, "pedestrian": 0, "conflict": 0, "exit": 0}
+    for suite_name in ("nocrash-town01-busy", "leaderboard-town05"):
+        suite = load_suite(suite_name)
+        for route_id in (0, 4):
+            spec = suite.routes[route_id]
+            route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+            agent = ExpertAgent()
+            agent.reset(EpisodeInfo(suite.name, suite.town, route_id, "ClearNoon", 0, 4, STEP_S, route.xy))
+            agent._prepare(route)
+            for _ in range(40):
+                i = int(rng.integers(0, len(route.xy) - 5))
+                agent._index = i
+                ex, ey = route.xy[i] + rng.normal(0, 0.3, 2)
+                ego = EgoFacts(float(ex), float(ey), float(route.heading[i]), float(rng.uniform(0, 12)), "", ())
+                snap = _random_scene(rng, route, i)
+                s_front = float(agent._cum[i]) + 2.45 + rng.normal(0, 0.3)
+                crossings = [c for c in agent._crossings if abs(c.entry - i) < 60]
+                pruned = _limits_and_conflicts(agent, snap, s_front, ego, crossings)
+                with monkeypatch.context() as m:
+                    m.setattr(X, "_min_dist2", lambda pts, wp: np.zeros(len(pts)))
+                    m.setattr(X, "_rect_dist2", lambda wp, centre, *a: np.zeros(len(centre)))
+                    m.setattr(X, "_segment_dist2", lambda wp, a, b: np.zeros(len(a)))
+                    assert _limits_and_conflicts(agent, snap, s_front, ego, crossings) == pruned
+                seen["vehicle"] += pruned[0] < math.inf
+                seen["pedestrian"] += pruned[1] < math.inf
+                seen["conflict"] += sum(x is True for x in pruned[2::7])
+                seen["exit"] += sum(x is True for x in pruned[8::7])
+    assert min(seen.values()) > 5, seen  # the scenes had vehicles ahead, pedestrians in the way, conflicts

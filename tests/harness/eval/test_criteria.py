@@ -397,3 +397,108 @@ def test_ego_contacts_lists_everything_touched():
     )
     assert contacts == [("v0", "bicycle"), ("p0", "pedestrian"), ("house", "building"), ("pole0", "pole")]
     assert ego_contacts(np.array([0.0, 10.0, 0.0, 4.9, 2.1]), vehicles, ["v0", "v1"], ["car", "car"]) == []
+
+
+# ---------------------------------------------------------------- the lean step: searches near the ego
+
+
+@pytest.mark.parametrize("town", ["town01", "town05"])
+def test_near_contacts_are_the_contacts_with_everything(town):
+    # the collision rule tests only the actors within reach and the static objects it keeps around
+    # the ego (LocalLayout): the same pairs, in the same order, as testing everything
+    from types import SimpleNamespace
+
+    from harness.eval.criteria import LocalLayout, near_contacts, snapshot_contacts, static_layout
+
+    layout = static_layout(town)
+    buildings, centres, _radii, _ids = layout
+    local = LocalLayout(layout)
+    rng = np.random.default_rng(5)
+    xy, kinds = np.zeros(2), set()
+    for it in range(1500):
+        if it % 3 == 0:  # next to a pole, a tree, a sign or a building corner; else a walk (the ego moves)
+            pick = centres if rng.random() < 0.5 else buildings.edge_a
+            xy = pick[rng.integers(len(pick))] + rng.normal(0, 1.5, 2)
+        else:
+            xy = xy + rng.normal(0, 0.8, 2)
+        box = np.array([xy[0], xy[1], rng.uniform(-math.pi, math.pi), 4.9, 2.1])
+        nv, np_ = 40, 40
+        snap = SimpleNamespace(
+            vehicle_ids=np.array([f"v{i}" for i in range(nv)], object),
+            vehicle_types=np.array(["car"] * nv, object),
+            vehicle_xyz=np.c_[xy + rng.normal(0, 6, (nv, 2)), np.zeros(nv)],
+            vehicle_heading=rng.uniform(-math.pi, math.pi, nv),
+            vehicle_size=np.c_[rng.uniform(1.5, 11, nv), rng.uniform(0.6, 2.6, nv), np.ones(nv)],
+            pedestrian_ids=np.array([f"p{i}" for i in range(np_)], object),
+            pedestrian_xyz=np.c_[xy + rng.normal(0, 4, (np_, 2)), np.zeros(np_)],
+            pedestrian_heading=rng.uniform(-math.pi, math.pi, np_),
+            pedestrian_size=np.tile([0.5, 0.6, 1.75], (np_, 1)),
+        )
+        want = snapshot_contacts(box, snap, layout)
+        assert near_contacts(box, snap, local) == want, it
+        kinds.update(k for _o, k in want)
+    assert kinds == {"car", "pedestrian", "building", "pole"}
+
+
+@pytest.mark.parametrize("town", ["town01", "town05"])
+def test_near_segments_find_the_nearest_of_all_segments(town):
+    # the same segment (the first of equally near ones) at the same distance, bit for bit
+    from harness.eval.criteria import NearSegments, nearest_segment
+    from harness.maps.mapinfo import load_map
+
+    m = load_map(town)
+    near = NearSegments(m.seg_a, m.seg_b)
+    rng = np.random.default_rng(2)
+    lo, hi = m.seg_a.min(axis=0) - 20.0, m.seg_a.max(axis=0) + 20.0
+    xy = rng.uniform(lo, hi)
+    for it in range(3000):
+        if it % 300 == 0:
+            xy = rng.uniform(lo, hi)  # a jump
+        elif it % 7 == 0:
+            xy = m.seg_a[rng.integers(len(m.seg_a))] + rng.normal(0, 0.3, 2)  # at a vertex: ties
+        else:
+            xy = xy + rng.normal(0, 0.7, 2)
+        assert near.nearest(xy) == nearest_segment(xy, m.seg_a, m.seg_b), it
+
+
+def test_the_red_light_rule_charges_what_testing_every_light_charges():
+    # the rule tests only the stop lines near the swept rear segment: the ego drives its route (with
+    # some weave) through lights that are all red, and the events are those of testing every light
+    from types import SimpleNamespace
+
+    from harness.core.config import load_suite
+    from harness.eval.criteria.red_lights import RedLightRule
+    from harness.maps.mapinfo import plan_route
+
+    suite = load_suite("nocrash-town01-busy")
+    rng = np.random.default_rng(4)
+    total = 0
+    for spec in suite.routes[:8]:
+        route = plan_route("town01", spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+        rule = RedLightRule("town01", route)
+        assert rule.lights
+        snap = SimpleNamespace(
+            light_tls=np.array([t for t, *_ in rule.lights], object),
+            light_link_index=np.array([i for _t, i, *_ in rule.lights]),
+            light_state=np.array(["r"] * len(rule.lights)),
+        )
+        reference = RedLightTracker()
+        prev = None
+        cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(route.xy, axis=0).T))]
+        for s in np.arange(0.0, cum[-1], 0.7):
+            x = float(np.interp(s, cum, route.xy[:, 0])) + rng.normal(0, 0.2)
+            y = float(np.interp(s, cum, route.xy[:, 1])) + rng.normal(0, 0.2)
+            h = float(np.interp(s, cum, np.unwrap(route.heading))) + rng.normal(0, 0.05)
+            ego = SimpleNamespace(x_m=x, y_m=y, heading_rad=h)
+            got = rule.update(SimpleNamespace(ego=ego, snapshot=snap, time_s=float(s)))
+            rear = rear_segment(x, y, h, 4.9)
+            want = []
+            if prev is not None:
+                want = reference.update(
+                    float(s), prev, rear, h, [x[2] for x in rule.lights], np.stack([x[3] for x in rule.lights]),
+                    np.array(["r"] * len(rule.lights)), np.array([x[4] for x in rule.lights]),
+                )  # fmt: skip
+            prev = rear
+            assert got == want, s
+            total += len(got)
+    assert total >= 8  # it did run red lights

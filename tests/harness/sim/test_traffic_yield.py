@@ -29,8 +29,15 @@ class _Domain:
         return 1.3
 
 
+class _Simulation:
+    @staticmethod
+    def getTime():
+        return 0.0
+
+
 class _Sumo:
     TraCIException = RuntimeError
+    simulation = _Simulation()
 
     def __init__(self, vehicles, persons):
         self.vehicle = _Domain(vehicles)
@@ -48,6 +55,13 @@ def _traffic(vehicles=None, persons=None) -> T.Traffic:
     tr._held_vehicles, tr._hold_until = set(), {}
     tr.replaced_people: list[str] = []
     tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
+    yield_to_ego = tr.yield_to_ego
+
+    def next_step(*args, **kwargs):  # each call is a new step: Traffic reads SUMO's results once per step
+        tr._steps += 1
+        return yield_to_ego(*args, **kwargs)
+
+    tr.yield_to_ego = next_step
     return tr
 
 
@@ -153,3 +167,38 @@ def test_a_person_who_does_not_move_has_speed_zero_whatever_sumo_reports():
     ids, _xyz, _heading, speed, _size = tr.pedestrian_arrays()
     assert list(ids) == ["p0", "p1"]
     assert speed[0] == 0.0 and abs(speed[1] - 1.3) < 1e-9
+
+
+def test_a_held_person_who_is_moved_away_is_released_and_forgotten():
+    tr = _traffic(persons={"p0": {POS: (0.0, 2.3), ANGLE: _angle(-math.pi / 2), SPEED: 1.3},
+                           "p1": {POS: (30.0, 30.0), ANGLE: _angle(0.0), SPEED: 1.3}})  # fmt: skip
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    assert set(tr._held) == {"p0"}
+    tr._sumo.person.results["p0"][POS] = (20.0, 2.3)  # far from the ego now (SUMO moved it)
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.1, speed_mps=0.0)
+    assert not tr._held and tr._sumo.person.speed_set == {"p0": 1.3}
+
+
+def test_the_vehicle_pre_filter_never_drops_one_that_would_be_held(monkeypatch):
+    # only vehicles whose front, moving relative to the ego, comes within the box's half diagonal
+    # are tested in full: with the pre-filter keeping everything the same vehicles are held
+    rng = np.random.default_rng(8)
+    held = 0
+    for _scene in range(300):
+        vehicles = {
+            f"v{i}": {POS: tuple(rng.normal(0.0, 12.0, 2)), ANGLE: float(rng.uniform(0, 360)),
+                      SPEED: float(rng.choice([0.0, rng.uniform(0.0, 12.0)]))}
+            for i in range(int(rng.integers(1, 30)))
+        }  # fmt: skip
+        ego = (0.0, 0.0, float(rng.uniform(-math.pi, math.pi)), 4.9, 2.1, 0.0)
+        speed = float(rng.choice([0.0, 1.5, 4.0]))
+        a = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
+        a.yield_to_ego(*ego, speed_mps=speed, in_junction=True)
+        with monkeypatch.context() as m:
+            m.setattr(T, "_segment_dist2_to_origin", lambda p, q: np.zeros(len(p)))
+            b = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
+            b.yield_to_ego(*ego, speed_mps=speed, in_junction=True)
+        assert a._held_vehicles == b._held_vehicles and a._hold_until == b._hold_until
+        assert a._sumo.vehicle.speed_set == b._sumo.vehicle.speed_set
+        held += len(a._held_vehicles)
+    assert held > 20

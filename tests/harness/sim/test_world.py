@@ -116,3 +116,67 @@ def test_ego_moved_from_outside_is_seen_by_the_vehicle_behind():
     # without the ego it drives through the same place at speed
     assert free_gaps.min() < 0.0
     assert free_speeds.max() > 6.0
+
+
+def _reference_arrays(w: World):
+    """The snapshot's actor arrays computed object by object from libsumo's results fetched now
+    (what World.snapshot did before it kept the results and the per-vehicle tables between calls)."""
+    import math
+
+    from harness.sim import traffic as T
+
+    tr, sumo = w._traffic, w.sumo
+    vres, pres = sumo.vehicle.getAllSubscriptionResults(), sumo.person.getAllSubscriptionResults()
+    vids = [v for v in tr._vehicles if v in vres]
+    vxyz, vh = np.zeros((len(vids), 3)), np.zeros(len(vids))
+    for i, vid in enumerate(vids):
+        length = T.TYPE_SIZE[tr._vtype[vid]][0]
+        h = np.radians(90.0 - vres[vid][T._ANGLE])
+        fx, fy = vres[vid][T._POSITION]
+        vxyz[i, :2] = fx - np.cos(h) * length / 2.0, fy - np.sin(h) * length / 2.0
+        vh[i] = h
+    pids = [p for p in tr._persons if p in pres]
+    pxyz, ph, ps = np.zeros((len(pids), 3)), np.zeros(len(pids)), np.zeros(len(pids))
+    for i, pid in enumerate(pids):
+        r = pres[pid]
+        pxyz[i, :2] = r[T._POSITION]
+        pxyz[i, 2] = T.CURB_HEIGHT_M if r[T._LANE_ID] in tr._raised_lanes else 0.0
+        ph[i], ps[i] = np.radians(90.0 - r[T._ANGLE]), r[T._SPEED]
+        prev = tr._ped_prev.get(pid)
+        if prev is not None:
+            moved = float(np.hypot(r[T._POSITION][0] - prev[0], r[T._POSITION][1] - prev[1]))
+            ps[i] = min(ps[i], moved / tr._dt)
+    wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi  # noqa: E731
+    return {
+        "vehicle_ids": vids, "vehicle_types": [tr._vtype[v] for v in vids], "vehicle_xyz": vxyz,
+        "vehicle_heading": wrap(vh), "vehicle_speed": [vres[v][T._SPEED] for v in vids],
+        "vehicle_size": [T.TYPE_SIZE[tr._vtype[v]] for v in vids], "vehicle_color": [tr._vcolor[v] for v in vids],
+        "pedestrian_ids": pids, "pedestrian_xyz": pxyz, "pedestrian_heading": wrap(ph), "pedestrian_speed": ps,
+    }  # fmt: skip
+
+
+def test_snapshots_hold_what_sumo_reports_now_while_the_actors_change():
+    # the World fetches libsumo's results once per step and keeps per-vehicle tables between steps:
+    # every snapshot must still be exactly what SUMO reports, also right after actors are added
+    # (and, in town02 busy around a standing ego, held, released or replaced)
+    from harness.core.config import load_suite
+
+    spec = load_suite("nocrash-town02-busy").routes[9]
+    route = plan_route("town02", spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    x, y, h = float(route.xy[0][0]), float(route.xy[0][1]), float(route.heading[0])
+    with World("town02", "busy", seed=0, stream=9, keep_clear=(x, y, 15.0)) as w:
+        w.insert_ego(route, spec.start_lane, spec.start_pos_m)
+        for i in range(300):
+            if i == 100:
+                w.add_vehicle("extra_car", list(route.edges[:2]), int(spec.start_lane.rsplit("_", 1)[1]), 5.0)
+                w.add_person("extra_person", "j00_j10", 3.0, 30.0)
+            w.set_ego_pose(x, y, h, 0.0)
+            snap = w.step()
+            want = _reference_arrays(w)
+            for name, value in want.items():
+                got = np.asarray(getattr(snap, name))
+                assert np.array_equal(got, np.asarray(value, dtype=got.dtype).reshape(got.shape)), (i, name)
+            states = [w.sumo.trafficlight.getRedYellowGreenState(t) for t, _links in w._tls]
+            want_lights = [states[n][k] for n, (_t, links) in enumerate(w._tls) for k, *_ in links]
+            assert snap.light_state.tolist() == want_lights
+        assert "extra_car" in snap.vehicle_ids and "extra_person" in snap.pedestrian_ids
