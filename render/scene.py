@@ -2,7 +2,7 @@
 
 Built once per town from ``MapInfo`` (lanes, markings, junctions) and its scenery (buildings, trees,
 poles, signs, traffic-light poles), cached in-process (``load_scene``) and on disk in the user's
-cache folder (keyed by town, ``GEOMETRY_VERSION`` and the town's source files).
+cache folder (keyed by town, ``GEOMETRY_VERSION``, the town's source files and the code that builds it).
 
 The geometry is built through trimesh: buildings are ``trimesh.creation.extrude_polygon`` of their
 footprints, junctions and walking areas ``triangulate_polygon`` (both with the earcut engine), poles,
@@ -631,11 +631,17 @@ def cache_dir() -> Path:
     return Path(base) / "sumodrive"
 
 
+#: The code a static scene is built by: a change to any of these files makes a new cache key, so a
+#: scene built by other code is never served (``GEOMETRY_VERSION`` alone relied on a manual bump).
+SCENE_CODE = (Path(__file__), Path(L.__file__), Path(__file__).resolve().parents[1] / "harness" / "maps" / "mapinfo.py")
+
+
 def _source_digest(town: str) -> str:
+    """Digest of what the town's scene is built from: its network, its scenery and ``SCENE_CODE``."""
     from harness.maps.towns import net_file, scenery_file
 
     h = hashlib.sha256()
-    for p in (net_file(town), scenery_file(town)):
+    for p in (net_file(town), scenery_file(town), *SCENE_CODE):
         h.update(p.read_bytes() if p.exists() else b"")
     return h.hexdigest()[:16]
 

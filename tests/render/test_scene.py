@@ -346,3 +346,15 @@ def test_build_actors_kernel_matches_numpy_reference(snapshot):
         assert np.array_equal(a.faces32, a.faces)
         assert np.all(np.diff(a.face_start) > 0) and a.face_start[-1] == a.n_faces
     assert build_actors(snapshot()).n_faces == 0
+
+
+def test_scene_cache_key_follows_the_code_that_builds_the_scene(tmp_path, monkeypatch):
+    import render.scene as S
+
+    extra = tmp_path / "builder.py"
+    extra.write_text("a = 1\n")
+    monkeypatch.setattr(S, "SCENE_CODE", (*S.SCENE_CODE, extra))
+    before = S._source_digest("town02")
+    assert S._source_digest("town02") == before
+    extra.write_text("a = 2\n")
+    assert S._source_digest("town02") != before
