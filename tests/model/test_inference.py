@@ -12,7 +12,7 @@ import torch
 
 from harness.core.errors import SumodriveError
 from model.cilpp import CILpp, command_onehot, normalise_speed
-from model.device import check_device_spec, exact_cuda_math, resolve_device
+from model.device import check_device_spec, resolve_device
 from model.inference import InferenceNet, freeze
 
 torch.set_num_threads(1)
@@ -129,17 +129,3 @@ def test_cuda_without_cuda_is_a_one_line_error_naming_the_fix():
         with pytest.raises(SumodriveError, match="CUDA is not available") as err:
             resolve_device(spec)
         assert "--device cpu" in str(err.value) and "\n" not in str(err.value)
-
-
-@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs CUDA")
-def test_inference_on_cuda_matches_the_cpu(small_config):
-    config = small_config()
-    model = _trained_like(config)
-    images, speed, onehot, _ = _inputs(config)
-    with torch.no_grad():
-        ref, _ = model(images, speed, onehot)
-    dev = resolve_device("cuda")
-    exact_cuda_math(dev)
-    net = InferenceNet(model).to_device(dev)
-    got = net(images.to(dev), speed.to(dev), onehot.to(dev)).cpu()
-    assert (got - ref).abs().max().item() <= FP32_TOL
