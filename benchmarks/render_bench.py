@@ -437,8 +437,7 @@ def main() -> None:
             seg, dm = np.empty(fidx.shape, np.uint8), np.empty(fidx.shape, np.float32)
             seg_depth(fidx, depth, sc.label, a.label, True, True, seg, dm)
             d = time.perf_counter()
-            rgb = shade(fidx, depth, sc.n_faces, (sc.color, sc.material, sc.normal), (a.color, a.material, a.normal),
-                        sc.lamp, lamp_rgb, np.linalg.inv(w2c), K, light)  # fmt: skip
+            rgb = shade(fidx, depth, r.face_records(light, a, lamp_rgb), np.linalg.inv(w2c), K, light)
             add_rain(rgb, light.rain_intensity, 0, 0, ci)
             e = time.perf_counter()
             rt, sd, st = rt + c - b, sd + d - c, st + e - d

@@ -73,7 +73,7 @@ def _inside(x, r0, r1, r2, ax0, ax1, ax2, dy0, dy1, dy2, s0, s1, s2, own0, own1,
     return e2 > 0.0 or (e2 == 0.0 and own2)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
     """Scan-convert one screen triangle (pixel coordinates, inverse depths) into the buffers.
 

@@ -25,13 +25,15 @@ from render.actors import ActorMesh, build_actors, lamp_colors
 from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
 from render.raster import EMPTY_DEPTH, EMPTY_FACE, project_vertices, raster_faces
 from render.scene import StaticScene, build_scene, load_scene
-from render.shading import SKY_DEPTH_M, add_rain, lighting_from_weather, shade
+from render.shading import N_REC, SKY_DEPTH_M, Lighting, add_rain, face_records, lighting_from_weather, set_lamp_records, shade
 
 ALL_MODALITIES = frozenset({"rgb", "seg", "depth"})
 NEAR_M = 0.1  # [m] near clipping plane
 FAR_M = 3000.0  # [m] far plane used for frustum culling only
 #: Whether back faces are culled when rasterizing (recorded in scene.npz).
 BACKFACE_CULLING = True
+#: Weathers whose static face records a renderer keeps (a few MB each).
+_KEPT_WEATHERS = 6
 
 
 @njit(cache=True)
@@ -144,6 +146,8 @@ class Renderer:
         self._zbuf: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._no_seg = np.empty((1, 1), np.uint8)
         self._no_depth = np.empty((1, 1), np.float32)
+        self._records: dict[Weather, np.ndarray] = {}
+        self._lamp_faces = np.flatnonzero(scene.lamp >= 0)
 
     # ------------------------------------------------------------------ geometry of a frame
     def frame_geometry(
@@ -198,6 +202,27 @@ class Renderer:
         return verts[used].astype(np.float64), inv.reshape(-1, 3).astype(np.int64), labels.astype(np.uint8)
 
     # ------------------------------------------------------------------ rendering
+    def face_records(self, lighting: Lighting, actors: ActorMesh, lamp_rgb: np.ndarray) -> np.ndarray:
+        """(n_static + actor faces, N_REC) uint32 face records of a frame under ``lighting``: the
+        static faces' (built once per weather and kept), this frame's lamp colours and actors."""
+        n_static = self.scene.n_faces
+        need = n_static + actors.n_faces
+        buf = self._records.get(lighting.weather)
+        if buf is None or buf.shape[0] < need:
+            if buf is None:
+                if len(self._records) >= _KEPT_WEATHERS:
+                    self._records.pop(next(iter(self._records)))
+                sc = self.scene
+                static = face_records(sc.color, sc.material, sc.normal, lighting)
+            else:
+                static = buf[:n_static]
+            grown = np.empty((n_static + max(2 * (need - n_static), 4096), N_REC), np.uint32)
+            grown[:n_static] = static
+            buf = self._records[lighting.weather] = grown
+        face_records(actors.color, actors.material, actors.normal, lighting, out=buf[n_static:need])
+        set_lamp_records(buf, self._lamp_faces, self.scene.lamp, lamp_rgb)
+        return buf[:need]
+
     def _scratch(self, n_verts: int, width_px: int, height_px: int):
         """Reused buffers: vertices (n, 3) and their screen coordinates, depth / face (H, W)."""
         if self._verts_buf.shape[0] < n_verts:
@@ -249,7 +274,7 @@ class Renderer:
         sc = self.scene
         if want_rgb:
             lighting = lighting_from_weather(weather)
-            lamp_rgb = lamp_colors(sc, snapshot)
+            records = self.face_records(lighting, a, lamp_colors(sc, snapshot))
         out: dict[str, dict[str, np.ndarray]] = {}
         for ci, spec in enumerate(cameras):
             w2c = world_to_camera(ego_pose, spec)
@@ -266,8 +291,7 @@ class Renderer:
                     frames["depth"] = dm
             if want_rgb:
                 c2w = np.linalg.inv(w2c)
-                rgb = shade(fidx, depth, sc.n_faces, (sc.color, sc.material, sc.normal),
-                            (a.color, a.material, a.normal), sc.lamp, lamp_rgb, c2w, K, lighting)  # fmt: skip
+                rgb = shade(fidx, depth, records, c2w, K, lighting)
                 add_rain(rgb, lighting.rain_intensity, seed, step, ci)
                 frames["rgb"] = rgb
             out[spec.name] = frames

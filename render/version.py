@@ -4,4 +4,6 @@ Bump ``APPEARANCE_VERSION`` whenever the look of rendered images changes (geomet
 lighting, weather): a policy trained on one appearance refuses to drive on another.
 """
 
-APPEARANCE_VERSION = 1
+#: 1: per-pixel procedural shading. 2: baked face records, texture and cloud tiles, an analytic sky
+#: and fog, a vectorised pixel loop (issue 13).
+APPEARANCE_VERSION = 2
