@@ -25,7 +25,16 @@ from render.actors import ActorMesh, build_actors, lamp_colors
 from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
 from render.raster import EMPTY_DEPTH, EMPTY_FACE, project_vertices, raster_faces
 from render.scene import StaticScene, build_scene, load_scene
-from render.shading import N_REC, SKY_DEPTH_M, Lighting, add_rain, face_records, lighting_from_weather, set_lamp_records, shade
+from render.shading import (
+    N_REC,
+    SKY_DEPTH_M,
+    Lighting,
+    add_rain,
+    face_records,
+    lighting_from_weather,
+    set_lamp_records,
+    shade,
+)
 
 ALL_MODALITIES = frozenset({"rgb", "seg", "depth"})
 NEAR_M = 0.1  # [m] near clipping plane

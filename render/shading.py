@@ -211,8 +211,16 @@ _MAT[_GLASS, 5] = 0.5
 _MAT[_CAR_PAINT, 5] = 0.12
 _MAT[_METAL, 5] = 0.05
 for _s in range(_N_STYLES):  # storeys 3 m + 0.15 m per style, columns 2.4 m + 0.35 m per (style mod 3)
-    _MAT[_FACADE0 + _s] = (0.92, 0.12, LAYER_GLASS_FACADE if _s == 5 else LAYER_FACADE,
-                           WINDOW_CELL / (2.4 + 0.35 * (_s % 3)), WINDOW_CELL / (3.0 + 0.15 * _s), 0.0, 0.0)  # fmt: skip
+    _layer = LAYER_GLASS_FACADE if _s == 5 else LAYER_FACADE
+    _MAT[_FACADE0 + _s] = (
+        0.92,
+        0.12,
+        _layer,
+        WINDOW_CELL / (2.4 + 0.35 * (_s % 3)),
+        WINDOW_CELL / (3.0 + 0.15 * _s),
+        0,
+        0,
+    )
 WINDOW_SPEC = 0.55  #: reflection strength of a window
 WINDOW_SILL_M = 1.2  #: no windows below this height (but on glass facades)
 
@@ -387,9 +395,10 @@ def _shade_kernel(fidx, depth, rec, atlas, clouds, cam_rot, cam_pos, fx, fy, cx,
             win = (tv >= _F(WINDOW)) & ((pz > _F(WINDOW_SILL_M)) | (((w2 >> 30) & 1) == 1))
             tex = _F(w3 & 255) * _A8 + _F((w3 >> 8) & 255) * _U8 * tv
             wl = tv - _F(WINDOW)
-            r = (_F(0.16) + _F(0.08) * wl) * (_F(w1 & 255) * _LIT8) if win else _F(w0 & 1023) * _LIT10 * tex
-            g = (_F(0.20) + _F(0.08) * wl) * (_F((w1 >> 8) & 255) * _LIT8) if win else _F((w0 >> 10) & 1023) * _LIT10 * tex
-            b = (_F(0.26) + _F(0.06) * wl) * (_F((w1 >> 16) & 255) * _LIT8) if win else _F((w0 >> 20) & 1023) * _LIT10 * tex
+            lr, lg, lb = _F(w1 & 255) * _LIT8, _F((w1 >> 8) & 255) * _LIT8, _F((w1 >> 16) & 255) * _LIT8
+            r = (_F(0.16) + _F(0.08) * wl) * lr if win else _F(w0 & 1023) * _LIT10 * tex
+            g = (_F(0.20) + _F(0.08) * wl) * lg if win else _F((w0 >> 10) & 1023) * _LIT10 * tex
+            b = (_F(0.26) + _F(0.06) * wl) * lb if win else _F((w0 >> 20) & 1023) * _LIT10 * tex
             spec = _F(WINDOW_SPEC) if win else _F(w1 >> 24) * _U8
             # ---- its reflection of the sky (no clouds) at grazing angles, and the sun's highlight
             cos_v = -(dx * nx + dy * ny + dz * nz)
