@@ -1,4 +1,4 @@
-"""Helpers the render tests share, as fixtures: hand-made snapshots."""
+"""Helpers the render tests share, as fixtures: hand-made snapshots and a real busy frame."""
 
 from __future__ import annotations
 
@@ -6,6 +6,9 @@ import numpy as np
 import pytest
 
 from harness.core.types import Snapshot
+from harness.runs.render_tool import choose_ego_pose
+from harness.sim.world import World
+from render.renderer import Renderer
 
 
 def _snapshot(vehicles=(), pedestrians=(), lights=()) -> Snapshot:
@@ -40,3 +43,14 @@ def _snapshot(vehicles=(), pedestrians=(), lights=()) -> Snapshot:
 def snapshot():
     """``snapshot(vehicles=(), pedestrians=(), lights=())``: a ``Snapshot`` holding just these actors."""
     return _snapshot
+
+
+@pytest.fixture(scope="session")
+def real_frame():
+    """A busy town01 frame from SUMO, its renderer and the ego pose the render tool would choose."""
+    with World("town01", "busy", seed=0) as w:
+        for _ in range(30):
+            snap = w.step()
+        m = w.map
+    pose, _ = choose_ego_pose(m, snap, 0)
+    return Renderer(m), snap, pose

@@ -11,8 +11,6 @@ import pytest
 from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, get_weather
 from harness.core.types import CameraSpec, Pose, default_rig
 from harness.maps.mapinfo import load_map
-from harness.runs.render_tool import choose_ego_pose
-from harness.sim.world import World
 from render import labels as L
 from render.renderer import Renderer
 from render.version import APPEARANCE_VERSION
@@ -34,17 +32,6 @@ def street(town02):
     p = a + 0.4 * (b - a)
     heading = math.atan2(b[1] - a[1], b[0] - a[0])
     return Pose(float(p[0]), float(p[1]), heading)
-
-
-@pytest.fixture(scope="module")
-def real_frame():
-    """A busy town01 frame from SUMO and the ego pose the render tool would choose."""
-    with World("town01", "busy", seed=0) as w:
-        for _ in range(30):
-            snap = w.step()
-        m = w.map
-    pose, _ = choose_ego_pose(m, snap, 0)
-    return Renderer(m), snap, pose
 
 
 def ahead(pose: Pose, dist_m: float) -> tuple[float, float]:
