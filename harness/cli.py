@@ -162,9 +162,11 @@ def _collect(args) -> int:
         town=args.town, density=args.density, weathers=weathers, hours=args.hours, out=Path(args.out),
         seed=args.seed, noise_injection=args.noise_injection, workers=args.workers,
         image_size_px=args.image_size, max_episode_s=args.max_episode_s, progress=not args.no_progress,
+        driver=args.driver, beta=args.beta, round=args.round, segment_s=args.segment_s,
     )  # fmt: skip
     m = collect(config)
-    print(f"{args.out}: {m['episodes']} episodes, {m['frames']} frames, {m['hours']:.4f} h")
+    print(f"{args.out}: {m['episodes']} episodes, {m['frames']} frames, {m['hours']:.4f} h"
+          f" ({m['policy_frames']} driven by a policy)")  # fmt: skip
     return 0
 
 
@@ -337,6 +339,13 @@ def build_parser() -> argparse.ArgumentParser:
     co.add_argument("--image-size", type=int, default=96, help="camera width = height in px (cpu preset: 96)")
     co.add_argument("--max-episode-s", type=float, default=240.0, help="duration cap of one episode (s)")
     co.add_argument("--no-progress", action="store_true", help="no progress bar")
+    co.add_argument("--driver", default=None, help="on-policy collection: a policy checkpoint drives, the expert "
+                    "labels every frame (DAgger)")  # fmt: skip
+    co.add_argument("--beta", type=float, default=0.0, help="with --driver: probability that the expert drives a "
+                    "segment instead (1: the expert's own frames)")  # fmt: skip
+    co.add_argument("--round", type=int, default=0, help="on-policy round: names and seeds its episodes "
+                    "(0: the expert's data); rounds append to --out")  # fmt: skip
+    co.add_argument("--segment-s", type=float, default=2.0, help="with --driver: length of a mixture segment (s)")
     co.set_defaults(func=_collect)
 
     mk = sub.add_parser("masks", help="figure of RGB | saliency mask M | noisy mask f(M) for a few frames")

@@ -90,6 +90,7 @@ class EpisodeRef:
     max_depth_m: float
     n_commands: int
     folder: Path
+    round: int = 0  # 0: the expert's data; k > 0: on-policy round k
 
     @property
     def hours(self) -> float:
@@ -112,7 +113,8 @@ def list_episodes(data_dir: str | os.PathLike) -> list[EpisodeRef]:
             continue
         out.append(EpisodeRef(m["name"], m["town"], m["weather"], m["density"], int(m["seed"]), int(m["index"]),
                               int(m["stream"]), int(m["frames"]), int(m["image_size_px"]),
-                              float(m["mask_max_depth_m"]), int(m["n_commands"]), p))  # fmt: skip
+                              float(m["mask_max_depth_m"]), int(m["n_commands"]), p,
+                              int(m.get("round", 0))))  # fmt: skip
     return out
 
 
@@ -130,7 +132,9 @@ def select_episodes(
 ) -> list[EpisodeRef]:
     """Episodes of the given towns / weathers / densities (None = any); with ``hours``, a seeded
     random choice of whole episodes whose total is at least ``hours`` and less than ``hours`` plus
-    the last one chosen. Returned sorted by name."""
+    the last one chosen. With several rounds (expert data and on-policy rounds) each round gives
+    its share of ``hours`` in proportion to its frames, drawn on its own, so the subset keeps the
+    mixture. Returned sorted by name."""
     chosen = [
         e
         for e in sorted(episodes, key=lambda e: e.name)
@@ -153,13 +157,25 @@ def select_episodes(
             f"asked for {hours} h but the matching episodes hold only {have / FPS / 3600.0:.4f} h; "
             f"ask for less or collect more"
         )
-    order = np.random.default_rng(seed).permutation(len(chosen))
+    rounds = sorted({e.round for e in chosen})
+    if len(rounds) == 1:
+        return _pick(chosen, want, np.random.default_rng(seed))
+    picked = []
+    for r in rounds:
+        mine = [e for e in chosen if e.round == r]
+        share = int(round(want * sum(e.frames for e in mine) / have))
+        picked += _pick(mine, share, np.random.default_rng([seed, r]))
+    return sorted(picked, key=lambda e: e.name)
+
+
+def _pick(episodes: list[EpisodeRef], want: int, rng: np.random.Generator) -> list[EpisodeRef]:
+    """Whole episodes in a seeded random order until they hold at least ``want`` frames."""
     picked, total = [], 0
-    for i in order:
+    for i in rng.permutation(len(episodes)):
         if total >= want:
             break
-        picked.append(chosen[int(i)])
-        total += chosen[int(i)].frames
+        picked.append(episodes[int(i)])
+        total += episodes[int(i)].frames
     return sorted(picked, key=lambda e: e.name)
 
 

@@ -370,6 +370,9 @@ def train(cfg: TrainConfig) -> TrainResult:
         "weathers": list(cfg.weathers) if cfg.weathers is not None else None,
         "weathers_used": sorted({e.weather for e in chosen}),
         "towns_used": sorted({e.town for e in chosen}),
+        "rounds_used": {
+            str(r): sum(e.frames for e in chosen if e.round == r) for r in sorted({e.round for e in chosen})
+        },
         "train_episodes": [e.name for e in train_eps],
         "val_episodes": [e.name for e in val_eps],
         "val_fraction": cfg.val_fraction,

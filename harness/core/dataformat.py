@@ -52,17 +52,31 @@ DEPTH_ENCODING = "uint16 PNG, centimetres, 65535 = >= 655.35 m or sky"
 
 #: Columns of ``frames.csv``, in order. ``steer``/``throttle``/``brake`` are the expert's clean
 #: control (the label), ``acceleration`` = throttle if throttle > 0 else -brake; ``exec_*`` is what
-#: the ego executed (differs from the label only on frames with ``noise`` = 1); x/y/heading are the
-#: ego's centre in the world frame before the control is applied.
+#: the ego executed (on expert-driven frames it differs from the label only where ``noise`` = 1);
+#: x/y/heading are the ego's centre in the world frame before the control is applied; ``driver``
+#: says who chose the executed control: ``expert`` or ``policy`` (on-policy collection). Tables
+#: written before the ``driver`` column existed read as expert-driven (``frame_drivers``).
 FRAME_COLUMNS = (
     "town", "weather", "density", "episode", "frame", "time_s", "speed_mps", "command",
     "steer", "throttle", "brake", "acceleration", "x_m", "y_m", "heading_rad", "noise",
-    "exec_steer", "exec_throttle", "exec_brake",
+    "exec_steer", "exec_throttle", "exec_brake", "driver",
 )  # fmt: skip
+DRIVER_EXPERT, DRIVER_POLICY = "expert", "policy"
 
 
-def episode_name(town: str, weather: str, density: str, seed: int, index: int) -> str:
-    return f"{town}_{weather}_{density}_s{seed}_e{index}"
+def frame_drivers(table) -> np.ndarray:
+    """(N,) bool, True where the policy drove, of a ``frames.csv`` read into a pandas table (a
+    table without the ``driver`` column is expert-driven throughout)."""
+    if "driver" not in table.columns:
+        return np.zeros(len(table), dtype=bool)
+    return (table["driver"] == DRIVER_POLICY).to_numpy()
+
+
+def episode_name(town: str, weather: str, density: str, seed: int, index: int, round_: int = 0) -> str:
+    """``<town>_<weather>_<density>_s<seed>_e<index>``, with ``_r<round>`` before ``_e`` for an
+    on-policy round (round 0 is the expert's data)."""
+    tag = f"_r{round_}" if round_ else ""
+    return f"{town}_{weather}_{density}_s{seed}{tag}_e{index}"
 
 
 def frame_file(modality: str, camera: str, frame: int) -> str:

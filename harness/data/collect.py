@@ -17,6 +17,17 @@ the frame: the target is split into rounds of episodes whose frame caps fill the
 the previous rounds (episodes that reach their goal early leave one), so the set of episodes and
 their caps depends only on the command line, never on ``--workers`` or on interruptions.
 
+On-policy collection (DAgger with the expert as labeller): with ``--driver CKPT`` the policy drives
+instead, and each 2 s segment (``--segment-s``) is driven by the expert with probability ``--beta``
+(one draw per segment, from a stream of its own, ``[seed, stream, 3]``); the expert labels every
+frame with its clean control, and the ``driver`` column says who chose the executed one. When the
+policy collides or leaves the route the episode ends there, as an expert episode would: the frames
+up to the failure, labelled, are the ones DAgger wants, and driving on after a collision or off the
+route has no expert label worth learning. Further episodes fill the frame budget. ``--round k``
+names (``..._s<seed>_r<k>_e<i>``) and seeds the episodes of on-policy round ``k``, so rounds
+append to one dataset (round 0 is the expert's own data); ``--beta 1`` records the frames of
+plain expert collection.
+
 On-disk format: ``harness.core.dataformat`` (shared with the training loader, ``model.dataset``).
 
 Atomicity and resume: an episode is written into ``episodes/.tmp-<name>/`` and renamed into place
@@ -50,6 +61,8 @@ from harness.core.config import STEP_S
 from harness.core.dataformat import (
     CAMERAS,
     DEPTH_ENCODING,
+    DRIVER_EXPERT,
+    DRIVER_POLICY,
     EPISODE_META,
     EPISODES_DIR,
     FORMAT_NAME,
@@ -80,6 +93,7 @@ ROUTE_MIN_M, ROUTE_MAX_M = 300.0, 1500.0  # [m] route length range
 STALL_WINDOW_S = 60.0  # [s] an episode ends when the ego advanced less than STALL_MIN_PROGRESS_M along
 STALL_MIN_PROGRESS_M = 5.0  # [m] its route in the last STALL_WINDOW_S (waiting too long, or stuck)
 DEFAULT_IMAGE_SIZE_PX = 96  # the cpu preset's image size (model.presets.CPU)
+SEGMENT_S = 2.0  # [s] on-policy collection hands the wheel over in segments of this length
 
 
 # ------------------------------------------------------------------ configuration
@@ -93,6 +107,11 @@ class CollectConfig:
     noise_injection: probability per second of starting a perturbation (0 = none).
     image_size_px: width = height of every camera image [px].
     max_episode_s: duration cap of one episode [s].
+    driver: a policy checkpoint that drives (on-policy collection, labelled by the expert); None:
+        the expert drives.
+    beta: with a driver, the probability that the expert drives a segment instead (DAgger's mixture).
+    round: the on-policy round (0: the expert's own data); names and seeds its episodes.
+    segment_s: length of a mixture segment [s].
     """
 
     town: str
@@ -106,6 +125,10 @@ class CollectConfig:
     image_size_px: int = DEFAULT_IMAGE_SIZE_PX
     max_episode_s: float = MAX_EPISODE_S
     progress: bool = True
+    driver: str | None = None
+    beta: float = 0.0
+    round: int = 0
+    segment_s: float = SEGMENT_S
 
     def target_frames(self) -> int:
         """Frames per weather."""
@@ -125,21 +148,27 @@ class EpisodePlan:
     target_frames: int  # the per-weather frame target this plan belongs to
     noise_injection: float
     image_size_px: int
+    round: int = 0
+    driver: str | None = None
+    beta: float = 0.0
+    segment_s: float = SEGMENT_S
 
     @property
     def name(self) -> str:
-        return episode_name(self.town, self.weather, self.density, self.seed, self.index)
+        return episode_name(self.town, self.weather, self.density, self.seed, self.index, self.round)
 
     @property
     def stream(self) -> int:
-        return episode_stream(self.town, self.weather, self.density, self.index)
+        return episode_stream(self.town, self.weather, self.density, self.index, self.round)
 
 
-def episode_stream(town: str, weather: str, density: str, index: int) -> int:
+def episode_stream(town: str, weather: str, density: str, index: int, round_: int = 0) -> int:
     """Second seed component of an episode (after the collection seed): mixes the episode index
-    with the conditions, so that each weather and density drives its own routes and traffic."""
+    with the conditions, so that each weather and density drives its own routes and traffic, and
+    each on-policy round (``round_`` > 0) its own."""
     key = zlib.crc32(f"{town}/{weather}/{density}".encode())
-    state = np.random.SeedSequence([int(index), key]).generate_state(1, np.uint32)
+    entropy = [int(index), key] + ([int(round_)] if round_ else [])
+    state = np.random.SeedSequence(entropy).generate_state(1, np.uint32)
     return int(state[0] & 0x7FFFFFFF)
 
 
@@ -172,6 +201,20 @@ def validate_config(config: CollectConfig) -> None:
         raise SumodriveError(f"--seed must be >= 0, got {config.seed}")
     if config.max_episode_s < STEP_S:
         raise SumodriveError(f"--max-episode-s must be at least {STEP_S} s, got {config.max_episode_s}")
+    if config.round < 0:
+        raise SumodriveError(f"--round must be >= 0, got {config.round}")
+    if config.driver is None:
+        if config.beta != 0.0:
+            raise SumodriveError("--beta needs --driver (the policy that drives the other segments)")
+        return
+    if not Path(config.driver).is_file():
+        raise SumodriveError(f"--driver {config.driver}: no such checkpoint file; give a policy checkpoint (.pt)")
+    if not 0.0 <= config.beta <= 1.0:
+        raise SumodriveError(f"--beta is a probability in [0, 1], got {config.beta}")
+    if config.noise_injection > 0.0:
+        raise SumodriveError("--noise-injection perturbs the expert's driving; drop it when a --driver drives")
+    if config.segment_s < STEP_S:
+        raise SumodriveError(f"--segment-s must be at least {STEP_S} s, got {config.segment_s}")
 
 
 # ------------------------------------------------------------------ planning
@@ -209,7 +252,8 @@ class ConditionPlanner:
         plans = []
         for n in split_frames(self.target - self.total_frames, self.cap):
             plans.append(EpisodePlan(c.town, self.weather, c.density, c.seed, self.next_index, n, self.target,
-                                     c.noise_injection, c.image_size_px))  # fmt: skip
+                                     c.noise_injection, c.image_size_px, c.round, c.driver, c.beta,
+                                     c.segment_s))  # fmt: skip
             self.next_index += 1
         self.pending = list(plans)
         return plans
@@ -275,8 +319,9 @@ class NoiseInjector:
         self.rng = rng
         self.current: Perturbation | None = None
 
-    def apply(self, step: int, clean) -> tuple[object, bool]:
-        """(executed Control, perturbed?) for the expert's ``clean`` Control at ``step``."""
+    def apply(self, step: int, clean, label=None) -> tuple[object, bool]:
+        """(executed Control, perturbed?) for the expert's ``clean`` Control at ``step`` (the
+        expert drives, so ``label`` is ``clean``)."""
         if self.current is not None and step >= self.current.start_step + self.current.n_steps:
             self.current = None
         if self.current is None and self.p_step > 0.0 and self.rng.random() < self.p_step:
@@ -290,6 +335,43 @@ class NoiseInjector:
         acc = (clean.throttle if clean.throttle > 0 else -clean.brake) + h * self.current.accel
         executed = Control(clean.steer + h * self.current.steer, max(acc, 0.0), max(-acc, 0.0)).clipped()
         return executed, True
+
+
+class Handover:
+    """DAgger's mixture for on-policy collection: the policy drives, and each segment of
+    ``segment_steps`` steps is instead driven by the expert with probability ``beta`` (one draw per
+    segment from ``rng``, a stream of its own). ``apply`` returns the executed control: the
+    expert's label in an expert segment, the policy's control otherwise; ``expert_drove(step)``
+    says which it was."""
+
+    def __init__(self, beta: float, segment_steps: int, rng: np.random.Generator):
+        self.beta, self.segment_steps, self.rng = float(beta), int(segment_steps), rng
+        self._segments: list[bool] = []  # per segment: the expert drives
+
+    def expert_drove(self, step: int) -> bool:
+        seg = step // self.segment_steps
+        while len(self._segments) <= seg:
+            self._segments.append(bool(self.rng.random() < self.beta))
+        return self._segments[seg]
+
+    def apply(self, step: int, control, label) -> tuple[object, bool]:
+        return (label if self.expert_drove(step) else control), False
+
+
+_POLICIES: dict[str, object] = {}
+
+
+def _policy(path: str):
+    """The checkpoint's policy agent, loaded once per process (a collection worker drives many episodes)."""
+    if path not in _POLICIES:
+        from harness.runs.agents import resolve_agent
+
+        _POLICIES[path] = resolve_agent(path, device="cpu")
+    return _POLICIES[path]
+
+
+def _file_sha256(path: str) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def _fmt(x: float) -> str:
@@ -340,8 +422,9 @@ def stalled(history: list[float], completed_m: float, window: int) -> bool:
 class FrameWriter:
     """The loop's recorder for a dataset: each step's images and its ``frames.csv`` row."""
 
-    def __init__(self, plan: EpisodePlan, folder: Path, on_frame: Callable[[int], None] | None):
-        self.plan, self.folder, self.on_frame = plan, folder, on_frame
+    def __init__(self, plan: EpisodePlan, folder: Path, on_frame: Callable[[int], None] | None,
+                 handover: Handover | None = None):  # fmt: skip
+        self.plan, self.folder, self.on_frame, self.handover = plan, folder, on_frame, handover
         self.rows: list[list[str]] = []
 
     def add(self, step: LoopStep) -> None:
@@ -352,9 +435,14 @@ class FrameWriter:
                           _fmt(ego.speed_mps), str(step.command), _fmt(label.steer), _fmt(label.throttle),
                           _fmt(label.brake), _fmt(acc), _fmt(ego.x_m), _fmt(ego.y_m), _fmt(ego.heading_rad),
                           str(int(step.perturbed)), _fmt(executed.steer), _fmt(executed.throttle),
-                          _fmt(executed.brake)])  # fmt: skip
+                          _fmt(executed.brake), self._driver(step.index)])  # fmt: skip
         if self.on_frame is not None:
             self.on_frame(1)
+
+    def _driver(self, index: int) -> str:
+        if self.handover is None or self.handover.expert_drove(index):
+            return DRIVER_EXPERT
+        return DRIVER_POLICY
 
     def write_table(self) -> None:
         buf = io.StringIO()
@@ -390,8 +478,16 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
                       plan.weather, noise_seed, info)  # fmt: skip
     rig = Rig(default_rig(plan.image_size_px, plan.image_size_px), frozenset(MODALITIES))
     checks = CollectionChecks(route.xy)
-    writer = FrameWriter(plan, tmp, on_frame)
-    run_loop(episode, ExpertAgent(), checks, injection=noise, rig=rig, on_step=writer.add, max_steps=plan.max_frames)
+    if plan.driver is None:  # the expert drives and labels, the noise injection between them
+        writer = FrameWriter(plan, tmp, on_frame)
+        run_loop(episode, ExpertAgent(), checks, injection=noise, rig=rig, on_step=writer.add,
+                 max_steps=plan.max_frames)  # fmt: skip
+    else:  # the policy drives, the expert labels every frame and drives the segments the mixture gives it
+        handover = Handover(plan.beta, max(1, int(round(plan.segment_s * FPS))),
+                            np.random.default_rng([plan.seed, plan.stream, 3]))  # fmt: skip
+        writer = FrameWriter(plan, tmp, on_frame, handover)
+        run_loop(episode, _policy(plan.driver), checks, labeller=ExpertAgent(), injection=handover, rig=rig,
+                 on_step=writer.add, max_steps=plan.max_frames)  # fmt: skip
     writer.write_table()
     rows = writer.rows
 
@@ -409,6 +505,16 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
         "target_frames": plan.target_frames,
         "noise_injection": plan.noise_injection,
         "noise_frames": sum(r[15] == "1" for r in rows),
+        "round": plan.round,
+        "driver": None
+        if plan.driver is None
+        else {
+            "checkpoint": str(plan.driver),
+            "sha256": _file_sha256(plan.driver),
+            "beta": plan.beta,
+            "segment_s": plan.segment_s,
+        },
+        "policy_frames": sum(r[19] == DRIVER_POLICY for r in rows),
         "end_reason": checks.end_reason,
         "route": {**asdict(choice), "length_m": round(float(route.length_m), 3)},
         "route_completion_pct": round(float(checks.progress.route_completion_pct), 3),
@@ -452,7 +558,7 @@ def build_manifest(data_dir: Path) -> dict:
     def group(key: str) -> dict:
         g: dict[str, dict] = {}
         for e in eps:
-            d = g.setdefault(str(e[key]), {"episodes": 0, "frames": 0})
+            d = g.setdefault(str(e.get(key, 0)), {"episodes": 0, "frames": 0})
             d["episodes"] += 1
             d["frames"] += e["frames"]
         for d in g.values():
@@ -473,6 +579,8 @@ def build_manifest(data_dir: Path) -> dict:
         "by_town": group("town"),
         "by_weather": group("weather"),
         "by_density": group("density"),
+        "by_round": group("round"),
+        "policy_frames": sum(e.get("policy_frames", 0) for e in eps),
         "seeds": sorted({e["seed"] for e in eps}),
         "appearance_version": appearance[0] if len(appearance) == 1 else appearance,
         "image_size_px": sizes[0] if len(sizes) == 1 else sizes,
@@ -533,11 +641,20 @@ def _existing(plan: EpisodePlan, data_dir: Path) -> dict | None:
     want = {"max_frames": plan.max_frames, "target_frames": plan.target_frames,
             "noise_injection": plan.noise_injection, "image_size_px": plan.image_size_px}  # fmt: skip
     diff = {k: (meta.get(k), v) for k, v in want.items() if meta.get(k) != v}
+    had = meta.get("driver")
+    if plan.driver is None and had is not None:
+        diff["driver"] = (had["checkpoint"], None)
+    elif plan.driver is not None:
+        now = {"sha256": _file_sha256(plan.driver), "beta": plan.beta, "segment_s": plan.segment_s}
+        if had is None or any(had.get(k) != v for k, v in now.items()):
+            diff["driver"] = (None if had is None else f"{had['checkpoint']} beta {had['beta']}",
+                              f"{plan.driver} beta {plan.beta}")  # fmt: skip
     if diff:
         what = ", ".join(f"{k} {a} (now {b})" for k, (a, b) in diff.items())
         raise SumodriveError(
             f"episode {plan.name} in {data_dir} was collected with other settings: {what}; re-run with the same "
-            f"--hours/--weathers/--noise-injection/--image-size, another --seed, or another --out"
+            f"--hours/--weathers/--noise-injection/--image-size/--driver/--beta, another --round or --seed, "
+            f"or another --out"
         )
     return meta
 

@@ -49,9 +49,11 @@ class Checks(Protocol):
 
 
 class Injection(Protocol):
-    """Turns the driver's control at a step into the executed one: (executed, perturbed?)."""
+    """Turns the driver's control at a step (and the labeller's label) into the executed one:
+    (executed, perturbed?). The collector's noise injection perturbs the expert's control; the
+    on-policy handover executes the label in the segments the expert drives."""
 
-    def apply(self, step: int, control: Control) -> tuple[Control, bool]: ...
+    def apply(self, step: int, control: Control, label: Control) -> tuple[Control, bool]: ...
 
 
 @dataclass(frozen=True)
@@ -173,7 +175,7 @@ def run_loop(
             # act
             control = _call(driver.act, _observation(roles[0][1], *seen)).clipped()
             label = _call(labeller.act, _observation(roles[1][1], *seen)).clipped() if labeller is not None else control
-            executed, perturbed = injection.apply(step, control) if injection is not None else (control, False)
+            executed, perturbed = injection.apply(step, control, label) if injection is not None else (control, False)
             # step
             before = ego
             ego = dynamics.step(ego, executed, STEP_S)
