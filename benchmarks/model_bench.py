@@ -9,6 +9,13 @@ steps (``--paper-steps``). Figures are medians over the timed steps.
     python benchmarks/model_bench.py --policy-only [--policy-steps 60] [--policy-reps 5] [--policy-threads 1]
 
 ``--candidates`` also measures the CPU-preset candidates considered in ``model/presets.py``.
+
+    python benchmarks/model_bench.py --train-paths [--steps 10] [--train-threads 1]
+
+compares the cpu preset's training step (``model.train.train_step``, batch 32) along the paths of
+``TRAIN_PATHS`` -- today's fp32 as the baseline, bf16 autocast, channels-last weights -- interleaved
+in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the fastest path),
+baseline = fp32 and their ratio.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
 preset's samples/s measured in the same run.
 
@@ -270,6 +277,50 @@ def print_policy(res: dict, threads: int) -> None:
           f"frozen = not frozen bit for bit: {res['_jit_same_bits']}")  # fmt: skip
 
 
+#: Training paths compared by ``--train-paths``: (precision, channels_last); the first is the baseline.
+TRAIN_PATHS = {"fp32": ("fp32", False), "fp32 channels_last": ("fp32", True), "bf16": ("bf16", False),
+               "bf16 channels_last": ("bf16", True)}  # fmt: skip
+
+
+def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str, list[float]]:
+    """Seconds per training step of the cpu preset through ``model.train.train_step`` (the real
+    step of ``sumodrive train``: forward in the path's precision, fp32 losses, backward, clip,
+    AdamW) for each of ``TRAIN_PATHS``, on one fixed random batch of loader-shaped tensors, each
+    path its own identically initialised model; timed interleaved (a rotating order per round),
+    after 2 untimed steps each."""
+    from dataclasses import replace
+
+    from model.train import train_step
+
+    torch.set_num_threads(threads)
+    base = PRESETS["cpu"]
+    cfg = base.model
+    device = torch.device("cpu")
+    d = _batch(cfg, batch, device)
+    loader_batch = {"images": d["images"], "speed": d["speed"], "command": d["command_onehot"],
+                    "action": d["actions"], "target": d["att_target"]}  # fmt: skip
+    jobs = {}
+    for name, (precision, channels_last) in TRAIN_PATHS.items():
+        preset = replace(base, precision=precision, channels_last=channels_last)
+        torch.manual_seed(0)
+        model = CILpp(cfg).train()
+        if channels_last:
+            model.to(memory_format=torch.channels_last)
+        opt = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
+        jobs[name] = (model, opt, preset)
+        for _ in range(2):
+            train_step(model, opt, loader_batch, preset, 10.0, device, False)
+    times: dict[str, list[float]] = {name: [] for name in jobs}
+    names = list(jobs)
+    for i in range(steps):
+        for name in names[i % len(names) :] + names[: i % len(names)]:
+            model, opt, preset = jobs[name]
+            t0 = time.perf_counter()
+            train_step(model, opt, loader_batch, preset, 10.0, device, False)
+            times[name].append(time.perf_counter() - t0)
+    return times
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batch", type=int, default=16, help="training batch size")
@@ -282,9 +333,26 @@ def main() -> None:
     parser.add_argument("--policy-steps", type=int, default=60, help="recorded observations (quickstart route 0)")
     parser.add_argument("--policy-reps", type=int, default=5, help="timed passes over the observations")
     parser.add_argument("--policy-threads", type=int, default=1, help="torch threads (episodes run with 1)")
+    parser.add_argument("--train-paths", action="store_true", help="cpu-preset training step: fp32 against bf16 "
+                        "autocast and channels_last (model.train.train_step), interleaved")  # fmt: skip
+    parser.add_argument("--train-threads", type=int, default=1, help="torch threads for --train-paths")
     parser.add_argument("--closed-loop", type=int, default=0, metavar="REPS",
                         help="with --policy-only: ms per whole closed-loop step too, REPS episodes each")  # fmt: skip
     args = parser.parse_args()
+    if args.train_paths:
+        batch = PRESETS["cpu"].batch_size
+        times = train_paths_samples_per_s(batch, args.steps, args.train_threads)
+        sps = {name: batch / statistics.median(v) for name, v in times.items()}
+        base = sps["fp32"]
+        print(f"cpu preset training step, batch {batch}, {args.train_threads} thread(s), {args.steps} timed steps each")
+        for name, v in sps.items():
+            print(f"  {name:<20} {v:7.1f} samples/s  x{v / base:.2f}")
+        best = max(sps, key=sps.get)
+        print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[best], 2), "unit": "samples/s",
+                          "path": best, "baseline": round(base, 2), "baseline_path": "fp32",
+                          "ratio": round(sps[best] / base, 3),
+                          "paths": {k: round(v, 2) for k, v in sps.items()}}))  # fmt: skip
+        return
     if args.policy_only:
         res = policy_ms_per_step(str(SHIPPED_POLICY), args.policy_steps, args.policy_reps, args.policy_threads)
         print_policy(res, args.policy_threads)

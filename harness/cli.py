@@ -193,8 +193,8 @@ def _train(args) -> int:
         if value and not Path(value).is_file():
             raise SumodriveError(f"--{flag.replace('_', '-')}: no file {value!r}")
     preset = get_preset(args.preset)
-    overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep))
-                 if v is not None}  # fmt: skip
+    overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep),
+                                   ("precision", args.precision)) if v is not None}  # fmt: skip
     if overrides:
         try:
             preset = dataclasses.replace(preset, **overrides)
@@ -372,6 +372,8 @@ def build_parser() -> argparse.ArgumentParser:
         type=float,
         help="fraction of standing-and-braking frames kept per epoch (default: the preset's)",
     )
+    tr.add_argument("--precision", choices=["fp32", "bf16"], help="the training forward's precision (bf16: autocast; "
+                    "default: the preset's)")  # fmt: skip
     tr.add_argument("--seed", type=int, default=0)
     tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")

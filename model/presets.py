@@ -13,6 +13,8 @@ from dataclasses import dataclass, replace
 
 from model.cilpp import CILppConfig, token_grid
 
+PRECISIONS = ("fp32", "bf16")
+
 
 @dataclass(frozen=True)
 class TrainPreset:
@@ -32,6 +34,9 @@ class TrainPreset:
       validation is thinned the same way with one fixed draw.
     attention_loss_weight: λ_att (used only by the attention-loss method); λ_act is 1.
     attention_layer: index into the encoder's layers whose attention the loss guides (-1 = last).
+    precision: ``fp32``, or ``bf16``: the training forward under bf16 autocast (fp32 master
+      weights, losses and optimiser; validation in fp32).
+    channels_last: the network's weights (and so its convolutions) in channels-last memory format.
     """
 
     name: str
@@ -48,12 +53,16 @@ class TrainPreset:
     standstill_keep: float = 1.0
     attention_loss_weight: float = 10.0
     attention_layer: int = -1
+    precision: str = "fp32"
+    channels_last: bool = False
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
             raise ValueError("epochs, batch_size and frame_stride must be positive")
         if not 0 < self.standstill_keep <= 1:
             raise ValueError(f"standstill_keep must be in (0, 1], got {self.standstill_keep}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"precision must be one of {PRECISIONS}, got {self.precision!r}")
         if self.lr <= 0 or self.lr_floor < 0 or not 0 < self.lr_gamma <= 1:
             raise ValueError("need lr > 0, lr_floor >= 0 and 0 < lr_gamma <= 1")
         if list(self.lr_milestones) != sorted(set(self.lr_milestones)) or any(

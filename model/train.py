@@ -44,6 +44,7 @@ import math
 import os
 import sys
 import time
+from contextlib import nullcontext
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
@@ -401,6 +402,8 @@ def train(cfg: TrainConfig) -> TrainResult:
         except (ResNetWeightsError, OSError) as exc:
             raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
     model.to(device)
+    if preset.channels_last:
+        model.to(memory_format=torch.channels_last)
     optimizer = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
 
     last_path, best_path, metrics_path = out / "last.pt", out / "best.pt", out / "metrics.csv"
@@ -504,8 +507,16 @@ def train(cfg: TrainConfig) -> TrainResult:
     return TrainResult(out, best_path, last_path, metrics_path, start_epoch, cfg.total_epochs, best_val, samples_per_s)
 
 
+#: Preset fields added after runs were stored: left out of the run's record at their defaults, so
+#: that those runs still resume.
+_NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False}
+
+
 def _preset_dict(preset: TrainPreset) -> dict:
     d = {f.name: getattr(preset, f.name) for f in fields(preset) if f.name not in ("model", "epochs")}
+    for k, default in _NEW_PRESET_FIELDS.items():
+        if d[k] == default:
+            del d[k]
     d["model"] = preset.model.to_dict()
     d["lr_milestones"] = list(preset.lr_milestones)
     return d
@@ -544,6 +555,30 @@ def _batch_inputs(batch: dict, device: torch.device, with_masks: bool):
     return images, batch["speed"].to(device), batch["command"].to(device), masks
 
 
+def forward_precision(preset: TrainPreset, device: torch.device):
+    """The context the training forward runs in: bf16 autocast for ``precision`` bf16, else none."""
+    return torch.autocast(device.type, dtype=torch.bfloat16) if preset.precision == "bf16" else nullcontext()
+
+
+def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, device, with_masks: bool):
+    """One optimiser step on a loader batch: forward (in ``forward_precision``), action loss +
+    ``lam`` x attention loss in fp32, backward, gradient clipping, AdamW. Returns (action loss,
+    attention loss, batch size)."""
+    images, speed, command, masks = _batch_inputs(batch, device, with_masks)
+    action_target = batch["action"].to(device)
+    target = batch["target"].to(device)
+    with forward_precision(preset, device):
+        pred, attentions = model(images, speed, command, masks)
+    l_act = action_loss(pred.float(), action_target)
+    l_att = attention_loss(attentions[preset.attention_layer].float(), target, check_target=False)
+    loss = l_act + lam * l_att if lam > 0 else l_act
+    optimizer.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(model.parameters(), preset.grad_clip_norm)
+    optimizer.step()
+    return l_act, l_att, images.shape[0]
+
+
 def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device, desc: str, progress: bool):
     """One pass over ``loader``; returns (mean action loss, mean attention loss, samples)."""
     from tqdm import tqdm
@@ -555,18 +590,7 @@ def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device
     n = 0
     bar = tqdm(loader, desc=desc, unit="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True, leave=False)
     for batch in bar:
-        images, speed, command, masks = _batch_inputs(batch, device, with_masks)
-        action_target = batch["action"].to(device)
-        target = batch["target"].to(device)
-        pred, attentions = model(images, speed, command, masks)
-        l_act = action_loss(pred, action_target)
-        l_att = attention_loss(attentions[preset.attention_layer], target, check_target=False)
-        loss = l_act + lam * l_att if lam > 0 else l_act
-        optimizer.zero_grad(set_to_none=True)
-        loss.backward()
-        torch.nn.utils.clip_grad_norm_(model.parameters(), preset.grad_clip_norm)
-        optimizer.step()
-        b = images.shape[0]
+        l_act, l_att, b = train_step(model, optimizer, batch, preset, lam, device, with_masks)
         act_sum += float(l_act.detach()) * b
         att_sum += float(l_att.detach()) * b
         n += b

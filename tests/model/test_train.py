@@ -164,3 +164,25 @@ def test_frame_stride_epochs_of_different_lengths(data, tmp_path, cfg, tiny_pres
     rows = _rows(tmp_path / "strided" / "metrics.csv")
     assert [int(r["epoch"]) for r in rows] == [0, 1]
     assert res is not None
+
+
+def test_bf16_channels_last_path_trains_like_fp32_and_is_recorded(data, tmp_path, cfg, tiny_preset, run3):
+    """The bf16 autocast + channels-last path: a 3-epoch run lowers its losses about as fp32 does,
+    is deterministic, records its precision (an fp32 run's record has no such keys, so fp32 runs
+    stored before the option resume), and its checkpoint drives in fp32."""
+    from model.agent import load_policy_agent
+
+    preset = replace(tiny_preset, precision="bf16", channels_last=True)
+    a = train(cfg(data, tmp_path / "bf16", preset=preset))
+    b = train(cfg(data, tmp_path / "bf16b", preset=preset, epochs=1))
+    rows, fp32 = _rows(a.metrics), _rows(run3.metrics)
+    assert float(rows[-1]["train_action_loss"]) < float(rows[0]["train_action_loss"])
+    assert float(rows[-1]["val_action_loss"]) == pytest.approx(float(fp32[-1]["val_action_loss"]), rel=0.25)
+    assert _rows(b.metrics)[0]["train_action_loss"] == rows[0]["train_action_loss"]
+    meta = read_checkpoint(a.best).meta
+    assert meta["preset"]["precision"] == "bf16" and meta["preset"]["channels_last"] is True
+    assert "precision" not in read_checkpoint(run3.best).meta["preset"]
+    agent = load_policy_agent(a.best)
+    assert agent.config.n_commands >= 4
+    with pytest.raises(ValueError, match="precision"):
+        replace(tiny_preset, precision="fp16")
