@@ -1,5 +1,5 @@
 """The software renderer (layer 2): static scene, actors, rasterizer, shading, cameras, image IO."""
 
-from render.simd import prefer_wide_vectors
+from render.jit import configure
 
-prefer_wide_vectors()
+configure()

@@ -36,6 +36,7 @@ from shapely.geometry.polygon import orient
 
 from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
 from render import labels as L
+from render.jit import user_cache_dir
 
 log = logging.getLogger(__name__)
 
@@ -624,11 +625,7 @@ _FIELDS = ("vertices", "faces", "chunk_vert_start", "chunk_face_start", "chunk_a
 
 def cache_dir() -> Path:
     """The user cache folder for scenes (``$SUMODRIVE_CACHE`` or ``$XDG_CACHE_HOME/sumodrive``)."""
-    env = os.environ.get("SUMODRIVE_CACHE")
-    if env:
-        return Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "sumodrive"
+    return user_cache_dir()
 
 
 #: The code a static scene is built by: a change to any of these files makes a new cache key, so a

@@ -13,7 +13,7 @@ and disc, the horizon lost in the fog) and the fog (exp(-density x distance) as
 
 The per-pixel kernel is one branch-free loop (every pixel computes both the surface and the sky
 and selects one), which LLVM vectorises (``prange`` over rows is what tells it the arrays do not
-alias; ``render.simd`` lets it use 512-bit vectors): view ray, world position from depth, one
+alias; ``render.jit`` lets it use 512-bit vectors): view ray, world position from depth, one
 texel, the sky's reflection at grazing angles (fresnel, no clouds), the sun's highlight, fog. Rain
 streaks are drawn last, from a generator seeded by (seed, step, camera).
 
