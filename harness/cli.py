@@ -194,12 +194,13 @@ def _train(args) -> int:
             raise SumodriveError(f"--{flag.replace('_', '-')}: no file {value!r}")
     preset = get_preset(args.preset)
     overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep),
-                                   ("precision", args.precision)) if v is not None}  # fmt: skip
+                                   ("precision", args.precision), ("speed_loss_weight", args.speed_weight),
+                                   ("balance_bins", args.balance_bins or None)) if v is not None}  # fmt: skip
     if overrides:
         try:
             preset = dataclasses.replace(preset, **overrides)
         except ValueError as e:
-            raise SumodriveError(f"--frame-stride / --standstill-keep: {e}") from None
+            raise SumodriveError(f"--frame-stride / --standstill-keep / --speed-weight: {e}") from None
     cfg = TrainConfig(
         data=Path(args.data), out=Path(args.out or f"results/runs/train/{args.method}"), preset=preset,
         method=args.method, att_weight=args.att_weight, hours=args.hours, weathers=weathers,
@@ -372,6 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
         type=float,
         help="fraction of standing-and-braking frames kept per epoch (default: the preset's)",
     )
+    tr.add_argument("--speed-weight", type=float, help="weight of an auxiliary speed-from-images loss (CILRS; "
+                    "0: none; default: the preset's)")  # fmt: skip
+    tr.add_argument("--balance-bins", action="store_true", help="draw each epoch's frames balanced over "
+                    "(speed, accelerating) bins instead of thinning the waits alone")  # fmt: skip
     tr.add_argument("--precision", choices=["fp32", "bf16"], help="the training forward's precision (bf16: autocast; "
                     "default: the preset's)")  # fmt: skip
     tr.add_argument("--seed", type=int, default=0)

@@ -57,6 +57,12 @@ def command_onehot(commands: torch.Tensor, n_commands: int) -> torch.Tensor:
     return torch.nn.functional.one_hot(commands - 1, n_commands).float()
 
 
+SPEED_HEAD_WIDTH = 256  # hidden width of the speed head
+
+#: Fields added after checkpoints were written, with the value those checkpoints mean.
+_LATER_FIELDS = {"speed_head": False}
+
+
 @dataclass(frozen=True)
 class CILppConfig:
     """Architecture of a CIL++ network (all fields JSON-friendly through ``to_dict``).
@@ -74,6 +80,9 @@ class CILppConfig:
     mlp_dims: hidden widths of the action head (d_model → *mlp_dims → 2), ReLU between.
     mask_mode: "none" (plain CIL++ / attention loss), "soft" (mask as a 4th input channel,
       normalised (m - 0.5) / 0.5) or "hard" (normalised image multiplied by the mask).
+    speed_head: an auxiliary head that predicts the (normalised) ego speed from the image tokens
+      alone, before the speed is embedded (CILRS, Codevilla et al. 2019: against the inertia
+      problem, the features must see what makes the car move or stop); used only in training.
     """
 
     backbone_depth: int = 34
@@ -88,6 +97,7 @@ class CILppConfig:
     ffn_dim: int = 2048
     mlp_dims: tuple[int, ...] = (512, 256)
     mask_mode: str = "none"
+    speed_head: bool = False
 
     def __post_init__(self) -> None:
         # Normalise list inputs (from JSON) to tuples so the dataclass stays hashable and frozen.
@@ -133,6 +143,9 @@ class CILppConfig:
         d = asdict(self)
         d["image_size"] = list(self.image_size)
         d["mlp_dims"] = list(self.mlp_dims)
+        for k, default in _LATER_FIELDS.items():  # written only when set: older files and runs agree
+            if d[k] == default:
+                del d[k]
         return d
 
     @classmethod
@@ -216,6 +229,9 @@ class CILpp(nn.Module):
             head += [nn.Linear(w_in, w_out), nn.ReLU()]
         head.append(nn.Linear(widths[-1], 2))
         self.action_head = nn.Sequential(*head)
+        self.speed_head: nn.Sequential | None = None
+        if config.speed_head:
+            self.speed_head = nn.Sequential(nn.Linear(d, SPEED_HEAD_WIDTH), nn.ReLU(), nn.Linear(SPEED_HEAD_WIDTH, 1))
         self._init_weights()
 
     def _init_weights(self) -> None:
@@ -281,8 +297,9 @@ class CILpp(nn.Module):
         speed: torch.Tensor,
         command_onehot: torch.Tensor,
         masks: torch.Tensor | None = None,
-    ) -> tuple[torch.Tensor, list[torch.Tensor]]:
-        """Predict actions.
+        return_speed: bool = False,
+    ) -> tuple[torch.Tensor, list[torch.Tensor]] | tuple[torch.Tensor, list[torch.Tensor], torch.Tensor]:
+        """Predict actions (and, with ``return_speed``, the speed head's (B,) normalised speeds).
 
         images: (B, K, 3, H, W) ImageNet-normalised RGB; speed: (B,) normalised ((s + 1) / 12);
         command_onehot: (B, n_commands); masks: (B, K, H, W) in [0, 1], only for soft/hard modes.
@@ -292,6 +309,11 @@ class CILpp(nn.Module):
         tokens = self.encode_tokens(images, masks)  # (B, N, C)
         if self.token_proj is not None:
             tokens = self.token_proj(tokens)  # (B, N, d)
+        speed_pred = None
+        if return_speed:
+            if self.speed_head is None:
+                raise ValueError("return_speed needs a model built with speed_head=True")
+            speed_pred = self.speed_head(tokens.mean(dim=1)).squeeze(1)  # from the images alone
         cond = self.speed_embed(speed.to(tokens.dtype).unsqueeze(1)) + self.command_embed(
             command_onehot.to(tokens.dtype)
         )  # (B, d)
@@ -302,4 +324,6 @@ class CILpp(nn.Module):
             attentions.append(attention)
         x = self.final_norm(x)
         actions = self.action_head(x.mean(dim=1))  # (B, 2)
+        if return_speed:
+            return actions, attentions, speed_pred
         return actions, attentions

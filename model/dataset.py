@@ -397,6 +397,17 @@ def normalise_images_np(rgb_u8: np.ndarray) -> np.ndarray:
 STANDSTILL_MPS = 0.5  # [m/s] below this the ego counts as standing (``standstill_keep``)
 
 
+#: Speed bin edges of ``balance_bin`` [m/s]: standing, crawling, town speed, faster.
+BALANCE_SPEED_EDGES_MPS = (0.5, 3.0, 6.0)
+N_BALANCE_BINS = 2 * (len(BALANCE_SPEED_EDGES_MPS) + 1)
+
+
+def balance_bin(speed_mps: np.ndarray, acceleration: np.ndarray) -> np.ndarray:
+    """Bin index of each frame: speed bin (``BALANCE_SPEED_EDGES_MPS``) x (accelerating or not)."""
+    s = np.searchsorted(np.asarray(BALANCE_SPEED_EDGES_MPS), np.asarray(speed_mps), side="right")
+    return (2 * s + (np.asarray(acceleration) > 0.0)).astype(np.int64)
+
+
 class DrivingDataset(Dataset):
     """Samples of the given episodes (see the module docstring for the sample's fields).
 
@@ -415,6 +426,9 @@ class DrivingDataset(Dataset):
             braking (speed < ``STANDSTILL_MPS``, acceleration <= 0), drawn afresh for every epoch
             from a generator seeded by (``seed``, epoch); frames in which it starts off are kept.
         seed: seeds the standstill draw.
+        balance_bins: each epoch draws ``len`` frames (with replacement, from a generator seeded by
+            (``seed``, epoch)) so that every (speed, acceleration-sign) bin (``balance_bin``) holds
+            the same expected share, after the stride and the standstill thinning.
         source: "cache" (build if needed, then memory-map) or "png" (decode per sample; slow).
         progress: show the cache build's progress bar.
         cache_workers: processes that build the cache.
@@ -435,6 +449,7 @@ class DrivingDataset(Dataset):
         source: str = "cache",
         progress: bool = True,
         cache_workers: int = 1,
+        balance_bins: bool = False,
     ):
         if source not in ("cache", "png"):
             raise SumodriveError(f"source must be 'cache' or 'png', got {source!r}")
@@ -456,6 +471,7 @@ class DrivingDataset(Dataset):
         self.frame_stride = frame_stride
         self.standstill_keep = float(standstill_keep)
         self.seed = int(seed)
+        self.balance_bins = bool(balance_bins)
         self.source = source
         self._load_measurements()
         if source == "cache":
@@ -498,6 +514,12 @@ class DrivingDataset(Dataset):
             waiting = (self._speed[rows] < STANDSTILL_MPS) & (self._action[rows, 1] <= 0.0)
             draw = np.random.default_rng([self.seed, int(epoch)]).random(len(rows))
             rows = rows[~waiting | (draw < self.standstill_keep)]
+        if self.balance_bins and len(rows):
+            bins = balance_bin(self._speed[rows], self._action[rows, 1])
+            counts = np.bincount(bins, minlength=N_BALANCE_BINS)
+            p = 1.0 / counts[bins]
+            rng = np.random.default_rng([self.seed, int(epoch), 1])
+            rows = np.sort(rows[rng.choice(len(rows), size=len(rows), replace=True, p=p / p.sum())])
         self._rows = rows
 
     def __len__(self) -> int:

@@ -34,6 +34,11 @@ class TrainPreset:
       validation is thinned the same way with one fixed draw.
     attention_loss_weight: λ_att (used only by the attention-loss method); λ_act is 1.
     attention_layer: index into the encoder's layers whose attention the loss guides (-1 = last).
+    speed_loss_weight: weight of the speed head's L1 loss (0: no speed head; > 0 builds the model
+      with ``speed_head``, CILRS's answer to the inertia problem).
+    balance_bins: each epoch draws its frames (as many as it has) with probabilities that give every
+      (speed, acceleration-sign) bin the same share, instead of thinning the waits; the bins: speed
+      below 0.5, 3 and 6 m/s and above, times accelerating or not.
     precision: ``fp32``, or ``bf16``: the training forward under bf16 autocast (fp32 master
       weights, losses and optimiser; validation in fp32).
     channels_last: the network's weights (and so its convolutions) in channels-last memory format.
@@ -55,12 +60,16 @@ class TrainPreset:
     attention_layer: int = -1
     precision: str = "fp32"
     channels_last: bool = False
+    speed_loss_weight: float = 0.0
+    balance_bins: bool = False
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
             raise ValueError("epochs, batch_size and frame_stride must be positive")
         if not 0 < self.standstill_keep <= 1:
             raise ValueError(f"standstill_keep must be in (0, 1], got {self.standstill_keep}")
+        if self.speed_loss_weight < 0:
+            raise ValueError(f"speed_loss_weight must be >= 0, got {self.speed_loss_weight}")
         if self.precision not in PRECISIONS:
             raise ValueError(f"precision must be one of {PRECISIONS}, got {self.precision!r}")
         if self.lr <= 0 or self.lr_floor < 0 or not 0 < self.lr_gamma <= 1:

@@ -347,7 +347,8 @@ def train(cfg: TrainConfig) -> TrainResult:
     n_commands = max(e.n_commands for e in chosen)
     preset = cfg.preset
     model_cfg = CILppConfig.from_dict({**preset.model.to_dict(), "n_commands": n_commands,
-                                       "mask_mode": MASK_MODE[cfg.method]})  # fmt: skip
+                                       "mask_mode": MASK_MODE[cfg.method],
+                                       "speed_head": preset.speed_loss_weight > 0})  # fmt: skip
     train_eps, val_eps = split_episodes(chosen, cfg.val_fraction, seed=cfg.seed)
     if not val_eps:
         log.warning("only %d episode(s): no validation set, best.pt is chosen by the training loss", len(chosen))
@@ -425,7 +426,8 @@ def train(cfg: TrainConfig) -> TrainResult:
     # chosen on the objective that training optimises, not on one dominated by "brake when standing"
     ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
                  with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main,
-                 frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep, seed=cfg.seed)  # fmt: skip
+                 frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep, seed=cfg.seed,
+                 balance_bins=preset.balance_bins)  # fmt: skip
     train_ds = DrivingDataset(data, train_eps, **ds_kw)
     val_ds = DrivingDataset(data, val_eps, **ds_kw) if val_eps else None
     batch = cfg.batch_size or preset.batch_size
@@ -509,7 +511,7 @@ def train(cfg: TrainConfig) -> TrainResult:
 
 #: Preset fields added after runs were stored: left out of the run's record at their defaults, so
 #: that those runs still resume.
-_NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False}
+_NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False, "speed_loss_weight": 0.0, "balance_bins": False}
 
 
 def _preset_dict(preset: TrainPreset) -> dict:
@@ -567,11 +569,16 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
     images, speed, command, masks = _batch_inputs(batch, device, with_masks)
     action_target = batch["action"].to(device)
     target = batch["target"].to(device)
+    with_speed = preset.speed_loss_weight > 0
     with forward_precision(preset, device):
-        pred, attentions = model(images, speed, command, masks)
+        out = model(images, speed, command, masks, return_speed=True) if with_speed else model(images, speed, command,
+                                                                                               masks)  # fmt: skip
+    pred, attentions = out[0], out[1]
     l_act = action_loss(pred.float(), action_target)
     l_att = attention_loss(attentions[preset.attention_layer].float(), target, check_target=False)
     loss = l_act + lam * l_att if lam > 0 else l_act
+    if with_speed:  # CILRS: the speed from the images alone, L1 on the normalised speed
+        loss = loss + preset.speed_loss_weight * (out[2].float() - speed).abs().mean()
     optimizer.zero_grad(set_to_none=True)
     loss.backward()
     torch.nn.utils.clip_grad_norm_(model.parameters(), preset.grad_clip_norm)

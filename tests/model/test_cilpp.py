@@ -223,3 +223,23 @@ def test_preprocessing_helpers():
         command_onehot(torch.tensor([5]), 4)
     with pytest.raises(ValueError, match="uint8"):
         normalise_images(torch.zeros(1, 2, 1, 1, 3))
+
+
+def test_speed_head_reads_the_images_alone_and_old_configs_round_trip(small):
+    cfg = replace(small, speed_head=True)
+    torch.manual_seed(0)
+    model = CILpp(cfg).eval()
+    images, speed, commands, _ = make_inputs(cfg)
+    with torch.no_grad():
+        actions, attentions, pred = model(images, speed, commands, return_speed=True)
+        plain_actions, _ = model(images, speed, commands)
+        _, _, pred_other_speed = model(images, speed + 0.5, commands, return_speed=True)
+        _, _, pred_other_images = model(images.flip(-1), speed, commands, return_speed=True)
+    assert pred.shape == (2,) and torch.equal(actions, plain_actions)
+    assert torch.equal(pred, pred_other_speed)  # the speed input does not reach the speed head ...
+    assert not torch.allclose(pred, pred_other_images)  # ... the images do
+    with pytest.raises(ValueError, match="speed_head"):
+        CILpp(small)(images, speed, commands, return_speed=True)
+    # configs written before the field existed read as speed_head=False, and such a config is written so
+    assert "speed_head" not in small.to_dict() and CILppConfig.from_dict(small.to_dict()) == small
+    assert CILppConfig.from_dict(cfg.to_dict()) == cfg and cfg.to_dict()["speed_head"] is True

@@ -14,8 +14,10 @@ from harness.core.errors import SumodriveError
 from harness.data.collect import CollectConfig, collect
 from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
 from model.dataset import (
+    N_BALANCE_BINS,
     STANDSTILL_MPS,
     DrivingDataset,
+    balance_bin,
     cache_root,
     frame_masks,
     list_episodes,
@@ -251,3 +253,24 @@ def test_masks_figure_command(data, tmp_path):
         r = subprocess.run([*cli, "--frame", frame, "--out", str(out)], capture_output=True, text=True)
         err = r.stderr.strip().splitlines()
         assert r.returncode == 2 and len(err) == 1 and words in err[0], r.stderr
+
+
+def test_balanced_bins_give_every_speed_and_acceleration_bin_its_share(data):
+    ds = DrivingDataset(data, image_size=IMAGE, grid=GRID, seed=3, progress=False, balance_bins=True)
+    ds._speed = np.linspace(0.0, 9.0, len(ds._speed), dtype=np.float32) ** 2 / 9.0  # mostly slow frames
+    ds._action = ds._action.copy()
+    ds._action[:, 1] = np.where(np.arange(len(ds._speed)) % 5 == 0, 0.5, -0.5)  # one in five accelerates
+    bins = balance_bin(ds._speed, ds._action[:, 1])
+    raw = np.bincount(bins, minlength=N_BALANCE_BINS) / len(bins)
+    assert raw.max() > 3 * raw.min() > 0  # the frames themselves are far from balanced
+    ds.set_epoch(0)
+    drawn = np.bincount(bins[ds._rows], minlength=N_BALANCE_BINS) / len(ds._rows)
+    # as many frames as before; each bin near 1/8 (180 draws: a few points of noise), far nearer than raw
+    assert len(ds._rows) == len(bins) and np.abs(drawn - 1 / N_BALANCE_BINS).max() < 0.09
+    assert np.abs(drawn - 1 / N_BALANCE_BINS).max() < 0.5 * np.abs(raw - 1 / N_BALANCE_BINS).max()
+    first = tuple(ds._rows)
+    ds.set_epoch(1)
+    assert tuple(ds._rows) != first
+    ds.set_epoch(0)
+    assert tuple(ds._rows) == first  # seeded by (seed, epoch)
+    assert balance_bin(np.array([0.2, 0.2, 4.0, 7.0]), np.array([0.0, 0.3, -1.0, 1.0])).tolist() == [0, 1, 4, 7]

@@ -186,3 +186,19 @@ def test_bf16_channels_last_path_trains_like_fp32_and_is_recorded(data, tmp_path
     assert agent.config.n_commands >= 4
     with pytest.raises(ValueError, match="precision"):
         replace(tiny_preset, precision="fp16")
+
+
+def test_speed_head_and_balanced_bins_train_record_and_drive(data, tmp_path, cfg, tiny_preset):
+    """The inertia remedies as training options: a run with the CILRS speed loss and balanced bins
+    records both, stores the speed head, lowers its losses, and its checkpoint drives (the head
+    is not used at inference)."""
+    from model.agent import load_policy_agent
+
+    preset = replace(tiny_preset, speed_loss_weight=0.1, balance_bins=True)
+    res = train(cfg(data, tmp_path / "speed", preset=preset, epochs=2))
+    contents = read_checkpoint(res.best)
+    assert contents.meta["preset"]["speed_loss_weight"] == 0.1 and contents.meta["preset"]["balance_bins"] is True
+    assert contents.config.speed_head and any(k.startswith("speed_head.") for k in contents.state_dict)
+    rows = _rows(res.metrics)
+    assert float(rows[-1]["train_action_loss"]) < float(rows[0]["train_action_loss"])
+    assert load_policy_agent(res.best).config.speed_head
