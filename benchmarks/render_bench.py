@@ -34,7 +34,7 @@ whose label matches (``label_agree_*``), pooled over the frames. Everything runs
 (OMP / MKL / OpenBLAS / numba one thread, as the runner's workers; ``--lp-threads`` sets
 ``LP_NUM_THREADS``); CPU time / wall time per contender (``cpu_over_wall``, all the process's
 threads) tells whether it did. Also a breakdown of ours (actors + lamps, culling + transform +
-rasterization, seg/depth, shading + rain).
+rasterization, seg/depth, shading + rain; the frame's face records count with the actors).
 
     python benchmarks/render_bench.py [--frames N] [--repeats R]
 
@@ -425,7 +425,7 @@ def main() -> None:
     for snap, pose in frames:
         t0 = time.perf_counter()
         a = build_actors(snap)
-        lamp_rgb = lamp_colors(sc, snap)
+        records = r.face_records(light, a, lamp_colors(sc, snap))  # once per frame, as render() does
         t1 = time.perf_counter()
         parts["actors_ms"].append((t1 - t0) * 1e3)
         rt = st = sd = 0.0
@@ -437,7 +437,7 @@ def main() -> None:
             seg, dm = np.empty(fidx.shape, np.uint8), np.empty(fidx.shape, np.float32)
             seg_depth(fidx, depth, sc.label, a.label, True, True, seg, dm)
             d = time.perf_counter()
-            rgb = shade(fidx, depth, r.face_records(light, a, lamp_rgb), np.linalg.inv(w2c), K, light)
+            rgb = shade(fidx, depth, records, np.linalg.inv(w2c), K, light)
             add_rain(rgb, light.rain_intensity, 0, 0, ci)
             e = time.perf_counter()
             rt, sd, st = rt + c - b, sd + d - c, st + e - d
