@@ -143,6 +143,13 @@ PAPER = TrainPreset(
 #: wait kept both session-1 policies never started off; with a quarter kept they stopped at the
 #: first junction for good (town01 ClearNoon, routes 0 and 1: agent blocked at RC 6).
 #: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.
+#: Precision (``benchmarks/model_bench.py --train-paths``, the real training step, batch 32, one
+#: thread, interleaved, quiet machine): fp32 68.7 samples/s, fp32 channels-last 75.7 (1.10x), bf16
+#: autocast 110.6 (1.61x), bf16 + channels-last 127.5 (1.86x); ``torch.compile`` of the bf16 +
+#: channels-last step 101 against 132 eager (slower, and 45 s to compile). A 2-epoch att-loss run on
+#: the 1 h data, side by side: bf16 + channels-last 105-112 samples/s against 58-60 for fp32, val
+#: action loss 0.2278 against 0.2248 (+1.3 %) but attention KL 0.234 against 0.207 (objective +12 %),
+#: so fp32 stays the default and bf16 is an option (``--precision bf16``; channels-last by preset).
 CPU = TrainPreset(
     name="cpu",
     model=CILppConfig(
