@@ -238,8 +238,8 @@ def closed_loop_ms_per_step(path: str, steps: int, reps: int, first_obs) -> dict
     agent takes one step on ``first_obs`` before its episode, so that the fast engine's one-time
     freeze (the "1st step" column) is not spread over this short episode."""
     from harness.core.config import load_suite
+    from harness.core.threads import single_thread
     from harness.eval.episode import run_episode
-    from harness.runs.runner import single_thread
     from model.agent import load_policy_agent
     from render.renderer import renderer_for
 

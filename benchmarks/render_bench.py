@@ -53,7 +53,7 @@ from __future__ import annotations
 
 import os
 
-# One thread for every numeric library, as the runner's workers (harness.runs.runner.THREAD_ENV): OpenBLAS
+# One thread for every numeric library, as the runner's workers (harness.core.threads.THREAD_ENV): OpenBLAS
 # threads left spinning after a matrix product would otherwise take the second core from whatever runs next.
 for _k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ[_k] = "1"

@@ -77,6 +77,7 @@ from harness.core.dataformat import (
     write_frame_images,
 )
 from harness.core.errors import SumodriveError
+from harness.core.threads import single_thread
 from harness.core.types import Control, EpisodeInfo, default_rig
 from harness.core.versions import git_commit_label, sumodrive_version
 from harness.eval.criteria import RouteProgress
@@ -623,6 +624,7 @@ _PROGRESS_QUEUE = None
 def _worker_init(queue) -> None:
     global _PROGRESS_QUEUE
     _PROGRESS_QUEUE = queue
+    single_thread()  # before numba and torch load: the workers share the cores
 
 
 def _worker_frame(n: int) -> None:
@@ -631,6 +633,7 @@ def _worker_frame(n: int) -> None:
 
 
 def _worker_run(plan: EpisodePlan, data_dir: str, versions: dict) -> dict:
+    single_thread()  # again: a policy loaded torch, the renderer numba
     return record_episode(plan, Path(data_dir), on_frame=_worker_frame, versions=versions)
 
 

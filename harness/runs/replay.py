@@ -117,9 +117,9 @@ def replay(
     None = the run's own (its manifest's ``device``; ``cpu`` for runs that predate the field),
     the one that can give a bit-identical trajectory."""
     from harness.core.config import STEP_S, load_suite
+    from harness.core.threads import single_thread
     from harness.eval.episode import run_episode, trajectory_sha256
     from harness.runs.agents import check_device, resolve_agent
-    from harness.runs.runner import single_thread
     from render.renderer import renderer_for
 
     run_dir = Path(run_dir)

@@ -47,6 +47,7 @@ import numpy as np
 
 from harness.core.config import Suite, load_suite, load_weathers
 from harness.core.errors import SumodriveError
+from harness.core.threads import THREAD_ENV, single_thread, thread_vars
 from harness.core.versions import git_state, package_version
 from harness.eval.profiles import get_profile
 from harness.runs import results as R
@@ -55,15 +56,6 @@ from harness.runs.results import EpisodeKey
 log = logging.getLogger(__name__)
 
 BACKENDS = ("local", "ray")
-#: Environment of every worker: one thread for every numeric library.
-THREAD_ENV = {
-    "OMP_NUM_THREADS": "1",
-    "MKL_NUM_THREADS": "1",
-    "OPENBLAS_NUM_THREADS": "1",
-    "NUMBA_NUM_THREADS": "1",
-    "VECLIB_MAXIMUM_THREADS": "1",
-    "NUMEXPR_NUM_THREADS": "1",
-}
 MANIFEST_VERSION = 1
 
 
@@ -159,22 +151,6 @@ def default_out(suite: Suite, agent: dict) -> Path:
 # ------------------------------------------------------------------ the worker side
 
 
-def _thread_vars() -> dict[str, str]:
-    """``THREAD_ENV`` less ``NUMBA_NUM_THREADS`` once numba is imported: numba re-reads that variable
-    and refuses a value other than the one its thread pool started with. Our kernels are serial
-    (no ``parallel=True``), so numba's pool size never matters once it is loaded."""
-    if "numba" in sys.modules:
-        return {k: v for k, v in THREAD_ENV.items() if k != "NUMBA_NUM_THREADS"}
-    return dict(THREAD_ENV)
-
-
-def single_thread() -> None:
-    """Pin every numeric library of this process to one thread (idempotent)."""
-    os.environ.update(_thread_vars())
-    if "torch" in sys.modules:
-        sys.modules["torch"].set_num_threads(1)
-
-
 def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
@@ -234,7 +210,7 @@ def _worker_init() -> None:
 @contextlib.contextmanager
 def _thread_env() -> Iterator[None]:
     """Set ``THREAD_ENV`` in this process while worker processes are spawned, then restore."""
-    env = _thread_vars()
+    env = thread_vars()
     old = {k: os.environ.get(k) for k in env}
     os.environ.update(env)
     try:
