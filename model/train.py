@@ -571,8 +571,7 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
     target = batch["target"].to(device)
     with_speed = preset.speed_loss_weight > 0
     with forward_precision(preset, device):
-        out = model(images, speed, command, masks, return_speed=True) if with_speed else model(images, speed, command,
-                                                                                               masks)  # fmt: skip
+        out = model(images, speed, command, masks, return_speed=with_speed)
     pred, attentions = out[0], out[1]
     l_act = action_loss(pred.float(), action_target)
     l_att = attention_loss(attentions[preset.attention_layer].float(), target, check_target=False)

@@ -50,9 +50,9 @@ def test_a_changed_render_source_gets_another_cache(tmp_path):
 
 
 def test_avx512_hosts_lift_the_256_bit_preference():
-    if os.environ.get("NUMBA_CPU_NAME") or os.environ.get("NUMBA_CPU_FEATURES"):
-        return  # the user chose a target: left alone (checked by the next assertion's absence)
-    if llvm.get_host_cpu_features().get("avx512f", False):
+    if os.environ.get("NUMBA_CPU_NAME") or os.environ.get("NUMBA_CPU_FEATURES"):  # the user's target is kept
+        assert (numba.config.CPU_FEATURES or "") == os.environ.get("NUMBA_CPU_FEATURES", "")
+    elif llvm.get_host_cpu_features().get("avx512f", False):
         assert numba.config.CPU_FEATURES.endswith(",-prefer-256-bit")
         assert numba.config.CPU_NAME == llvm.get_host_cpu_name()
     else:
