@@ -26,14 +26,16 @@ def _rng(key: str) -> np.random.Generator:
 
 
 def draw_routes(town: str, n: int, min_m: float, max_m: float, min_junctions: int, need_turns: bool,
-                need_lane_change: bool, key: str) -> list[dict]:  # fmt: skip
-    """``n`` routes meeting the rules, as suite-file dicts."""
+                need_lane_change: bool, key: str, avoid: list[dict] = ()) -> list[dict]:  # fmt: skip
+    """``n`` routes meeting the rules, as suite-file dicts; none starts or ends on an edge where a
+    route of ``avoid`` starts or ends (a validation suite shares no route end with the tests)."""
     rng = _rng(key)
     lanes = [ln for ln in load_map(town).drivable_lanes() if ln.length_m >= 30.0]
+    used = {_edge(town, r[end]["lane"]) for r in avoid for end in ("start", "goal")}
     routes, starts = [], set()
     for _ in range(20000):
         a, b = lanes[int(rng.integers(len(lanes)))], lanes[int(rng.integers(len(lanes)))]
-        if a.edge == b.edge or a.edge in starts:
+        if a.edge == b.edge or a.edge in starts or a.edge in used or b.edge in used:
             continue
         pa, pb, r = draw_route_between(town, rng, a, b)
         if r is None:
@@ -57,6 +59,10 @@ def draw_routes(town: str, n: int, min_m: float, max_m: float, min_junctions: in
         if len(routes) == n:
             return routes
     raise SumodriveError(f"could not draw {n} routes in {town} with these rules")
+
+
+def _edge(town: str, lane_id: str) -> str:
+    return next(ln.edge for ln in load_map(town).drivable_lanes() if ln.id == lane_id)
 
 
 def _write(name: str, body: dict, folder: Path) -> Path:
@@ -92,6 +98,24 @@ def generate_all(folder: Path = SUITES_DIR) -> list[Path]:
                     "routes": routes,
                 }
                 written.append(_write(name, body, folder))
+    val = draw_routes("town01", 12, 350.0, 1000.0, 3, True, False, "validation-town01", avoid=nocrash["town01"])
+    written.append(
+        _write(
+            "validation-town01-regular",
+            {
+                "description": "Checkpoint selection, not a test: town01 routes whose ends no NoCrash route "
+                "shares, regular traffic, two training weathers, seeds no test uses",
+                "protocol": "nocrash",
+                "town": "town01",
+                "density": "regular",
+                "weathers": ["ClearNoon", "HardRainNoon"],
+                "seeds": [100, 101],
+                "timeout": "nocrash",
+                "routes": val,
+            },
+            folder,
+        )
+    )
     lb = draw_routes("town05", 10, 600.0, 2000.0, 3, False, True, "leaderboard-town05")
     written.append(
         _write(
