@@ -24,13 +24,14 @@ if an agent raised in its first ``act``.
 from __future__ import annotations
 
 import hashlib
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
 from harness.agents.base import Agent, AgentError
 from harness.core.config import STEP_S, get_weather
-from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Snapshot
+from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
 from harness.maps.mapinfo import Route
 from harness.sim import dynamics
 from harness.sim.world import World
@@ -137,9 +138,9 @@ def run_loop(
     ``AgentError``. ``setup(world)`` runs once the ego is in the world, before the first observation
     (scripted scenes)."""
     route = episode.route
-    roles = [(driver, driver.sensors())]
+    roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
-        roles.append((labeller, labeller.sensors()))
+        roles.append((labeller, agent_sensors(labeller)))
     requests = _render_requests([s.cameras and (s.cameras, s.modalities) for _a, s in roles] + [
         rig and (rig.cameras, rig.modalities)])  # fmt: skip
     if requests and renderer is None:
@@ -173,8 +174,8 @@ def run_loop(
 
             seen = (time_s, ego.speed_mps, command, rendered, snapshot, route, facts)
             # act
-            control = _call(driver.act, _observation(roles[0][1], *seen)).clipped()
-            label = _call(labeller.act, _observation(roles[1][1], *seen)).clipped() if labeller is not None else control
+            control = _act(driver, _observation(roles[0][1], *seen), step)
+            label = _act(labeller, _observation(roles[1][1], *seen), step) if labeller is not None else control
             executed, perturbed = injection.apply(step, control, label) if injection is not None else (control, False)
             # step
             before = ego
@@ -215,6 +216,36 @@ def _call(fn, *args):
         return fn(*args)
     except Exception as exc:
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc}") from exc
+
+
+def agent_sensors(agent: Agent) -> Sensors:
+    """``agent.sensors()``, or an ``AgentError`` when it raises or returns something else."""
+    sensors = _call(agent.sensors)
+    if not isinstance(sensors, Sensors):
+        raise AgentError(f"sensors() returned {_describe(sensors)}, not a Sensors")
+    return sensors
+
+
+def _act(agent: Agent, obs: Observation, step: int) -> Control:
+    """``agent.act(obs)`` clipped to its ranges; an ``AgentError`` when it raises, returns something
+    that is not a ``Control``, or a control with a non-finite or non-numeric field (clipping keeps
+    a NaN, and a NaN pose would end the episode as a timeout with no infraction)."""
+    control = _call(agent.act, obs)
+    if not isinstance(control, Control):
+        raise AgentError(f"act() returned {_describe(control)}, not a Control")
+    values = {"steer": control.steer, "throttle": control.throttle, "brake": control.brake}
+    try:
+        finite = all(math.isfinite(float(v)) for v in values.values())
+    except (TypeError, ValueError):
+        raise AgentError(f"act() returned a Control with a non-numeric field at step {step}: {values}") from None
+    if not finite:
+        raise AgentError(f"non-finite control at step {step}: " + ", ".join(f"{k}={v}" for k, v in values.items()))
+    return control.clipped()
+
+
+def _describe(value: object) -> str:
+    text = repr(value)
+    return f"{type(value).__name__} {text[:60] + '...' if len(text) > 60 else text}" if value is not None else "None"
 
 
 def _ego_facts(world: World, ego: dynamics.EgoState, memo: dict | None = None) -> EgoFacts:

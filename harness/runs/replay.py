@@ -119,6 +119,7 @@ def replay(
     from harness.core.config import STEP_S, load_suite
     from harness.core.threads import single_thread
     from harness.eval.episode import run_episode, trajectory_sha256
+    from harness.eval.loop import agent_sensors
     from harness.runs.agents import check_device, resolve_agent
     from render.renderer import renderer_for
 
@@ -158,8 +159,8 @@ def replay(
         else recorded_device  # fmt: skip
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
-    renderer = renderer_for(suite.town) if agent.sensors().cameras else None
     try:
+        renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
         result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
                              renderer=renderer)  # fmt: skip
     except Exception as exc:  # an errored episode replays as the same error (and films up to it)

@@ -157,6 +157,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     Never raises for an agent or simulation error: the error becomes the episode's status."""
     from harness.agents.base import AgentError, agent_name
     from harness.eval.episode import run_episode
+    from harness.eval.loop import agent_sensors
     from harness.runs.agents import resolve_agent
     from render.renderer import renderer_for
 
@@ -172,7 +173,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
             raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
         agent_label = agent_name(agent)
         single_thread()  # the agent may have imported torch or numba
-        renderer = renderer_for(suite.town) if agent.sensors().cameras else None
+        renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
         result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
                              renderer=renderer)  # fmt: skip
     except AgentError as exc:
@@ -421,7 +422,14 @@ def evaluate(cfg: RunConfig) -> RunReport:
     # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
     probe = resolve_agent(cfg.agent, device=cfg.device)
     device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
-    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe.sensors().cameras
+    from harness.agents.base import AgentError
+    from harness.eval.loop import agent_sensors
+
+    try:
+        probe_cameras = agent_sensors(probe).cameras
+    except AgentError as exc:
+        raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
+    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
     out = Path(cfg.out) if cfg.out is not None else default_out(suite, agent)

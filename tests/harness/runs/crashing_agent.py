@@ -36,3 +36,32 @@ class DieOnRoute1(CrashOnRoute1):
 
             os.kill(os.getpid(), signal.SIGKILL)
         return super().act(obs)
+
+
+class BadOutputOnRoute1(CrashOnRoute1):
+    """Like ``CrashOnRoute1``, but at that step its ``act`` returns ``OUTPUT`` instead of raising."""
+
+    name = "bad_output_on_route1"
+    OUTPUT: object = None
+
+    def act(self, obs):
+        if self._route_id == 1 and self._step == CRASH_STEP:
+            return self.OUTPUT
+        return super().act(obs)
+
+
+class NaNSteerOnRoute1(BadOutputOnRoute1):
+    from harness.core.types import Control
+
+    OUTPUT = Control(steer=float("nan"), throttle=0.5)
+
+
+class DictOnRoute1(BadOutputOnRoute1):
+    OUTPUT = {"steer": 0.0, "throttle": 1.0, "brake": 0.0}
+
+
+class NoSensors(ExpertAgent):
+    """``sensors()`` returns ``None``."""
+
+    def sensors(self):
+        return None

@@ -145,6 +145,34 @@ def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, ca
     assert "Failed - Agent error" in capsys.readouterr().out
 
 
+@pytest.mark.parametrize(("agent", "message"), [
+    ("NaNSteerOnRoute1", "Failed - Agent error: non-finite control at step 5: steer=nan, throttle=0.5, brake=0.0"),
+    ("DictOnRoute1", "Failed - Agent error: act() returned dict {'steer': 0.0"),
+])  # fmt: skip
+def test_an_agent_output_that_is_not_a_finite_control_is_the_agents_error(agent, message, suite_file, tmp_path,
+                                                                          capsys):  # fmt: skip
+    """A NaN control (which clipping keeps) or a dict from ``act()`` fails that episode as the
+    agent's error at that step -- not a timeout with a NaN pose and no infraction -- and the run
+    folder stays readable: rescore and replay --check work on it."""
+    rc = main(["evaluate", "--suite", str(suite_file), "--agent", f"tests.harness.runs.crashing_agent:{agent}",
+               "--out", str(tmp_path), "--workers", "0", "--seeds", "0", "--routes", "1", "--no-progress"])  # fmt: skip
+    assert rc == 1
+    got = pd.read_csv(tmp_path / "episodes.csv")
+    assert got.status[0].startswith(message)
+    capsys.readouterr()
+    assert main(["rescore", str(tmp_path), "--scoring", "lb21"]) == 0
+    assert main(["replay", str(tmp_path), "--episode", "1:ClearNoon:0", "--check"]) == 0
+    assert "identical" in capsys.readouterr().out
+
+
+def test_an_agent_whose_sensors_are_not_sensors_is_refused_in_one_line(suite_file, tmp_path, capsys):
+    rc = main(["evaluate", "--suite", str(suite_file), "--agent", "tests.harness.runs.crashing_agent:NoSensors",
+               "--out", str(tmp_path / "run"), "--workers", "0", "--no-progress"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert rc != 0 and "sensors() returned None, not a Sensors" in err and "Traceback" not in err
+    assert not (tmp_path / "run").exists()
+
+
 def test_changed_suite_or_agent_is_refused(tmp_path, capsys):
     suite = write_suite(tmp_path / "s.yaml", seeds=(0,))
     out = tmp_path / "run"
