@@ -77,6 +77,7 @@ from harness.core.dataformat import (
     write_frame_images,
 )
 from harness.core.errors import SumodriveError
+from harness.core.folders import DATASET, prepare_out
 from harness.core.threads import single_thread
 from harness.core.types import Control, EpisodeInfo, default_rig
 from harness.core.versions import git_commit_label, sumodrive_version
@@ -666,7 +667,7 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     """Run (or resume) a collection; returns the manifest. ``on_episode(meta)`` is called in the
     main process after each newly recorded episode (tests use it to interrupt a run)."""
     validate_config(config)
-    data_dir = Path(config.out)
+    data_dir = prepare_out(config.out, DATASET)
     (data_dir / EPISODES_DIR).mkdir(parents=True, exist_ok=True)
     check_appendable(data_dir, config.image_size_px)
     versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}

@@ -20,6 +20,7 @@ import numpy as np
 from harness.core.atomic import atomic_write_bytes
 from harness.core.config import get_weather
 from harness.core.errors import SumodriveError
+from harness.core.folders import prepare_out
 from harness.core.types import Pose, Snapshot, default_rig
 from harness.maps.mapinfo import MapInfo
 
@@ -109,8 +110,7 @@ def render_to_folder(
     w = get_weather(weather)
     if export_scene is not None and Path(export_scene).suffix.lower() != ".glb":
         raise SumodriveError(f"--export-scene writes binary glTF: give a .glb file name, got {export_scene}")
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = prepare_out(out_dir, "renders")
     with World(town, density, seed=seed) as world:
         snap = world.snapshot()
         for _ in range(int(warmup_steps)):

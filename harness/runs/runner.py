@@ -47,6 +47,7 @@ import numpy as np
 
 from harness.core.config import Suite, load_suite, load_weathers
 from harness.core.errors import SumodriveError
+from harness.core.folders import RUN, prepare_out
 from harness.core.threads import THREAD_ENV, single_thread, thread_vars
 from harness.core.versions import git_state, package_version
 from harness.eval.profiles import get_profile
@@ -432,8 +433,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
-    out = Path(cfg.out) if cfg.out is not None else default_out(suite, agent)
-    out.mkdir(parents=True, exist_ok=True)
+    out = prepare_out(cfg.out if cfg.out is not None else default_out(suite, agent), RUN)
     manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys, device))
     R.atomic_write_json(out / "manifest.json", manifest)
 

@@ -237,3 +237,35 @@ def test_device_is_recorded_and_checked(tmp_path):
         evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), out=tmp_path / "bad", workers=0, device="gpu"))
     assert not (tmp_path / "bad").exists()
     assert EpisodeTask("s", plan(load_suite(suite))[0], "brake", "lb1").device == "cpu"
+
+
+def _tree(folder: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_out_of_the_wrong_kind_is_refused_and_left_as_it_was(reference, suite_file, tmp_path, capsys):
+    """``collect --out`` a run folder, ``evaluate --out`` a dataset, and an ``--out`` that is a
+    file: one ``error:`` line each, exit 2, every byte as before."""
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(reference, run)
+    data = tmp_path / "data"
+    assert main(["collect", "--out", str(data), "--town", "town01", "--density", "empty", "--hours", "0.0005",
+                 "--image-size", "48", "--no-progress"]) == 0  # fmt: skip
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("mine")
+    before = _tree(tmp_path)
+    capsys.readouterr()
+    cases = [
+        (["collect", "--out", str(run), "--town", "town01", "--hours", "0.001"], "holds an evaluation run"),
+        (["evaluate", "--suite", str(suite_file), "--agent", "brake", "--out", str(data)], "holds a dataset"),
+        (["evaluate", "--suite", str(suite_file), "--agent", "brake", "--out", str(a_file)], "is a file"),
+        (["collect", "--out", str(a_file), "--town", "town01", "--hours", "0.001"], "is a file"),
+        (["render", "--town", "town01", "--out", str(a_file)], "is a file"),
+    ]
+    for argv, message in cases:
+        assert main([*argv, "--no-progress"] if argv[0] != "render" else argv) == 2, argv
+        err = capsys.readouterr().err
+        assert err.count("error:") == 1 and message in err and "Traceback" not in err, (argv, err)
+    assert _tree(tmp_path) == before
