@@ -408,6 +408,27 @@ def balance_bin(speed_mps: np.ndarray, acceleration: np.ndarray) -> np.ndarray:
     return (2 * s + (np.asarray(acceleration) > 0.0)).astype(np.int64)
 
 
+def _read_frames_table(path: Path, cols: list[str]) -> pd.DataFrame:
+    """``cols`` of an episode's frames table, every value a finite number, or a one-line
+    ``SumodriveError`` naming the file, the row and the column (a NaN label would train silently)."""
+    fix = "re-collect that episode (delete its folder and run the same collect again)"
+    try:
+        t = pd.read_csv(path, usecols=cols)
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise SumodriveError(f"{path} cannot be read ({reason}); {fix}") from None
+    for c in cols:
+        values = pd.to_numeric(t[c], errors="coerce").to_numpy(np.float64)
+        bad = np.nonzero(~np.isfinite(values))[0]
+        if len(bad):
+            v = t[c].iloc[bad[0]]
+            shown = repr(v) if isinstance(v, str) else str(float(v))  # nan also for an empty field
+            raise SumodriveError(f"{path}: line {int(bad[0]) + 2} has {shown} in column {c}, not a "
+                                 f"finite number ({len(bad)} such line(s)); {fix}")  # fmt: skip
+        t[c] = values
+    return t
+
+
 class DrivingDataset(Dataset):
     """Samples of the given episodes (see the module docstring for the sample's fields).
 
@@ -484,7 +505,7 @@ class DrivingDataset(Dataset):
         cols = ["frame", "speed_mps", "command", "steer", "acceleration", "noise"]
         tables = []
         for i, ep in enumerate(self.episodes):
-            t = pd.read_csv(ep.folder / FRAMES_TABLE, usecols=cols)
+            t = _read_frames_table(ep.folder / FRAMES_TABLE, cols)
             if len(t) != ep.frames or not np.array_equal(t["frame"].to_numpy(), np.arange(ep.frames)):
                 raise SumodriveError(
                     f"{ep.folder}/{FRAMES_TABLE} does not hold frames 0..{ep.frames - 1}; re-collect it"

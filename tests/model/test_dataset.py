@@ -274,3 +274,46 @@ def test_balanced_bins_give_every_speed_and_acceleration_bin_its_share(data):
     ds.set_epoch(0)
     assert tuple(ds._rows) == first  # seeded by (seed, epoch)
     assert balance_bin(np.array([0.2, 0.2, 4.0, 7.0]), np.array([0.0, 0.3, -1.0, 1.0])).tolist() == [0, 1, 4, 7]
+
+
+@pytest.mark.parametrize(("edit", "message"), [
+    (lambda t: t.replace("acceleration", "acceleration", 1), None),  # untouched: reads
+    (lambda t: _set_field(t, 3, "steer", "nan"), "line 4 has nan in column steer, not a finite number"),
+    (lambda t: _set_field(t, 2, "acceleration", "inf"), "line 3 has inf in column acceleration"),
+    (lambda t: _set_field(t, 5, "speed_mps", "fast"), "line 6 has 'fast' in column speed_mps"),
+    (lambda t: "\n".join([*t.splitlines()[:4], t.splitlines()[4].rsplit(",", 9)[0], *t.splitlines()[5:]]) + "\n",
+     "line 5 has nan in column acceleration"),
+    (lambda t: "", "cannot be read (No columns to parse from file)"),
+])  # fmt: skip
+def test_a_damaged_frames_table_is_refused_naming_the_file_and_line(data, tmp_path, edit, message, capsys):
+    """NaN/inf labels, a word where a number belongs, a short row or an empty file: the dataset
+    (and ``train``, in one error line, writing nothing) refuses, naming the file and line."""
+    import shutil
+
+    from harness.cli import main
+
+    copy = tmp_path / "data"
+    shutil.copytree(data, copy)
+    ep = sorted(p for p in (copy / "episodes").iterdir() if p.is_dir())[1]
+    table = ep / "frames.csv"
+    table.write_text(edit(table.read_text()))
+    if message is None:
+        DrivingDataset(copy, image_size=IMAGE, grid=GRID, source="png", progress=False)
+        return
+    with pytest.raises(SumodriveError, match=r"frames\.csv.*" + message.replace("(", r"\(").replace(")", r"\)")):
+        DrivingDataset(copy, image_size=IMAGE, grid=GRID, source="png", progress=False)
+    out = tmp_path / "run"
+    assert main(["train", "--data", str(copy), "--preset", "cpu", "--epochs", "1", "--out", str(out),
+                 "--no-progress"]) == 2  # fmt: skip
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and str(table) in err and "Traceback" not in err
+    assert not (out / "best.pt").exists()
+
+
+def _set_field(text: str, row: int, column: str, value: str) -> str:
+    lines = text.splitlines()
+    header = lines[0].split(",")
+    fields = lines[row].split(",")
+    fields[header.index(column)] = value
+    lines[row] = ",".join(fields)
+    return "\n".join(lines) + "\n"
