@@ -127,6 +127,8 @@ def _replay(args) -> int:
     print(f"replayed trajectory_sha256 {res.replayed_sha256}")
     if res.log_mismatch_step is not None:
         print(f"step log differs from the replay at step {res.log_mismatch_step}")
+    if res.log_missing is not None:
+        print(f"step log {res.log_missing} is missing: nothing to compare the replay with step by step")
     for path in (args.video, args.fcd):
         if path:
             print(f"wrote {path}")

@@ -85,11 +85,15 @@ class ReplayResult:
     log_mismatch_step: int | None  # first step where the log differs from the replay
     code_note: str = ""  # set when the git commit (or dirty state), or the policy's device, differs from the run's
     device: str = "cpu"  # where the replay's policy ran
+    log_missing: Path | None = None  # the step log of an episode that drove, when it is not on disk
 
     @property
     def matches(self) -> bool:
+        """The replay equals the record (trajectory hash) and its step log step by step; a
+        driven episode whose step log is gone does not match (nothing to compare it with)."""
         return (
             self.recorded_sha256 == self.replayed_sha256
+            and self.log_missing is None
             and self.log_sha256 in (None, self.replayed_sha256)
             and self.log_mismatch_step is None
         )
@@ -168,10 +172,12 @@ def replay(
 
         kind = R.AGENT_ERROR if isinstance(exc, AgentError) else R.SIMULATION_ERROR
         status, n_steps, replayed, events = f"{kind}: {' '.join(str(exc).split())}", 0, "", ()
-        log_sha, mismatch = None, None
+        log_sha, mismatch, log_missing = None, None, None
     else:
         status, n_steps, replayed, events = result.status, result.steps, result.trajectory_sha256, result.events
-        log_sha, mismatch = _compare_log(R.Journal(run_dir).steps_path(key), result.log, trajectory_sha256)
+        steps_path = R.Journal(run_dir).steps_path(key)
+        log_sha, mismatch = _compare_log(steps_path, result.log, trajectory_sha256)
+        log_missing = None if steps_path.exists() or R.is_error_status(str(row.iloc[0]["status"])) else steps_path
     if video and capture.steps:
         from harness.runs.video import write_replay_video
 
@@ -180,7 +186,7 @@ def replay(
     if fcd:
         write_fcd(fcd, capture.steps)
     note = "; ".join(n for n in (_code_note(manifest), _device_note(manifest, replay_device)) if n)
-    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device)
+    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device, log_missing)
 
 
 def _device_note(manifest: dict, device: str) -> str:

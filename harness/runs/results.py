@@ -20,7 +20,9 @@ from __future__ import annotations
 import gzip
 import io
 import json
+import logging
 import math
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,8 +31,11 @@ import numpy as np
 import pandas as pd
 
 from harness.core.atomic import atomic_write_bytes, atomic_write_text
+from harness.core.errors import SumodriveError
 from harness.eval.criteria import Event
 from harness.eval.scoring import aggregate_per_seed, infraction_score, infractions_per_km
+
+log = logging.getLogger(__name__)
 
 # ------------------------------------------------------------------ schemas (mirrored in docs/results.md)
 
@@ -192,10 +197,22 @@ class Journal:
         return self.folder / "steps" / f"{key.tag}.csv.gz"
 
     def load(self) -> dict[EpisodeKey, dict]:
+        """The records on disk. A damaged one (truncated, empty, not a record) is renamed to
+        ``<tag>.json.damaged`` (its bytes kept) with a one-line warning naming it, so that its
+        episode runs again."""
         out: dict[EpisodeKey, dict] = {}
         for p in sorted((self.folder / "episodes").glob("*.json")):
-            rec = json.loads(p.read_text())
-            out[record_key(rec)] = rec
+            try:
+                rec = json.loads(p.read_text())
+                key = record_key(rec)
+                rec["row"]["status"]  # noqa: B018 -- a record without its row is damaged too
+            except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError) as exc:
+                damaged = p.with_name(p.name + ".damaged")
+                os.replace(p, damaged)
+                log.warning("%s is damaged (%s): kept as %s, and its episode runs again", p, type(exc).__name__,
+                            damaged.name)  # fmt: skip
+                continue
+            out[key] = rec
         return out
 
     def add(self, record: dict, steps: np.ndarray | None) -> None:
@@ -217,9 +234,19 @@ def steps_csv_gz(steps: np.ndarray) -> bytes:
 
 
 def read_steps(path: Path) -> pd.DataFrame:
-    """A step log, floats parsed exactly (Python ``float``), ``command`` as int."""
+    """A step log, floats parsed exactly (Python ``float``), ``command`` as int; a damaged one is a
+    one-line ``SumodriveError`` naming it."""
     exact = {c: float for c in STEP_COLUMNS if c != "command"}
-    return pd.read_csv(path, converters=exact)
+    try:
+        frame = pd.read_csv(path, converters=exact)
+        if list(frame.columns) != list(STEP_COLUMNS):
+            raise ValueError(f"columns {list(frame.columns)}")
+    except (OSError, EOFError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError, gzip.BadGzipFile) as exc:
+        reason = " ".join(str(exc).split())[:120] or type(exc).__name__
+        raise SumodriveError(f"step log {path} is damaged ({reason}); delete it and its record "
+                             f"episodes/{Path(path).name.removesuffix('.csv.gz')}.json, then run the same evaluate "
+                             "again to re-run that episode") from None  # fmt: skip
+    return frame
 
 
 def steplog_array(log) -> np.ndarray:
@@ -454,12 +481,31 @@ def write_tables(folder: Path, records: Iterable[Mapping], weather_order: Sequen
 
 
 def read_episodes(folder: Path) -> pd.DataFrame:
-    return pd.read_csv(Path(folder) / "episodes.csv", keep_default_na=False,
-                       dtype={"trajectory_sha256": str, "error": str, "weather": str})  # fmt: skip
+    return _read_table(Path(folder) / "episodes.csv", {"trajectory_sha256": str, "error": str, "weather": str},
+                       ("route_id", "seed", "route_completion", "infraction_penalty", "driving_score"))  # fmt: skip
 
 
 def read_infractions(folder: Path) -> pd.DataFrame:
-    return pd.read_csv(Path(folder) / "infractions.csv", dtype={"other": str, "weather": str}, keep_default_na=False)
+    return _read_table(Path(folder) / "infractions.csv", {"other": str, "weather": str}, ("route_id", "seed"))
+
+
+def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame:
+    """A run folder's table, or a one-line ``SumodriveError`` naming it (the tables are written
+    from the journal, so running the same evaluate again rewrites them)."""
+    fix = "run the same evaluate again (it rewrites the tables from episodes/*.json)"
+    if not path.is_file():
+        raise SumodriveError(f"{path} is missing; {fix}")
+    try:
+        frame = pd.read_csv(path, dtype=dtype, keep_default_na=False)
+        for c in numeric:
+            if c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
+                bad = pd.to_numeric(frame[c], errors="coerce").isna().to_numpy().nonzero()[0]
+                line = f" (line {int(bad[0]) + 2})" if len(bad) else ""
+                raise ValueError(f"column {c} holds a value that is not a number{line}")
+    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        reason = " ".join(str(exc).split())[:120] or type(exc).__name__
+        raise SumodriveError(f"{path} is damaged ({reason}); {fix}") from None
+    return frame
 
 
 def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = None) -> tuple[Path, Path]:

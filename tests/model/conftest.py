@@ -11,12 +11,13 @@ from harness.data.collect import CollectConfig, collect
 from model.cilpp import CILppConfig
 from model.presets import CPU
 
-#: A tiny architecture on 48 px images: 3x3 tokens per camera, N = 27.
+#: A tiny architecture on 48 px images: 3x3 tokens per camera, N = 27; in fp32 (the cpu preset's
+#: bf16 path is tested on its own, against this one, in ``test_train``).
 _TINY = replace(
     CPU,
     model=replace(CPU.model, backbone_width=8, image_size=(48, 48), d_model=32, n_layers=2, n_heads=2, ffn_dim=64,
                   mlp_dims=(32,)),
-    batch_size=8, frame_stride=1, lr=1e-3,
+    batch_size=8, frame_stride=1, lr=1e-3, precision="fp32", channels_last=False,
 )  # fmt: skip
 
 

@@ -243,3 +243,22 @@ def test_speed_head_reads_the_images_alone_and_old_configs_round_trip(small):
     # configs written before the field existed read as speed_head=False, and such a config is written so
     assert "speed_head" not in small.to_dict() and CILppConfig.from_dict(small.to_dict()) == small
     assert CILppConfig.from_dict(cfg.to_dict()) == cfg and cfg.to_dict()["speed_head"] is True
+
+
+def test_attention_weights_stay_fp32_under_bf16_autocast(small):
+    """Under the bf16 autocast of training, the attention weights the loss reads are fp32, rows
+    still sum to one, and they stay close to the fp32 network's (the matmuls are bf16, the softmax
+    is not); outside autocast the arithmetic is the fp32 one, bit for bit run to run."""
+    torch.manual_seed(0)
+    model = CILpp(small).eval()
+    inputs = make_inputs(small, batch=2)
+    with torch.no_grad():
+        _, fp32 = model(*inputs)
+        _, again = model(*inputs)
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            actions, mixed = model(*inputs)
+    assert actions.dtype == torch.bfloat16
+    for a, b, c in zip(fp32, mixed, again, strict=True):
+        assert b.dtype == torch.float32 and torch.equal(a, c)
+        assert torch.allclose(b.sum(-1), torch.ones_like(b.sum(-1)), atol=1e-5)
+        assert (b - a).abs().max() < 0.05 * a.max()

@@ -269,3 +269,49 @@ def test_out_of_the_wrong_kind_is_refused_and_left_as_it_was(reference, suite_fi
         err = capsys.readouterr().err
         assert err.count("error:") == 1 and message in err and "Traceback" not in err, (argv, err)
     assert _tree(tmp_path) == before
+
+
+def test_damaged_records_of_a_run_are_named_and_rerun_or_refused(reference, suite_file, tmp_path, capsys, caplog):
+    """A truncated or empty journal record is kept aside and its episode runs again on resume (the
+    tables come out as an uninterrupted run's); a garbage row in episodes.csv and a corrupt or
+    missing step log give one line naming the file -- and ``replay --check`` fails without a log."""
+    import gzip
+    import logging
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(reference, run)
+    records = sorted((run / "episodes").glob("*.json"))
+    records[0].write_text(records[0].read_text()[:40])
+    records[1].write_text("")
+    with caplog.at_level(logging.WARNING):
+        assert main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(run), "--workers", "1",
+                     "--no-progress"]) == 0  # fmt: skip
+    damaged = [r.getMessage() for r in caplog.records if "is damaged" in r.getMessage()]
+    assert len(damaged) == 2 and all("runs again" in m for m in damaged)
+    assert sorted(p.name for p in (run / "episodes").glob("*.damaged")) == sorted(p.name + ".damaged"
+                                                                                  for p in records[:2])  # fmt: skip
+    pd.testing.assert_frame_equal(driving_columns(run), driving_columns(reference))
+
+    lines = (run / "episodes.csv").read_text().splitlines()
+    header, fields = lines[0].split(","), lines[2].split(",")
+    fields[header.index("seed")] = "x?"
+    (run / "episodes.csv").write_text("\n".join([*lines[:2], ",".join(fields), *lines[3:]]) + "\n")
+    capsys.readouterr()
+    assert main(["rescore", str(run), "--scoring", "lb1"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and "episodes.csv is damaged" in err and "line 3" in err and "Traceback" not in err
+    shutil.copy(reference / "episodes.csv", run / "episodes.csv")
+
+    first = pd.read_csv(run / "episodes.csv").iloc[0]
+    key = f"{first.route_id}:{first.weather}:{first.seed}"
+    target = run / "steps" / f"{first.route_id}_{first.weather}_{first.seed}.csv.gz"
+    assert target.exists()
+    target.write_bytes(gzip.compress(b"x_m,y_m\n1,2\n")[:20])
+    assert main(["replay", str(run), "--episode", key, "--check"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and "is damaged" in err and str(target) in err and "Traceback" not in err
+    target.unlink()
+    assert main(["replay", str(run), "--episode", key, "--check"]) == 1
+    out = capsys.readouterr()
+    assert "is missing: nothing to compare" in out.out and "MISMATCH" in out.err
