@@ -245,18 +245,27 @@ def _attention(args) -> int:
     return 0
 
 
+#: The most integers a list flag (``--seeds``, ``--routes``) may name: more seeds than this is a typo.
+MAX_LIST = 10_000
+
+
 def int_list(text: str, flag: str) -> list[int]:
-    """Parse '0,1,2' or '0-4,7' into a list of integers."""
+    """Parse '0,1,2' or '0-4,7' into a list of distinct non-negative integers, in order; an empty
+    item, a reversed range, a repeat or more than ``MAX_LIST`` integers is refused."""
+    usage = f"{flag} must be non-negative integers like 0,1,2 or ranges like 0-4,7; got {text!r}"
     out: list[int] = []
-    try:
-        for part in text.split(","):
-            if "-" in part:
-                a, b = part.split("-", 1)
-                out.extend(range(int(a), int(b) + 1))
-            elif part.strip():
-                out.append(int(part))
-    except ValueError:
-        raise SumodriveError(f"{flag} must be integers like 0,1,2 or ranges like 0-4,7; got {text!r}") from None
+    for part in text.split(","):
+        a, sep, b = part.strip().partition("-")
+        if not a.isdigit() or (sep and not b.isdigit()):
+            raise SumodriveError(usage)
+        lo, hi = int(a), int(b) if sep else int(a)
+        if hi < lo:
+            raise SumodriveError(f"{flag}: range {part.strip()} runs backwards; write {hi}-{lo}")
+        if len(out) + hi - lo + 1 > MAX_LIST:
+            raise SumodriveError(f"{flag} {text!r} names more than {MAX_LIST:,} integers; give a shorter list")
+        out.extend(range(lo, hi + 1))
+    if len(set(out)) != len(out):
+        raise SumodriveError(f"{flag} {text!r} names an integer twice; give each once")
     return out
 
 

@@ -51,3 +51,15 @@ def test_device_cuda_without_cuda_is_one_line_naming_the_fix():
     err = r.stderr.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: --device cuda: CUDA is not available")
     assert "--device cpu" in err[0]
+
+
+def test_seed_and_route_lists_are_parsed_strictly():
+    from harness.cli import MAX_LIST, int_list
+
+    assert int_list("0-2,5", "--seeds") == [0, 1, 2, 5] and int_list(" 7 ", "--seeds") == [7]
+    for text, words in (("0,,1", "must be non-negative integers"), ("-1", "must be non-negative"),
+                        ("0-1000000000", f"more than {MAX_LIST:,}"), ("3-1", "runs backwards"),
+                        ("0,1,1", "twice"), ("1.5", "must be")):  # fmt: skip
+        r = run("evaluate", "--suite", "quickstart", "--agent", "brake", "--seeds", text)
+        err = r.stderr.strip().splitlines()
+        assert r.returncode == 2 and len(err) == 1 and words in err[0] and "Traceback" not in r.stderr, (text, err)
