@@ -383,6 +383,23 @@ _DIR_COMMAND = {
 }
 
 
+def check_suite_routes(suite) -> None:
+    """Every route end of ``suite`` (a ``harness.core.config.Suite``) lies on a drivable lane of its
+    town, within the lane's length; else a one-line ``SumodriveError`` naming the route (checked
+    when a run starts, not when the episode comes up, and never clamped silently)."""
+    net = read_net(suite.town)
+    for i, spec in enumerate(suite.routes):
+        for end, lane_id, pos in (("start", spec.start_lane, spec.start_pos_m), ("goal", spec.goal_lane,
+                                                                                 spec.goal_pos_m)):  # fmt: skip
+            if not _is_drive_lane(net, lane_id):
+                raise SumodriveError(f"{suite.path}: route {i} {end} lane {lane_id!r} is not a drivable lane of "
+                                     f"{suite.town}; fix the suite file")  # fmt: skip
+            length = net.getLane(lane_id).getLength()
+            if not 0.0 <= pos <= length:
+                raise SumodriveError(f"{suite.path}: route {i} {end} pos_m {pos:g} is outside lane {lane_id} "
+                                     f"(0 to {length:.1f} m); fix the suite file")  # fmt: skip
+
+
 def plan_route(town: str, start_lane: str, start_pos_m: float, goal_lane: str, goal_pos_m: float) -> Route:
     """Shortest drivable route between two lane positions, with lane choice and commands."""
     net = read_net(town)

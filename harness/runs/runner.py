@@ -416,6 +416,9 @@ def evaluate(cfg: RunConfig) -> RunReport:
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
     suite = load_suite(cfg.suite)
+    from harness.maps.mapinfo import check_suite_routes
+
+    check_suite_routes(suite)
     agent = agent_identity(cfg.agent)
     from harness.runs.agents import check_device, resolve_agent
 

@@ -315,3 +315,19 @@ def test_damaged_records_of_a_run_are_named_and_rerun_or_refused(reference, suit
     assert main(["replay", str(run), "--episode", key, "--check"]) == 1
     out = capsys.readouterr()
     assert "is missing: nothing to compare" in out.out and "MISMATCH" in out.err
+
+
+@pytest.mark.parametrize(("edit", "words"), [
+    (lambda r: r[1]["goal"].update(lane="nowhere_0"), "route 1 goal lane 'nowhere_0' is not a drivable lane of town02"),
+    (lambda r: r[0]["start"].update(pos_m=5000.0), "route 0 start pos_m 5000 is outside lane"),
+    (lambda r: r[0]["goal"].update(pos_m=-1.0), "field 'routes[0].goal' must be"),  # the parser's own check
+])  # fmt: skip
+def test_a_suite_route_off_its_lanes_is_refused_when_the_run_starts(edit, words, tmp_path, capsys):
+    path = write_suite(tmp_path / "s.yaml")
+    raw = yaml.safe_load(path.read_text())
+    edit(raw["routes"])
+    path.write_text(yaml.safe_dump(raw))
+    rc = main(["evaluate", "--suite", str(path), "--agent", "brake", "--out", str(tmp_path / "run"), "--no-progress"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("error:") == 1 and words in err and "Traceback" not in err, err
+    assert not (tmp_path / "run").exists()
