@@ -431,14 +431,20 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
+    from harness.core.workers import Terminated, terminate_on_sigterm
+
     try:
-        return int(args.func(args) or 0)
+        with terminate_on_sigterm():
+            return int(args.func(args) or 0)
     except SumodriveError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
+        print("interrupted (what was recorded is kept; the same command again resumes)", file=sys.stderr)
         return 130
+    except Terminated:
+        print("terminated (what was recorded is kept; the same command again resumes)", file=sys.stderr)
+        return 143
 
 
 if __name__ == "__main__":

@@ -81,6 +81,7 @@ from harness.core.folders import DATASET, prepare_out
 from harness.core.threads import single_thread
 from harness.core.types import Control, EpisodeInfo, default_rig
 from harness.core.versions import git_commit_label, sumodrive_version
+from harness.core.workers import worker_guard
 from harness.eval.criteria import RouteProgress
 from harness.eval.criteria.events import StepState
 from harness.eval.criteria.route import RouteDeviationRule
@@ -622,8 +623,9 @@ def check_appendable(data_dir: Path, image_size_px: int) -> None:
 _PROGRESS_QUEUE = None
 
 
-def _worker_init(queue) -> None:
+def _worker_init(queue, parent_pid: int) -> None:
     global _PROGRESS_QUEUE
+    worker_guard(parent_pid)
     _PROGRESS_QUEUE = queue
     single_thread()  # before numba and torch load: the workers share the cores
 
@@ -740,7 +742,8 @@ def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> 
     thread = threading.Thread(target=drain, daemon=True)
     thread.start()
     try:
-        with ProcessPoolExecutor(config.workers, mp_context=ctx, initializer=_worker_init, initargs=(queue,)) as pool:
+        with ProcessPoolExecutor(config.workers, mp_context=ctx, initializer=_worker_init,
+                                 initargs=(queue, os.getpid())) as pool:  # fmt: skip
             running: dict = {}
             while True:
                 for pl, plan in _ready_plans(planners, data_dir, bar):

@@ -50,6 +50,7 @@ from harness.core.errors import SumodriveError
 from harness.core.folders import RUN, prepare_out
 from harness.core.threads import THREAD_ENV, single_thread, thread_vars
 from harness.core.versions import git_state, package_version
+from harness.core.workers import worker_guard
 from harness.eval.profiles import get_profile
 from harness.runs import results as R
 from harness.runs.results import EpisodeKey
@@ -205,7 +206,8 @@ def _route_length(suite: Suite, route_id: int) -> float:
         return float("nan")
 
 
-def _worker_init() -> None:
+def _worker_init(parent_pid: int) -> None:
+    worker_guard(parent_pid)
     single_thread()
 
 
@@ -244,7 +246,12 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
     ctx = mp.get_context("spawn")
     queue = list(tasks)
     while queue:
-        with _thread_env(), ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init) as pool:
+        with (
+            _thread_env(),
+            ProcessPoolExecutor(
+                max_workers=workers, mp_context=ctx, initializer=_worker_init, initargs=(os.getpid(),)
+            ) as pool,
+        ):
             inflight: dict = {}
             try:
                 while queue or inflight:

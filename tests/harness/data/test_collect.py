@@ -26,6 +26,7 @@ from harness.data.collect import (
     collect,
     split_frames,
 )
+from tests.harness.procs import process_group
 
 # 144 frames = 72 per weather, episodes capped at 24 frames -> 3 episodes per weather
 CONFIG = dict(town="town01", density="regular", weathers=("ClearNoon", "WetNoon"), hours=0.004, seed=3,
@@ -250,3 +251,31 @@ def test_other_appearance_version_is_refused(data, tmp_path):
     with pytest.raises(SumodriveError, match="appearance version"):
         collect(_config(out, weathers=("ClearSunset",), hours=0.001))
     assert not list((out / "episodes").glob("*ClearSunset*"))
+
+
+def test_kill_9_of_a_two_worker_collection_leaves_no_process_and_resumes_identically(data, tmp_path):
+    """SIGKILL of the main process of ``collect --workers 2``: its workers and multiprocessing's
+    resource tracker go with it (they used to run on, orphaned), and the same command again gives
+    the uninterrupted collection's files byte for byte."""
+    out = tmp_path / "DATA"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
+    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--workers", "2", "--out", str(out)],
+                            env=env, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE)  # fmt: skip
+    deadline = time.monotonic() + 120
+    try:
+        while not [p for p in (out / "episodes").glob("town01_*") if (p / "episode.json").is_file()]:
+            assert proc.poll() is None, proc.stderr.read().decode()
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+        gone = time.monotonic() + 15
+        while process_group(proc.pid) and time.monotonic() < gone:
+            time.sleep(0.1)
+        assert not process_group(proc.pid), f"left behind: {process_group(proc.pid)}"
+    finally:
+        for pid in process_group(proc.pid):
+            os.kill(pid, signal.SIGKILL)
+    collect(_config(out))
+    assert _files(out) == _files(data)

@@ -19,6 +19,7 @@ from harness.core.config import load_suite
 from harness.core.errors import SumodriveError
 from harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
 from harness.runs.runner import RunConfig, evaluate, plan
+from tests.harness.procs import process_group
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -331,3 +332,38 @@ def test_a_suite_route_off_its_lanes_is_refused_when_the_run_starts(edit, words,
     err = capsys.readouterr().err
     assert rc == 2 and err.count("error:") == 1 and words in err and "Traceback" not in err, err
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(("how", "rc"), [("SIGKILL main", -9), ("SIGTERM main", 143), ("SIGINT group", 130)])
+def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc, reference, suite_file, tmp_path):
+    """Ctrl-C (SIGINT to the group), ``kill`` and ``kill -9`` of the main process of a two-worker
+    evaluate: exit 130 / 143 with one line and no traceback from any process, no worker or
+    resource tracker left behind, and the same command again gives the uninterrupted run's rows."""
+    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", "expert",
+           "--out", str(tmp_path), "--workers", "2", "--no-progress"]  # fmt: skip
+    proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)  # fmt: skip
+    deadline = time.monotonic() + 120
+    try:
+        while not (len(process_group(proc.pid)) >= 3 and list((tmp_path / "episodes").glob("*.json"))):
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "no worker started or no episode recorded"
+            time.sleep(0.05)
+        if how == "SIGINT group":
+            os.killpg(proc.pid, signal.SIGINT)
+        else:
+            os.kill(proc.pid, signal.SIGKILL if how == "SIGKILL main" else signal.SIGTERM)
+        _out, err = proc.communicate(timeout=60)
+        assert proc.returncode == rc, err
+        if rc != -9:
+            assert err.count("\n") == 1 and "resumes" in err and "Traceback" not in err, err
+        gone = time.monotonic() + 15
+        while process_group(proc.pid) and time.monotonic() < gone:
+            time.sleep(0.1)
+        assert not process_group(proc.pid), f"left behind: {process_group(proc.pid)}"
+    finally:
+        for pid in process_group(proc.pid):
+            os.kill(pid, signal.SIGKILL)
+    assert main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(tmp_path), "--workers", "1",
+                 "--no-progress"]) == 0  # fmt: skip
+    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))

@@ -1,0 +1,58 @@
+"""Worker processes that go when their run goes, and a main process that stops cleanly on a signal.
+
+``evaluate`` and ``collect`` run episodes in spawned worker processes. Each worker calls
+``worker_guard`` first: it ignores SIGINT (Ctrl-C reaches the whole process group; the main
+process alone answers it, by shutting the pool down, so no worker prints a ``KeyboardInterrupt``
+traceback), and it asks the kernel to SIGKILL it when the process that spawned it dies
+(``prctl(PR_SET_PDEATHSIG)``, Linux): a ``kill -9`` of the main process no longer leaves workers
+running for ever, nor multiprocessing's resource tracker, which exits once nobody holds its pipe.
+The main process turns SIGTERM into ``Terminated`` (``terminate_on_sigterm``), so that a plain
+``kill`` unwinds through the same clean-up as Ctrl-C. Whatever was recorded stays: episodes and
+dataset files are written atomically, and the same command again resumes.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import sys
+from collections.abc import Iterator
+
+_PR_SET_PDEATHSIG = 1
+
+
+class Terminated(BaseException):
+    """Raised in the main process by SIGTERM (like ``KeyboardInterrupt`` for SIGINT)."""
+
+
+def worker_guard(parent_pid: int | None = None) -> None:
+    """Call first in a worker process: ignore SIGINT, die with the parent (see the module doc)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # no prctl: the worker may outlive a killed parent
+            pass
+    if parent_pid is not None and os.getppid() != parent_pid:  # the parent died before prctl
+        os._exit(1)
+
+
+@contextlib.contextmanager
+def terminate_on_sigterm() -> Iterator[None]:
+    """While inside, SIGTERM raises ``Terminated`` in the main thread (then the old handler is back)."""
+
+    def handler(signum, frame):
+        raise Terminated()
+
+    try:
+        old = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave SIGTERM alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
