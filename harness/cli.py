@@ -245,6 +245,17 @@ def _attention(args) -> int:
     return 0
 
 
+def nonnegative_int(text: str) -> int:
+    """argparse type of seeds and step counts."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a non-negative integer, got {text!r}")
+    return value
+
+
 #: The most integers a list flag (``--seeds``, ``--routes``) may name: more seeds than this is a typo.
 MAX_LIST = 10_000
 
@@ -297,9 +308,9 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("render", help="render the three cameras of one frame to image files")
     r.add_argument("--town", default="town01")
     r.add_argument("--weather", default="ClearNoon")
-    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--seed", type=nonnegative_int, default=0)
     r.add_argument("--density", default="busy", help="empty, regular, dense or busy")
-    r.add_argument("--warmup", type=int, default=100, help="traffic steps before the frame")
+    r.add_argument("--warmup", type=nonnegative_int, default=100, help="traffic steps before the frame")
     r.add_argument("--out", default="results/runs/render", help="output folder")
     r.add_argument("--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles")
     r.add_argument("--export-scene", metavar="FILE.glb", help="also write the town and the frame's actors as glTF")
@@ -345,7 +356,7 @@ def build_parser() -> argparse.ArgumentParser:
     co.add_argument("--weathers", default="ClearNoon", help="comma-separated weathers; hours are split evenly")
     co.add_argument("--hours", type=float, required=True, help="simulated hours in total (10 frames per second)")
     co.add_argument("--out", required=True, help="dataset folder (DATA); re-running resumes, other conditions append")
-    co.add_argument("--seed", type=int, default=0)
+    co.add_argument("--seed", type=nonnegative_int, default=0)
     co.add_argument("--noise-injection", type=float, default=0.0, help="perturbation probability per second")
     co.add_argument("--workers", type=int, default=1, help="episodes in parallel processes (one SUMO each)")
     co.add_argument("--image-size", type=int, default=96, help="camera width = height in px (cpu preset: 96)")
@@ -390,7 +401,7 @@ def build_parser() -> argparse.ArgumentParser:
                     "(speed, accelerating) bins instead of thinning the waits alone")  # fmt: skip
     tr.add_argument("--precision", choices=["fp32", "bf16"], help="the training forward's precision (bf16: autocast; "
                     "default: the preset's)")  # fmt: skip
-    tr.add_argument("--seed", type=int, default=0)
+    tr.add_argument("--seed", type=nonnegative_int, default=0)
     tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
@@ -412,7 +423,7 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--preset", default="cpu", choices=["paper", "cpu"], help="image size, stride and batch")
     tm.add_argument("--epochs", type=int, default=10)
     tm.add_argument("--width", type=int, default=8, help="U2-Net base width")
-    tm.add_argument("--seed", type=int, default=0)
+    tm.add_argument("--seed", type=nonnegative_int, default=0)
     tm.add_argument("--no-progress", action="store_true", help="no progress bar")
     tm.set_defaults(func=_train_masks)
 

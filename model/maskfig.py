@@ -87,6 +87,10 @@ def mask_figure(data_dir: str | os.PathLike, frame: str, out: str | os.PathLike,
     if first >= ep.frames:
         raise SumodriveError(f"episode {name} has frames 0..{ep.frames - 1}; got frame {first}")
     frames = [f for f in range(first, first + n_frames * step, step) if f < ep.frames]
+    if len(frames) < n_frames:
+        raise SumodriveError(f"episode {name} has frames 0..{ep.frames - 1}: from frame {first} with --step {step} "
+                             f"there are {len(frames)} rows, not {n_frames}; ask for --n-frames {len(frames)} or an "
+                             "earlier frame")  # fmt: skip
     out = Path(out)
     if out.suffix.lower() != ".png":
         raise SumodriveError(f"--out must be a .png file, got {out}")

@@ -63,3 +63,12 @@ def test_seed_and_route_lists_are_parsed_strictly():
         r = run("evaluate", "--suite", "quickstart", "--agent", "brake", "--seeds", text)
         err = r.stderr.strip().splitlines()
         assert r.returncode == 2 and len(err) == 1 and words in err[0] and "Traceback" not in r.stderr, (text, err)
+
+
+def test_negative_seeds_and_step_counts_are_refused_by_the_parser():
+    for args in (["render", "--seed", "-1"], ["render", "--warmup", "-5"], ["collect", "--seed", "x"],
+                 ["train", "--data", "d", "--seed", "-2"]):  # fmt: skip
+        r = run(*args)
+        flag = args[-2]
+        assert r.returncode == 2 and r.stderr.count("error:") == 1, (args, r.stderr)
+        assert f"argument {flag}: must be a non-negative integer" in r.stderr and "Traceback" not in r.stderr

@@ -214,6 +214,8 @@ def _render_requests(wanted) -> dict[tuple[CameraSpec, ...], frozenset[str]]:
 def _call(fn, *args):
     try:
         return fn(*args)
+    except SystemExit as exc:  # an agent's sys.exit is its error, not the run's end
+        raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} called sys.exit({exc.code!r})") from None
     except Exception as exc:
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc}") from exc
 

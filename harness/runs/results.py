@@ -482,7 +482,7 @@ def write_tables(folder: Path, records: Iterable[Mapping], weather_order: Sequen
 
 def read_episodes(folder: Path) -> pd.DataFrame:
     return _read_table(Path(folder) / "episodes.csv", {"trajectory_sha256": str, "error": str, "weather": str},
-                       ("route_id", "seed", "route_completion", "infraction_penalty", "driving_score"))  # fmt: skip
+                       ("route_id", "seed", "route_completion", "infraction_score", "driving_score"))  # fmt: skip
 
 
 def read_infractions(folder: Path) -> pd.DataFrame:
@@ -498,7 +498,7 @@ def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame
     try:
         frame = pd.read_csv(path, dtype=dtype, keep_default_na=False)
         for c in numeric:
-            if c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
+            if len(frame) and c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
                 bad = pd.to_numeric(frame[c], errors="coerce").isna().to_numpy().nonzero()[0]
                 line = f" (line {int(bad[0]) + 2})" if len(bad) else ""
                 raise ValueError(f"column {c} holds a value that is not a number{line}")

@@ -248,6 +248,7 @@ def test_masks_figure_command(data, tmp_path):
     for frame, words in (
         ("nope", "EPISODE:FRAME"),
         (f"{ep.name}:999", "has frames"),
+        (f"{ep.name}:{ep.frames - 1}", "there are 1 rows, not 3"),
         ("x_e0:1", "no complete episode"),
     ):
         r = subprocess.run([*cli, "--frame", frame, "--out", str(out)], capture_output=True, text=True)

@@ -65,3 +65,14 @@ class NoSensors(ExpertAgent):
 
     def sensors(self):
         return None
+
+
+class ExitOnRoute1(CrashOnRoute1):
+    """Like ``CrashOnRoute1``, but at that step its ``act`` calls ``sys.exit(3)``."""
+
+    def act(self, obs):
+        if self._route_id == 1 and self._step == CRASH_STEP:
+            import sys
+
+            sys.exit(3)
+        return super().act(obs)

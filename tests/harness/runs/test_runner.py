@@ -149,6 +149,7 @@ def test_crashing_agent_fails_one_route_only(reference, suite_file, tmp_path, ca
 @pytest.mark.parametrize(("agent", "message"), [
     ("NaNSteerOnRoute1", "Failed - Agent error: non-finite control at step 5: steer=nan, throttle=0.5, brake=0.0"),
     ("DictOnRoute1", "Failed - Agent error: act() returned dict {'steer': 0.0"),
+    ("ExitOnRoute1", "Failed - Agent error: agent ExitOnRoute1.act called sys.exit(3)"),
 ])  # fmt: skip
 def test_an_agent_output_that_is_not_a_finite_control_is_the_agents_error(agent, message, suite_file, tmp_path,
                                                                           capsys):  # fmt: skip
