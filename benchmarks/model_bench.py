@@ -14,7 +14,7 @@ steps (``--paper-steps``). Figures are medians over the timed steps.
 
 compares the cpu preset's training step (``model.train.train_step``, batch 32) along the paths of
 ``TRAIN_PATHS`` -- today's fp32 as the baseline, bf16 autocast, channels-last weights -- interleaved
-in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the fastest path),
+in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the cpu preset's path),
 baseline = fp32 and their ratio.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
 preset's samples/s measured in the same run.
@@ -277,7 +277,8 @@ def print_policy(res: dict, threads: int) -> None:
           f"frozen = not frozen bit for bit: {res['_jit_same_bits']}")  # fmt: skip
 
 
-#: Training paths compared by ``--train-paths``: (precision, channels_last); the first is the baseline.
+#: Training paths compared by ``--train-paths``: (precision, channels_last); the first (the fp32
+#: path that was the default before) is the baseline, the cpu preset's own path is the value.
 TRAIN_PATHS = {"fp32": ("fp32", False), "fp32 channels_last": ("fp32", True), "bf16": ("bf16", False),
                "bf16 channels_last": ("bf16", True)}  # fmt: skip
 
@@ -290,7 +291,7 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     after 2 untimed steps each."""
     from dataclasses import replace
 
-    from model.train import train_step
+    from model.train import prepare_for_training, train_step
 
     torch.set_num_threads(threads)
     base = PRESETS["cpu"]
@@ -303,9 +304,7 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     for name, (precision, channels_last) in TRAIN_PATHS.items():
         preset = replace(base, precision=precision, channels_last=channels_last)
         torch.manual_seed(0)
-        model = CILpp(cfg).train()
-        if channels_last:
-            model.to(memory_format=torch.channels_last)
+        model = prepare_for_training(CILpp(cfg).train(), preset)
         opt = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
         jobs[name] = (model, opt, preset)
         for _ in range(2):
@@ -347,10 +346,11 @@ def main() -> None:
         print(f"cpu preset training step, batch {batch}, {args.train_threads} thread(s), {args.steps} timed steps each")
         for name, v in sps.items():
             print(f"  {name:<20} {v:7.1f} samples/s  x{v / base:.2f}")
-        best = max(sps, key=sps.get)
-        print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[best], 2), "unit": "samples/s",
-                          "path": best, "baseline": round(base, 2), "baseline_path": "fp32",
-                          "ratio": round(sps[best] / base, 3),
+        cpu = PRESETS["cpu"]
+        adopted = next(n for n, path in TRAIN_PATHS.items() if path == (cpu.precision, cpu.channels_last))
+        print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[adopted], 2), "unit": "samples/s",
+                          "path": adopted, "baseline": round(base, 2), "baseline_path": "fp32",
+                          "ratio": round(sps[adopted] / base, 3),
                           "paths": {k: round(v, 2) for k, v in sps.items()}}))  # fmt: skip
         return
     if args.policy_only:

@@ -180,14 +180,19 @@ class SelfAttention(nn.Module):
         self.out = nn.Linear(d_model, d_model)
 
     def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """x (B, N, d) -> (output (B, N, d), attention (B, N, N) averaged over heads)."""
-        b, n, d = x.shape
-        head_dim = d // self.n_heads
-        qkv = self.qkv(x).reshape(b, n, 3, self.n_heads, head_dim).permute(2, 0, 3, 1, 4)  # (3, B, H, N, hd)
-        q, k, v = qkv[0], qkv[1], qkv[2]
-        weights = torch.softmax(q @ k.transpose(-2, -1) * head_dim**-0.5, dim=-1)  # (B, H, N, N)
-        out = (weights @ v).transpose(1, 2).reshape(b, n, d)  # (B, N, d)
-        return self.out(out), weights.mean(dim=1)
+        """x (B, N, d) -> (output (B, N, d), attention (B, N, N) averaged over heads), in fp32 also
+        under training's bf16 autocast: the attention weights are what the Attention Loss compares
+        with the masks, and of the bf16 variants measured (``model.presets``) only this one kept a
+        short training's validation loss within 2 % of fp32's."""
+        with torch.autocast(x.device.type, enabled=False):
+            x = x.float()
+            b, n, d = x.shape
+            head_dim = d // self.n_heads
+            qkv = self.qkv(x).reshape(b, n, 3, self.n_heads, head_dim).permute(2, 0, 3, 1, 4)  # (3, B, H, N, hd)
+            q, k, v = qkv[0], qkv[1], qkv[2]
+            weights = torch.softmax(q @ k.transpose(-2, -1) * head_dim**-0.5, dim=-1)  # (B, H, N, N)
+            out = (weights @ v).transpose(1, 2).reshape(b, n, d)  # (B, N, d)
+            return self.out(out), weights.mean(dim=1)
 
 
 class EncoderLayer(nn.Module):

@@ -144,12 +144,20 @@ PAPER = TrainPreset(
 #: first junction for good (town01 ClearNoon, routes 0 and 1: agent blocked at RC 6).
 #: lr 3e-4 / batch 32 / weight decay 0.01 are untuned starting values for a from-scratch net.
 #: Precision (``benchmarks/model_bench.py --train-paths``, the real training step, batch 32, one
-#: thread, interleaved, quiet machine): fp32 68.7 samples/s, fp32 channels-last 75.7 (1.10x), bf16
-#: autocast 110.6 (1.61x), bf16 + channels-last 127.5 (1.86x); ``torch.compile`` of the bf16 +
-#: channels-last step 101 against 132 eager (slower, and 45 s to compile). A 2-epoch att-loss run on
-#: the 1 h data, side by side: bf16 + channels-last 105-112 samples/s against 58-60 for fp32, val
-#: action loss 0.2278 against 0.2248 (+1.3 %) but attention KL 0.234 against 0.207 (objective +12 %),
-#: so fp32 stays the default and bf16 is an option (``--precision bf16``; channels-last by preset).
+#: thread, interleaved, quiet machine, attention in bf16 too): fp32 68.7 samples/s, fp32
+#: channels-last 75.7 (1.10x), bf16 autocast 110.6 (1.61x), bf16 + channels-last 127.5 (1.86x);
+#: ``torch.compile`` of the bf16 + channels-last step 101 against 132 eager (slower, 45 s to
+#: compile); ``torch.backends.mkldnn`` fp32-as-bf16 math 1.2-1.3x. Quality: 2-epoch att-loss runs on
+#: the 1 h data, training seeds 0/1/2 (two runs side by side), final objective (val action L1 +
+#: 10 x attention KL; the seeds themselves spread 20 %):
+#:   fp32                                        2.297 / 1.870 / 1.980   mean 2.049
+#:   bf16, attention block in fp32 (adopted)     2.393 / 1.872 / 1.925   mean 2.064  (+0.7 %)
+#:   bf16, attention matmuls bf16, softmax fp32  2.508 / 1.814 / 2.094   mean 2.138  (+4.3 %)
+#:   the same, the supervised layer's in fp32    2.566 / 1.847 / 2.048   mean 2.154  (+5.1 %)
+#: (seed 0 with the whole attention in bf16: +12 %). Only the first stays within 2 %, so the cpu
+#: preset trains under bf16 autocast with channels-last weights and ``SelfAttention`` in fp32;
+#: that costs speed (the attention is ~30 % of the bf16 step): 1.5-1.8x fp32 in runs on a loaded
+#: machine against 2.0-2.2x for the bf16-matmul variants. ``--precision fp32`` gives the old path.
 CPU = TrainPreset(
     name="cpu",
     model=CILppConfig(
@@ -172,6 +180,8 @@ CPU = TrainPreset(
     weight_decay=0.01,
     frame_stride=3,
     standstill_keep=0.05,
+    precision="bf16",
+    channels_last=True,
 )
 
 PRESETS: dict[str, TrainPreset] = {p.name: p for p in (PAPER, CPU)}

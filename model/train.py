@@ -403,8 +403,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         except (ResNetWeightsError, OSError) as exc:
             raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
     model.to(device)
-    if preset.channels_last:
-        model.to(memory_format=torch.channels_last)
+    prepare_for_training(model, preset)
     optimizer = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
 
     last_path, best_path, metrics_path = out / "last.pt", out / "best.pt", out / "metrics.csv"
@@ -555,6 +554,13 @@ def _batch_inputs(batch: dict, device: torch.device, with_masks: bool):
     images = batch["images"].to(device, non_blocking=True)
     masks = batch["masks"].to(device, non_blocking=True) if with_masks else None
     return images, batch["speed"].to(device), batch["command"].to(device), masks
+
+
+def prepare_for_training(model: CILpp, preset: TrainPreset) -> CILpp:
+    """The preset's memory format for the weights (channels-last)."""
+    if preset.channels_last:
+        model.to(memory_format=torch.channels_last)
+    return model
 
 
 def forward_precision(preset: TrainPreset, device: torch.device):

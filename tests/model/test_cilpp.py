@@ -246,9 +246,9 @@ def test_speed_head_reads_the_images_alone_and_old_configs_round_trip(small):
 
 
 def test_attention_weights_stay_fp32_under_bf16_autocast(small):
-    """Under the bf16 autocast of training, the attention weights the loss reads are fp32, rows
-    still sum to one, and they stay close to the fp32 network's (the matmuls are bf16, the softmax
-    is not); outside autocast the arithmetic is the fp32 one, bit for bit run to run."""
+    """Under the bf16 autocast of training, the attention block runs in fp32: the weights the loss
+    reads are fp32, rows sum to one, and they stay close to the fp32 network's (only the trunk
+    before them ran in bf16); outside autocast the arithmetic is the fp32 one, bit for bit."""
     torch.manual_seed(0)
     model = CILpp(small).eval()
     inputs = make_inputs(small, batch=2)
