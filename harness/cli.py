@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import sys
+from pathlib import Path
 
 from harness.core.errors import SumodriveError
 
@@ -121,6 +122,10 @@ def _replay(args) -> int:
         raise SumodriveError(
             f"--episode must be ROUTE:WEATHER:SEED, e.g. 0:ClearNoon:0; got {args.episode!r}"
         ) from None
+    if args.video and Path(args.video).suffix.lower() != ".mp4":
+        raise SumodriveError(f"--video writes MP4: give a .mp4 file name, got {args.video}")
+    if args.fcd and Path(args.fcd).suffix.lower() != ".xml":
+        raise SumodriveError(f"--fcd writes SUMO FCD XML: give a .xml file name, got {args.fcd}")
     res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale, device=args.device)
     print(f"episode {key}: {res.status}, {res.steps} steps")
     print(f"recorded trajectory_sha256 {res.recorded_sha256}")

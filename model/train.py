@@ -55,6 +55,7 @@ from torch.utils.data import DataLoader, Sampler
 from harness.core.atomic import atomic_write_text
 from harness.core.dataformat import CAMERAS, MANIFEST
 from harness.core.errors import SumodriveError
+from harness.core.folders import RUN, folder_kind
 from harness.core.versions import head_commit
 from model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from model.cilpp import (
@@ -144,6 +145,8 @@ class TrainConfig:
             raise SumodriveError(f"--threads must be >= 1; got {self.threads}")
         if self.method not in METHODS:
             raise SumodriveError(f"--method must be one of {', '.join(METHODS)}; got {self.method!r}")
+        if self.hours is not None and not self.hours > 0:
+            raise SumodriveError(f"--hours must be > 0; got {self.hours}")
         if self.epochs is not None and self.epochs < 1:
             raise SumodriveError(f"--epochs must be >= 1; got {self.epochs}")
         if self.att_weight is not None and not self.att_weight >= 0:
@@ -336,6 +339,9 @@ def train(cfg: TrainConfig) -> TrainResult:
     if cfg.threads is not None:
         torch.set_num_threads(cfg.threads)
     data, out = Path(cfg.data), Path(cfg.out)
+    if folder_kind(data) == RUN:
+        raise SumodriveError(f"--data {data} is an evaluation run folder, not a dataset; pass a folder written by "
+                             "sumodrive collect")  # fmt: skip
     manifest, manifest_sha = read_manifest(data)
     appearance = check_appearance(manifest, data, cfg.allow_appearance_mismatch)
     render_px = manifest.get("image_size_px")
@@ -344,6 +350,9 @@ def train(cfg: TrainConfig) -> TrainResult:
 
     episodes = list_episodes(data)
     chosen = select_episodes(episodes, weathers=cfg.weathers, hours=cfg.hours, seed=cfg.seed)
+    if not chosen:
+        raise SumodriveError(f"no episode of {data} matches --weathers {cfg.weathers} / --hours {cfg.hours}; "
+                             "widen the selection")  # fmt: skip
     n_commands = max(e.n_commands for e in chosen)
     preset = cfg.preset
     model_cfg = CILppConfig.from_dict({**preset.model.to_dict(), "n_commands": n_commands,
@@ -608,6 +617,9 @@ def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device
         n += b
         bar.set_postfix(act=f"{act_sum / n:.4f}", att=f"{att_sum / n:.4f}")
     bar.close()
+    if n == 0:
+        raise SumodriveError(f"{desc} ran no optimiser step: fewer training frames than one batch per process; "
+                             "lower --batch-size or train on more data")  # fmt: skip
     return act_sum / max(n, 1), att_sum / max(n, 1), n
 
 
