@@ -292,6 +292,23 @@ def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=Non
     if tmp.exists():
         shutil.rmtree(tmp)
     tmp.mkdir()
+    try:
+        _fill_cache(ep, tmp, image_size, grid, noisy, on_frame, key)
+    except BaseException:  # a damaged frame (or a kill) leaves no temporary folder behind
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    if final.exists() and not _cache_valid(final, key):
+        shutil.rmtree(final, ignore_errors=True)  # stale
+    try:
+        os.replace(tmp, final)
+    except OSError:
+        if not _cache_valid(final, key):  # not another process's finished build: a real error
+            raise
+        shutil.rmtree(tmp, ignore_errors=True)
+    return final
+
+
+def _fill_cache(ep, tmp: Path, image_size, grid, noisy: bool, on_frame, key: dict) -> None:
     h, w = image_size
     k, n = len(CAMERAS), len(CAMERAS) * grid[0] * grid[1]
     shapes = {
@@ -317,15 +334,6 @@ def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=Non
         arr.flush()
     del arrays
     (tmp / "cache.json").write_text(json.dumps(key, indent=1, sort_keys=True) + "\n")
-    if final.exists() and not _cache_valid(final, key):
-        shutil.rmtree(final, ignore_errors=True)  # stale
-    try:
-        os.replace(tmp, final)
-    except OSError:
-        if not _cache_valid(final, key):  # not another process's finished build: a real error
-            raise
-        shutil.rmtree(tmp, ignore_errors=True)
-    return final
 
 
 def _remove_dead_builds(root: Path, name: str) -> None:

@@ -279,6 +279,21 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                 raise
 
 
+def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+    """A TCP connection to a ``--ray-address`` of the form ``[ray://]HOST:PORT`` within
+    ``timeout_s``, else a one-line error (``ray.init`` waits for an unreachable head for ever)."""
+    import socket
+
+    host, sep, port = address.removeprefix("ray://").rpartition(":")
+    if not sep or not port.isdigit():
+        return  # "auto" and other forms Ray resolves itself
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise SumodriveError(f"--ray-address {address}: cannot reach it ({exc.strerror or exc}); start the Ray head "
+                             "there or leave --ray-address out for a local cluster") from None  # fmt: skip
+
+
 def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
     try:
         import ray
@@ -419,6 +434,8 @@ def evaluate(cfg: RunConfig) -> RunReport:
     """Run (or resume) an evaluation and write its folder; see the module docstring."""
     if cfg.backend not in BACKENDS:
         raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
+    if cfg.backend == "ray" and cfg.ray_address:
+        _check_reachable(cfg.ray_address)
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions

@@ -61,6 +61,8 @@ CASES: list[tuple[str, str, list[str], str]] = [
      "truncated.pt"),
     ("evaluate", "checkpoint of another appearance", ["evaluate", "--suite", "{suite}", "--agent",
                                                       "{W}/bad/appearance.pt"], "appearance"),
+    ("evaluate", "unreachable Ray head", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--backend", "ray",
+                                          "--ray-address", "127.0.0.1:9", "--out", "{W}/rayrun"], "cannot reach"),
     ("evaluate", "device unknown", ["evaluate", "--suite", "{suite}", "--device", "tpu"], "--device"),
     ("evaluate", "device cuda without cuda", ["evaluate", "--suite", "{suite}", "--device", "cuda"], "cuda"),
     ("evaluate", "out is a file", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out", "{W}/file.txt"],
@@ -100,6 +102,7 @@ CASES: list[tuple[str, str, list[str], str]] = [
     ("train", "word in a number column", ["train", "--data", "{W}/bad/word_data", "--out", "{W}/t"],
      "not a finite number"),
     ("train", "short row", ["train", "--data", "{W}/bad/short_data", "--out", "{W}/t"], "not a finite number"),
+    ("train", "truncated frame image", ["train", "--data", "{W}/bad/png_data", "--out", "{W}/t"], "cannot read"),
     ("train", "empty frames table", ["train", "--data", "{W}/bad/empty_data", "--out", "{W}/t"], "cannot be read"),
     ("train", "epochs zero", ["train", "--data", "{data}", "--out", "{W}/t", "--epochs", "0"], "epochs"),
     ("train", "batch size zero", ["train", "--data", "{data}", "--out", "{W}/t", "--batch-size", "0"], "batch"),
@@ -207,6 +210,9 @@ def workspace(tmp_path_factory) -> Path:
     _damaged_copy(w / "data", bad / "short_data", lambda t: "\n".join(
         [*t.splitlines()[:4], t.splitlines()[4].rsplit(",", 9)[0], *t.splitlines()[5:]]) + "\n")  # fmt: skip
     _damaged_copy(w / "data", bad / "empty_data", lambda t: "")
+    shutil.copytree(w / "data", bad / "png_data")
+    png = sorted(next((bad / "png_data" / "episodes").iterdir()).glob("rgb_central_*.png"))[3]
+    png.write_bytes(png.read_bytes()[:100])
     shutil.copytree(w / "run", w / "badrun")
     (w / "badrun" / "manifest.json").write_text('{"suite": ')
     shutil.copytree(w / "run", w / "badlog")
