@@ -29,6 +29,7 @@ import numpy as np
 import torch
 
 from harness.core.types import Observation, default_rig
+from harness.runs.agents import SHIPPED_POLICY as SHIPPED
 from model.agent import load_policy_agent
 from model.checkpoint import read_checkpoint, save_checkpoint
 from model.cilpp import CILpp
@@ -37,7 +38,6 @@ from model.losses import action_loss
 from model.presets import PAPER
 
 FP32_TOL = 1e-3  # the fp32 tolerance of the fast forward against the plain one (tests/model/test_inference.py)
-SHIPPED = Path(__file__).resolve().parents[1] / "model" / "policies" / "cilpp-att-loss_town01-busy-1h.pt"
 
 
 def paper_checkpoint(path: Path, seed: int = 0) -> Path:

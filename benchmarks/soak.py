@@ -26,7 +26,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-SHIPPED = Path(__file__).resolve().parents[1] / "model" / "policies" / "cilpp-att-loss_town01-busy-1h.pt"
+from harness.runs.agents import SHIPPED_POLICY as SHIPPED  # noqa: E402
 
 
 def _rss_mb() -> float:

@@ -20,7 +20,7 @@ from harness.core.errors import SumodriveError
 #: The learned policy shipped with sumodrive: CIL++ trained with the Attention Loss (cpu preset) on
 #: one hour of town01 busy expert data (report: ``model/policies/README.md``). It is the default
 #: agent when present; ``expert`` otherwise.
-SHIPPED_POLICY = Path(__file__).resolve().parents[2] / "model" / "policies" / "cilpp-att-loss_town01-busy-1h.pt"
+SHIPPED_POLICY = Path(__file__).resolve().parents[2] / "model" / "policies" / "cilpp-att-loss_town01-dagger-2h.pt"
 DEFAULT_AGENT = str(SHIPPED_POLICY) if SHIPPED_POLICY.is_file() else "expert"
 AGENT_FORMS = "'expert', 'brake', a checkpoint file path, or 'pkg.module:Class'"
 

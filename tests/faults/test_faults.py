@@ -22,8 +22,9 @@ from pathlib import Path
 import pytest
 import yaml
 
+from harness.runs.agents import SHIPPED_POLICY as SHIPPED
+
 REPO = Path(__file__).resolve().parents[2]
-SHIPPED = REPO / "model" / "policies" / "cilpp-att-loss_town01-busy-1h.pt"
 
 # Placeholders in the cases' argv, filled from the workspace: {W} the workspace folder, {suite}
 # the one-route suite, {run} the brake run, {data} the dataset, {ckpt} a copy of the shipped

@@ -1,5 +1,5 @@
 """The learned policy shipped in model/policies: it is the default agent, it loads as a safe
-checkpoint of the current renderer, and it drives a real quickstart episode."""
+checkpoint of the current renderer, and it drives real quickstart episodes to their goals."""
 
 from __future__ import annotations
 
@@ -23,6 +23,7 @@ def test_the_shipped_attention_loss_policy_is_the_default_agent():
     meta = agent.meta
     assert meta["method"] == "att-loss" and meta["att_weight"] == 10.0 and meta["preset"]["name"] == "cpu"
     assert meta["appearance_version"] == APPEARANCE_VERSION and meta["towns_used"] == ["town01"]
+    assert set(meta["rounds_used"]) == {"0", "1", "2"}  # the expert data and two on-policy rounds
 
 
 def test_the_shipped_policy_drives_off_and_follows_the_route():
@@ -32,3 +33,12 @@ def test_the_shipped_policy_drives_off_and_follows_the_route():
     assert speed.max() > 2.0  # it starts off by itself (no inertia at the start)
     assert res.route_completion > 5.0  # and makes progress along the route in 12 s
     assert np.isfinite(res.log.trajectory()).all()
+
+
+def test_the_shipped_policy_completes_both_quickstart_routes():
+    """The README's first command (``sumodrive evaluate``) reaches the goal of both routes."""
+    suite = load_suite("quickstart")
+    agent = resolve_agent()
+    for route in range(len(suite.routes)):
+        res = run_episode(suite, route, suite.weathers[0], 0, agent)
+        assert res.status == "Completed" and res.route_completion == 100.0, (route, res.status)
