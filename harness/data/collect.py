@@ -725,6 +725,7 @@ def _collect_serial(config, planners, data_dir, versions, bar, on_episode) -> No
 def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> None:
     import multiprocessing as mp
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("spawn")
     queue = ctx.Queue()
@@ -753,7 +754,13 @@ def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> 
                 finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
                 for fut in finished:
                     pl, plan = running.pop(fut)
-                    meta = fut.result()
+                    try:
+                        meta = fut.result()
+                    except BrokenProcessPool:
+                        raise SumodriveError(
+                            f"a collection worker died (killed, out of memory or crashed) during {plan.name}; the "
+                            "episodes recorded so far are kept: run the same collect again to resume"
+                        ) from None
                     pl.done(plan, meta["frames"])
                     write_manifest(data_dir)
                     if on_episode is not None:

@@ -279,3 +279,31 @@ def test_kill_9_of_a_two_worker_collection_leaves_no_process_and_resumes_identic
             os.kill(pid, signal.SIGKILL)
     collect(_config(out))
     assert _files(out) == _files(data)
+
+
+def test_kill_9_of_a_collection_worker_is_one_line_and_resumes_identically(data, tmp_path):
+    """A worker of ``collect --workers 2`` killed mid-episode: the collection stops with one error
+    line (no traceback) saying the same command resumes, and it does, to the same files."""
+    out = tmp_path / "DATA"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
+    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--workers", "2", "--out", str(out)],
+                            env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)  # fmt: skip
+    deadline = time.monotonic() + 120
+    try:
+        workers: list[int] = []
+        while not workers:
+            assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+            workers = [pid for pid in process_group(proc.pid) if pid != proc.pid
+                       and b"resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_bytes()]  # fmt: skip
+            time.sleep(0.05)
+        time.sleep(1.0)  # let it start an episode
+        os.kill(workers[0], signal.SIGKILL)
+        _out, err = proc.communicate(timeout=120)
+    finally:
+        for pid in process_group(proc.pid):
+            os.kill(pid, signal.SIGKILL)
+    assert proc.returncode == 2, err
+    assert err.count("error:") == 1 and "worker died" in err and "Traceback" not in err, err
+    collect(_config(out))
+    assert _files(out) == _files(data)
