@@ -26,7 +26,7 @@ from harness.data.collect import (
     collect,
     split_frames,
 )
-from tests.harness.procs import process_group
+from tests.harness.procs import kill_group, left_behind, process_group
 
 # 144 frames = 72 per weather, episodes capped at 24 frames -> 3 episodes per weather
 CONFIG = dict(town="town01", density="regular", weathers=("ClearNoon", "WetNoon"), hours=0.004, seed=3,
@@ -270,13 +270,9 @@ def test_kill_9_of_a_two_worker_collection_leaves_no_process_and_resumes_identic
             time.sleep(0.02)
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait()
-        gone = time.monotonic() + 15
-        while process_group(proc.pid) and time.monotonic() < gone:
-            time.sleep(0.1)
-        assert not process_group(proc.pid), f"left behind: {process_group(proc.pid)}"
+        assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
     finally:
-        for pid in process_group(proc.pid):
-            os.kill(pid, signal.SIGKILL)
+        kill_group(proc.pid)
     collect(_config(out))
     assert _files(out) == _files(data)
 
@@ -301,8 +297,7 @@ def test_kill_9_of_a_collection_worker_is_one_line_and_resumes_identically(data,
         os.kill(workers[0], signal.SIGKILL)
         _out, err = proc.communicate(timeout=120)
     finally:
-        for pid in process_group(proc.pid):
-            os.kill(pid, signal.SIGKILL)
+        kill_group(proc.pid)
     assert proc.returncode == 2, err
     assert err.count("error:") == 1 and "worker died" in err and "Traceback" not in err, err
     collect(_config(out))

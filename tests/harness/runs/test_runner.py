@@ -19,7 +19,7 @@ from harness.core.config import load_suite
 from harness.core.errors import SumodriveError
 from harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
 from harness.runs.runner import RunConfig, evaluate, plan
-from tests.harness.procs import process_group
+from tests.harness.procs import kill_group, left_behind, process_group
 
 REPO = Path(__file__).resolve().parents[3]
 
@@ -358,13 +358,9 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
         assert proc.returncode == rc, err
         if rc != -9:
             assert err.count("\n") == 1 and "resumes" in err and "Traceback" not in err, err
-        gone = time.monotonic() + 15
-        while process_group(proc.pid) and time.monotonic() < gone:
-            time.sleep(0.1)
-        assert not process_group(proc.pid), f"left behind: {process_group(proc.pid)}"
+        assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
     finally:
-        for pid in process_group(proc.pid):
-            os.kill(pid, signal.SIGKILL)
+        kill_group(proc.pid)
     assert main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(tmp_path), "--workers", "1",
                  "--no-progress"]) == 0  # fmt: skip
     pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
