@@ -76,3 +76,15 @@ class ExitOnRoute1(CrashOnRoute1):
 
             sys.exit(3)
         return super().act(obs)
+
+
+class SlowExpert(ExpertAgent):
+    """The expert, 10 ms slower per step (same trajectory): a run that a signal can land in."""
+
+    name = "slow_expert"
+
+    def act(self, obs):
+        import time
+
+        time.sleep(0.01)
+        return super().act(obs)

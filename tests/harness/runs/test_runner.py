@@ -340,7 +340,8 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
     """Ctrl-C (SIGINT to the group), ``kill`` and ``kill -9`` of the main process of a two-worker
     evaluate: exit 130 / 143 with one line and no traceback from any process, no worker or
     resource tracker left behind, and the same command again gives the uninterrupted run's rows."""
-    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", "expert",
+    agent = "tests.harness.runs.crashing_agent:SlowExpert"  # the expert's trajectory, slower: the signal lands mid-run
+    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", agent,
            "--out", str(tmp_path), "--workers", "2", "--no-progress"]  # fmt: skip
     proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)  # fmt: skip
@@ -361,6 +362,8 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
         assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
     finally:
         kill_group(proc.pid)
-    assert main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(tmp_path), "--workers", "1",
+    assert len(list((tmp_path / "episodes").glob("*.json"))) < 4, "the run ended before the signal"
+    assert main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "1",
                  "--no-progress"]) == 0  # fmt: skip
-    pd.testing.assert_frame_equal(driving_columns(tmp_path), driving_columns(reference))
+    got, ref = driving_columns(tmp_path), driving_columns(reference)
+    pd.testing.assert_frame_equal(got.drop(columns=["agent"]), ref.drop(columns=["agent"]))
