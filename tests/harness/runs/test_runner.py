@@ -343,8 +343,10 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
     agent = "tests.harness.runs.crashing_agent:SlowExpert"  # the expert's trajectory, slower: the signal lands mid-run
     cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", agent,
            "--out", str(tmp_path), "--workers", "2", "--no-progress"]  # fmt: skip
+    # as from a terminal: a shell that starts a job in the background (as CI may run the tests) makes it
+    # ignore SIGINT, and Python keeps an ignored SIGINT ignored
     proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True)  # fmt: skip
+                            text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # fmt: skip
     deadline = time.monotonic() + 120
     try:
         while not (len(process_group(proc.pid)) >= 3 and list((tmp_path / "episodes").glob("*.json"))):
