@@ -272,7 +272,7 @@ def int_list(text: str, flag: str) -> list[int]:
     out: list[int] = []
     for part in text.split(","):
         a, sep, b = part.strip().partition("-")
-        if not a.isdigit() or (sep and not b.isdigit()):
+        if not a.isdecimal() or (sep and not b.isdecimal()):
             raise SumodriveError(usage)
         lo, hi = int(a), int(b) if sep else int(a)
         if hi < lo:
