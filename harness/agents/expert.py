@@ -47,6 +47,9 @@ class ExpertParams:
     pedestrian_gap_m: float = 3.0  # [m] stop this far before a pedestrian's path point
     pedestrian_box_m: float = 7.0  # [m] pedestrians this far straight ahead of the bumper are in the path
     pedestrian_box_margin_m: float = 0.45  # [m] ... and this much wider than the ego's half width
+    vehicle_box_m: float = 3.0  # [m] vehicle points this far straight ahead of the bumper are in the path
+    vehicle_box_margin_m: float = 0.2  # [m] ... and this much wider than the ego's half width
+    vehicle_box_gap_m: float = 1.0  # [m] standstill gap to such a point
     perception_m: float = 45.0  # [m] vehicles and pedestrians farther than this are ignored
     yield_horizon_s: float = 4.0  # [s] a foe reaching the junction within this is a conflict
     foe_accel_mps2: float = 2.0  # [m/s^2] foes are predicted to speed up at this rate ...
@@ -208,7 +211,7 @@ class ExpertAgent:
         steer = self._steer(xy, u, ego.heading_rad, s_centre, ego.speed_mps)
         v = ego.speed_mps
         limits = {"route": self._profile_speed(s_front)}
-        limits["vehicle"] = self._vehicle_speed(snap, s_front, v)
+        limits["vehicle"] = self._vehicle_speed(snap, s_front, v, ego)
         limits["pedestrian"] = self._pedestrian_speed(snap, s_front, ego)
         limits["junction"] = self._junction_speed(obs, ego, snap, s_front, s_centre, v)
         reason = min(limits, key=limits.get)
@@ -295,7 +298,12 @@ class ExpertAgent:
         d = gap_m - standstill_m - time_gap_s * own_speed_mps + lead_speed_mps**2 / (2.0 * b)
         return math.sqrt(max(0.0, 2.0 * b * d))
 
-    def _vehicle_speed(self, snap, s_front: float, v: float) -> float:
+    def _vehicle_speed(self, snap, s_front: float, v: float, ego: EgoFacts) -> float:
+        """The safe speed behind the nearest vehicle point in the corridor around the route, or in
+        the box straight ahead of the ego's bumper: stopped in a turn (for a pedestrian) with its
+        heading lagging the route's, the ego points out of the curve, and a car standing beside
+        the corridor there is in front of its corner (town02 busy routes 9 and 24, unseen seeds:
+        1.6 m from the route, 0.5 m ahead of the bumper; the ego drove into it on moving off)."""
         if not len(snap.vehicle_ids):
             return math.inf
         xy = self._route.xy
@@ -321,6 +329,19 @@ class ExpertAgent:
             rel = snap.vehicle_heading[k] - self._route.heading[idx[inside][0]]
             lead_v = max(0.0, float(snap.vehicle_speed[k]) * math.cos(rel))
             best = min(best, self._safe_speed(max(gap, 0.0), lead_v, v, self.p.min_gap_m, self.p.time_gap_s))
+        u = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        n = np.array([-u[1], u[0]])
+        front, half_w = self.vehicle.length_m / 2.0, self.vehicle.width_m / 2.0 + self.p.vehicle_box_margin_m
+        reach = front + self.p.vehicle_box_m + math.hypot(half_w, 1.0)
+        for k in ks[np.hypot(*(snap.vehicle_xyz[ks, :2] - (ego.x_m, ego.y_m)).T) < reach + snap.vehicle_size[ks, 0]]:
+            rel = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
+            rel = rel - (ego.x_m, ego.y_m)
+            ahead = rel @ u - front
+            in_box = (ahead > -0.5) & (ahead < self.p.vehicle_box_m) & (np.abs(rel @ n) < half_w)
+            if in_box.any():
+                lead_v = max(0.0, float(snap.vehicle_speed[k]) * math.cos(snap.vehicle_heading[k] - ego.heading_rad))
+                gap = max(float(np.min(ahead[in_box])), 0.0)
+                best = min(best, self._safe_speed(gap, lead_v, v, self.p.vehicle_box_gap_m, 0.0))
         return best
 
     def _pedestrian_speed(self, snap, s_front: float, ego: EgoFacts) -> float:

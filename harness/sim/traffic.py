@@ -15,6 +15,7 @@ from operator import itemgetter
 
 import numpy as np
 
+from harness.core.errors import SumodriveError
 from harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
 
 log = logging.getLogger(__name__)
@@ -71,18 +72,22 @@ PED_AHEAD_SIDE_M = 1.0  # [m]
 # into the side of the ego standing in the junction for a pedestrian (town02 busy routes 4, 8).
 # While the ego is inside a junction below ``VEH_YIELD_EGO_MPS`` (waiting, or creeping out after a
 # wait: cars given green, or oncoming ones, drove into it as it left; town01/town02 junction j11),
-# a background vehicle whose next ``VEH_YIELD_LOOK_S`` at its speed (at least ``VEH_YIELD_MIN_MPS``)
-# would enter the ego's footprint plus ``VEH_YIELD_MARGIN_M`` (moved along at the ego's speed)
-# stops, unless it is ahead of the ego going its way (the ego follows that one: holding it would
-# be a deadlock).
+# a background vehicle whose body, driven on along its lanes for ``VEH_YIELD_LOOK_S`` at its speed
+# (at least ``VEH_YIELD_MIN_MPS``), would overlap the ego's footprint plus ``VEH_YIELD_MARGIN_M``
+# (moved along at the ego's speed) stops, unless it is ahead of the ego going its way (the ego
+# follows that one: holding it would be a deadlock).
 VEH_YIELD_EGO_MPS = 6.0  # [m/s] (turns are limited to 5.5 m/s)
 VEH_YIELD_LOOK_S = 2.5  # [s]
 VEH_YIELD_MIN_MPS = 2.0  # [m/s]
 VEH_YIELD_MARGIN_M = 0.8  # [m]
-# A vehicle turning through the junction leaves its straight-line prediction: held ones stay held
-# this long after they last were about to enter the ego's footprint (town02 busy route 0 seed 0:
-# a turning car, released as its prediction swung off the ego, drove into it a second later).
+# A vehicle's look-ahead follows its lanes (the rest of its lane, then the internal lanes of its next
+# links and the lanes after them), as SUMO will drive it: a straight line along its heading missed
+# the cars turning through the junction (town02 busy, unseen seeds 3-5: a car turning left drove
+# into the ego waiting inside the junction for it, routes 4 and 9; one turning across the ego's
+# lane, route 16). Held ones stay held this long after they last were about to enter the ego's
+# footprint (town02 busy route 0 seed 0: a turning car released a moment early drove into it).
 VEH_HOLD_MIN_S = 1.5  # [s]
+_LONGEST_M = max(size[0] for size in TYPE_SIZE.values())  # [m] (a bus)
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
 # (the ego must never be teleported, and its collisions must stay where they happened), which also
@@ -168,6 +173,7 @@ class Traffic:
         self._next_person = 0
         self._held_vehicles: set[str] = set()
         self._hold_until: dict[str, float] = {}  # held vehicle -> time until which it stays held
+        self._links_cache: dict[str, tuple[tuple[str, str], ...]] = {}
         self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
         self._next_id = 0
@@ -478,7 +484,7 @@ class Traffic:
                 replace, hold = standing, False
             fwd, side = float(rel @ u), abs(float(rel @ n))
             ahead = -half_l < fwd < half_l + PED_AHEAD_M and side < half_w + PED_AHEAD_SIDE_M
-            if standing and ahead and not hold and r[_SPEED] < 0.1:
+            if standing and ahead and not hold and self._moving_at(pid, pos[i], r[_SPEED]) < 0.1:
                 first = self._standing_ahead.setdefault(pid, time_s)
                 replace = replace or time_s - first >= PED_YIELD_MAX_S
             else:
@@ -495,6 +501,15 @@ class Traffic:
                 speed, _since = self._held.pop(pid)
                 sumo.person.setSpeed(pid, speed)
 
+    def _moving_at(self, pid: str, xy: np.ndarray, reported_mps: float) -> float:
+        """A person's speed: what SUMO reports, or less where it moved less since the last step (SUMO
+        reports a jammed walker's walking speed: town02 busy route 17 seed 5, a person standing 2.4 m
+        ahead of the standing ego was never replaced, and the ego waited 168 s)."""
+        was = self._ped_prev.get(pid)
+        if was is None:
+            return float(reported_mps)
+        return min(float(reported_mps), math.hypot(xy[0] - was[0], xy[1] - was[1]) / self._dt)
+
     def _hold_vehicles(self, x_m: float, y_m: float, u: np.ndarray, n: np.ndarray, length_m: float,
                        width_m: float, ego_speed_mps: float | None, time_s: float) -> None:  # fmt: skip
         """Stop the background vehicles about to drive into the slow ego in a junction
@@ -509,18 +524,16 @@ class Traffic:
             vids, rs, pos = self._vehicle_table()
             ego_path = times[:, None] * max(float(ego_speed_mps), 0.0) * u  # (11, 2) the ego's centre ahead
             fronts = pos - (x_m, y_m)  # SUMO's position: the front bumper
-            near = np.hypot(fronts[:, 0], fronts[:, 1]) <= 30.0
+            dist = np.hypot(fronts[:, 0], fronts[:, 1])
+            near = dist <= 30.0 + _LONGEST_M
             if near.any():
-                # only one whose front, moving relative to the ego over the look-ahead, comes within
-                # the box's half diagonal of the ego's centre can enter the box
+                # only one whose front, moving along any path relative to the ego over the
+                # look-ahead, can come within the box's half diagonal (plus a body length) of the
+                # ego's centre
                 k = np.nonzero(near)[0]
-                h = np.radians(90.0 - np.fromiter([rs[i][_ANGLE] for i in k], float, len(k)))
                 sp = np.maximum(np.fromiter([rs[i][_SPEED] for i in k], float, len(k)), VEH_YIELD_MIN_MPS)
-                rel_v = sp[:, None] * np.stack([np.cos(h), np.sin(h)], 1) - max(float(ego_speed_mps), 0.0) * u
-                near[k] = (
-                    _segment_dist2_to_origin(fronts[k], fronts[k] + times[-1] * rel_v)
-                    < (math.hypot(half_l, half_w) + 0.05) ** 2
-                )
+                travel = (sp + max(float(ego_speed_mps), 0.0)) * times[-1]
+                near[k] = _within_reach(dist[k], travel + math.hypot(half_l, half_w) + _LONGEST_M + 0.05)
             for i in np.nonzero(near)[0]:
                 vid = vids[i]
                 if vid in self._scripted:
@@ -532,8 +545,11 @@ class Traffic:
                 centre = front - d * (TYPE_SIZE[self._vtype.get(vid, "car")][0] / 2.0)
                 if float(centre @ u) > half_l and abs(float(centre @ n)) < half_w + 1.0 and float(d @ u) > 0.5:
                     continue  # ahead of the ego going its way: the ego follows it
-                pts = front + times[:, None] * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS) * d - ego_path
-                inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
+                travel = times * max(float(r[_SPEED]), VEH_YIELD_MIN_MPS)
+                fronts_ahead, dirs = self._along_lanes(vid, pos[i], d, travel)
+                length, width = TYPE_SIZE[self._vtype.get(vid, "car")][:2]
+                centres = fronts_ahead - dirs * (length / 2.0) - (x_m, y_m) - ego_path
+                inside = _rects_overlap_box(centres @ u, centres @ n, dirs @ u, dirs @ n, length, width, half_l, half_w)
                 if (inside[1:].any() and not inside[0]) or (vid in self._held_vehicles and inside.any()):
                     self._hold_until[vid] = time_s + VEH_HOLD_MIN_S
         for vid, until in list(self._hold_until.items()):
@@ -550,6 +566,86 @@ class Traffic:
                 except sumo.TraCIException:
                     pass  # arrived (left the network) this step
         self._held_vehicles = hold_now
+
+    def _along_lanes(self, vid: str, front_xy: np.ndarray, direction: np.ndarray,
+                     travel_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+        """(T, 2) where the front of ``vid`` will be after ``travel_m`` metres along its lanes, and
+        (T, 2) its heading there (unit vectors, the lane's direction): the
+        rest of its lane (and of the junction, if it is inside one), then each next link's internal
+        lanes and the lane after them (SUMO's ``getNextLinks``); straight on along ``direction``
+        past their end, or where SUMO gives no lane."""
+        sumo = self._sumo
+        lane_id = sumo.vehicle.getLaneID(vid)
+        direction = np.asarray(direction, float)
+        pts = [np.asarray(front_xy, float)[None, :]]
+        if lane_id:
+            rest = _polyline_from(self._lane_shape(lane_id), float(sumo.vehicle.getLanePosition(vid)))
+            pts.append(rest[1:])
+            need = float(travel_m[-1]) - _polyline_length(rest)
+            # inside a junction getNextLinks starts at the junction after: first the lanes out of this one
+            chain = self._internal_successors(lane_id) if lane_id.startswith(":") else []
+            for link in sumo.vehicle.getNextLinks(vid) if need > 0 else ():
+                if need <= 0:
+                    break
+                chain += self._via_chain(link[4], link[0]) + [link[0]]
+                for lane in chain:
+                    shape = self._lane_shape(lane)
+                    pts.append(shape)
+                    need -= _polyline_length(shape)
+                chain = []
+            for lane in chain:  # no links after (the end of its route): the junction's lanes only
+                pts.append(self._lane_shape(lane))
+        path = np.concatenate(pts)
+        path = path[np.r_[True, np.hypot(*np.diff(path, axis=0).T) > 1e-6]]
+        if len(path) < 2:
+            return path[0] + travel_m[:, None] * direction, np.broadcast_to(direction, (len(travel_m), 2))
+        seg = np.diff(path, axis=0)
+        seg_len = np.hypot(*seg.T)
+        cum = np.r_[0.0, np.cumsum(seg_len)]
+        tangents = seg / seg_len[:, None]
+        k = np.clip(np.searchsorted(cum, travel_m, side="right") - 1, 0, len(seg) - 1)
+        out = path[k] + (np.minimum(travel_m, cum[-1]) - cum[k])[:, None] * tangents[k]
+        beyond = travel_m > cum[-1]
+        out[beyond] = path[-1] + (travel_m[beyond] - cum[-1])[:, None] * tangents[-1]
+        dirs = tangents[k]
+        dirs[travel_m <= 0.0] = direction  # now: as SUMO reports it
+        return out, dirs
+
+    def _lane_links(self, lane_id: str) -> tuple[tuple[str, str], ...]:
+        """(to lane, via lane) of each connection out of a lane (the network is static: cached)."""
+        links = self._links_cache.get(lane_id)
+        if links is None:
+            links = tuple((str(row[0]), str(row[4])) for row in self._sumo.lane.getLinks(lane_id))
+            self._links_cache[lane_id] = links
+        return links
+
+    def _via_chain(self, via: str, to_lane: str) -> list[str]:
+        """The internal lanes from ``via`` on to ``to_lane`` (a turn that waits at an internal
+        junction runs over two)."""
+        chain = []
+        while via and via.startswith(":") and via != to_lane and len(chain) < 4:
+            chain.append(via)
+            links = self._lane_links(via)
+            via = links[0][0] if links else ""
+        return chain
+
+    def _internal_successors(self, lane_id: str) -> list[str]:
+        """The internal lanes after ``lane_id`` (internal) and the normal lane the junction leads to."""
+        out = []
+        links = self._lane_links(lane_id)
+        while links and len(out) < 4:
+            nxt = links[0][0]
+            out.append(nxt)
+            if not nxt.startswith(":"):
+                break
+            links = self._lane_links(nxt)
+        return out
+
+    def _lane_shape(self, lane_id: str) -> np.ndarray:
+        try:
+            return self._map.lane(lane_id).shape
+        except SumodriveError:  # not in the map's tables (a lane kind it leaves out): ask SUMO
+            return np.asarray(self._sumo.lane.getShape(lane_id), float)[:, :2]
 
     def _replace_person(self, pid: str) -> None:
         """Remove a person and start a new one walking somewhere away from the ego (same count)."""
@@ -648,14 +744,39 @@ class _Positions:
         return default if i is None else (self.pos[i, 0], self.pos[i, 1])
 
 
-def _segment_dist2_to_origin(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """(K,) squared distance from the origin to each segment ``a``-``b`` (K, 2) (a pre-filter:
-    only compared with bounds that have slack)."""
-    d = b - a
-    dd = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-12)
-    t = np.clip(-(a[:, 0] * d[:, 0] + a[:, 1] * d[:, 1]) / dd, 0.0, 1.0)
-    ex, ey = a[:, 0] + t * d[:, 0], a[:, 1] + t * d[:, 1]
-    return ex * ex + ey * ey
+def _rects_overlap_box(cx, cy, ex, ey, length_m: float, width_m: float, half_l: float, half_w: float) -> np.ndarray:
+    """(T,) does a rectangle (centre (cx, cy), unit heading (ex, ey), length x width), given per
+    look-ahead instant in the frame of the box [-half_l, half_l] x [-half_w, half_w], overlap the
+    box? (separating axes: the box's two and the rectangle's two.)"""
+    hl, hw = length_m / 2.0, width_m / 2.0
+    ax, ay = np.abs(ex), np.abs(ey)
+    return (
+        (np.abs(cx) <= half_l + hl * ax + hw * ay)
+        & (np.abs(cy) <= half_w + hl * ay + hw * ax)
+        & (np.abs(cx * ex + cy * ey) <= hl + half_l * ax + half_w * ay)
+        & (np.abs(cy * ex - cx * ey) <= hw + half_l * ay + half_w * ax)
+    )
+
+
+def _within_reach(dist_m: np.ndarray, reach_m: np.ndarray) -> np.ndarray:
+    """The pre-filter of the vehicle hold: only those this close can be tested in full."""
+    return dist_m < reach_m
+
+
+def _polyline_length(pts: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+
+
+def _polyline_from(pts: np.ndarray, s_m: float) -> np.ndarray:
+    """The part of the polyline ``pts`` from arc length ``s_m`` on (its first point interpolated)."""
+    cum = np.r_[0.0, np.cumsum(np.hypot(*np.diff(pts, axis=0).T))]
+    s_m = min(max(s_m, 0.0), float(cum[-1]))
+    k = int(np.searchsorted(cum, s_m, side="right"))
+    if k >= len(pts):
+        return pts[-1:]
+    t = (s_m - cum[k - 1]) / max(cum[k] - cum[k - 1], 1e-9)
+    start = pts[k - 1] + t * (pts[k] - pts[k - 1])
+    return np.concatenate([start[None, :], pts[k:]])
 
 
 def _positions(rs: list[dict]) -> np.ndarray:

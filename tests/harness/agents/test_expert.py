@@ -141,7 +141,7 @@ def test_the_time_to_the_line_counts_the_slowing_for_a_turn_beyond_it():
 
 
 def _limits_and_conflicts(agent, snap, s_front, ego, crossings):
-    out = [agent._vehicle_speed(snap, s_front, ego.speed_mps), agent._pedestrian_speed(snap, s_front, ego)]
+    out = [agent._vehicle_speed(snap, s_front, ego.speed_mps, ego), agent._pedestrian_speed(snap, s_front, ego)]
     for c in crossings:
         for from_wait, to_wait in ((False, False), (True, False), (False, True)):
             agent.last_conflict = ""
@@ -212,3 +212,33 @@ def test_the_pre_filters_never_drop_what_could_change_a_limit(monkeypatch):
                 seen["conflict"] += sum(x is True for x in pruned[2::7])
                 seen["exit"] += sum(x is True for x in pruned[8::7])
     assert min(seen.values()) > 5, seen  # the scenes had vehicles ahead, pedestrians in the way, conflicts
+
+
+def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego():
+    # town02 busy route 9, seed 4 at 112 s: the ego stood in a left turn (for a pedestrian) with its
+    # heading 15 degrees behind the route's; v050 stood 1.6 m from the route, outside the corridor,
+    # and its corner 0.5 m ahead of the ego's bumper. Moving off, the ego drove into it.
+    import math
+    from types import SimpleNamespace
+
+    from harness.agents.expert import ExpertParams
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EgoFacts, EpisodeInfo
+
+    suite = load_suite("nocrash-town02-busy-newweather")
+    spec = suite.routes[9]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    snap = SimpleNamespace(
+        vehicle_ids=np.array(["v050"], object), vehicle_xyz=np.array([[140.0, 98.4, 0.0]]),
+        vehicle_heading=np.radians([144.7]), vehicle_size=np.array([[4.6, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
+    )  # fmt: skip
+    ego = EgoFacts(134.9, 97.5, math.radians(43.9), 0.0, "", ())
+    limits = []
+    for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):  # the box off: the corridor alone
+        agent = ExpertAgent(params)
+        agent.reset(EpisodeInfo(suite.name, suite.town, 9, "ClearNoon", 4, 4, STEP_S, route.xy))
+        agent._prepare(route)
+        agent._index = int(np.argmin(np.hypot(*(route.xy - (ego.x_m, ego.y_m)).T)))
+        s_front = float(agent._cum[agent._index]) + 2.45
+        limits.append(agent._vehicle_speed(snap, s_front, 0.0, ego))
+    assert limits[0] == 0.0 and limits[1] > 3.0, limits

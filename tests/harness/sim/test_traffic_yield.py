@@ -18,6 +18,7 @@ class _Domain:
         self.results = results
         self.speed_set: dict[str, float] = {}
         self.removed: list[str] = []
+        self.lanes: dict[str, tuple[str, float, list]] = {}  # vehicle -> (lane, position, next links)
 
     def getAllSubscriptionResults(self):
         return self.results
@@ -27,6 +28,23 @@ class _Domain:
 
     def getMaxSpeed(self, oid):
         return 1.3
+
+    def getLaneID(self, oid):  # no lanes: the look-ahead goes straight on along the heading
+        return self.lanes.get(oid, ("", 0.0, []))[0]
+
+    def getLanePosition(self, oid):
+        return self.lanes[oid][1]
+
+    def getNextLinks(self, oid):
+        return self.lanes[oid][2]
+
+
+class _Lanes:
+    def __init__(self):
+        self.links: dict[str, list[tuple]] = {}  # lane -> getLinks rows
+
+    def getLinks(self, lane_id):
+        return self.links.get(lane_id, [])
 
 
 class _Simulation:
@@ -42,6 +60,7 @@ class _Sumo:
     def __init__(self, vehicles, persons):
         self.vehicle = _Domain(vehicles)
         self.person = _Domain(persons)
+        self.lane = _Lanes()
 
 
 def _traffic(vehicles=None, persons=None) -> T.Traffic:
@@ -52,7 +71,8 @@ def _traffic(vehicles=None, persons=None) -> T.Traffic:
     tr._scripted = set()
     tr._persons = list(persons or {})
     tr._held, tr._walk_speed, tr._standing_ahead = {}, {}, {}
-    tr._held_vehicles, tr._hold_until = set(), {}
+    tr._held_vehicles, tr._hold_until, tr._links_cache = set(), {}, {}
+    tr._ped_prev, tr._dt = {}, 0.1
     tr.replaced_people: list[str] = []
     tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
     yield_to_ego = tr.yield_to_ego
@@ -101,6 +121,22 @@ def test_a_person_standing_just_ahead_of_a_standing_ego_is_replaced_after_the_li
     assert not tr.replaced_people
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
     assert tr.replaced_people == ["p0", "p1"]
+
+
+def test_a_person_standing_ahead_is_replaced_even_when_sumo_reports_a_walking_speed():
+    # SUMO reports a jammed walker's walking speed: p0 stands 2.4 m ahead of the bumper, facing
+    # away, reported at 1.2 m/s but not moving from one step to the next
+    persons = {"p0": {POS: (5.3, -0.5), ANGLE: _angle(-math.pi / 2), SPEED: 1.2}}
+    tr = _traffic(persons=persons)
+    tr._ped_prev = {"p0": (5.3, -0.5)}
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
+    assert tr.replaced_people == ["p0"]
+    walking = _traffic(persons={"p0": {POS: (5.3, -0.5), ANGLE: _angle(-math.pi / 2), SPEED: 1.2}})
+    walking._ped_prev = {"p0": (5.3, -0.38)}  # it walked 0.12 m in the last step
+    walking.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    walking.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
+    assert walking.replaced_people == []
 
 
 def test_a_vehicle_about_to_hit_a_slow_ego_in_a_junction_stops():
@@ -180,7 +216,7 @@ def test_a_held_person_who_is_moved_away_is_released_and_forgotten():
 
 
 def test_the_vehicle_pre_filter_never_drops_one_that_would_be_held(monkeypatch):
-    # only vehicles whose front, moving relative to the ego, comes within the box's half diagonal
+    # only vehicles whose front is near enough to reach the box's half diagonal within the look-ahead
     # are tested in full: with the pre-filter keeping everything the same vehicles are held
     rng = np.random.default_rng(8)
     held = 0
@@ -195,10 +231,47 @@ def test_the_vehicle_pre_filter_never_drops_one_that_would_be_held(monkeypatch):
         a = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
         a.yield_to_ego(*ego, speed_mps=speed, in_junction=True)
         with monkeypatch.context() as m:
-            m.setattr(T, "_segment_dist2_to_origin", lambda p, q: np.zeros(len(p)))
+            m.setattr(T, "_within_reach", lambda d, r: np.ones(len(d), bool))
             b = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
             b.yield_to_ego(*ego, speed_mps=speed, in_junction=True)
         assert a._held_vehicles == b._held_vehicles and a._hold_until == b._hold_until
         assert a._sumo.vehicle.speed_set == b._sumo.vehicle.speed_set
         held += len(a._held_vehicles)
     assert held > 20
+
+
+def test_a_vehicle_turning_through_the_junction_is_predicted_along_its_lanes():
+    # v0 drives north 6 m right of the ego's centre (its heading misses the ego's box) on a lane that
+    # turns left through the junction across the ego's nose: held. v1 heads straight at the ego's
+    # side, but its lane turns right, away, before it: not held (a straight line along its heading
+    # would hold v1 and miss v0, as on a SUMO without lanes below).
+    vehicles = {
+        "v0": {POS: (6.0, -8.0), ANGLE: _angle(math.pi / 2), SPEED: 6.0},
+        "v1": {POS: (0.0, -10.0), ANGLE: _angle(math.pi / 2), SPEED: 6.0},
+    }
+
+    def arc(cx, cy, r, a0, a1):
+        a = np.linspace(a0, a1, 12)
+        return np.stack([cx + r * np.cos(a), cy + r * np.sin(a)], 1)
+
+    shapes = {
+        "s_0": np.array([[6.0, -20.0], [6.0, -3.0]]),
+        ":j_0_0": arc(2.0, -3.0, 4.0, 0.0, math.pi / 2),  # left: ends at (2, 1) heading west
+        "w_0": np.array([[2.0, 1.0], [-30.0, 1.0]]),
+        "q_0": np.array([[0.0, -20.0], [0.0, -7.0]]),
+        ":j_1_0": arc(4.0, -7.0, 4.0, math.pi, math.pi / 2),  # right: ends at (4, -3) heading east
+        "e_0": np.array([[4.0, -3.0], [30.0, -3.0]]),
+    }
+
+    def link(lane, via):  # a getNextLinks row
+        return (lane, True, True, False, via, "G", "l", 10.0)
+
+    lanes = {"v0": ("s_0", 12.0, [link("w_0", ":j_0_0")]), "v1": ("q_0", 10.0, [link("e_0", ":j_1_0")])}
+    tr = _traffic(vehicles=vehicles)
+    tr._lane_shape = shapes.__getitem__
+    tr._sumo.vehicle.lanes = lanes
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
+    assert tr._held_vehicles == {"v0"}
+    straight = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
+    straight.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
+    assert straight._held_vehicles == {"v1"}
