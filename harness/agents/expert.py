@@ -180,6 +180,7 @@ class ExpertAgent:
         self._yields: dict[str, bool] = {}  # crossing key -> must the ego yield there (seen on approach)
         self.last_reason = ""
         self.last_conflict = ""  # the last junction conflict found (for debugging)
+        self.last_junction = ""  # what the junction rule last waited for (for debugging)
 
     # -------------------------------------------------------------- per-episode precomputation
     def _prepare(self, route: Route) -> None:
@@ -415,6 +416,7 @@ class ExpertAgent:
                 # stopped just past the line (for a pedestrian) when the light turned yellow or red: moving
                 # on would still run it (the red-light rule looks at the tail), so wait for green
                 best = 0.0
+                self.last_junction = f"{c.junction}: past the line, light not green"
                 continue
             if inside:
                 # past the stop line: only a turn that may wait at SUMO's internal junction (a
@@ -425,6 +427,7 @@ class ExpertAgent:
                 wait_gap = s_hold - s_front - 0.5
                 if self._conflict(c, snap, from_wait=True):
                     best = min(best, math.sqrt(2.0 * self.p.obstacle_decel_mps2 * max(wait_gap, 0.0)))
+                    self.last_junction = f"{c.junction}: yield at the wait point ({self.last_conflict})"
                 continue
             if gap > 60.0:
                 continue  # far away
@@ -433,6 +436,7 @@ class ExpertAgent:
                 state = self._lights.state(snap, c.tls, c.link_index)
                 if state in "rRu":
                     best = min(best, stop)
+                    self.last_junction = f"{c.junction}: light {state}"
                     continue
                 if state in "yY":
                     # decided once, when the yellow is first seen: stop if that is possible with
@@ -450,11 +454,13 @@ class ExpertAgent:
                         (self._yellow_stop if can_stop else self._yellow_go).add(key)
                     if key in self._yellow_stop:
                         best = min(best, stop)  # below the speed: the controller brakes as hard as it needs
+                        self.last_junction = f"{c.junction}: light {state}, stopping"
                         continue
                 else:
                     self._yellow_stop.discard(key)
             if c.stop_sign and key not in self._stop_done:
                 best = min(best, stop)
+                self.last_junction = f"{c.junction}: stop sign"
                 in_zone = 0.0 <= c.s_entry_m - s_centre <= 8.0
                 if in_zone and v < 0.05:
                     if self._stopped_since is None:
@@ -469,6 +475,7 @@ class ExpertAgent:
                 must_yield = self._must_yield(c, ego, key)
                 if self._exit_blocked(c, snap):
                     best = min(best, stop)
+                    self.last_junction = f"{c.junction}: exit blocked by a pedestrian"
                 elif must_yield and self._conflict(c, snap):
                     s_hold = self._hold_point(c)
                     if c.tls and s_hold is not None and not self._conflict(c, snap, from_wait=False, to_wait=True):
@@ -477,8 +484,10 @@ class ExpertAgent:
                         # oncoming stream took whole green phases)
                         wait_gap = s_hold - s_front - 0.5
                         best = min(best, math.sqrt(2.0 * self.p.comfort_decel_mps2 * max(wait_gap, 0.0)))
+                        self.last_junction = f"{c.junction}: drive in to the wait point ({self.last_conflict})"
                     else:
                         best = min(best, stop)
+                        self.last_junction = f"{c.junction}: yield at the line ({self.last_conflict})"
         return best
 
     def _exit_blocked(self, c: JunctionCrossing, snap) -> bool:
