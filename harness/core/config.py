@@ -107,14 +107,41 @@ def get_weather(name: str) -> Weather:
 # -------------------------------------------------------------------------------------------- suites
 
 
+#: Scenario types of a Leaderboard route (``harness.eval.scenarios``) -> the Leaderboard 1.0
+#: scenario number each reproduces
+SCENARIO_TYPES = {
+    "control_loss": 1,
+    "crossing_pedestrian": 3,
+    "turn_cyclist": 4,
+    "red_light_runner": 7,
+    "unprotected_left": 8,
+    "right_turn_crossing": 9,
+    "junction_crossing": 10,
+}
+SCENARIO_SIDES = ("left", "right")
+
+
+@dataclass(frozen=True)
+class ScenarioSpec:
+    """A scenario on a route: its type (``SCENARIO_TYPES``), where it triggers (the route distance
+    from the start, metres: when the ego's route progress reaches it) and, for the junction
+    types that send a crossing vehicle, the side it comes from (None: the scenario's default)."""
+
+    type: str
+    trigger_m: float
+    side: str | None = None
+
+
 @dataclass(frozen=True)
 class RouteSpec:
-    """A route: start and goal as (drivable lane id, position along the lane in metres)."""
+    """A route: start and goal as (drivable lane id, position along the lane in metres), and the
+    scenarios along it (Leaderboard suites)."""
 
     start_lane: str
     start_pos_m: float
     goal_lane: str
     goal_pos_m: float
+    scenarios: tuple[ScenarioSpec, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -207,8 +234,14 @@ def parse_suite(path: Path) -> Suite:
                 raise SumodriveError(
                     f"{where}: field 'routes[{i}].{end}' must be {{lane: <lane id>, pos_m: <metres >= 0>}}, got {v!r}"
                 )
+        unknown = set(r) - {"start", "goal", "length_m", "turns", "scenarios"}
+        if unknown:
+            raise SumodriveError(f"{rw}: unknown field(s) {', '.join(sorted(unknown))}")
+        scenarios = _scenarios(r.get("scenarios", []), f"{where}: field 'routes[{i}].scenarios'")
         routes.append(
-            RouteSpec(r["start"]["lane"], float(r["start"]["pos_m"]), r["goal"]["lane"], float(r["goal"]["pos_m"]))
+            RouteSpec(
+                r["start"]["lane"], float(r["start"]["pos_m"]), r["goal"]["lane"], float(r["goal"]["pos_m"]), scenarios
+            )  # fmt: skip
         )
     return Suite(
         name=path.stem,
@@ -222,6 +255,30 @@ def parse_suite(path: Path) -> Suite:
         path=path,
         description=str(raw.get("description", "")),
     )
+
+
+def _scenarios(raw, where: str) -> tuple[ScenarioSpec, ...]:
+    """The ``scenarios`` list of a route: ``{type: <name>, trigger_m: <metres >= 0>[, side: left|right]}``."""
+    if not isinstance(raw, list):
+        raise SumodriveError(f"{where} must be a list of {{type, trigger_m}}")
+    out = []
+    for k, sc in enumerate(raw):
+        if not (isinstance(sc, dict) and set(sc) <= {"type", "trigger_m", "side"} and {"type", "trigger_m"} <= set(sc)):
+            form = "{type: <scenario>, trigger_m: <metres>[, side: left|right]}"
+            raise SumodriveError(f"{where} item {k} must be {form}, got {sc!r}")
+        if sc["type"] not in SCENARIO_TYPES:
+            valid = ", ".join(SCENARIO_TYPES)
+            raise SumodriveError(f"{where} item {k}: unknown scenario type {sc['type']!r}; valid: {valid}")
+        t = sc["trigger_m"]
+        if isinstance(t, bool) or not isinstance(t, int | float) or not t >= 0:
+            raise SumodriveError(f"{where} item {k}: trigger_m must be a number of metres >= 0, got {t!r}")
+        side = sc.get("side")
+        if side is not None and side not in SCENARIO_SIDES:
+            raise SumodriveError(f"{where} item {k}: side must be one of {', '.join(SCENARIO_SIDES)}, got {side!r}")
+        out.append(ScenarioSpec(sc["type"], float(t), side))
+    if [s.trigger_m for s in out] != sorted(s.trigger_m for s in out):
+        raise SumodriveError(f"{where}: scenarios must be listed in the order of their trigger_m")
+    return tuple(out)
 
 
 def _read_yaml(path: Path):

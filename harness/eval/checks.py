@@ -73,6 +73,11 @@ class EpisodeChecks:
         if self.goal_reached or any(e.type in self.ends for e in new):
             self.finished = True
 
+    def add(self, events: list[Event]) -> None:
+        """Events from outside the rules (a route's scenarios: started, ended, timed out); they do
+        not end the episode."""
+        self.events += events
+
     def final_events(self, time_s: float, ego) -> tuple[list[Event], float]:
         """The episode's events with the outside-lanes one appended, and the final RC."""
         events = list(self.events)

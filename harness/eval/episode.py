@@ -22,6 +22,7 @@ from harness.eval import criteria as C
 from harness.eval.checks import EpisodeChecks
 from harness.eval.loop import Episode, LoopStep, render_seed, run_loop
 from harness.eval.profiles import get_profile
+from harness.eval.scenarios import ScenarioDirector
 from harness.eval.scoring import score_episode
 from harness.maps.mapinfo import load_map, plan_route
 from harness.sim.world import World
@@ -32,7 +33,8 @@ log = logging.getLogger(__name__)
 @dataclass(frozen=True)
 class StepLog:
     """Per-step arrays (T,) of an episode: time [s], ego centre x/y [m], heading [rad], speed
-    [m/s], the applied control, the command given, route completion [%]."""
+    [m/s], the applied control, the command given, route completion [%], and the Leaderboard
+    number of the route scenario running (0: none)."""
 
     time_s: np.ndarray
     x_m: np.ndarray
@@ -44,6 +46,7 @@ class StepLog:
     brake: np.ndarray
     command: np.ndarray
     route_completion: np.ndarray
+    scenario: np.ndarray
 
     def trajectory(self) -> np.ndarray:
         """(T, 4) float64 [x, y, heading, speed]."""
@@ -111,7 +114,9 @@ def run_episode(
     profile = get_profile(scoring)
     checks = EpisodeChecks(suite.town, route, suite.timeout, profile, suite.protocol)
     recorder = Recorder()
-    end = run_loop(episode, agent, checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps, setup=setup)
+    director = ScenarioDirector(suite.town, route, spec.scenarios, seed, route_id) if spec.scenarios else None
+    end = run_loop(episode, agent, checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps, setup=setup,
+                   scenarios=director)  # fmt: skip
     step, ego = end.steps, end.ego
 
     events, rc = checks.final_events(step * STEP_S, ego)
@@ -162,12 +167,13 @@ class Recorder:
         self.rows: list[tuple] = []
 
     def add(self, step: LoopStep) -> None:
-        """One row per step: the time and the ego's state after it, the driver's control, the command."""
+        """One row per step: the time and the ego's state after it, the driver's control, the command,
+        the route completion, the scenario running."""
         ego, c, rc = step.after, step.control, step.checks.progress.route_completion_pct
         self.rows.append(((step.index + 1) * STEP_S, ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps, c.steer,
-                          c.throttle, c.brake, step.command, rc))  # fmt: skip
+                          c.throttle, c.brake, step.command, rc, step.scenario))  # fmt: skip
 
     def log(self) -> StepLog:
-        a = np.asarray(self.rows, dtype=np.float64).reshape(-1, 10)
+        a = np.asarray(self.rows, dtype=np.float64).reshape(-1, 11)
         return StepLog(a[:, 0], a[:, 1], a[:, 2], a[:, 3], a[:, 4], a[:, 5], a[:, 6], a[:, 7],
-                       a[:, 8].astype(np.int8), a[:, 9])  # fmt: skip
+                       a[:, 8].astype(np.int8), a[:, 9], a[:, 10].astype(np.int8))  # fmt: skip

@@ -32,6 +32,7 @@ from typing import Protocol
 from harness.agents.base import Agent, AgentError
 from harness.core.config import STEP_S, get_weather
 from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
+from harness.eval.scenarios import ScenarioDirector
 from harness.maps.mapinfo import Route
 from harness.sim import dynamics
 from harness.sim.world import World
@@ -41,12 +42,14 @@ KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the
 
 class Checks(Protocol):
     """What the loop needs from the checks: the route progress (for the command), ``finished``,
-    and one ``update`` per step."""
+    one ``update`` per step, and ``add`` for the events of a route's scenarios."""
 
     progress: object
     finished: bool
 
     def update(self, time_s: float, ego: dynamics.EgoState, snapshot: Snapshot, sumo_contacts) -> None: ...
+
+    def add(self, events: list) -> None: ...
 
 
 class Injection(Protocol):
@@ -91,7 +94,8 @@ class LoopStep:
     given, ``frames`` what was rendered for the recorder's rig ({} without one), ``control`` the
     driver's clipped control, ``label`` the labeller's (the driver's when there is none),
     ``executed`` what the ego executed and ``perturbed`` whether it differs by a perturbation,
-    ``snapshot`` the world after the step; ``checks`` after their update."""
+    ``snapshot`` the world after the step; ``checks`` after their update; ``scenario`` the
+    Leaderboard number of the route scenario running after the step (0: none)."""
 
     index: int
     time_s: float
@@ -105,6 +109,7 @@ class LoopStep:
     perturbed: bool
     snapshot: Snapshot
     checks: Checks
+    scenario: int = 0
 
 
 @dataclass(frozen=True)
@@ -131,12 +136,15 @@ def run_loop(
     on_step: Callable[[LoopStep], None] | None = None,
     max_steps: int | None = None,
     setup: Callable[[World], None] | None = None,
+    scenarios: ScenarioDirector | None = None,
 ) -> LoopEnd:
     """Drive ``episode`` until ``checks.finished`` or ``max_steps`` steps; see the module docstring.
 
     An exception raised by the driver's or the labeller's ``reset``/``act`` becomes an
     ``AgentError``. ``setup(world)`` runs once the ego is in the world, before the first observation
-    (scripted scenes)."""
+    (scripted scenes). ``scenarios`` (a route's ``ScenarioDirector``) may perturb the executed
+    control and, after each step, starts, scripts and ends the route's scenarios; their events
+    go to the checks (``checks.add``)."""
     route = episode.route
     roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
@@ -177,6 +185,9 @@ def run_loop(
             control = _act(driver, _observation(roles[0][1], *seen), step)
             label = _act(labeller, _observation(roles[1][1], *seen), step) if labeller is not None else control
             executed, perturbed = injection.apply(step, control, label) if injection is not None else (control, False)
+            if scenarios is not None:
+                executed, lost = scenarios.perturb(time_s, executed)
+                perturbed = perturbed or lost
             # step
             before = ego
             ego = dynamics.step(ego, executed, STEP_S)
@@ -185,11 +196,15 @@ def run_loop(
             step += 1
             # check
             checks.update(step * STEP_S, ego, snapshot, world.ego_collisions(snapshot))
+            if scenarios is not None:
+                checks.add(scenarios.update(world, step * STEP_S, ego, checks.progress.completed_m, snapshot))
             # record
             if on_step is not None:
                 frames = rendered[rig.cameras] if rig is not None else {}
                 on_step(LoopStep(step - 1, time_s, before, ego, command, frames, control, label, executed, perturbed,
-                                 snapshot, checks))  # fmt: skip
+                                 snapshot, checks, scenarios.active if scenarios is not None else 0))  # fmt: skip
+        if scenarios is not None:
+            scenarios.close(world)
     return LoopEnd(step, ego)
 
 

@@ -66,8 +66,10 @@ SUMMARY_COLUMNS = (
 )  # fmt: skip
 STEP_COLUMNS = (
     "time_s", "x_m", "y_m", "heading_rad", "speed_mps", "steer", "throttle", "brake", "command",
-    "route_completion",
+    "route_completion", "scenario",
 )  # fmt: skip
+#: the step log's columns before route scenarios (read as ``scenario`` 0 throughout)
+LEGACY_STEP_COLUMNS = STEP_COLUMNS[:-1]
 #: Columns that measure the machine, not the driving: left out when runs are compared.
 WALL_CLOCK_COLUMNS = ("duration_system_s",)
 ALL_WEATHERS = "all"
@@ -223,9 +225,10 @@ class Journal:
 
 
 def steps_csv_gz(steps: np.ndarray) -> bytes:
-    """Gzipped CSV of a (T, 10) step array in ``STEP_COLUMNS`` order; deterministic bytes."""
+    """Gzipped CSV of a (T, 11) step array in ``STEP_COLUMNS`` order; deterministic bytes."""
     frame = pd.DataFrame(np.asarray(steps, float).reshape(-1, len(STEP_COLUMNS)), columns=list(STEP_COLUMNS))
     frame["command"] = frame["command"].astype(int)
+    frame["scenario"] = frame["scenario"].astype(int)
     text = frame.to_csv(index=False, float_format="%.17g", lineterminator="\n")
     buf = io.BytesIO()
     with gzip.GzipFile(fileobj=buf, mode="wb", mtime=0) as f:
@@ -234,11 +237,14 @@ def steps_csv_gz(steps: np.ndarray) -> bytes:
 
 
 def read_steps(path: Path) -> pd.DataFrame:
-    """A step log, floats parsed exactly (Python ``float``), ``command`` as int; a damaged one is a
-    one-line ``SumodriveError`` naming it."""
-    exact = {c: float for c in STEP_COLUMNS if c != "command"}
+    """A step log, floats parsed exactly (Python ``float``), ``command`` and ``scenario`` as int (a
+    log from before route scenarios reads with ``scenario`` 0); a damaged one is a one-line
+    ``SumodriveError`` naming it."""
+    exact = {c: float for c in STEP_COLUMNS if c not in ("command", "scenario")}
     try:
         frame = pd.read_csv(path, converters=exact)
+        if list(frame.columns) == list(LEGACY_STEP_COLUMNS):
+            frame["scenario"] = 0
         if list(frame.columns) != list(STEP_COLUMNS):
             raise ValueError(f"columns {list(frame.columns)}")
     except (OSError, EOFError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError, gzip.BadGzipFile) as exc:
@@ -250,8 +256,9 @@ def read_steps(path: Path) -> pd.DataFrame:
 
 
 def steplog_array(log) -> np.ndarray:
-    """(T, 10) float64 array of a ``StepLog`` in ``STEP_COLUMNS`` order."""
-    return np.column_stack([np.asarray(getattr(log, c), np.float64) for c in STEP_COLUMNS]).reshape(-1, 10)
+    """(T, 11) float64 array of a ``StepLog`` in ``STEP_COLUMNS`` order."""
+    cols = [np.asarray(getattr(log, c), np.float64) for c in STEP_COLUMNS]
+    return np.column_stack(cols).reshape(-1, len(STEP_COLUMNS))
 
 
 # ------------------------------------------------------------------ tables (pure)
@@ -359,6 +366,7 @@ LB_INFRACTION_KEYS = {
     "stop_sign": "stop_infraction",
     "agent_blocked": "vehicle_blocked",
     "min_speed": "min_speed_infractions",
+    "scenario_timeout": "scenario_timeouts",
 }
 LB_LABELS = (
     "Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",
@@ -391,6 +399,8 @@ def infraction_message(e: Mapping) -> str:
         return f"Route timeout (limit {float(e['value']):.1f} s) {at}"
     if kind == "agent_blocked":
         return f"Agent got blocked {at}"
+    if kind == "scenario_timeout":
+        return f"Agent timed out a scenario ({other}) {at}"
     return f"Agent drove at {float(e['value']):.1f}% of the surrounding traffic's speed {at}"
 
 
@@ -406,7 +416,8 @@ def leaderboard_json(
         g = groups.get((r["route_id"], r["weather"], r["seed"]))
         infra = {k: [] for k in LB_INFRACTION_KEYS.values()}
         for e in [] if g is None else g.fillna({"other": ""}).to_dict("records"):
-            infra[LB_INFRACTION_KEYS[e["type"]]].append(infraction_message(e))
+            if e["type"] in LB_INFRACTION_KEYS:  # scenario start / end marks are not infractions
+                infra[LB_INFRACTION_KEYS[e["type"]]].append(infraction_message(e))
         for k, v in infra.items():
             total_counts[k] += len(v)
         records.append({

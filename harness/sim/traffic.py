@@ -278,7 +278,7 @@ class Traffic:
         sumo.route.add(f"r_{vid}", edges)
         sumo.vehicle.add(
             vid, f"r_{vid}", typeID=vtype, depart="now", departLane=str(lane_index),
-            departPos=f"{pos:.2f}", departSpeed=f"{speed:.2f}",
+            departPos=f"{pos:.2f}", departSpeed="max" if speed is None else f"{speed:.2f}",
         )  # fmt: skip
         sumo.vehicle.setColor(vid, (*color, 255))
         sumo.vehicle.subscribe(vid, _VEHICLE_VARS)
@@ -438,6 +438,21 @@ class Traffic:
         for _ in range(200):
             if self._try_spawn_vehicle(taken, away):
                 return
+
+    def clear_lanes(self, lanes: dict[str, float], why: str) -> list[str]:
+        """Replace the background vehicles on each lane at or past its position (a scenario's way to
+        the junction: a queue there would hold its vehicle up); returns their ids."""
+        sumo = self._sumo
+        gone = []
+        for vid in [v for v in self._vehicles if v not in self._scripted]:
+            try:
+                lane = sumo.vehicle.getLaneID(vid)
+            except sumo.TraCIException:
+                continue
+            if lane in lanes and float(sumo.vehicle.getLanePosition(vid)) >= lanes[lane]:
+                self._replace(vid, why)
+                gone.append(vid)
+        return gone
 
     def yield_to_ego(self, x_m: float, y_m: float, heading_rad: float, length_m: float, width_m: float,
                      time_s: float, speed_mps: float = 0.0, in_junction: bool = False) -> None:  # fmt: skip

@@ -19,6 +19,7 @@ from harness.core.errors import SumodriveError
 from harness.core.types import Snapshot
 from harness.maps.mapinfo import MapInfo, Route, load_map
 from harness.maps.towns import net_file
+from harness.sim.actors import BICYCLE, CAR, PERSON, VAN, ScriptedActor, actor_arrays
 from harness.sim.traffic import Traffic
 from sumo_scenarios import ROOT as SCENARIO_ROOT
 
@@ -73,6 +74,8 @@ class World:
         self._light_static = None
         self._light_raw: list[str] | None = None
         self._light_state: np.ndarray | None = None
+        self._actors: dict[str, ScriptedActor] = {}
+        self._forced_lights: dict[str, tuple[str, int]] = {}  # tls -> (program, phase) before forcing
 
     # ------------------------------------------------------------------ lifecycle
     @property
@@ -150,6 +153,8 @@ class World:
         sumo = self._require()
         sumo.simulationStep()
         self._traffic.after_step()
+        for actor in self._actors.values():
+            actor.step(self.step_s)
         return self.snapshot()
 
     def snapshot(self) -> Snapshot:
@@ -165,6 +170,12 @@ class World:
             self._light_state.setflags(write=False)
             self._light_raw = raw
         collisions = tuple((c.collider, c.victim, c.type) for c in sumo.simulation.getCollisions())
+        if self._actors:
+            actors = list(self._actors.values())
+            veh = tuple(_join(a, b) for a, b in zip(veh, actor_arrays(actors, (BICYCLE, VAN, CAR)), strict=True))
+            extra = actor_arrays(actors, (PERSON,))
+            extra = (extra[0], extra[2], extra[3], extra[5], extra[4])  # ids, xyz, heading, speed, size
+            ped = tuple(_join(a, b) for a, b in zip(ped, extra, strict=True))
         return Snapshot(
             time_s=float(sumo.simulation.getTime()),
             vehicle_ids=veh[0],
@@ -289,8 +300,9 @@ class World:
 
     # ------------------------------------------------------------------ helpers for tests and tools
     def add_vehicle(self, vid: str, edges: list[str], lane_index: int, pos_m: float, type_id: str = "car",
-                    speed_mps: float = 0.0) -> None:  # fmt: skip
-        """Insert one extra vehicle with a fixed route (scripted scenes and tests)."""
+                    speed_mps: float | None = 0.0) -> None:  # fmt: skip
+        """Insert one extra vehicle with a fixed route (scripted scenes, scenarios and tests); at
+        ``speed_mps``, or (None) the highest speed SUMO finds safe there."""
         self._traffic.add_scripted_vehicle(vid, edges, lane_index, pos_m, type_id, speed_mps)
 
     def pedestrian_lanes(self) -> dict[str, str]:
@@ -310,6 +322,61 @@ class World:
         sumo.vehicle.setSpeedMode(vid, 0)
         sumo.vehicle.setSpeed(vid, 0.0)
 
+    # ------------------------------------------------------------------ scenarios
+    def add_actor(self, actor: ScriptedActor) -> None:
+        """Add a scripted actor (``harness.sim.actors``): in every snapshot from the next one on."""
+        if actor.id in self._actors:
+            raise ValueError(f"a scripted actor {actor.id!r} exists already")
+        self._actors[actor.id] = actor
+
+    def remove_actor(self, actor_id: str) -> None:
+        self._actors.pop(actor_id, None)
+
+    def actor(self, actor_id: str) -> ScriptedActor | None:
+        return self._actors.get(actor_id)
+
+    def drive_vehicle(self, vid: str, speed_mps: float, ignore_rules: bool, blind: bool = False) -> None:
+        """Set a (scripted) SUMO vehicle's speed; with ``ignore_rules`` it keeps its gap to the car
+        ahead but no longer stops for lights or yields at junctions (SUMO speed mode 7); ``blind``:
+        it keeps the speed whatever is in its way (speed mode 0: through a junction the ego is in)."""
+        sumo = self._require()
+        sumo.vehicle.setSpeedMode(vid, 0 if blind else 7 if ignore_rules else 31)
+        sumo.vehicle.setSpeed(vid, max(float(speed_mps), 0.0))
+
+    def clear_lanes(self, lanes: dict[str, float]) -> list[str]:
+        """Replace the background vehicles on each lane at or past its position (lane -> metres)."""
+        return self._traffic.clear_lanes(lanes, "scenario")
+
+    def vehicle_lane_position(self, vid: str) -> tuple[str, float]:
+        sumo = self._require()
+        return sumo.vehicle.getLaneID(vid), float(sumo.vehicle.getLanePosition(vid))
+
+    def has_vehicle(self, vid: str) -> bool:
+        return vid in self._require().vehicle.getIDList()
+
+    def force_light(self, tls: str, states: dict[int, str], others: str = "r") -> None:
+        """Hold light ``tls`` in a fixed state: link index -> state char, every other link ``others``
+        (a scenario's conflicting green); ``release_light`` gives it back its program."""
+        sumo = self._require()
+        if tls not in self._forced_lights:
+            self._forced_lights[tls] = (sumo.trafficlight.getProgram(tls), int(sumo.trafficlight.getPhase(tls)))
+        n = len(sumo.trafficlight.getRedYellowGreenState(tls))
+        sumo.trafficlight.setRedYellowGreenState(tls, "".join(states.get(i, others) for i in range(n)))
+
+    def release_light(self, tls: str) -> None:
+        if tls in self._forced_lights:
+            program, phase = self._forced_lights.pop(tls)
+            sumo = self._require()
+            sumo.trafficlight.setProgram(tls, program)
+            sumo.trafficlight.setPhase(tls, phase)
+
     @staticmethod
     def sumo_version() -> str:
         return _libsumo().getVersion()[1]
+
+
+def _join(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Two snapshot arrays of the same kind, one after the other (scripted actors after SUMO's)."""
+    if not len(b):
+        return a
+    return np.concatenate([a, b])

@@ -32,7 +32,7 @@ from harness.eval.criteria.collisions import (
     snapshot_contacts,
     static_layout,
 )
-from harness.eval.criteria.events import COLLISION_TYPES, EVENT_TYPES, Event
+from harness.eval.criteria.events import COLLISION_TYPES, EVENT_TYPES, SCENARIO_MARKS, Event
 from harness.eval.criteria.geometry import (
     PolygonSet,
     box_corners,
@@ -60,7 +60,8 @@ from harness.eval.criteria.stop_signs import StopSignTracker, stop_zone
 from harness.eval.criteria.termination import AgentBlockedTracker, route_timeout_s
 
 __all__ = [
-    "COLLISION_TYPES", "EVENT_TYPES", "REAR_SEGMENT_TAIL_M", "STOPPED_SPEED_MPS", "TIMEOUT_RULES", "VEHICLE_KINDS",
+    "COLLISION_TYPES", "EVENT_TYPES", "SCENARIO_MARKS", "REAR_SEGMENT_TAIL_M", "STOPPED_SPEED_MPS", "TIMEOUT_RULES",
+    "VEHICLE_KINDS",
     "AgentBlockedTracker", "CollisionSettings", "CollisionTracker", "Event", "LaneSegments", "LocalLayout",
     "NearSegments", "OutsideLanesTracker", "PolygonSet", "RedLightTracker", "RouteDeviationTracker", "RouteProgress",
     "StopSignTracker", "advance_route_index", "box_corners", "box_hits_circles", "box_hits_polygons",

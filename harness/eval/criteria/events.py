@@ -18,7 +18,12 @@ EVENT_TYPES = (
     "agent_blocked",
     "timeout",
     "min_speed",
+    "scenario_timeout",
+    "scenario_start",
+    "scenario_end",
 )
+#: events that mark a route scenario's start and end (``other`` its type): no infraction
+SCENARIO_MARKS = ("scenario_start", "scenario_end")
 
 
 COLLISION_TYPES = ("collision_pedestrian", "collision_vehicle", "collision_layout")

@@ -31,6 +31,9 @@ routes:
 """
 
 
+_R, _SC = "pos_m: 20}", "\n    scenarios: "
+
+
 def test_a_good_suite_file_loads(tmp_path):
     s = load_suite(_suite(tmp_path, GOOD))
     assert s.seeds == (0, 1, 2) and s.timeout == "nocrash" and s.routes[0].goal_pos_m == 20.0
@@ -46,6 +49,12 @@ def test_a_good_suite_file_loads(tmp_path):
         (("protocol: nocrash", "protocol: carla"), ["'protocol'", "carla"]),
         (("density: busy", "density: busy\ncolour: red"), ["unknown field", "colour"]),
         (("weathers: [WetSunset]", "weathers: [WetSunset"), ["not valid YAML"]),
+        ((_R, _R + _SC + "[{type: meteor, trigger_m: 5}]"), ["routes[0].scenarios", "meteor"]),
+        ((_R, _R + _SC + "[{type: control_loss, trigger_m: -5}]"), ["trigger_m", "-5"]),
+        ((_R, _R + _SC + "[{type: junction_crossing, trigger_m: 5, side: up}]"), ["side", "up"]),
+        ((_R, _R + _SC + "[{type: control_loss}]"), ["scenarios' item 0", "trigger_m"]),
+        ((_R, _R + _SC + "[{type: control_loss, trigger_m: 50}, {type: control_loss, trigger_m: 5}]"), ["order"]),
+        ((_R, _R + "\n    colour: red"), ["routes[0]", "colour"]),
     ],
 )
 def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
@@ -55,6 +64,19 @@ def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
     assert "\n" not in msg
     for w in words:
         assert w in msg
+
+
+def test_route_scenarios_load(tmp_path):
+    text = GOOD.replace(
+        "pos_m: 20}",
+        "pos_m: 20}\n    scenarios: [{type: control_loss, trigger_m: 5},"
+        " {type: red_light_runner, trigger_m: 30.5, side: left}]",
+    )
+    s = load_suite(_suite(tmp_path, text))
+    assert [(x.type, x.trigger_m, x.side) for x in s.routes[0].scenarios] == [
+        ("control_loss", 5.0, None),
+        ("red_light_runner", 30.5, "left"),
+    ]
 
 
 def test_unknown_suite_lists_valid_names():

@@ -286,15 +286,29 @@ def test_kill_9_of_a_collection_worker_is_one_line_and_resumes_identically(data,
                             env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True)  # fmt: skip
     deadline = time.monotonic() + 120
+
+    def workers() -> list[int]:
+        out = []
+        for pid in process_group(proc.pid):
+            try:
+                if pid != proc.pid and b"resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_bytes():
+                    out.append(pid)
+            except OSError:
+                pass  # gone meanwhile
+        return out
+
     try:
-        workers: list[int] = []
-        while not workers:
+        while not workers():
             assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
-            workers = [pid for pid in process_group(proc.pid) if pid != proc.pid
-                       and b"resource_tracker" not in Path(f"/proc/{pid}/cmdline").read_bytes()]  # fmt: skip
             time.sleep(0.05)
         time.sleep(1.0)  # let it start an episode
-        os.kill(workers[0], signal.SIGKILL)
+        while True:  # a process seen a moment ago may have ended (a short-lived helper): kill a live worker
+            assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+            try:
+                os.kill(workers()[0], signal.SIGKILL)
+                break
+            except (ProcessLookupError, IndexError):
+                time.sleep(0.05)
         _out, err = proc.communicate(timeout=120)
     finally:
         kill_group(proc.pid)
