@@ -35,7 +35,9 @@ The types (facts from ScenarioRunner's leaderboard-1.0 sources; distances along 
   turns right into, with green while the ego's right turn must yield; for 10 it crosses from the
   left or right and does not yield. At the signalled junctions the light is held (the ego's link
   green, 'g' where it must yield, the vehicle's as above, every other link red) until the ego has
-  left the junction, as the Leaderboard's light manipulation does, and then given back.
+  left the junction, as the Leaderboard's light manipulation does, and then given back (at the
+  latest ``LIGHT_HOLD_MAX_S`` after the start: a held light must not hold up the ego's own lane for
+  ever); the ego's whole approach is green then, its own way 'g' where it must yield.
   Junction scenarios end 20 m past the junction.
 
 Every draw comes from the director's own generator, seeded from (episode seed, route id): the same
@@ -53,7 +55,7 @@ from harness.agents.expert import JunctionCrossing, route_crossings
 from harness.core.config import SCENARIO_TYPES, ScenarioSpec
 from harness.core.types import Control
 from harness.eval.criteria.events import Event
-from harness.maps.mapinfo import Route, load_map, read_net
+from harness.maps.mapinfo import Route, light_link_table, load_map, read_net
 from harness.sim.actors import BICYCLE, PERSON, VAN, ScriptedActor
 
 SCENARIO_TIMEOUT_S = 240.0  # [s] Leaderboard 2.0's scenario timeout
@@ -75,6 +77,7 @@ FOE_SPEED_MPS = {"red_light_runner": 10.0, "unprotected_left": 8.0, "right_turn_
 FOE_SPEED_RANGE = (3.0, 14.0)  # [m/s] while it is re-timed
 FOE_FREE_M = 5.0  # [m] before its stop line it stops being re-timed
 EGO_ETA_MIN_MPS = 4.0  # [m/s] the ego's arrival is timed at no less than this speed
+LIGHT_HOLD_MAX_S = 40.0  # [s] a held light is given back after this even if the ego has not passed
 SIGNALLED = ("red_light_runner", "unprotected_left", "right_turn_crossing")
 
 
@@ -329,7 +332,13 @@ class ScenarioDirector:
                          ignore=ignore, timed=True, junction=c.junction, tls=tls, link=link,
                          ego_link=c.link_index)  # fmt: skip
         if c.tls:
-            states = {c.link_index: "g" if kind in ("unprotected_left", "right_turn_crossing") else "G"}
+            # the ego's whole approach green ('g': yielding where its ways cross others), so that no car
+            # ahead of the ego in its lane waits at a red that does not end; the ego's own way and the
+            # foe's as the scenario needs; every other link red
+            ego_edge = c.in_lane.rsplit("_", 1)[0]
+            states = {i: "g" for (lane, _via), (t, i) in light_link_table(self.town).items()
+                      if t == c.tls and lane.rsplit("_", 1)[0] == ego_edge}  # fmt: skip
+            states[c.link_index] = "g" if kind in ("unprotected_left", "right_turn_crossing") else "G"
             states[link] = "r" if kind == "red_light_runner" else "G"
             world.force_light(c.tls, states)
             run.light = c.tls
@@ -346,8 +355,8 @@ class ScenarioDirector:
             else:  # from here on at its speed; one that ignores the rules does not brake for the ego either
                 world.drive_vehicle(st["vid"], st["speed"], st["ignore"], blind=st["ignore"])
                 st["timed"] = False
-        if run.light and progress_m >= run.end_m - JUNCTION_END_M:
-            world.release_light(run.light)  # the ego has left the junction
+        if run.light and (progress_m >= run.end_m - JUNCTION_END_M or time_s - run.started_s >= LIGHT_HOLD_MAX_S):
+            world.release_light(run.light)  # the ego has left the junction (or waited long enough)
             run.light = ""
         return progress_m >= run.end_m
 
