@@ -187,3 +187,35 @@ def test_a_scenario_outlasting_its_time_is_charged_under_lb2_only(monkeypatch):
     assert infraction_score(res.events, "lb1") == 1.0
     assert infraction_score(res.events, "lb2") == pytest.approx(0.7)
     assert infraction_score(res.events, "lb21") == pytest.approx(1.0 / 1.4)
+
+
+def test_scripted_actors_are_rendered_like_any_other_actor():
+    # a person 12 m ahead, 1 m right of the ego's lane centre, and a van parked farther on the kerb:
+    # the front camera's segmentation shows them, as pedestrian and vehicle pixels, and nothing without
+    from harness.core.config import get_weather
+    from harness.core.types import CameraSpec
+    from harness.sim.actors import PERSON, VAN, ScriptedActor
+    from harness.sim.dynamics import EgoState
+    from harness.sim.world import World
+    from render.labels import PEDESTRIAN, VEHICLE
+    from render.renderer import renderer_for
+
+    suite = load_suite("nocrash-town02-regular")
+    r = suite.routes[0]
+    route = plan_route(suite.town, r.start_lane, r.start_pos_m, r.goal_lane, r.goal_pos_m)
+    h = float(route.heading[5])
+    u, n = np.array([math.cos(h), math.sin(h)]), np.array([-math.sin(h), math.cos(h)])
+    p = route.xy[5]
+    with World(suite.town, "empty", 0) as world:
+        bare = world.step()
+        person, van = p + u * 12 - n * 1.0, p + u * 20 - n * 3.0
+        world.add_actor(ScriptedActor("s_person", PERSON, np.array([person, person + n * 5])))
+        world.add_actor(ScriptedActor("s_van", VAN, np.array([van, van + u * 0.01])))
+        with_actors = world.step()
+    assert list(with_actors.pedestrian_ids) == ["s_person"] and "s_van" in list(with_actors.vehicle_ids)
+    cam = CameraSpec("front", 160, 160, 60.0, z_m=1.6)
+    pose = EgoState(float(p[0]), float(p[1]), h, 0.0).pose
+    renderer, weather = renderer_for(suite.town), get_weather("ClearNoon")
+    seg = [renderer.render(s, pose, weather, (cam,), frozenset({"seg"}))["front"]["seg"] for s in (bare, with_actors)]
+    assert (seg[0] == PEDESTRIAN).sum() == 0 and (seg[0] == VEHICLE).sum() == 0
+    assert (seg[1] == PEDESTRIAN).sum() > 20 and (seg[1] == VEHICLE).sum() > 100
