@@ -11,7 +11,7 @@ import yaml
 
 from harness.eval.scenarios import place_scenarios
 from harness.maps.mapinfo import plan_route
-from harness.maps.suitegen import NEW_WEATHERS, _write, generate_all
+from harness.maps.suitegen import NEW_WEATHERS, generate_all, write_suite
 from sumo_scenarios import SUITES_DIR
 
 SCENARIO_SUITES = {
@@ -38,7 +38,7 @@ def scenario_suites(folder: Path = SUITES_DIR) -> list[Path]:
             specs = place_scenarios(body["town"], route, counts)
             scen = [{"type": s.type, "trigger_m": s.trigger_m, **({"side": s.side} if s.side else {})} for s in specs]
             routes.append({**r, "scenarios": scen})
-        written.append(_write(name, {**body, **changes, "routes": routes}, folder))
+        written.append(write_suite(name, {**body, **changes, "routes": routes}, folder))
     return written
 
 
