@@ -21,6 +21,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 
 from harness.core.rules import REAR_SEGMENT_TAIL_M
 from harness.core.types import Control, EgoFacts, EpisodeInfo, LightStates, Observation, Sensors
@@ -43,6 +44,7 @@ class ExpertParams:
     corridor_half_width_m: float = 1.6  # [m] a vehicle point this close to the route is in the path
     pedestrian_half_width_m: float = 1.7  # [m] pedestrians: wider corridor
     standing_half_width_m: float = 1.35  # [m] a pedestrian standing still blocks only this close to the path
+    turn_inside_m: float = 0.3  # [m] ... and, in a turn, this much farther on its inside
     pedestrian_horizon_s: float = 3.0  # [s] pedestrian prediction horizon
     pedestrian_gap_m: float = 3.0  # [m] stop this far before a pedestrian's path point
     pedestrian_box_m: float = 7.0  # [m] pedestrians this far straight ahead of the bumper are in the path
@@ -60,6 +62,7 @@ class ExpertParams:
     foe_footprint_m: float = 1.6  # [m] a foe's footprint point this close to the junction path conflicts now
     exit_clear_m: float = 8.0  # [m] the path this far past a junction must be free before entering
     stop_sign_wait_s: float = 1.0  # [s] standstill time at a stop sign before going
+    allway_near_m: float = 2.0  # [m] at an all-way stop, only foes this close to the junction conflict
     kp: float = 2.5  # [1/s] speed controller
     ki: float = 0.3  # [1/s^2]
     max_accel_mps2: float = 3.0  # [m/s^2]
@@ -133,6 +136,17 @@ def route_curvature(route: Route) -> np.ndarray:
     return np.maximum.reduce([kappa, np.roll(kappa, 1), np.roll(kappa, -1)])
 
 
+def route_turn_sign(route: Route) -> np.ndarray:
+    """(N,) +1 where the route turns left, -1 where it turns right, 0 where straight: the sign of
+    the heading change over 4 m, as ``route_curvature`` measures it."""
+    h = np.unwrap(route.heading)
+    sign = np.zeros(len(h))
+    if len(h) > 4:
+        dh = h[4:] - h[:-4]
+        sign[2:-2] = np.where(np.abs(dh) > 1e-3, np.sign(dh), 0.0)
+    return sign
+
+
 def route_speed_limits(mapinfo: MapInfo, route: Route, lateral_accel_mps2: float) -> np.ndarray:
     """(N,) allowed speed at each waypoint: the lane's limit and the curvature limit [m/s]."""
     lane_limit = np.array([mapinfo.lane(str(x)).speed_mps for x in route.lane])
@@ -191,8 +205,10 @@ class ExpertAgent:
         # the corridor a moving pedestrian must keep out of widens in turns, where the outer front
         # corner swings out (town02 busy route 9: a person 2.0 m beside a left turn's path was hit)
         self._sweep = swept_overhang_m(route_curvature(route), self.vehicle)
+        self._turn_sign = route_turn_sign(route)
         self._crossings = route_crossings(self._info.town, route)
         self._junction_poly = {j.id: j for j in self._map.junctions}
+        self._allway = {j.id: shapely.Polygon(j.polygon) for j in self._map.junctions if j.type == "allway_stop"}
         self._lights = LightStates()
 
     # -------------------------------------------------------------- act
@@ -263,6 +279,16 @@ class ExpertAgent:
         lateral = np.where(np.abs(along) > 1.5, d[np.arange(len(k)), k], lateral)  # beyond the ends
         return idx, self._cum[idx] + along, lateral
 
+    def _turn_widening(self, pts: np.ndarray, idx: np.ndarray, inside_m: float) -> np.ndarray:
+        """How much wider than on a straight the path is at points ``pts`` (nearest waypoints ``idx``)
+        [m]: in a turn, on its outside as far as the outer front corner swings out there, on its
+        inside ``inside_m``; nothing on a straight."""
+        rel = pts - self._route.xy[idx]
+        h = self._route.heading[idx]
+        turn = self._turn_sign[idx]
+        outside = (-rel[:, 0] * np.sin(h) + rel[:, 1] * np.cos(h)) * turn < 0.0
+        return np.where(turn != 0.0, np.where(outside, self._sweep[idx], inside_m), 0.0)
+
     def _ahead_waypoints(self, lo: int, hi: int, s_min_m: float) -> np.ndarray:
         """The waypoints in [lo, hi) at route distance above ``s_min_m``."""
         return self._route.xy[max(lo, int(np.searchsorted(self._cum, s_min_m, side="right"))) : hi]
@@ -316,14 +342,18 @@ class ExpertAgent:
         # is within hypot(1.5 m (``_route_coords``' end zone), the half width) of its nearest
         # waypoint, which lies at most max(1.5 m, the half width) behind the point's route distance
         ks = np.nonzero(near)[0]
-        half = self.p.corridor_half_width_m
+        half = self.p.corridor_half_width_m + float(np.max(self._sweep[lo:hi], initial=0.0))  # the widest
         wp = self._ahead_waypoints(lo, hi, s_front - 3.5 - max(1.5, half) - _SLACK_M)
         cand = _rect_dist2(wp, snap.vehicle_xyz[ks, :2], snap.vehicle_heading[ks], snap.vehicle_size[ks, :2])
         best = math.inf
         for k in ks[cand < (math.hypot(1.5, half) + _SLACK_M) ** 2]:
             pts = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
             idx, s, lat = self._route_coords(pts, lo, hi)
-            inside = (lat < self.p.corridor_half_width_m + snap.vehicle_size[k, 1] * 0.0) & (s > s_front - 3.5)
+            # wider on the outside of a turn, where the outer front corner swings out (town02 busy
+            # route 20 seed 2: a car standing at the merge of j11's west exit, its corner 1.7 m outside
+            # a left turn's path, was hit by the ego's right front corner)
+            half_k = self.p.corridor_half_width_m + self._turn_widening(pts, idx, 0.0)
+            inside = (lat < half_k) & (s > s_front - 3.5)
             if not inside.any():
                 continue
             gap = float(np.min(s[inside])) - s_front
@@ -368,7 +398,10 @@ class ExpertAgent:
         # the horizon) can come into the corridor and not behind (as for vehicles, ``_vehicle_speed``)
         # or into the box ahead of the bumper counts
         ks = np.nonzero(near)[0]
-        widest = max(self.p.pedestrian_half_width_m + float(sweep[-1]), self.p.standing_half_width_m)
+        widest = max(
+            self.p.pedestrian_half_width_m + float(sweep[-1]),
+            self.p.standing_half_width_m + max(float(np.max(self._sweep[lo:hi], initial=0.0)), self.p.turn_inside_m),
+        )
         h_k, reach = snap.pedestrian_heading[ks], times[-1] * snap.pedestrian_speed[ks]
         a = pos[ks]
         b = a + reach[:, None] * np.stack([np.cos(h_k), np.sin(h_k)], 1)
@@ -391,8 +424,12 @@ class ExpertAgent:
             moving = sp > 0.2
             if moving:
                 half = self.p.pedestrian_half_width_m + sweep[np.clip(idx - self._index, 0, len(sweep) - 1)]
-            else:  # someone standing (often waiting for the ego to clear a crossing) beside the path
-                half = self.p.standing_half_width_m
+            else:  # someone standing (often waiting for the ego to clear a crossing) beside the path;
+                # in a turn, wider: on the outside by as far as the outer front corner swings out, on
+                # the inside by ``turn_inside_m`` (the body cuts inside the path there; town02 busy
+                # route 15 seed 0: a person standing on the corner 1.35 m right of a right turn's
+                # path was hit by the right front corner)
+                half = self.p.standing_half_width_m + self._turn_widening(pts, idx, self.p.turn_inside_m)
             inside = (lat < half) & (s > s_front - 2.0)
             if inside.any():
                 gap = float(np.min(s[inside])) - s_front - self.p.pedestrian_gap_m
@@ -575,11 +612,18 @@ class ExpertAgent:
         ends = centre + far[:, None] * np.stack([np.cos(head), np.sin(head)], 1)
         predicted = _segment_dist2(path, centre, ends) < (reach + 0.5 * size[:, 1] + _SLACK_M) ** 2
         could |= (speed >= 0.3) & predicted
+        allway = self._allway.get(c.junction)
         for k in ks[could]:
             p, h, sp = snap.vehicle_xyz[k, :2], float(snap.vehicle_heading[k]), float(snap.vehicle_speed[k])
             if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < same:
                 continue  # same direction as us: ahead or behind in our lane, gap keeping handles it
             foot = _footprint_points(p, h, snap.vehicle_size[k, :2])
+            off = allway is not None and float(np.min(shapely.distance(allway, shapely.points(foot))))
+            if off and off > self.p.allway_near_m:
+                # an all-way stop: every foe still short of the junction stops at its own line first
+                # (town02 busy route 3 seed 2: the expert waited 100 s at j01 for cars predicted to
+                # drive through at speed)
+                continue
             d_now = np.hypot(foot[:, None, 0] - path[None, :, 0], foot[:, None, 1] - path[None, :, 1])
             j = int(np.argmin(np.min(d_now, axis=0)))
             going_our_way = abs((h - path_h[j] + math.pi) % (2 * math.pi) - math.pi) < same

@@ -59,14 +59,16 @@ RECHECK_STEPS = 10  # routes and walks are topped up every this many steps
 # its bumper, ``PED_AHEAD_SIDE_M`` beyond its sides' margin): SUMO makes people on a walking area
 # wait while the ego stands on the crossing's link, and the ego waits for them (town02 busy route
 # 9; town01 dense route 12 seed 2: a person on the corner 1.8 m right of a right-turning ego's
-# centre, 4.2 m ahead of its bumper, and the ego waited 180 s, agent blocked).
+# centre, 4.2 m ahead of its bumper, and the ego waited 180 s, agent blocked; town02 busy route 13
+# seed 0: one on the inside corner of a right turn 2.85 m right of the ego's centre line, beside its
+# front, 1.5 m from the turn's path, and the ego waited 40 s).
 PED_YIELD_LOOK_S = 1.5  # [s]
 PED_YIELD_MARGIN_M = 0.4  # [m]
 PED_YIELD_MAX_S = 10.0  # [s]
 PED_EGO_STANDING_MPS = 0.1  # [m/s]
 PED_RESPAWN_MIN_EGO_M = 40.0  # [m]
 PED_AHEAD_M = 6.0  # [m]
-PED_AHEAD_SIDE_M = 1.0  # [m]
+PED_AHEAD_SIDE_M = 1.6  # [m]
 # Background vehicles do not drive into a standing ego either: SUMO's junction logic does not see
 # an ego placed with moveToXY on an internal lane, so a car given green on a crossing link drove
 # into the side of the ego standing in the junction for a pedestrian (town02 busy routes 4, 8).
@@ -87,6 +89,16 @@ VEH_YIELD_MARGIN_M = 0.8  # [m]
 # lane, route 16). Held ones stay held this long after they last were about to enter the ego's
 # footprint (town02 busy route 0 seed 0: a turning car released a moment early drove into it).
 VEH_HOLD_MIN_S = 1.5  # [s]
+# SUMO's merge logic inside a junction counts the ego as a leader once its front passes the internal
+# junction of a left turn: a car turning right from the crossing road into the same exit stopped at
+# the merge for the ego standing 8 m away at its waiting point, and the ego waited for that car, on
+# its path (town02 busy route 12 seed 0, route 11 seed 0: 30 s, until the car was replaced as
+# stuck). While the ego stands in a junction, a background vehicle standing on an internal lane
+# (not the ego's) for ``VEH_MERGE_WAIT_S`` with the ego as its SUMO leader, and not held by the rule
+# above, ignores the ego at this junction (SUMO's ``junctionModel.ignoreIDs``) until it leaves the
+# junction; the hold rule above still stops it if its body would reach the ego's.
+VEH_MERGE_WAIT_S = 2.0  # [s]
+EGO_ID = "ego"  # the ego's SUMO vehicle id
 _LONGEST_M = max(size[0] for size in TYPE_SIZE.values())  # [m] (a bus)
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
@@ -173,6 +185,8 @@ class Traffic:
         self._next_person = 0
         self._held_vehicles: set[str] = set()
         self._hold_until: dict[str, float] = {}  # held vehicle -> time until which it stays held
+        self._ignoring_ego: set[str] = set()  # vehicles SUMO lets ignore the ego in their junction
+        self.merges_unblocked = 0  # vehicles that stood at a merge for the standing ego and were let go
         self._links_cache: dict[str, tuple[tuple[str, str], ...]] = {}
         self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
@@ -581,6 +595,35 @@ class Traffic:
                 except sumo.TraCIException:
                     pass  # arrived (left the network) this step
         self._held_vehicles = hold_now
+        self._unblock_merges(hold_now, ego_speed_mps)
+
+    def _unblock_merges(self, held: set[str], ego_speed_mps: float | None) -> None:
+        """Let the vehicles that stand at a merge for the standing ego go (``VEH_MERGE_WAIT_S``); end
+        that for the ones that left their junction."""
+        sumo = self._sumo
+        for vid in list(self._ignoring_ego):
+            if vid not in self._vehicles or not sumo.vehicle.getLaneID(vid).startswith(":"):
+                if vid in self._vehicles:
+                    sumo.vehicle.setParameter(vid, "junctionModel.ignoreIDs", "")
+                self._ignoring_ego.discard(vid)
+        if ego_speed_mps is None or ego_speed_mps >= 0.1 or self._ego_xy is None:
+            return
+        ego_lane = sumo.vehicle.getLaneID(EGO_ID)
+        results = self._vehicle_results()
+        for vid in self._vehicles:
+            r = results.get(vid)
+            if r is None or vid in held or vid in self._ignoring_ego or vid in self._scripted or r[_SPEED] >= 0.1:
+                continue
+            if self._far_from_ego(r[_POSITION], 25.0):
+                continue
+            lane = sumo.vehicle.getLaneID(vid)
+            if not lane.startswith(":") or lane == ego_lane or sumo.vehicle.getWaitingTime(vid) < VEH_MERGE_WAIT_S:
+                continue
+            leader = sumo.vehicle.getLeader(vid, 20.0)
+            if leader and leader[0] == EGO_ID:
+                sumo.vehicle.setParameter(vid, "junctionModel.ignoreIDs", EGO_ID)
+                self._ignoring_ego.add(vid)
+                self.merges_unblocked += 1
 
     def _along_lanes(self, vid: str, front_xy: np.ndarray, direction: np.ndarray,
                      travel_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip

@@ -20,12 +20,11 @@ from harness.core.types import Snapshot
 from harness.maps.mapinfo import MapInfo, Route, load_map
 from harness.maps.towns import net_file
 from harness.sim.actors import BICYCLE, CAR, PERSON, VAN, ScriptedActor, actor_arrays
-from harness.sim.traffic import Traffic
+from harness.sim.traffic import EGO_ID, Traffic
 from sumo_scenarios import ROOT as SCENARIO_ROOT
 
 log = logging.getLogger(__name__)
 
-EGO_ID = "ego"
 EGO_LENGTH_M, EGO_WIDTH_M, EGO_HEIGHT_M = 4.9, 2.1, 1.5
 _ACTIVE: list[World] = []  # the World currently owning libsumo in this process
 

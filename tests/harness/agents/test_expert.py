@@ -234,11 +234,111 @@ def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego
     )  # fmt: skip
     ego = EgoFacts(134.9, 97.5, math.radians(43.9), 0.0, "", ())
     limits = []
-    for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):  # the box off: the corridor alone
+    # the box off: the corridor alone (not widened in the turn, which also reaches it now)
+    for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):
         agent = ExpertAgent(params)
         agent.reset(EpisodeInfo(suite.name, suite.town, 9, "ClearNoon", 4, 4, STEP_S, route.xy))
         agent._prepare(route)
+        if params.vehicle_box_m < 0:
+            agent._sweep = np.zeros_like(agent._sweep)
         agent._index = int(np.argmin(np.hypot(*(route.xy - (ego.x_m, ego.y_m)).T)))
         s_front = float(agent._cum[agent._index]) + 2.45
         limits.append(agent._vehicle_speed(snap, s_front, 0.0, ego))
     assert limits[0] == 0.0 and limits[1] > 3.0, limits
+
+
+def test_a_person_standing_on_the_inside_corner_of_a_turn_stops_the_ego():
+    # town02 busy route 15, seed 0 at 123.6 s: the ego stood at the line of a right turn; p035 stood on
+    # the corner 1.35 m right of the turn's path, exactly at the standing person's half width. Moving
+    # off, the ego's right front corner hit it. In a turn the corridor is wider on the inside.
+    import math
+    from types import SimpleNamespace
+
+    from harness.agents.expert import ExpertParams
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EgoFacts, EpisodeInfo
+
+    suite = load_suite("nocrash-town02-busy-newweather")
+    spec = suite.routes[15]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    ego = EgoFacts(82.53, 1.75, math.radians(-179.99), 0.0, "", ())
+    limits = []
+    for dy in (0.0, 3.0):  # on the corner; 3 m farther along the kerb, away from the path
+        snap = SimpleNamespace(
+            pedestrian_ids=np.array(["p035"], object), pedestrian_xyz=np.array([[76.62, 3.50 + dy, 0.15]]),
+            pedestrian_heading=np.radians([-90.0]), pedestrian_speed=np.zeros(1),
+        )  # fmt: skip
+        for params in (ExpertParams(), ExpertParams(turn_inside_m=0.0)):
+            agent = ExpertAgent(params)
+            agent.reset(EpisodeInfo(suite.name, suite.town, 15, "ClearNoon", 0, 4, STEP_S, route.xy))
+            agent._prepare(route)
+            agent._index = int(np.argmin(np.hypot(*(route.xy - (ego.x_m, ego.y_m)).T)))
+            s_front = float(agent._cum[agent._index]) + 2.45
+            limits.append(agent._pedestrian_speed(snap, s_front, ego))
+    assert limits[0] < 4.0 and limits[1] == math.inf, limits  # the inside margin is what stops it (3 m short)
+    assert limits[2] == math.inf  # not someone farther away on the kerb
+
+
+def test_a_car_standing_outside_a_turn_within_the_corner_swing_stops_the_ego():
+    # town02 busy route 20, seed 2 at 127 s: turning left from its waiting point in j11, the ego drove
+    # into v046, standing at the merge of the west exit with its corner 1.7 m outside the turn's path
+    # (the corridor's half width is 1.6 m); the ego's outer front corner swings out that far there
+    import math
+    from types import SimpleNamespace
+
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EgoFacts, EpisodeInfo
+
+    suite = load_suite("nocrash-town02-busy-newweather")
+    spec = suite.routes[20]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    snap = SimpleNamespace(
+        vehicle_ids=np.array(["v046"], object), vehicle_xyz=np.array([[66.62, 99.95, 0.0]]),
+        vehicle_heading=np.radians([-125.3]), vehicle_size=np.array([[4.6, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
+    )  # fmt: skip
+    limits = []
+    for widen in (True, False):
+        agent = ExpertAgent()
+        agent.reset(EpisodeInfo(suite.name, suite.town, 20, "ClearNoon", 2, 4, STEP_S, route.xy))
+        agent._prepare(route)
+        agent._index = int(np.argmin(np.hypot(*(route.xy - (70.8, 90.1)).T)))
+        ego = EgoFacts(70.8, 90.1, float(route.heading[agent._index]), 1.5, "", ())
+        if not widen:
+            agent._sweep = np.zeros_like(agent._sweep)
+        s_front = float(agent._cum[agent._index]) + 2.45
+        limits.append(agent._vehicle_speed(snap, s_front, 1.5, ego))
+    assert limits[0] < 3.5 and limits[1] == math.inf, limits  # it stops short of the car
+
+
+def test_at_an_all_way_stop_only_foes_at_or_in_the_junction_conflict():
+    # town02 j01 is an all-way stop: the ego, at its line from the north, turns left (east). A car
+    # from the south going north at 8 m/s, 10 m short of the junction, will stop at its own line
+    # first: no conflict (the expert waited 100 s there, town02 busy route 3 seed 2); the same car
+    # inside the junction is one, and so is the car short of it if j01 were a priority junction.
+    import math
+    from types import SimpleNamespace
+
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EpisodeInfo
+
+    suite = load_suite("nocrash-town02-busy-newweather")
+    spec = suite.routes[3]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+
+    def conflict(y_m: float, allway: bool) -> bool:
+        agent = ExpertAgent()
+        agent.reset(EpisodeInfo(suite.name, suite.town, 3, "ClearNoon", 2, 4, STEP_S, route.xy))
+        agent._prepare(route)
+        if not allway:
+            agent._allway = {}
+        crossing = [c for c in agent._crossings if c.junction == "j01"][0]
+        snap = SimpleNamespace(
+            vehicle_ids=np.array(["v1"], object), vehicle_xyz=np.array([[1.8, y_m, 0.0]]),
+            vehicle_heading=np.array([math.pi / 2]), vehicle_size=np.array([[4.6, 1.85, 1.5]]),
+            vehicle_speed=np.array([8.0]),
+        )  # fmt: skip
+        return agent._conflict(crossing, snap)
+
+    assert not conflict(75.0, allway=True)  # j01 is all-way in the map: the agent found it
+    assert conflict(75.0, allway=False)
+    assert conflict(89.0, allway=True) and conflict(89.0, allway=False)

@@ -38,6 +38,12 @@ class _Domain:
     def getNextLinks(self, oid):
         return self.lanes[oid][2]
 
+    def getWaitingTime(self, oid):
+        return 0.0
+
+    def getLeader(self, oid, dist=0.0):
+        return None
+
 
 class _Lanes:
     def __init__(self):
@@ -72,6 +78,7 @@ def _traffic(vehicles=None, persons=None) -> T.Traffic:
     tr._persons = list(persons or {})
     tr._held, tr._walk_speed, tr._standing_ahead = {}, {}, {}
     tr._held_vehicles, tr._hold_until, tr._links_cache = set(), {}, {}
+    tr._ignoring_ego, tr.merges_unblocked = set(), 0
     tr._ped_prev, tr._dt = {}, 0.1
     tr.replaced_people: list[str] = []
     tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
@@ -110,17 +117,19 @@ def test_a_person_held_by_a_moving_ego_is_released_after_the_limit():
 
 
 def test_a_person_standing_just_ahead_of_a_standing_ego_is_replaced_after_the_limit():
-    # p0 straight ahead, p1 on the corner ahead right (where a right turn goes), p2 well off to the side
+    # p0 straight ahead, p1 on the corner ahead right (where a right turn goes), p3 on the inside
+    # corner of a right turn beside the front (town02 busy route 13 seed 0), p2 well off to the side
     persons = {
         "p0": {POS: (5.0, 0.3), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
         "p1": {POS: (6.6, -1.8), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
-        "p2": {POS: (5.0, 3.0), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
+        "p2": {POS: (5.0, 3.4), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
+        "p3": {POS: (2.0, -2.85), ANGLE: _angle(math.pi / 2), SPEED: 0.0},
     }
     tr = _traffic(persons=persons)
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
     assert not tr.replaced_people
     tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
-    assert tr.replaced_people == ["p0", "p1"]
+    assert tr.replaced_people == ["p0", "p1", "p3"]
 
 
 def test_a_person_standing_ahead_is_replaced_even_when_sumo_reports_a_walking_speed():
