@@ -63,6 +63,7 @@ RECHECK_STEPS = 10  # routes and walks are topped up every this many steps
 # seed 0: one on the inside corner of a right turn 2.85 m right of the ego's centre line, beside its
 # front, 1.5 m from the turn's path, and the ego waited 40 s).
 PED_YIELD_LOOK_S = 1.5  # [s]
+PED_CROSSING_MARGIN_M = 1.0  # [m] a crossing this close to the ego's footprint is under it
 PED_YIELD_MARGIN_M = 0.4  # [m]
 PED_YIELD_MAX_S = 10.0  # [s]
 PED_EGO_STANDING_MPS = 0.1  # [m/s]
@@ -89,14 +90,16 @@ VEH_YIELD_MARGIN_M = 0.8  # [m]
 # lane, route 16). Held ones stay held this long after they last were about to enter the ego's
 # footprint (town02 busy route 0 seed 0: a turning car released a moment early drove into it).
 VEH_HOLD_MIN_S = 1.5  # [s]
-# SUMO's merge logic inside a junction counts the ego as a leader once its front passes the internal
-# junction of a left turn: a car turning right from the crossing road into the same exit stopped at
-# the merge for the ego standing 8 m away at its waiting point, and the ego waited for that car, on
-# its path (town02 busy route 12 seed 0, route 11 seed 0: 30 s, until the car was replaced as
-# stuck). While the ego stands in a junction, a background vehicle standing on an internal lane
-# (not the ego's) for ``VEH_MERGE_WAIT_S`` with the ego as its SUMO leader, and not held by the rule
-# above, ignores the ego at this junction (SUMO's ``junctionModel.ignoreIDs``) until it leaves the
-# junction; the hold rule above still stops it if its body would reach the ego's.
+# SUMO's junction logic waits for the ego where the ego waits for it: its merge logic counts the ego
+# as a leader once its front passes the internal junction of a left turn (a car turning right from
+# the crossing road into the same exit stopped at the merge for the ego standing 8 m away at its
+# waiting point, and the ego waited for that car, on its path: town02 busy routes 12 and 11 seed 0,
+# 30 s until the car was replaced as stuck), and a car turning left from the opposite road waits at
+# its own internal junction for the ego doing the same (route 9 seed 5). While the ego stands in a
+# junction, a background vehicle standing on an internal lane (not the ego's) near it for
+# ``VEH_MERGE_WAIT_S``, and not held by the rule above, ignores the ego at this junction (SUMO's
+# ``junctionModel.ignoreIDs``) until it leaves the junction; the hold rule above still stops it if
+# its body would reach the ego's, and it still waits for everyone else.
 VEH_MERGE_WAIT_S = 2.0  # [s]
 EGO_ID = "ego"  # the ego's SUMO vehicle id
 _LONGEST_M = max(size[0] for size in TYPE_SIZE.values())  # [m] (a bus)
@@ -186,7 +189,7 @@ class Traffic:
         self._held_vehicles: set[str] = set()
         self._hold_until: dict[str, float] = {}  # held vehicle -> time until which it stays held
         self._ignoring_ego: set[str] = set()  # vehicles SUMO lets ignore the ego in their junction
-        self.merges_unblocked = 0  # vehicles that stood at a merge for the standing ego and were let go
+        self.merges_unblocked = 0  # vehicles standing in a junction by the standing ego, let ignore it
         self._links_cache: dict[str, tuple[tuple[str, str], ...]] = {}
         self._standing_ahead: dict[str, float] = {}  # person -> standing just ahead of a standing ego since [s]
         self._ego_xy: tuple[float, float] | None = None
@@ -507,7 +510,8 @@ class Traffic:
             inside = (np.abs(pts @ u) < half_l) & (np.abs(pts @ n) < half_w)
             inside_now = abs(float(rel @ u)) < half_l and abs(float(rel @ n)) < half_w
             since = self._held.get(pid, (0.0, time_s))[1]
-            hold = bool(inside.any()) and not inside_now
+            onto = self._onto_crossing_under(pid, r.get(_LANE_ID, ""), x_m, y_m, u, n, half_l, half_w)
+            hold = (bool(inside.any()) or onto) and not inside_now
             replace = False
             if hold and time_s - since >= PED_YIELD_MAX_S:
                 replace, hold = standing, False
@@ -529,6 +533,24 @@ class Traffic:
             elif not hold and pid in self._held:
                 speed, _since = self._held.pop(pid)
                 sumo.person.setSpeed(pid, speed)
+
+    def _onto_crossing_under(self, pid: str, lane_id: str, x_m: float, y_m: float, u: np.ndarray, n: np.ndarray,
+                             half_l: float, half_w: float) -> bool:  # fmt: skip
+        """Is a person on a walking area about to step onto a crossing that runs under the ego's
+        footprint (plus margin)? SUMO puts a person leaving a walking area at the crossing's own
+        position in one step: one standing on the corner 5.8 m away appeared inside the standing ego
+        as its crossing began (town02 busy route 22 seed 12, route 5 seed 10)."""
+        if not (lane_id.startswith(":") and "_w" in lane_id):
+            return False
+        nxt = self._sumo.person.getNextEdge(pid)
+        if not (nxt.startswith(":") and "_c" in nxt):
+            return False
+        shape = self._lane_shape(f"{nxt}_0")
+        ends = zip(shape[:-1], shape[1:], strict=True)
+        pieces = [np.linspace(a, b, max(2, int(np.hypot(*(b - a))) + 2)) for a, b in ends]
+        rel = np.concatenate(pieces) - (x_m, y_m)  # every metre along the crossing
+        margin = PED_CROSSING_MARGIN_M
+        return bool(np.any((np.abs(rel @ u) < half_l + margin) & (np.abs(rel @ n) < half_w + margin)))
 
     def _moving_at(self, pid: str, xy: np.ndarray, reported_mps: float) -> float:
         """A person's speed: what SUMO reports, or less where it moved less since the last step (SUMO
@@ -598,8 +620,8 @@ class Traffic:
         self._unblock_merges(hold_now, ego_speed_mps)
 
     def _unblock_merges(self, held: set[str], ego_speed_mps: float | None) -> None:
-        """Let the vehicles that stand at a merge for the standing ego go (``VEH_MERGE_WAIT_S``); end
-        that for the ones that left their junction."""
+        """Let the vehicles that stand in a junction near the standing ego ignore it there
+        (``VEH_MERGE_WAIT_S``); end that for the ones that left their junction."""
         sumo = self._sumo
         for vid in list(self._ignoring_ego):
             if vid not in self._vehicles or not sumo.vehicle.getLaneID(vid).startswith(":"):
@@ -619,11 +641,9 @@ class Traffic:
             lane = sumo.vehicle.getLaneID(vid)
             if not lane.startswith(":") or lane == ego_lane or sumo.vehicle.getWaitingTime(vid) < VEH_MERGE_WAIT_S:
                 continue
-            leader = sumo.vehicle.getLeader(vid, 20.0)
-            if leader and leader[0] == EGO_ID:
-                sumo.vehicle.setParameter(vid, "junctionModel.ignoreIDs", EGO_ID)
-                self._ignoring_ego.add(vid)
-                self.merges_unblocked += 1
+            sumo.vehicle.setParameter(vid, "junctionModel.ignoreIDs", EGO_ID)
+            self._ignoring_ego.add(vid)
+            self.merges_unblocked += 1
 
     def _along_lanes(self, vid: str, front_xy: np.ndarray, direction: np.ndarray,
                      travel_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip

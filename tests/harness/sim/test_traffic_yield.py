@@ -44,6 +44,9 @@ class _Domain:
     def getLeader(self, oid, dist=0.0):
         return None
 
+    def getNextEdge(self, oid):
+        return self.next_edges.get(oid, "") if hasattr(self, "next_edges") else ""
+
 
 class _Lanes:
     def __init__(self):
@@ -284,3 +287,24 @@ def test_a_vehicle_turning_through_the_junction_is_predicted_along_its_lanes():
     straight = _traffic(vehicles={k: dict(v) for k, v in vehicles.items()})
     straight.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0, in_junction=True)
     assert straight._held_vehicles == {"v1"}
+
+
+def test_a_person_about_to_step_onto_a_crossing_under_the_standing_ego_is_held():
+    # SUMO moves a person leaving a walking area to its crossing's own position in one step (town02
+    # busy route 22 seed 12: 5.8 m, into the standing ego). p0 waits on the corner 4 m to the ego's
+    # right, next onto the crossing that runs under the ego; p1, as far away, onto a crossing 15 m
+    # ahead; p2 on a sidewalk.
+    lane = T._LANE_ID
+    persons = {
+        "p0": {POS: (1.0, -4.0), ANGLE: _angle(math.pi / 2), SPEED: 0.0, lane: ":j1_w0_0"},
+        "p1": {POS: (1.0, 4.0), ANGLE: _angle(-math.pi / 2), SPEED: 0.0, lane: ":j1_w1_0"},
+        "p2": {POS: (1.0, -4.0), ANGLE: _angle(math.pi / 2), SPEED: 0.0, lane: "e1_0"},
+    }
+    tr = _traffic(persons=persons)
+    tr._sumo.person.next_edges = {"p0": ":j1_c0", "p1": ":j1_c1", "p2": ":j1_c0"}
+    shapes = {":j1_c0_0": np.array([[0.5, -6.0], [0.5, 6.0]]), ":j1_c1_0": np.array([[15.0, -6.0], [15.0, 6.0]])}
+    tr._lane_shape = shapes.__getitem__
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, 0.0, speed_mps=0.0)
+    assert set(tr._held) == {"p0"} and tr._sumo.person.speed_set == {"p0": 0.0}
+    tr.yield_to_ego(0.0, 0.0, 0.0, 4.9, 2.1, T.PED_YIELD_MAX_S + 0.1, speed_mps=0.0)
+    assert tr.replaced_people == ["p0"]  # the standing ego does not move off: replaced, as the others held
