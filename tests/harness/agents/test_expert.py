@@ -214,6 +214,22 @@ def test_the_pre_filters_never_drop_what_could_change_a_limit(monkeypatch):
     assert min(seen.values()) > 5, seen  # the scenes had vehicles ahead, pedestrians in the way, conflicts
 
 
+def _expert_on_town02_busy(route_id: int, seed: int, xy: tuple[float, float], params=None):
+    """An expert prepared for route ``route_id`` of nocrash-town02-busy-newweather, its waypoint the
+    one nearest ``xy``; (agent, route, front bumper's route distance there)."""
+    from harness.core.config import STEP_S, load_suite
+    from harness.core.types import EpisodeInfo
+
+    suite = load_suite("nocrash-town02-busy-newweather")
+    spec = suite.routes[route_id]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    agent = ExpertAgent(params)
+    agent.reset(EpisodeInfo(suite.name, suite.town, route_id, "ClearNoon", seed, 4, STEP_S, route.xy))
+    agent._prepare(route)
+    agent._index = int(np.argmin(np.hypot(*(route.xy - xy).T)))
+    return agent, route, float(agent._cum[agent._index]) + 2.45
+
+
 def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego():
     # town02 busy route 9, seed 4 at 112 s: the ego stood in a left turn (for a pedestrian) with its
     # heading 15 degrees behind the route's; v050 stood 1.6 m from the route, outside the corridor,
@@ -222,12 +238,8 @@ def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego
     from types import SimpleNamespace
 
     from harness.agents.expert import ExpertParams
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EgoFacts, EpisodeInfo
+    from harness.core.types import EgoFacts
 
-    suite = load_suite("nocrash-town02-busy-newweather")
-    spec = suite.routes[9]
-    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
     snap = SimpleNamespace(
         vehicle_ids=np.array(["v050"], object), vehicle_xyz=np.array([[140.0, 98.4, 0.0]]),
         vehicle_heading=np.radians([144.7]), vehicle_size=np.array([[4.6, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
@@ -236,13 +248,9 @@ def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego
     limits = []
     # the box off: the corridor alone (not widened in the turn, which also reaches it now)
     for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):
-        agent = ExpertAgent(params)
-        agent.reset(EpisodeInfo(suite.name, suite.town, 9, "ClearNoon", 4, 4, STEP_S, route.xy))
-        agent._prepare(route)
+        agent, _route, s_front = _expert_on_town02_busy(9, 4, (ego.x_m, ego.y_m), params)
         if params.vehicle_box_m < 0:
             agent._sweep = np.zeros_like(agent._sweep)
-        agent._index = int(np.argmin(np.hypot(*(route.xy - (ego.x_m, ego.y_m)).T)))
-        s_front = float(agent._cum[agent._index]) + 2.45
         limits.append(agent._vehicle_speed(snap, s_front, 0.0, ego))
     assert limits[0] == 0.0 and limits[1] > 3.0, limits
 
@@ -255,12 +263,8 @@ def test_a_person_standing_on_the_inside_corner_of_a_turn_stops_the_ego():
     from types import SimpleNamespace
 
     from harness.agents.expert import ExpertParams
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EgoFacts, EpisodeInfo
+    from harness.core.types import EgoFacts
 
-    suite = load_suite("nocrash-town02-busy-newweather")
-    spec = suite.routes[15]
-    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
     ego = EgoFacts(82.53, 1.75, math.radians(-179.99), 0.0, "", ())
     limits = []
     for dy in (0.0, 3.0):  # on the corner; 3 m farther along the kerb, away from the path
@@ -269,11 +273,7 @@ def test_a_person_standing_on_the_inside_corner_of_a_turn_stops_the_ego():
             pedestrian_heading=np.radians([-90.0]), pedestrian_speed=np.zeros(1),
         )  # fmt: skip
         for params in (ExpertParams(), ExpertParams(turn_inside_m=0.0)):
-            agent = ExpertAgent(params)
-            agent.reset(EpisodeInfo(suite.name, suite.town, 15, "ClearNoon", 0, 4, STEP_S, route.xy))
-            agent._prepare(route)
-            agent._index = int(np.argmin(np.hypot(*(route.xy - (ego.x_m, ego.y_m)).T)))
-            s_front = float(agent._cum[agent._index]) + 2.45
+            agent, _route, s_front = _expert_on_town02_busy(15, 0, (ego.x_m, ego.y_m), params)
             limits.append(agent._pedestrian_speed(snap, s_front, ego))
     assert limits[0] < 4.0 and limits[1] == math.inf, limits  # the inside margin is what stops it (3 m short)
     assert limits[2] == math.inf  # not someone farther away on the kerb
@@ -286,26 +286,18 @@ def test_a_car_standing_outside_a_turn_within_the_corner_swing_stops_the_ego():
     import math
     from types import SimpleNamespace
 
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EgoFacts, EpisodeInfo
+    from harness.core.types import EgoFacts
 
-    suite = load_suite("nocrash-town02-busy-newweather")
-    spec = suite.routes[20]
-    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
     snap = SimpleNamespace(
         vehicle_ids=np.array(["v046"], object), vehicle_xyz=np.array([[66.62, 99.95, 0.0]]),
         vehicle_heading=np.radians([-125.3]), vehicle_size=np.array([[4.6, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
     )  # fmt: skip
     limits = []
     for widen in (True, False):
-        agent = ExpertAgent()
-        agent.reset(EpisodeInfo(suite.name, suite.town, 20, "ClearNoon", 2, 4, STEP_S, route.xy))
-        agent._prepare(route)
-        agent._index = int(np.argmin(np.hypot(*(route.xy - (70.8, 90.1)).T)))
+        agent, route, s_front = _expert_on_town02_busy(20, 2, (70.8, 90.1))
         ego = EgoFacts(70.8, 90.1, float(route.heading[agent._index]), 1.5, "", ())
         if not widen:
             agent._sweep = np.zeros_like(agent._sweep)
-        s_front = float(agent._cum[agent._index]) + 2.45
         limits.append(agent._vehicle_speed(snap, s_front, 1.5, ego))
     assert limits[0] < 3.5 and limits[1] == math.inf, limits  # it stops short of the car
 
@@ -318,17 +310,8 @@ def test_at_an_all_way_stop_only_foes_at_or_in_the_junction_conflict():
     import math
     from types import SimpleNamespace
 
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EpisodeInfo
-
-    suite = load_suite("nocrash-town02-busy-newweather")
-    spec = suite.routes[3]
-    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
-
     def conflict(y_m: float, allway: bool) -> bool:
-        agent = ExpertAgent()
-        agent.reset(EpisodeInfo(suite.name, suite.town, 3, "ClearNoon", 2, 4, STEP_S, route.xy))
-        agent._prepare(route)
+        agent, _route, _s = _expert_on_town02_busy(3, 2, (-1.8, 108.0))
         if not allway:
             agent._allway = {}
         crossing = [c for c in agent._crossings if c.junction == "j01"][0]
