@@ -282,7 +282,9 @@ class ExpertAgent:
     def _turn_widening(self, pts: np.ndarray, idx: np.ndarray, inside_m: float) -> np.ndarray:
         """How much wider than on a straight the path is at points ``pts`` (nearest waypoints ``idx``)
         [m]: in a turn, on its outside as far as the outer front corner swings out there, on its
-        inside ``inside_m``; nothing on a straight."""
+        inside ``inside_m``; nothing on a straight. (For standing people; for vehicles the same
+        widening made the ego wait behind cars standing in the next lane beside a turn -- town01
+        dense route 7 seed 2: 85 s -- and the corridor stays 1.6 m.)"""
         rel = pts - self._route.xy[idx]
         h = self._route.heading[idx]
         turn = self._turn_sign[idx]
@@ -342,18 +344,14 @@ class ExpertAgent:
         # is within hypot(1.5 m (``_route_coords``' end zone), the half width) of its nearest
         # waypoint, which lies at most max(1.5 m, the half width) behind the point's route distance
         ks = np.nonzero(near)[0]
-        half = self.p.corridor_half_width_m + float(np.max(self._sweep[lo:hi], initial=0.0))  # the widest
+        half = self.p.corridor_half_width_m
         wp = self._ahead_waypoints(lo, hi, s_front - 3.5 - max(1.5, half) - _SLACK_M)
         cand = _rect_dist2(wp, snap.vehicle_xyz[ks, :2], snap.vehicle_heading[ks], snap.vehicle_size[ks, :2])
         best = math.inf
         for k in ks[cand < (math.hypot(1.5, half) + _SLACK_M) ** 2]:
             pts = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
             idx, s, lat = self._route_coords(pts, lo, hi)
-            # wider on the outside of a turn, where the outer front corner swings out (town02 busy
-            # route 20 seed 2: a car standing at the merge of j11's west exit, its corner 1.7 m outside
-            # a left turn's path, was hit by the ego's right front corner)
-            half_k = self.p.corridor_half_width_m + self._turn_widening(pts, idx, 0.0)
-            inside = (lat < half_k) & (s > s_front - 3.5)
+            inside = (lat < self.p.corridor_half_width_m) & (s > s_front - 3.5)
             if not inside.any():
                 continue
             gap = float(np.min(s[inside])) - s_front

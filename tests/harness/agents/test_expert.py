@@ -246,11 +246,8 @@ def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego
     )  # fmt: skip
     ego = EgoFacts(134.9, 97.5, math.radians(43.9), 0.0, "", ())
     limits = []
-    # the box off: the corridor alone (not widened in the turn, which also reaches it now)
-    for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):
+    for params in (ExpertParams(), ExpertParams(vehicle_box_m=-1.0)):  # the box off: the corridor alone
         agent, _route, s_front = _expert_on_town02_busy(9, 4, (ego.x_m, ego.y_m), params)
-        if params.vehicle_box_m < 0:
-            agent._sweep = np.zeros_like(agent._sweep)
         limits.append(agent._vehicle_speed(snap, s_front, 0.0, ego))
     assert limits[0] == 0.0 and limits[1] > 3.0, limits
 
@@ -277,29 +274,6 @@ def test_a_person_standing_on_the_inside_corner_of_a_turn_stops_the_ego():
             limits.append(agent._pedestrian_speed(snap, s_front, ego))
     assert limits[0] < 4.0 and limits[1] == math.inf, limits  # the inside margin is what stops it (3 m short)
     assert limits[2] == math.inf  # not someone farther away on the kerb
-
-
-def test_a_car_standing_outside_a_turn_within_the_corner_swing_stops_the_ego():
-    # town02 busy route 20, seed 2 at 127 s: turning left from its waiting point in j11, the ego drove
-    # into v046, standing at the merge of the west exit with its corner 1.7 m outside the turn's path
-    # (the corridor's half width is 1.6 m); the ego's outer front corner swings out that far there
-    import math
-    from types import SimpleNamespace
-
-    from harness.core.types import EgoFacts
-
-    snap = SimpleNamespace(
-        vehicle_ids=np.array(["v046"], object), vehicle_xyz=np.array([[66.62, 99.95, 0.0]]),
-        vehicle_heading=np.radians([-125.3]), vehicle_size=np.array([[4.6, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
-    )  # fmt: skip
-    limits = []
-    for widen in (True, False):
-        agent, route, s_front = _expert_on_town02_busy(20, 2, (70.8, 90.1))
-        ego = EgoFacts(70.8, 90.1, float(route.heading[agent._index]), 1.5, "", ())
-        if not widen:
-            agent._sweep = np.zeros_like(agent._sweep)
-        limits.append(agent._vehicle_speed(snap, s_front, 1.5, ego))
-    assert limits[0] < 3.5 and limits[1] == math.inf, limits  # it stops short of the car
 
 
 def test_at_an_all_way_stop_only_foes_at_or_in_the_junction_conflict():
