@@ -21,7 +21,7 @@ RESULTS = Path(__file__).resolve().parents[3] / "results" / "expert"
 # (suite, route, seed): short committed episodes of each town, one of them ending in a collision
 COMMITTED = [
     ("nocrash-town02-busy-newweather", 21, 2),
-    ("nocrash-town01-dense", 3, 1),
+    ("nocrash-town01-dense", 12, 0),
     ("leaderboard-town05", 8, 1),
 ]
 
