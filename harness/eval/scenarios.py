@@ -56,7 +56,7 @@ from harness.core.config import SCENARIO_TYPES, ScenarioSpec
 from harness.core.types import Control
 from harness.eval.criteria.events import Event
 from harness.maps.mapinfo import Route, light_link_table, load_map, read_net
-from harness.sim.actors import BICYCLE, PERSON, VAN, ScriptedActor
+from harness.sim.actors import ACTOR_SIZE, BICYCLE, PERSON, VAN, ScriptedActor
 
 SCENARIO_TIMEOUT_S = 240.0  # [s] Leaderboard 2.0's scenario timeout
 LOSS_POINTS_M = (12.0, 46.0, 72.0)  # [m] past the trigger: control-loss bursts
@@ -232,7 +232,7 @@ class ScenarioDirector:
         start = p - left * offset
         cross = width * (1.0 + 1.25 * 2)
         walker = ScriptedActor(f"scenario{run.index}_person", PERSON, np.array([start, start + left * cross]))
-        van_len = 5.4
+        van_len = ACTOR_SIZE[VAN][0]
         van_centre = p - u * (0.5 * van_len + 0.8) - left * (0.9 * offset)
         van = ScriptedActor(f"scenario{run.index}_van", VAN, np.array([van_centre, van_centre + u * 0.01]))
         for a in (walker, van):

@@ -17,11 +17,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from harness.sim.traffic import PEDESTRIAN_SIZE, TYPE_SIZE
+
 #: kinds a scripted actor can be, and the ``Snapshot`` list it appears in
 PERSON, BICYCLE, VAN, CAR = "pedestrian", "bicycle", "van", "car"
 ACTOR_KINDS = (PERSON, BICYCLE, VAN, CAR)
-#: length, width, height [m] (the vehicles' sizes as in ``harness.sim.traffic.TYPE_SIZE``)
-ACTOR_SIZE = {PERSON: (0.5, 0.6, 1.75), BICYCLE: (1.8, 0.65, 1.7), VAN: (5.4, 2.0, 2.2), CAR: (4.6, 1.85, 1.5)}
+#: length, width, height [m]: the background traffic's sizes
+ACTOR_SIZE = {PERSON: PEDESTRIAN_SIZE, BICYCLE: TYPE_SIZE["bicycle"], VAN: TYPE_SIZE["van"], CAR: TYPE_SIZE["car"]}
 ACTOR_COLOR = {PERSON: (90, 60, 140), BICYCLE: (200, 60, 40), VAN: (235, 235, 230), CAR: (150, 20, 25)}
 
 

@@ -101,6 +101,7 @@ VEH_HOLD_MIN_S = 1.5  # [s]
 # ``junctionModel.ignoreIDs``) until it leaves the junction; the hold rule above still stops it if
 # its body would reach the ego's, and it still waits for everyone else.
 VEH_MERGE_WAIT_S = 2.0  # [s]
+VEH_MERGE_NEAR_M = 25.0  # [m] ... and whose front is this close to the ego's centre
 EGO_ID = "ego"  # the ego's SUMO vehicle id
 _LONGEST_M = max(size[0] for size in TYPE_SIZE.values())  # [m] (a bus)
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
@@ -636,7 +637,7 @@ class Traffic:
             r = results.get(vid)
             if r is None or vid in held or vid in self._ignoring_ego or vid in self._scripted or r[_SPEED] >= 0.1:
                 continue
-            if self._far_from_ego(r[_POSITION], 25.0):
+            if self._far_from_ego(r[_POSITION], VEH_MERGE_NEAR_M):
                 continue
             lane = sumo.vehicle.getLaneID(vid)
             if not lane.startswith(":") or lane == ego_lane or sumo.vehicle.getWaitingTime(vid) < VEH_MERGE_WAIT_S:
