@@ -14,6 +14,7 @@ from itertools import chain
 from operator import itemgetter
 
 import numpy as np
+import shapely
 
 from harness.core.errors import SumodriveError
 from harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
@@ -105,6 +106,15 @@ VEH_MERGE_NEAR_M = 25.0  # [m] ... and whose front is this close to the ego's ce
 EGO_ID = "ego"  # the ego's SUMO vehicle id
 _LONGEST_M = max(size[0] for size in TYPE_SIZE.values())  # [m] (a bus)
 PED_DEFAULT_SPEED_MPS = 1.3  # [m/s] walking speed assumed for a person seen standing
+# A person on a walking area stands on it. SUMO's striping model spreads the people waiting at a
+# crossing across the crossing's whole width, and where a junction's corner is rounded the outer
+# stripes end on the carriageway: town02's 4 m crossings leave people waiting up to 1.1 m out on
+# the road, at curb height, 1.05 m from the centre of a right turn's lane (town02 busy route 12
+# seeds 1 and 4, route 14 seeds 10 and 11: the ego waited there through whole green phases and timed
+# out; seen on 9 of the 11 timeouts over seeds 0-5 and 10-12). Every position the harness uses (the
+# snapshot, the holds) puts such a person at the nearest point of the walking area's polygon inset
+# by ``PED_WALKINGAREA_INSET_M`` (about the person's half width); SUMO keeps its own position.
+PED_WALKINGAREA_INSET_M = 0.3  # [m]
 # Gridlock breaking. The World runs with ``--time-to-teleport -1`` and ``--collision.action warn``
 # (the ego must never be teleported, and its collisions must stay where they happened), which also
 # takes away SUMO's own remedies for background traffic: two background vehicles that collide stay
@@ -176,6 +186,7 @@ class Traffic:
         self._walk_edges = sorted({ln.edge for ln in self._walk})
         # pedestrians stand on the raised surface except on crossings (road level)
         self._raised_lanes = frozenset(ln.id for ln in mapinfo.lanes if ln.kind in (LANE_SIDEWALK, LANE_WALKINGAREA))
+        self._walking_areas = {ln.id: _inset(ln.shape) for ln in mapinfo.lanes if ln.kind == LANE_WALKINGAREA}
         self._vehicles: list[str] = []
         self._vtype: dict[str, str] = {}
         self._vcolor: dict[str, tuple[int, int, int]] = {}
@@ -359,7 +370,15 @@ class Traffic:
             results = self._person_results()
             ids = [p for p in self._persons if p in results]
             rs = [results[p] for p in ids]
-            self._ptab, self._ptab_key = (ids, rs, _positions(rs)), key
+            pos = _positions(rs)
+            areas = self._walking_areas
+            for i, r in enumerate(rs if areas else ()):
+                area = areas.get(r[_LANE_ID])
+                if area is not None and not shapely.contains_xy(area, pos[i, 0], pos[i, 1]):
+                    edge = area.exterior
+                    q = edge.interpolate(edge.project(shapely.Point(pos[i, 0], pos[i, 1])))
+                    pos[i] = q.x, q.y
+            self._ptab, self._ptab_key = (ids, rs, pos), key
         return self._ptab
 
     def _append_walk(self, pid: str, from_edge: str | None) -> None:
@@ -856,6 +875,16 @@ def _polyline_from(pts: np.ndarray, s_m: float) -> np.ndarray:
     t = (s_m - cum[k - 1]) / max(cum[k] - cum[k - 1], 1e-9)
     start = pts[k - 1] + t * (pts[k] - pts[k - 1])
     return np.concatenate([start[None, :], pts[k:]])
+
+
+def _inset(shape: np.ndarray) -> shapely.Polygon:
+    """A walking area's polygon inset by ``PED_WALKINGAREA_INSET_M`` (the polygon itself where the
+    inset leaves nothing or several pieces)."""
+    poly = shapely.Polygon(shape).buffer(0)
+    inner = poly.buffer(-PED_WALKINGAREA_INSET_M)
+    if isinstance(inner, shapely.Polygon) and not inner.is_empty:
+        return inner
+    return poly if isinstance(poly, shapely.Polygon) else max(poly.geoms, key=lambda g: g.area)
 
 
 def _positions(rs: list[dict]) -> np.ndarray:

@@ -82,7 +82,7 @@ def _traffic(vehicles=None, persons=None) -> T.Traffic:
     tr._held, tr._walk_speed, tr._standing_ahead = {}, {}, {}
     tr._held_vehicles, tr._hold_until, tr._links_cache = set(), {}, {}
     tr._ignoring_ego, tr.merges_unblocked = set(), 0
-    tr._ped_prev, tr._dt = {}, 0.1
+    tr._ped_prev, tr._dt, tr._walking_areas = {}, 0.1, {}
     tr.replaced_people: list[str] = []
     tr._replace_person = lambda pid: (tr._persons.remove(pid), tr.replaced_people.append(pid))
     yield_to_ego = tr.yield_to_ego

@@ -64,6 +64,40 @@ def test_pedestrians_use_crossings():
     assert len(on_crossing) >= 10 and len(lanes_seen) >= 5
 
 
+def test_people_on_a_walking_area_stand_on_it():
+    """SUMO spreads the people waiting at a crossing over its width, some of them out on the road
+    where a corner is rounded; the World puts each on its walking area (inset by the person's half
+    width), and everyone else where SUMO has them."""
+    import shapely
+
+    from harness.sim.traffic import PED_WALKINGAREA_INSET_M
+
+    m = load_map("town02")
+    areas = {ln.id: shapely.Polygon(ln.shape).buffer(0) for ln in m.lanes if ln.kind == "walkingarea"}
+    off_road = on_area = 0
+    with World("town02", "busy", seed=0) as w:
+        sumo = w._traffic._sumo
+        for i in range(1200):
+            s = w.step()
+            if i % 5:
+                continue
+            lanes = w.pedestrian_lanes()
+            for k, pid in enumerate(s.pedestrian_ids):
+                raw = shapely.Point(sumo.person.getPosition(pid))
+                seen = shapely.Point(s.pedestrian_xyz[k, :2])
+                area = areas.get(lanes[pid])
+                if area is None:  # sidewalks and crossings: where SUMO has them
+                    assert seen.distance(raw) == 0.0
+                    continue
+                on_area += 1
+                assert area.buffer(-PED_WALKINGAREA_INSET_M + 1e-6).contains(seen) or seen.equals(raw)
+                if raw.distance(area) > 0.3:
+                    off_road += 1
+                    assert area.distance(seen) == 0.0 and seen.distance(raw) > 0.3
+    # SUMO did put people off their walking area, and they were moved onto it
+    assert on_area > 500 and off_road >= 5, (on_area, off_road)
+
+
 def test_lights_cycle():
     with World("town01", "empty", seed=0) as w:
         history = []
