@@ -157,6 +157,8 @@ def _reference_arrays(w: World):
     (what World.snapshot did before it kept the results and the per-vehicle tables between calls)."""
     import math
 
+    import shapely
+
     from harness.sim import traffic as T
 
     tr, sumo = w._traffic, w.sumo
@@ -173,12 +175,16 @@ def _reference_arrays(w: World):
     pxyz, ph, ps = np.zeros((len(pids), 3)), np.zeros(len(pids)), np.zeros(len(pids))
     for i, pid in enumerate(pids):
         r = pres[pid]
-        pxyz[i, :2] = r[T._POSITION]
+        xy = shapely.Point(r[T._POSITION])
+        area = tr._walking_areas.get(r[T._LANE_ID])  # a person on a walking area stands on it
+        if area is not None and not area.contains(xy):
+            xy = area.exterior.interpolate(area.exterior.project(xy))
+        pxyz[i, :2] = xy.x, xy.y
         pxyz[i, 2] = T.CURB_HEIGHT_M if r[T._LANE_ID] in tr._raised_lanes else 0.0
         ph[i], ps[i] = np.radians(90.0 - r[T._ANGLE]), r[T._SPEED]
         prev = tr._ped_prev.get(pid)
         if prev is not None:
-            moved = float(np.hypot(r[T._POSITION][0] - prev[0], r[T._POSITION][1] - prev[1]))
+            moved = float(np.hypot(xy.x - prev[0], xy.y - prev[1]))
             ps[i] = min(ps[i], moved / tr._dt)
     wrap = lambda a: (a + math.pi) % (2 * math.pi) - math.pi  # noqa: E731
     return {
