@@ -10,7 +10,10 @@ Conventions (shared by the numba kernel and the numpy reference):
 * Coverage uses the top-left fill rule with edge functions evaluated in float64 in a canonical
   order (each edge from its lexicographically smaller end), so two triangles that share an edge
   compute exactly opposite values on it: no gaps, no pixel covered twice.
-* The depth test is strict (``new < old``): among equal depths the face drawn first wins.
+* The depth test: a face takes a pixel where it is nearer (``new < old``) or, at an equal depth,
+  where its face index is smaller. The image does not depend on the order the faces are drawn in
+  (it is the one a strict test gives when the faces are drawn by increasing index), so a caller may
+  draw near things first and skip what lies behind them.
 * With ``cull_backfaces`` a face is drawn only when it is counter-clockwise as seen from the camera
   (its right-handed normal ``(b - a) x (c - a)`` points towards the lens).
 
@@ -29,6 +32,14 @@ from numba import njit
 EMPTY_DEPTH = np.float32(np.inf)
 #: Face-index buffer value where nothing was drawn.
 EMPTY_FACE = np.int32(-1)
+#: Side of the square pixel tiles of an occluder depth table (``tile_max``).
+TILE_PX = 8
+#: A face is skipped only when its nearest depth is this much (relative) beyond a tile's farthest:
+#: far more than the rounding of the interpolated depths (float64, then float32), so skipping never
+#: changes a pixel.
+OCCLUSION_MARGIN = 1e-4
+#: The empty tile table: no face skipped.
+NO_TILES = np.zeros((0, 0), np.float32)
 
 
 class RasterError(ValueError):
@@ -144,9 +155,10 @@ def _draw_triangle(u0, v0, iz0, u1, v1, iz1, u2, v2, iz2, face_id, depth, fidx):
         for x in range(xs, xe + 1):
             d = np.float32(1.0 / (iz_row + gx * (x + 0.5)))
             old = drow[x]
-            take = d < old
+            old_f = frow[x]
+            take = (d < old) | ((d == old) & (face_id < old_f))
             drow[x] = d if take else old
-            frow[x] = face_id if take else frow[x]
+            frow[x] = face_id if take else old_f
 
 
 @njit(cache=True, inline="always")
@@ -196,7 +208,7 @@ def raster_core(verts, faces, fx, fy, cx, cy, near, cull, face_offset, depth, fi
     """The rasterizer's loop, for numba callers: ``su, sv, siz`` are scratch arrays of at least
     ``len(verts)`` (the vertices' screen coordinates and inverse depths)."""
     project_vertices(verts, fx, fy, cx, cy, near, su, sv, siz)
-    raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx)
+    raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx, NO_TILES)
 
 
 @njit(cache=True)
@@ -211,9 +223,46 @@ def project_vertices(verts, fx, fy, cx, cy, near, su, sv, siz):
 
 
 @njit(cache=True)
-def raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx):
-    """Draw ``faces`` of camera-frame ``verts`` already projected by :func:`project_vertices`."""
+def tile_max(depth, out):
+    """``out[ty, tx]`` = the largest depth in tile (ty, tx) of ``TILE_PX`` x ``TILE_PX`` pixels
+    (inf where a pixel of it is empty)."""
     height, width = depth.shape
+    out[:, :] = -np.inf
+    for y in range(height):
+        ty = y // TILE_PX
+        row = depth[y]
+        for tx in range(out.shape[1]):
+            m = out[ty, tx]
+            for x in range(tx * TILE_PX, min(tx * TILE_PX + TILE_PX, width)):
+                m = max(m, row[x])
+            out[ty, tx] = m
+
+
+@njit(cache=True)
+def behind_tiles(u_lo, u_hi, v_lo, v_hi, z_min, tiles, width, height):
+    """Is everything whose screen box is [u_lo, u_hi] x [v_lo, v_hi] (pixels) and whose depth is at
+    least ``z_min`` behind the depth ``tiles`` (``tile_max``) hold, with ``OCCLUSION_MARGIN``?"""
+    x_lo = max(int(math.floor(u_lo - 0.5)), 0)
+    x_hi = min(int(math.ceil(u_hi - 0.5)), width - 1)
+    y_lo = max(int(math.floor(v_lo - 0.5)), 0)
+    y_hi = min(int(math.ceil(v_hi - 0.5)), height - 1)
+    if x_lo > x_hi or y_lo > y_hi:
+        return False
+    z = z_min * (1.0 - OCCLUSION_MARGIN)
+    for ty in range(y_lo // TILE_PX, y_hi // TILE_PX + 1):
+        for tx in range(x_lo // TILE_PX, x_hi // TILE_PX + 1):
+            if not (tiles[ty, tx] < z):
+                return False
+    return True
+
+
+@njit(cache=True)
+def raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_offset, depth, fidx, tiles):
+    """Draw ``faces`` of camera-frame ``verts`` already projected by :func:`project_vertices`.
+    ``tiles``: the ``tile_max`` table of the depth buffer as it was earlier (the buffer is no farther
+    anywhere): a face wholly behind it is skipped, as it could not show (a (0, 0) table: none is)."""
+    height, width = depth.shape
+    use_tiles = tiles.shape[0] > 0
     pu = np.empty(4)
     pv = np.empty(4)
     piz = np.empty(4)
@@ -241,6 +290,12 @@ def raster_faces(verts, faces, su, sv, siz, fx, fy, cx, cy, near, cull, face_off
                 continue
             if (v0 < 0.0 and v1 < 0.0 and v2 < 0.0) or (v0 > height and v1 > height and v2 > height):
                 continue
+            if use_tiles and abs((u1 - u0) * (v2 - v0) - (v1 - v0) * (u2 - u0)) >= 1.0:
+                # every pixel's depth is at least the nearest vertex's (1/z is interpolated between them)
+                z_min = min(verts[i0, 2], min(verts[i1, 2], verts[i2, 2]))
+                if behind_tiles(min(u0, min(u1, u2)), max(u0, max(u1, u2)), min(v0, min(v1, v2)),
+                                max(v0, max(v1, v2)), z_min, tiles, width, height):  # fmt: skip
+                    continue
             _draw_triangle(u0, v0, siz[i0], u1, v1, siz[i1], u2, v2, siz[i2], fid, depth, fidx)
             continue
         # Sutherland-Hodgman against z = near; intersections are computed from the inside end, so
@@ -440,7 +495,8 @@ def rasterize_reference(
             inv_z = (es[0] * p0[2] + es[1] * p1[2] + es[2] * p2[2]) * (1.0 / area)
             with np.errstate(divide="ignore", invalid="ignore"):
                 d = (1.0 / inv_z).astype(np.float32)
-            win = inside & (d < depth)
+            fid = face_offset + fi
+            win = inside & ((d < depth) | ((d == depth) & (fid < fidx)))
             depth[win] = d[win]
-            fidx[win] = face_offset + fi
+            fidx[win] = fid
     return depth, fidx

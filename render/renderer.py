@@ -3,7 +3,9 @@
 Per frame the actors are placed by one numba kernel (``render.actors.build_actors``). Per camera one
 numba pass (``_raster_camera``) skips the static chunks and the actors outside the frustum, moves the
 rest into the camera frame and z-buffers them with the rasterizer's loop (``render.raster``), back
-faces culled, into buffers reused from call to call: per pixel the front face (static face ``f``,
+faces culled, nearest chunks first, skipping the farther chunks, actors and faces wholly behind the
+depth drawn so far (tested by 8 px tiles; the image does not depend on it), into buffers reused
+from call to call: per pixel the front face (static face ``f``,
 or actor face ``f - n_static``) and its depth. The wanted modalities are read off the buffers: seg =
 the face's label (Sky 13 where nothing), depth = z along the optical axis (1000 m where nothing), both
 in one numba pass, and RGB = deferred shading (``render.shading``), only when asked for. Nothing here
@@ -23,7 +25,15 @@ from harness.maps.mapinfo import MapInfo, load_map
 from render import labels as L
 from render.actors import ActorMesh, build_actors, lamp_colors
 from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
-from render.raster import EMPTY_DEPTH, EMPTY_FACE, project_vertices, raster_faces
+from render.raster import (
+    EMPTY_DEPTH,
+    EMPTY_FACE,
+    TILE_PX,
+    behind_tiles,
+    project_vertices,
+    raster_faces,
+    tile_max,
+)
 from render.scene import StaticScene, build_scene, load_scene
 from render.shading import (
     N_REC,
@@ -41,6 +51,12 @@ NEAR_M = 0.1  # [m] near clipping plane
 FAR_M = 3000.0  # [m] far plane used for frustum culling only
 #: Whether back faces are culled when rasterizing (recorded in scene.npz).
 BACKFACE_CULLING = True
+#: Once the chunks whose box comes nearer than this are drawn (nearest first), the farther chunks,
+#: the actors and their faces are tested against the depth drawn so far, by tiles, and skipped
+#: where wholly behind it (0: nothing skipped; the pixels are the same either way).
+OCCLUDER_M = 25.0  # [m]
+#: ... and again each time the chunks drawn get this many times farther.
+OCCLUDER_GROWTH = 2.0
 #: Weathers whose static face records a renderer keeps (a few MB each).
 _KEPT_WEATHERS = 6
 
@@ -69,33 +85,102 @@ def _transform(verts, v0, v1, rot, trans, out):
 
 
 @njit(cache=True)
+def _box_on_screen(box, rot, trans, fx, fy, cx, cy, near):
+    """The world box ``(2, 3)`` in the camera: (u_lo, u_hi, v_lo, v_hi, z_min, in_front), the screen
+    rectangle of its corners (pixels) and its nearest depth; ``in_front`` False (and the rectangle
+    meaningless) where a corner is nearer than ``near``."""
+    u_lo, u_hi, v_lo, v_hi, z_min = np.inf, -np.inf, np.inf, -np.inf, np.inf
+    for k in range(8):
+        wx, wy, wz = box[k & 1, 0], box[(k >> 1) & 1, 1], box[k >> 2, 2]
+        x = rot[0, 0] * wx + rot[0, 1] * wy + rot[0, 2] * wz + trans[0]
+        y = rot[1, 0] * wx + rot[1, 1] * wy + rot[1, 2] * wz + trans[1]
+        z = rot[2, 0] * wx + rot[2, 1] * wy + rot[2, 2] * wz + trans[2]
+        z_min = min(z_min, z)
+        if z >= near:
+            u, v = fx * x / z + cx, fy * y / z + cy
+            u_lo, u_hi, v_lo, v_hi = min(u_lo, u), max(u_hi, u), min(v_lo, v), max(v_hi, v)
+    return u_lo, u_hi, v_lo, v_hi, z_min, z_min >= near
+
+
+@njit(cache=True)
+def _raster_chunk(c, chunk_aabb, vstart, fstart, verts, faces, rot, trans, fx, fy, cx, cy, near, cull, depth, fidx,
+                  vbuf, su, sv, siz, table):  # fmt: skip
+    n = vstart[c + 1] - vstart[c]
+    _transform(verts, vstart[c], vstart[c + 1], rot, trans, vbuf)
+    vc = vbuf[:n]
+    project_vertices(vc, fx, fy, cx, cy, near, su, sv, siz)
+    raster_faces(vc, faces[fstart[c] : fstart[c + 1]], su, sv, siz, fx, fy, cx, cy, near, cull, fstart[c],
+                 depth, fidx, table)  # fmt: skip
+
+
+@njit(cache=True)
 def _raster_camera(chunk_aabb, vstart, fstart, verts, faces, a_verts, a_faces, a_face_start, a_aabb, rot, trans,
-                   planes, fx, fy, cx, cy, near, cull, use_chunks, depth, fidx, vbuf, su, sv, siz):  # fmt: skip
+                   planes, fx, fy, cx, cy, near, cull, use_chunks, depth, fidx, vbuf, su, sv, siz,
+                   occluder_m, tiles):  # fmt: skip
     """Z-buffer one camera: the static chunks inside the frustum (face id = static face), then the
-    actors inside it (face id = number of static faces + actor face)."""
+    actors inside it (face id = number of static faces + actor face).
+
+    The rasterizer's depth test makes the image independent of the drawing order, so the chunks are
+    drawn nearest first; with ``occluder_m`` > 0, once those nearer than that are drawn, the depth
+    buffer's ``tile_max`` table (``tiles``) is taken, and the farther chunks, the actors and their
+    faces wholly behind it are skipped: what they would draw is covered by something nearer, so the
+    image is the same, pixel for pixel, as drawing everything. Returns the number of chunks and
+    actors skipped so."""
     depth[:, :] = EMPTY_DEPTH
     fidx[:, :] = EMPTY_FACE
-    for c in range(chunk_aabb.shape[0]):
+    height, width = depth.shape
+    n_c = chunk_aabb.shape[0]
+    table = tiles[:0, :0]  # none yet: nothing skipped
+    boxes = np.empty((n_c, 5))
+    order = np.empty(n_c, np.int64)
+    n_vis = 0
+    for c in range(n_c):
         if use_chunks and not _box_visible(chunk_aabb[c], planes):
             continue
-        n = vstart[c + 1] - vstart[c]
-        _transform(verts, vstart[c], vstart[c + 1], rot, trans, vbuf)
-        vc = vbuf[:n]
-        project_vertices(vc, fx, fy, cx, cy, near, su, sv, siz)
-        raster_faces(vc, faces[fstart[c] : fstart[c + 1]], su, sv, siz, fx, fy, cx, cy, near, cull, fstart[c],
-                     depth, fidx)  # fmt: skip
+        u_lo, u_hi, v_lo, v_hi, z_min, in_front = _box_on_screen(chunk_aabb[c], rot, trans, fx, fy, cx, cy, near)
+        boxes[c, 0], boxes[c, 1], boxes[c, 2], boxes[c, 3] = u_lo, u_hi, v_lo, v_hi
+        boxes[c, 4] = z_min if in_front else -np.inf
+        order[n_vis] = c
+        n_vis += 1
+    order = order[:n_vis]
+    order = order[np.argsort(boxes[order, 4], kind="mergesort")]
+    skipped = 0
+    level = occluder_m
+    for k in range(n_vis):
+        c = order[k]
+        z_min = boxes[c, 4]
+        if occluder_m > 0.0 and z_min >= level:
+            tile_max(depth, tiles)
+            table = tiles
+            while level <= z_min:
+                level *= OCCLUDER_GROWTH
+        if table.shape[0] > 0 and behind_tiles(boxes[c, 0], boxes[c, 1], boxes[c, 2], boxes[c, 3], z_min, table,
+                                               width, height):  # fmt: skip
+            skipped += 1
+            continue
+        _raster_chunk(c, chunk_aabb, vstart, fstart, verts, faces, rot, trans, fx, fy, cx, cy, near, cull, depth,
+                      fidx, vbuf, su, sv, siz, table)  # fmt: skip
+    if occluder_m > 0.0:
+        tile_max(depth, tiles)
+        table = tiles
     n_static = faces.shape[0]
     first = True
     for a in range(a_aabb.shape[0]):
         if not _box_visible(a_aabb[a], planes):
             continue
+        if table.shape[0] > 0:
+            u_lo, u_hi, v_lo, v_hi, z_min, in_front = _box_on_screen(a_aabb[a], rot, trans, fx, fy, cx, cy, near)
+            if in_front and behind_tiles(u_lo, u_hi, v_lo, v_hi, z_min, table, width, height):
+                skipped += 1
+                continue
         if first:  # the actors' vertices are moved and projected once, when one is visible
             first = False
             _transform(a_verts, 0, a_verts.shape[0], rot, trans, vbuf)
             project_vertices(vbuf[: a_verts.shape[0]], fx, fy, cx, cy, near, su, sv, siz)
         f0, f1 = a_face_start[a], a_face_start[a + 1]
         raster_faces(vbuf[: a_verts.shape[0]], a_faces[f0:f1], su, sv, siz, fx, fy, cx, cy, near, cull,
-                     n_static + f0, depth, fidx)  # fmt: skip
+                     n_static + f0, depth, fidx, table)  # fmt: skip
+    return skipped
 
 
 @njit(cache=True)
@@ -140,10 +225,15 @@ class Renderer:
         mapinfo: the town's ``MapInfo``.
         use_chunks: skip static chunks outside each frustum (``False`` draws every chunk; the
             pixels are the same, only slower).
+        occluder_m: skip what the near chunks hide, tested once those nearer than this are drawn
+            (``OCCLUDER_M``; 0: draw everything in the frustum; the pixels are the same).
     """
 
-    def __init__(self, mapinfo: MapInfo, use_chunks: bool = True, scene: StaticScene | None = None):
+    def __init__(self, mapinfo: MapInfo, use_chunks: bool = True, scene: StaticScene | None = None,
+                 occluder_m: float = OCCLUDER_M):  # fmt: skip
         self.map = mapinfo
+        self.occluder_m = float(occluder_m)
+        self.last_skipped = 0  # chunks and actors the last rasterize_view skipped as hidden
         if scene is None:
             scene = load_scene(mapinfo.town) if mapinfo is load_map(mapinfo.town) else build_scene(mapinfo)
         self.scene = scene
@@ -240,7 +330,8 @@ class Renderer:
             self._screen_buf = np.empty((3, n))
         key = (height_px, width_px)
         if key not in self._zbuf:
-            self._zbuf[key] = (np.empty(key, np.float32), np.empty(key, np.int32))
+            tiles = (-(-height_px // TILE_PX), -(-width_px // TILE_PX))
+            self._zbuf[key] = (np.empty(key, np.float32), np.empty(key, np.int32), np.empty(tiles, np.float32))
         return self._verts_buf, self._screen_buf, *self._zbuf[key]
 
     def rasterize_view(self, actors: ActorMesh, spec: CameraSpec, w2c: np.ndarray, K: np.ndarray):
@@ -248,14 +339,17 @@ class Renderer:
         static face f and f >= n_static actor face f - n_static (-1: nothing). The buffers are reused
         by the next call with the same image size."""
         sc = self.scene
-        vbuf, scr, depth, fidx = self._scratch(max(self._max_chunk_verts, actors.vertices.shape[0]),
-                                               spec.width_px, spec.height_px)  # fmt: skip
+        vbuf, scr, depth, fidx, tiles = self._scratch(
+            max(self._max_chunk_verts, actors.vertices.shape[0]), spec.width_px, spec.height_px
+        )
         planes = frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M)
-        _raster_camera(sc.chunk_aabb, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces,
-                       actors.vertices, actors.faces32, actors.face_start, actors.aabb,
-                       np.ascontiguousarray(w2c[:3, :3]), np.ascontiguousarray(w2c[:3, 3]), planes,
-                       K[0, 0], K[1, 1], K[0, 2], K[1, 2], NEAR_M, BACKFACE_CULLING, self.use_chunks, depth, fidx,
-                       vbuf, scr[0], scr[1], scr[2])  # fmt: skip
+        self.last_skipped = _raster_camera(
+            sc.chunk_aabb, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces,
+            actors.vertices, actors.faces32, actors.face_start, actors.aabb,
+            np.ascontiguousarray(w2c[:3, :3]), np.ascontiguousarray(w2c[:3, 3]), planes,
+            K[0, 0], K[1, 1], K[0, 2], K[1, 2], NEAR_M, BACKFACE_CULLING, self.use_chunks, depth, fidx,
+            vbuf, scr[0], scr[1], scr[2], self.occluder_m, tiles,
+        )  # fmt: skip
         return depth, fidx
 
     def render(

@@ -267,6 +267,28 @@ def test_several_meshes_share_one_z_buffer():
     assert (face >= len(fa)).any() and ((face >= 0) & (face < len(fa))).any()
 
 
+def test_at_an_equal_depth_the_smaller_face_index_wins_whatever_the_order():
+    """Two coplanar squares overlapping in the middle: the overlap belongs to the face with the
+    smaller index, drawn first or last, in the kernel and in the reference (so the renderer may draw
+    near chunks first)."""
+    square = np.array([[-1.0, -1.0, 5.0], [1.0, -1.0, 5.0], [1.0, 1.0, 5.0], [-1.0, 1.0, 5.0]])
+    quad = np.array([[0, 2, 1], [0, 3, 2]], np.int32)
+    a, b = square + (-0.5, 0.0, 0.0), square + (0.5, 0.0, 0.0)
+    K = np.array([[20.0, 0.0, 32.0], [0.0, 20.0, 24.0], [0.0, 0.0, 1.0]])
+    results = []
+    for draw in (rasterize, rasterize_reference):
+        for first, second in (((a, 0), (b, 2)), ((b, 2), (a, 0))):
+            depth, face = empty_buffers(64, 48)
+            for verts, offset in (first, second):
+                draw(verts, quad, K, 64, 48, depth_out=depth, face_out=face, face_offset=offset)
+            results.append(face.copy())
+    for face in results:
+        np.testing.assert_array_equal(face, results[0])
+    row = results[0][24]  # 4 px per metre: a covers columns 26-33, b 30-37
+    assert row[31] in (0, 1) and row[33] in (0, 1)  # the overlap: a's faces
+    assert row[36] in (2, 3) and row[27] in (0, 1)
+
+
 def test_same_input_same_pixels():
     verts, faces = _random_scene(5)
     K = np.array([[40.0, 0.0, 32.0], [0.0, 40.0, 24.0], [0.0, 0.0, 1.0]])

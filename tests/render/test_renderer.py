@@ -179,3 +179,38 @@ def test_camera_kernel_matches_rasterizing_the_culled_triangles(real_frame):
         assert np.mean(face == ref_f) > 0.9999
         np.testing.assert_allclose(depth, ref_d, rtol=1e-6)
     assert seen_actors
+
+
+def test_skipping_what_near_chunks_hide_changes_no_pixel():
+    """Chunks drawn nearest first, the far ones, actors and faces wholly behind the depth drawn so far
+    skipped: on real busy frames of two towns, the same face and depth in every pixel as drawing
+    everything in the frustum (and as drawing every chunk), and something was skipped."""
+    from harness.maps.mapinfo import plan_route
+    from harness.sim.world import World
+    from render.actors import build_actors
+    from render.camera import intrinsics, world_to_camera
+
+    skipped = 0
+    for town, (lane_a, lane_b) in (("town01", (0, -1)), ("town02", (3, -4))):
+        with World(town, "busy", seed=1) as w:
+            for _ in range(40):
+                snap = w.step()
+            m = w.map
+        lanes = [ln for ln in m.drivable_lanes() if not ln.internal and ln.length_m > 30]
+        route = plan_route(town, lanes[lane_a].id, 5.0, lanes[lane_b].id, 5.0)
+        fast, plain, every = Renderer(m), Renderer(m, occluder_m=0.0), Renderer(m, use_chunks=False, occluder_m=0.0)
+        actors = build_actors(snap)
+        for i in np.linspace(0, len(route.xy) - 1, 6).astype(int):
+            pose = Pose(float(route.xy[i, 0]), float(route.xy[i, 1]), float(route.heading[i]))
+            for spec in default_rig():
+                w2c, K = world_to_camera(pose, spec), intrinsics(spec)
+                d0, f0 = (x.copy() for x in plain.rasterize_view(actors, spec, w2c, K))
+                d1, f1 = (x.copy() for x in every.rasterize_view(actors, spec, w2c, K))
+                d2, f2 = fast.rasterize_view(actors, spec, w2c, K)
+                skipped += fast.last_skipped
+                assert plain.last_skipped == 0 == every.last_skipped
+                np.testing.assert_array_equal(f2, f0)
+                np.testing.assert_array_equal(d2, d0)
+                np.testing.assert_array_equal(f0, f1)
+                np.testing.assert_array_equal(d0, d1)
+    assert skipped > 100
