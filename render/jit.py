@@ -14,13 +14,25 @@
 
 Both must be set before numba compiles or loads its first function; numba's cache also keys code
 by CPU name and features, so code built under another choice is never loaded by mistake.
+
+* **Every process runs the cached machine code.** The process that compiles a kernel runs numba's
+  in-memory build of it, every later one the object code numba cached, and for the fastmath
+  shading kernel the two round apart: 1 of 90,000 pixels 1 LSB off in about 1 of 180 frames (town01,
+  a fresh cache against a warm one). A rare pixel is enough to move a policy's trajectory, so
+  ``cached_first`` has a child process compile (and cache) a kernel that is not in the cache yet,
+  and the caller then loads it like everyone else.
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import subprocess
+import sys
 from pathlib import Path
+
+#: Set in the child that compiles a kernel for ``cached_first`` (it compiles in-process).
+CHILD_ENV = "SUMODRIVE_KERNEL_CHILD"
 
 
 def user_cache_dir() -> Path:
@@ -69,6 +81,30 @@ def cache_by_source() -> Path | None:
         return None
     numba.config.CACHE_DIR = str(folder)
     return folder
+
+
+def cached_first(dispatcher, args: tuple, warm: str) -> None:
+    """Before this process first runs ``dispatcher`` (a ``cache=True`` numba function) on ``args``:
+    if numba's cache holds no build of it for these argument types, run ``warm`` (Python code that
+    calls it with arguments of the same types) in a child process, which compiles and caches it;
+    the call that follows then loads it from the cache. Without a usable cache (or in the child
+    itself) it does nothing, and the kernel compiles here as usual."""
+    import numba
+
+    if os.environ.get(CHILD_ENV):
+        return
+    sig = tuple(numba.typeof(a) for a in args)
+    cache = getattr(dispatcher, "_cache", None)
+    if sig in dispatcher.overloads or cache is None:
+        return
+    if cache.load_overload(sig, dispatcher.targetctx) is not None:
+        return
+    root = str(Path(__file__).resolve().parents[1])  # the package this process imported
+    env = os.environ | {
+        CHILD_ENV: "1",
+        "PYTHONPATH": os.pathsep.join(filter(None, [root, os.environ.get("PYTHONPATH")])),
+    }
+    subprocess.run([sys.executable, "-c", warm], env=env, cwd=root, capture_output=True, check=False)
 
 
 def configure() -> None:

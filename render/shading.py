@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit, prange
 
 from harness.core.config import Weather
+from render.jit import cached_first
 
 SKY_DEPTH_M = 1000.0
 
@@ -502,10 +503,34 @@ def shade(fidx: np.ndarray, depth: np.ndarray, records: np.ndarray, camera_to_wo
         camera_to_world: ``(4, 4)``; K ``(3, 3)``.
         out: an ``(H, W, 3)`` uint8 array to write into (a new one if None).
     """
+    global _CACHED_FIRST
     h, w = fidx.shape
     planes = np.empty((3, h, w), dtype=np.uint8)
     rot = np.ascontiguousarray(camera_to_world[:3, :3], dtype=np.float32)
     pos = np.ascontiguousarray(camera_to_world[:3, 3], dtype=np.float32)
-    _shade_kernel(fidx, depth, records, texture_atlas(), cloud_tile(), rot, pos, np.float32(K[0, 0]),
-                  np.float32(K[1, 1]), np.float32(K[0, 2]), np.float32(K[1, 2]), lighting.params, planes)  # fmt: skip
+    args = (fidx, depth, records, texture_atlas(), cloud_tile(), rot, pos, np.float32(K[0, 0]), np.float32(K[1, 1]),
+            np.float32(K[0, 2]), np.float32(K[1, 2]), lighting.params, planes)  # fmt: skip
+    if not _CACHED_FIRST:  # run the cached build, as every other process does (``render.jit``)
+        cached_first(_shade_kernel, args, "from render.shading import warm_up; warm_up()")
+        _CACHED_FIRST = True
+    _shade_kernel(*args)
     return cv2.merge((planes[0], planes[1], planes[2]), dst=out)
+
+
+_CACHED_FIRST = False
+
+
+def warm_up() -> None:
+    """Compile (and cache) the shading kernel for the argument types ``shade`` passes it."""
+    from harness.core.config import get_weather
+
+    fidx = np.zeros((2, 2), np.int32)
+    records = np.zeros((1, N_REC), np.uint32)
+    shade(
+        fidx,
+        np.ones((2, 2), np.float32),
+        records,
+        np.eye(4),
+        np.eye(3),
+        lighting_from_weather(get_weather("ClearNoon")),
+    )

@@ -57,3 +57,33 @@ def test_avx512_hosts_lift_the_256_bit_preference():
         assert numba.config.CPU_NAME == llvm.get_host_cpu_name()
     else:
         assert not numba.config.CPU_FEATURES
+
+
+_SHADE_ROW = """
+import sys
+import numpy as np
+from harness.core.config import get_weather
+from render.shading import lighting_from_weather, shade
+z = np.load(sys.argv[1])
+light = lighting_from_weather(get_weather("ClearNoon"))
+rgb = shade(z["fidx"], z["depth"], z["records"], z["camera_to_world"], z["K"], light)
+sys.stdout.write(rgb.tobytes().hex())
+"""
+
+
+def test_the_process_that_compiles_the_shading_kernel_shades_as_later_ones(tmp_path):
+    """Row 103 of a town01 busy frame's central camera (its faces' records, depths, and the camera
+    shifted so the row keeps its rays): numba's in-memory build of the fastmath kernel shades one
+    pixel of it 1 LSB apart from the build it caches. The first process (empty cache) has a child
+    compile the kernel and loads it from the cache, so it shades as the next process does."""
+    row = Path(__file__).parent / "data" / "shade_row_town01.npz"
+    env = {k: v for k, v in os.environ.items() if k != jit.CHILD_ENV} | {"NUMBA_CACHE_DIR": str(tmp_path / "nc")}
+    env |= {"NUMBA_NUM_THREADS": "1", "PYTHONPATH": str(RENDER_DIR.parent)}
+
+    def shade_row() -> str:
+        out = subprocess.run([sys.executable, "-c", _SHADE_ROW, str(row)], env=env, capture_output=True, text=True,
+                             check=True, cwd=RENDER_DIR.parent)  # fmt: skip
+        return out.stdout
+
+    first, second = shade_row(), shade_row()
+    assert len(first) == 2 * 300 * 3 and first == second
