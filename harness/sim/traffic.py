@@ -372,12 +372,15 @@ class Traffic:
             rs = [results[p] for p in ids]
             pos = _positions(rs)
             areas = self._walking_areas
-            for i, r in enumerate(rs if areas else ()):
-                area = areas.get(r[_LANE_ID])
-                if area is not None and not shapely.contains_xy(area, pos[i, 0], pos[i, 1]):
-                    edge = area.exterior
-                    q = edge.interpolate(edge.project(shapely.Point(pos[i, 0], pos[i, 1])))
-                    pos[i] = q.x, q.y
+            on = [(i, areas[lane]) for i, lane in enumerate(map(_GET_LANE_ID, rs)) if lane in areas] if areas else ()
+            if on:  # the ones off their walking area, to its nearest point (``PED_WALKINGAREA_INSET_M``)
+                idx = np.fromiter((i for i, _a in on), np.int64, len(on))
+                polys = np.fromiter((a for _i, a in on), object, len(on))
+                off = ~shapely.contains_xy(polys, pos[idx, 0], pos[idx, 1])
+                if off.any():
+                    idx, edges = idx[off], shapely.get_exterior_ring(polys[off])
+                    along = shapely.line_locate_point(edges, shapely.points(pos[idx]))
+                    pos[idx] = shapely.get_coordinates(shapely.line_interpolate_point(edges, along))
             self._ptab, self._ptab_key = (ids, rs, pos), key
         return self._ptab
 
@@ -882,9 +885,10 @@ def _inset(shape: np.ndarray) -> shapely.Polygon:
     inset leaves nothing or several pieces)."""
     poly = shapely.Polygon(shape).buffer(0)
     inner = poly.buffer(-PED_WALKINGAREA_INSET_M)
-    if isinstance(inner, shapely.Polygon) and not inner.is_empty:
-        return inner
-    return poly if isinstance(poly, shapely.Polygon) else max(poly.geoms, key=lambda g: g.area)
+    if not (isinstance(inner, shapely.Polygon) and not inner.is_empty):
+        inner = poly if isinstance(poly, shapely.Polygon) else max(poly.geoms, key=lambda g: g.area)
+    shapely.prepare(inner)  # many point tests per step
+    return inner
 
 
 def _positions(rs: list[dict]) -> np.ndarray:
@@ -900,3 +904,4 @@ _VEHICLE_VARS = (_POSITION, _ANGLE, _SPEED, _ROUTE_INDEX)
 _PERSON_VARS = (_POSITION, _ANGLE, _SPEED, _LANE_ID, _STAGES_REMAINING)
 LANE_KINDS = (LANE_DRIVE, LANE_SIDEWALK)
 _GET_POSITION, _GET_ANGLE, _GET_SPEED = itemgetter(_POSITION), itemgetter(_ANGLE), itemgetter(_SPEED)
+_GET_LANE_ID = itemgetter(_LANE_ID)
