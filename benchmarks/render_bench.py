@@ -6,7 +6,9 @@ repeat walks the frames and, per frame, times each of the contenders below in a 
 (interleaved, so a noisy neighbour on a shared core hits them alike). Each is first warmed up.
 
 * **ours**: ``Renderer.render`` of the three 300 px cameras with RGB + seg + depth (the headline,
-  ``value``), and with seg + depth only; whole render calls at 96 px and 192 px beside them.
+  ``value``), and with seg + depth only; whole render calls at 96 px and 192 px beside them. Also
+  the same render with ``occluder_m=0`` (``no_skip_ms``: nothing skipped as hidden behind the near
+  chunks, the camera pass before that change), its pixels checked identical (``no_skip_same``).
 * **llvmpipe** (Mesa's software OpenGL through moderngl, headless EGL, ``LP_NUM_THREADS=1`` set
   before the context is made): the static scene is uploaded once, outside the timing, as one vertex
   buffer (float32, relative to the scene's centre) and one index buffer holding the chunks one
@@ -346,6 +348,7 @@ def main() -> None:
     weather = get_weather("ClearNoon")
     m, frames = _collect_frames(args.frames)
     r = Renderer(m)
+    r_all = Renderer(m, occluder_m=0.0, scene=r.scene)  # the same, drawing all it does not skip as hidden
     sc = r.scene
     sd_mods = frozenset({"seg", "depth"})
     rigs = {
@@ -370,6 +373,7 @@ def main() -> None:
     # warm-up (compile, JIT of the shader variants)
     snap0, pose0 = frames[0]
     r.render(snap0, pose0, weather, rig)
+    r_all.render(snap0, pose0, weather, rig)
     r.render(snap0, pose0, weather, rig, sd_mods)
     for s in rigs.values():
         r.render(snap0, pose0, weather, s)
@@ -390,6 +394,7 @@ def main() -> None:
     jobs = [
         ("ours", lambda snap, pose, _: r.render(snap, pose, weather, rig)),
         ("ours_seg_depth", lambda snap, pose, _: r.render(snap, pose, weather, rig, sd_mods)),
+        ("ours_no_skip", lambda snap, pose, _: r_all.render(snap, pose, weather, rig)),
     ]
     for size, srig in rigs.items():
         jobs.append((f"{size}px_all", lambda snap, pose, _, g=srig: r.render(snap, pose, weather, g)))
@@ -401,6 +406,7 @@ def main() -> None:
     times: dict[str, list[float]] = {}
     cpu: dict[str, list[float]] = {}
     agree = {"llvmpipe": [0, 0, 0], "embree": [0, 0, 0]}
+    same_no_skip = True
     for rep in range(args.repeats):
         for fi, (snap, pose) in enumerate(frames):
             outs = {}
@@ -411,6 +417,9 @@ def main() -> None:
                 times.setdefault(name, []).append((time.perf_counter() - t0) * 1e3)
                 cpu.setdefault(name, []).append((time.process_time() - c0) * 1e3)
             if rep == 0:  # agreement with ours, outside the timing
+                for cam in rig:
+                    for mod, a in outs["ours"][cam.name].items():
+                        same_no_skip &= bool(np.array_equal(a, outs["ours_no_skip"][cam.name][mod]))
                 for anchor in agree:
                     if anchor not in outs:
                         continue
@@ -461,6 +470,8 @@ def main() -> None:
           f"(CPU / wall time in brackets)")  # fmt: skip
     print(f"ours, 300 px RGB+seg+depth: {value:.2f} [{cpu_wall['ours']}], seg+depth: {med['ours_seg_depth']:.2f} "
           f"[{cpu_wall['ours_seg_depth']}]; breakdown {breakdown}")  # fmt: skip
+    print(f"ours without skipping what the near chunks hide (occluder_m=0, same pixels): {med['ours_no_skip']:.2f} "
+          f"-> {med['ours_no_skip'] / value:.2f}x; pixels identical: {same_no_skip}")  # fmt: skip
     print("ours, other sizes: " + ", ".join(f"{k} {med[k]:.2f}" for k in med if k.endswith(("px_all", "px_seg_depth"))))
     if gl is not None:
         print(f"llvmpipe depth+labels, 300 px: {med['llvmpipe']:.2f} [{cpu_wall['llvmpipe']}] "
@@ -486,7 +497,7 @@ def main() -> None:
         "ratio_embree": round(embree_ms / value, 2), "ratio_paired": paired,
         "embree_ms": embree_ms, "embree_build_ms": build_ms,
         "llvmpipe_ms": med.get("llvmpipe"), "llvmpipe_gl_ms": med.get("llvmpipe_gl"),
-        "seg_depth_ms": med["ours_seg_depth"],
+        "seg_depth_ms": med["ours_seg_depth"], "no_skip_ms": med["ours_no_skip"], "no_skip_same": same_no_skip,
         **{f"ms_{k}": med[k] for k in med if k.endswith(("px_all", "px_seg_depth"))},
         "agree_llvmpipe": frac["llvmpipe"][0], "label_agree_llvmpipe": frac["llvmpipe"][1],
         "agree_embree": frac["embree"][0], "label_agree_embree": frac["embree"][1],
