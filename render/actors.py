@@ -341,11 +341,24 @@ def lamp_states(scene: StaticScene, snapshot: Snapshot) -> np.ndarray:
     return lit
 
 
+_LAMP_COLORS: dict[int, tuple] = {}
+
+
 def lamp_colors(scene: StaticScene, snapshot: Snapshot) -> np.ndarray:
-    """(N, 3) uint8 colour of each lamp of ``scene`` for ``snapshot`` (lit or dark)."""
+    """(N, 3) uint8 colour of each lamp of ``scene`` for ``snapshot`` (lit or dark), read-only. The
+    World hands out the same (read-only) light arrays while no light changes: for those the colours
+    of the last call are returned."""
+    lights = (snapshot.light_tls, snapshot.light_in_lane, snapshot.light_state)
+    hit = _LAMP_COLORS.get(id(scene))
+    if hit is not None and hit[0] is scene and all(a is b for a, b in zip(hit[1], lights, strict=True)):
+        return hit[2]
     lit = lamp_states(scene, snapshot)
     slot = scene.lamp_slot.astype(np.int64)
-    return np.where(lit[:, None], LAMP_ON_RGB[slot], LAMP_OFF_RGB[slot]).astype(np.uint8)
+    colors = np.where(lit[:, None], LAMP_ON_RGB[slot], LAMP_OFF_RGB[slot]).astype(np.uint8)
+    colors.setflags(write=False)
+    if all(isinstance(a, np.ndarray) and not a.flags.writeable for a in lights):  # the World's (read-only)
+        _LAMP_COLORS[id(scene)] = (scene, lights, colors)
+    return colors
 
 
 # ------------------------------------------------------------------------------- numba build

@@ -223,6 +223,8 @@ class World:
             np.asarray(lane_col, dtype=object),
             np.asarray(seg_col, dtype=float).reshape(-1, 2, 2),
         )
+        for a in self._light_static:  # handed to every snapshot: the same arrays, read-only
+            a.setflags(write=False)
 
     # ------------------------------------------------------------------ ego
     def add_ego(self, route: Route, start_lane: str, start_pos_m: float) -> None:

@@ -275,6 +275,35 @@ def test_lamps_follow_the_light_state(town02, snapshot):
     np.testing.assert_array_equal(col[np.flatnonzero(heads & (sc.lamp_slot == 2))[0]], LAMP_OFF_RGB[2])
 
 
+def test_lamp_colours_are_kept_while_the_worlds_lights_do_not_change():
+    """The World hands out the same read-only light arrays while no light changes; the colours of the
+    last call are reused for them, and computed again (equal to a fresh computation) once one
+    changes."""
+    from harness.sim.world import World
+    from render.scene import load_scene
+
+    sc = load_scene("town02")
+    with World("town02", "empty", seed=0) as w:
+        snap = w.step()
+        first = lamp_colors(sc, snap)
+        kept = changed = 0
+        for _ in range(400):
+            nxt = w.step()
+            col = lamp_colors(sc, nxt)
+            if nxt.light_state is snap.light_state:
+                assert col is first
+                kept += 1
+            else:
+                assert col is not first
+                changed += 1
+            slot = sc.lamp_slot.astype(np.int64)
+            want = np.where(lamp_states(sc, nxt)[:, None], LAMP_ON_RGB[slot], LAMP_OFF_RGB[slot])
+            np.testing.assert_array_equal(col, want)
+            assert not col.flags.writeable
+            snap, first = nxt, col
+    assert kept > 300 and changed >= 1
+
+
 def test_faces_are_wound_to_be_seen_from_outside(town02):
     """Back-face culling needs every visible face counter-clockwise from the camera: flat ground-level
     surfaces face up, solids are wound outwards (consistent winding, positive volume)."""
