@@ -75,6 +75,14 @@ def _box_visible(box, planes):
 
 
 @njit(cache=True)
+def _boxes_visible(boxes, planes, out):
+    """``out[a] |= `` whether box ``a`` of ``boxes`` (A, 2, 3) is in the frustum (the camera pass's test)."""
+    for a in range(boxes.shape[0]):
+        if not out[a] and _box_visible(boxes[a], planes):
+            out[a] = True
+
+
+@njit(cache=True)
 def _transform(verts, v0, v1, rot, trans, out):
     """``out[:v1 - v0]`` = vertices ``v0 .. v1 - 1`` moved into the camera frame."""
     for i in range(v0, v1):
@@ -301,9 +309,12 @@ class Renderer:
         return verts[used].astype(np.float64), inv.reshape(-1, 3).astype(np.int64), labels.astype(np.uint8)
 
     # ------------------------------------------------------------------ rendering
-    def face_records(self, lighting: Lighting, actors: ActorMesh, lamp_rgb: np.ndarray) -> np.ndarray:
+    def face_records(self, lighting: Lighting, actors: ActorMesh, lamp_rgb: np.ndarray,
+                     actors_seen: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
         """(n_static + actor faces, N_REC) uint32 face records of a frame under ``lighting``: the
-        static faces' (built once per weather and kept), this frame's lamp colours and actors."""
+        static faces' (built once per weather and kept), this frame's lamp colours and actors (with
+        ``actors_seen`` (A,) bool, only those actors': the others' rows are left as they were, for
+        no pixel shows them)."""
         n_static = self.scene.n_faces
         need = n_static + actors.n_faces
         buf = self._records.get(lighting.weather)
@@ -318,7 +329,13 @@ class Renderer:
             grown = np.empty((n_static + max(2 * (need - n_static), 4096), N_REC), np.uint32)
             grown[:n_static] = static
             buf = self._records[lighting.weather] = grown
-        face_records(actors.color, actors.material, actors.normal, lighting, out=buf[n_static:need])
+        if actors_seen is None:
+            face_records(actors.color, actors.material, actors.normal, lighting, out=buf[n_static:need])
+        else:
+            faces = np.flatnonzero(actors_seen[actors.actor])
+            if len(faces):
+                recs = face_records(actors.color[faces], actors.material[faces], actors.normal[faces], lighting)
+                buf[n_static + faces] = recs
         set_lamp_records(buf, self._lamp_faces, self.scene.lamp, lamp_rgb)
         return buf[:need]
 
@@ -375,13 +392,15 @@ class Renderer:
         want_rgb, want_seg, want_depth = "rgb" in modalities, "seg" in modalities, "depth" in modalities
         a = build_actors(snapshot, exclude_vehicle=exclude_vehicle)
         sc = self.scene
+        views = [(world_to_camera(ego_pose, spec), intrinsics(spec)) for spec in cameras]
         if want_rgb:
             lighting = lighting_from_weather(weather)
-            records = self.face_records(lighting, a, lamp_colors(sc, snapshot))
+            seen = np.zeros(a.aabb.shape[0], bool)  # records only for the actors some camera can draw
+            for spec, (w2c, K) in zip(cameras, views, strict=True):
+                _boxes_visible(a.aabb, frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M), seen)
+            records = self.face_records(lighting, a, lamp_colors(sc, snapshot), seen)
         out: dict[str, dict[str, np.ndarray]] = {}
-        for ci, spec in enumerate(cameras):
-            w2c = world_to_camera(ego_pose, spec)
-            K = intrinsics(spec)
+        for ci, (spec, (w2c, K)) in enumerate(zip(cameras, views, strict=True)):
             depth, fidx = self.rasterize_view(a, spec, w2c, K)
             frames: dict[str, np.ndarray] = {}
             if want_seg or want_depth:
