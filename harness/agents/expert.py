@@ -348,17 +348,26 @@ class ExpertAgent:
         wp = self._ahead_waypoints(lo, hi, s_front - 3.5 - max(1.5, half) - _SLACK_M)
         cand = _rect_dist2(wp, snap.vehicle_xyz[ks, :2], snap.vehicle_heading[ks], snap.vehicle_size[ks, :2])
         best = math.inf
+        u = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
         for k in ks[cand < (math.hypot(1.5, half) + _SLACK_M) ** 2]:
             pts = _footprint_points(snap.vehicle_xyz[k, :2], snap.vehicle_heading[k], snap.vehicle_size[k, :2])
             idx, s, lat = self._route_coords(pts, lo, hi)
-            inside = (lat < self.p.corridor_half_width_m) & (s > s_front - 3.5)
+            # a car cutting in beside the ego's front counts from 3.5 m behind the bumper; one going
+            # the ego's way with its centre behind the ego's only ahead of the bumper: SUMO's cars
+            # that changed lanes into the ego's side stood there with the ego as their leader, and
+            # the ego waited for them (leaderboard-town05 route 9 seed 21, route 5 seed 22: agent
+            # blocked)
+            behind = (
+                float((snap.vehicle_xyz[k, :2] - (ego.x_m, ego.y_m)) @ u) < 0.0
+                and math.cos(snap.vehicle_heading[k] - ego.heading_rad) > _SAME_WAY_COS
+            )
+            inside = (lat < self.p.corridor_half_width_m) & (s > (s_front if behind else s_front - 3.5))
             if not inside.any():
                 continue
             gap = float(np.min(s[inside])) - s_front
             rel = snap.vehicle_heading[k] - self._route.heading[idx[inside][0]]
             lead_v = max(0.0, float(snap.vehicle_speed[k]) * math.cos(rel))
             best = min(best, self._safe_speed(max(gap, 0.0), lead_v, v, self.p.min_gap_m, self.p.time_gap_s))
-        u = np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
         n = np.array([-u[1], u[0]])
         front, half_w = self.vehicle.length_m / 2.0, self.vehicle.width_m / 2.0 + self.p.vehicle_box_margin_m
         reach = front + self.p.vehicle_box_m + math.hypot(half_w, 1.0)
@@ -668,6 +677,7 @@ def _clip(x: float, lo: float, hi: float) -> float:
 
 
 _SLACK_M = 0.05  # [m] added to the bounds of the pre-filters (float rounding is far below it)
+_SAME_WAY_COS = math.cos(math.radians(45.0))  # a vehicle heading within 45 deg of the ego goes its way
 
 
 def _min_dist2(pts: np.ndarray, wp: np.ndarray) -> np.ndarray:
