@@ -299,3 +299,37 @@ def test_at_an_all_way_stop_only_foes_at_or_in_the_junction_conflict():
     assert not conflict(75.0, allway=True)  # j01 is all-way in the map: the agent found it
     assert conflict(75.0, allway=False)
     assert conflict(89.0, allway=True) and conflict(89.0, allway=False)
+
+
+def test_a_car_that_drove_into_the_egos_side_from_behind_does_not_hold_it():
+    # leaderboard-town05 route 9 seed 21: v081 changed lanes into the standing ego's side, its centre
+    # 1.8 m behind the ego's and 0.6 m right, and stood there with the ego as its SUMO leader; the ego
+    # counted its front (beside its own front half) as in the path and waited until agent blocked.
+    # Now a car going the ego's way with its centre behind counts only ahead of the bumper; a car
+    # cutting in beside the front, or a long one whose front reaches past the bumper, still does.
+    import math
+    from types import SimpleNamespace
+
+    from harness.core.types import EgoFacts
+
+    suite_route = 0
+    agent, route, _s = _expert_on_town02_busy(suite_route, 0, (0.0, 0.0))
+    kappa = np.abs(np.gradient(np.unwrap(route.heading)))
+    i = int(np.flatnonzero(kappa[:-60] < 1e-4)[10])  # a straight stretch
+    agent._index = i
+    h = float(route.heading[i])
+    u, n = np.array([math.cos(h), math.sin(h)]), np.array([-math.sin(h), math.cos(h)])
+    ego = EgoFacts(float(route.xy[i, 0]), float(route.xy[i, 1]), h, 0.0, "", ())
+    s_front = float(agent._cum[i]) + 2.45
+
+    def limit(ahead_m: float, length_m: float) -> float:
+        c = route.xy[i] + ahead_m * u - 0.6 * n
+        snap = SimpleNamespace(
+            vehicle_ids=np.array(["v081"], object), vehicle_xyz=np.array([[c[0], c[1], 0.0]]),
+            vehicle_heading=np.array([h]), vehicle_size=np.array([[length_m, 1.85, 1.5]]), vehicle_speed=np.zeros(1),
+        )  # fmt: skip
+        return agent._vehicle_speed(snap, s_front, 0.0, ego)
+
+    assert limit(-1.8, 4.6) > 5.0  # beside the ego's rear half: it drives off
+    assert limit(+1.0, 4.6) == 0.0  # beside its front, cutting in: it waits
+    assert limit(-1.0, 12.0) == 0.0  # a bus whose front reaches 2.5 m past the bumper: it waits
