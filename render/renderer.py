@@ -351,15 +351,18 @@ class Renderer:
             self._zbuf[key] = (np.empty(key, np.float32), np.empty(key, np.int32), np.empty(tiles, np.float32))
         return self._verts_buf, self._screen_buf, *self._zbuf[key]
 
-    def rasterize_view(self, actors: ActorMesh, spec: CameraSpec, w2c: np.ndarray, K: np.ndarray):
+    def rasterize_view(self, actors: ActorMesh, spec: CameraSpec, w2c: np.ndarray, K: np.ndarray,
+                       planes: np.ndarray | None = None):  # fmt: skip
         """Z-buffer one camera: (depth (H, W) float32, face (H, W) int32), where face f < n_static is
         static face f and f >= n_static actor face f - n_static (-1: nothing). The buffers are reused
-        by the next call with the same image size."""
+        by the next call with the same image size. ``planes``: the camera's ``frustum_planes`` where
+        the caller has them already."""
         sc = self.scene
         vbuf, scr, depth, fidx, tiles = self._scratch(
             max(self._max_chunk_verts, actors.vertices.shape[0]), spec.width_px, spec.height_px
         )
-        planes = frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M)
+        if planes is None:
+            planes = frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M)
         self.last_skipped = _raster_camera(
             sc.chunk_aabb, sc.chunk_vert_start, sc.chunk_face_start, sc.vertices, sc.faces,
             actors.vertices, actors.faces32, actors.face_start, actors.aabb,
@@ -392,16 +395,19 @@ class Renderer:
         want_rgb, want_seg, want_depth = "rgb" in modalities, "seg" in modalities, "depth" in modalities
         a = build_actors(snapshot, exclude_vehicle=exclude_vehicle)
         sc = self.scene
-        views = [(world_to_camera(ego_pose, spec), intrinsics(spec)) for spec in cameras]
+        views = []
+        for spec in cameras:
+            w2c, K = world_to_camera(ego_pose, spec), intrinsics(spec)
+            views.append((w2c, K, frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M)))
         if want_rgb:
             lighting = lighting_from_weather(weather)
             seen = np.zeros(a.aabb.shape[0], bool)  # records only for the actors some camera can draw
-            for spec, (w2c, K) in zip(cameras, views, strict=True):
-                _boxes_visible(a.aabb, frustum_planes(w2c, K, spec.width_px, spec.height_px, NEAR_M, FAR_M), seen)
+            for _w2c, _K, planes in views:
+                _boxes_visible(a.aabb, planes, seen)
             records = self.face_records(lighting, a, lamp_colors(sc, snapshot), seen)
         out: dict[str, dict[str, np.ndarray]] = {}
-        for ci, (spec, (w2c, K)) in enumerate(zip(cameras, views, strict=True)):
-            depth, fidx = self.rasterize_view(a, spec, w2c, K)
+        for ci, (spec, (w2c, K, planes)) in enumerate(zip(cameras, views, strict=True)):
+            depth, fidx = self.rasterize_view(a, spec, w2c, K, planes)
             frames: dict[str, np.ndarray] = {}
             if want_seg or want_depth:
                 seg = np.empty(fidx.shape, np.uint8) if want_seg else self._no_seg

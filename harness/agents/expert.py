@@ -625,8 +625,10 @@ class ExpertAgent:
             if abs((h - entry_h + math.pi) % (2 * math.pi) - math.pi) < same:
                 continue  # same direction as us: ahead or behind in our lane, gap keeping handles it
             foot = _footprint_points(p, h, snap.vehicle_size[k, :2])
-            off = allway is not None and float(np.min(shapely.distance(allway, shapely.points(foot))))
-            if off and off > self.p.allway_near_m:
+            if (
+                allway is not None
+                and float(np.min(shapely.distance(allway, shapely.points(foot)))) > self.p.allway_near_m
+            ):
                 # an all-way stop: every foe still short of the junction stops at its own line first
                 # (town02 busy route 3 seed 2: the expert waited 100 s at j01 for cars predicted to
                 # drive through at speed)
