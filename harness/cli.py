@@ -152,8 +152,8 @@ def _rescore(args) -> int:
     from harness.runs.results import rescore
 
     manifest = read_manifest(args.run_dir)
-    ep_path, sum_path = rescore(args.run_dir, args.scoring, manifest["weathers"])
-    print(f"wrote {ep_path} and {sum_path}")
+    ep_path, sum_path, lb_path = rescore(args.run_dir, args.scoring, manifest["weathers"])
+    print(f"wrote {ep_path}, {sum_path} and {lb_path}")
     if args.scoring != manifest["scoring"]:
         print(f"note: detection settings (lane margin, collision dedup) stay those of {manifest['scoring']}")
     return 0

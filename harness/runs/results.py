@@ -17,6 +17,7 @@ pure pandas functions of the episode table.
 
 from __future__ import annotations
 
+import contextlib
 import gzip
 import io
 import json
@@ -33,7 +34,8 @@ import pandas as pd
 from harness.core.atomic import atomic_write_bytes, atomic_write_text
 from harness.core.errors import SumodriveError
 from harness.eval.criteria import Event
-from harness.eval.scoring import aggregate_per_seed, infraction_score, infractions_per_km
+from harness.eval.scoring import aggregate_per_seed, infraction_score
+from harness.runs.leaderboard import leaderboard_results
 
 log = logging.getLogger(__name__)
 
@@ -352,131 +354,21 @@ def rescored_episodes(episodes: pd.DataFrame, infractions: pd.DataFrame, version
     return out
 
 
-# ------------------------------------------------------------------ Leaderboard JSON
-
-#: Our event types -> the Leaderboard's infraction keys.
-LB_INFRACTION_KEYS = {
-    "collision_layout": "collisions_layout",
-    "collision_pedestrian": "collisions_pedestrian",
-    "collision_vehicle": "collisions_vehicle",
-    "outside_route_lanes": "outside_route_lanes",
-    "red_light": "red_light",
-    "route_deviation": "route_dev",
-    "timeout": "route_timeout",
-    "stop_sign": "stop_infraction",
-    "agent_blocked": "vehicle_blocked",
-    "min_speed": "min_speed_infractions",
-    "scenario_timeout": "scenario_timeouts",
-}
-LB_LABELS = (
-    "Avg. driving score", "Avg. route completion", "Avg. infraction penalty", "Collisions with pedestrians",
-    "Collisions with vehicles", "Collisions with layout", "Red lights infractions", "Stop sign infractions",
-    "Off-road infractions", "Route deviations", "Route timeouts", "Agent blocked",
-)  # fmt: skip
-_LB_VALUE_KEYS = (
-    "collisions_pedestrian", "collisions_vehicle", "collisions_layout", "red_light", "stop_infraction",
-    "outside_route_lanes", "route_dev", "route_timeout", "vehicle_blocked",
-)  # fmt: skip
-
-
-def infraction_message(e: Mapping) -> str:
-    """A Leaderboard-style message for one event (``e`` a row of ``infractions.csv``)."""
-    at = f"at (x={float(e['x']):.3f}, y={float(e['y']):.3f}, z=0.000)"
-    kind = e["type"]
-    other = e.get("other", "")
-    if kind.startswith("collision_"):
-        what = {"collision_pedestrian": "walker", "collision_vehicle": "vehicle", "collision_layout": "static"}[kind]
-        return f"Agent collided against object with type={what} and id={other} {at}"
-    if kind == "red_light":
-        return f"Agent ran a red light {other} {at}"
-    if kind == "stop_sign":
-        return f"Agent ran a stop with id={other} {at}"
-    if kind == "outside_route_lanes":
-        return f"Agent went outside its route lanes for {float(e['value']):.3f}% of the completed route {at}"
-    if kind == "route_deviation":
-        return f"Agent deviated from the route {at}"
-    if kind == "timeout":
-        return f"Route timeout (limit {float(e['value']):.1f} s) {at}"
-    if kind == "agent_blocked":
-        return f"Agent got blocked {at}"
-    if kind == "scenario_timeout":
-        return f"Agent timed out a scenario ({other}) {at}"
-    return f"Agent drove at {float(e['value']):.1f}% of the surrounding traffic's speed {at}"
-
-
-def leaderboard_json(
-    episodes: pd.DataFrame, infractions: pd.DataFrame, total: int, sensors: Sequence[str] = ()
-) -> dict:
-    """``simulation_results.json``: the Leaderboard checkpoint layout, one record per episode (in
-    ``episodes.csv`` order), ``progress`` = [episodes recorded, episodes planned]."""
-    groups = {k: g for k, g in infractions.groupby(["route_id", "weather", "seed"], sort=False)}
-    records = []
-    total_counts = {k: 0 for k in LB_INFRACTION_KEYS.values()}
-    for i, r in enumerate(episodes.to_dict("records")):
-        g = groups.get((r["route_id"], r["weather"], r["seed"]))
-        infra = {k: [] for k in LB_INFRACTION_KEYS.values()}
-        for e in [] if g is None else g.fillna({"other": ""}).to_dict("records"):
-            if e["type"] in LB_INFRACTION_KEYS:  # scenario start / end marks are not infractions
-                infra[LB_INFRACTION_KEYS[e["type"]]].append(infraction_message(e))
-        for k, v in infra.items():
-            total_counts[k] += len(v)
-        records.append({
-            "index": i,
-            "route_id": f"RouteScenario_{r['route_id']}",
-            "status": r["status"],
-            "num_infractions": sum(len(v) for v in infra.values()),
-            "infractions": infra,
-            "scores": {"score_route": r["route_completion"], "score_penalty": r["infraction_score"],
-                       "score_composed": r["driving_score"]},
-            "meta": {"route_length": r["route_length_m"], "duration_game": r["duration_game_s"],
-                     "duration_system": r["duration_system_s"], "weather": r["weather"], "seed": r["seed"],
-                     "route_index": r["route_id"]},
-        })  # fmt: skip
-    n = len(records)
-    mean = {k: float(episodes[c].mean()) if n else 0.0 for k, c in _SCORE_COLS.items()}
-    std = {k: float(episodes[c].std(ddof=1)) if n > 1 else 0.0 for k, c in _SCORE_COLS.items()}
-    per_km = infractions_per_km(
-        total_counts, episodes["route_length_m"].tolist(), episodes["route_completion"].tolist()
-    )
-    failed = [f"{r['route_id']}:{r['weather']}:{r['seed']}" for r in episodes.to_dict("records")
-              if is_error_status(r["status"])]  # fmt: skip
-    all_done = n == total
-    global_record = {
-        "index": -1,
-        "route_id": -1,
-        "status": "Completed" if all_done and not failed else "Failed",
-        "infractions": per_km,
-        "scores_mean": mean,
-        "scores_std_dev": std,
-        "scores": mean,
-        "meta": {"exceptions": failed, "total_length": float(episodes["route_length_m"].sum()) if n else 0.0,
-                 "duration_game": float(episodes["duration_game_s"].sum()) if n else 0.0,
-                 "duration_system": float(episodes["duration_system_s"].sum()) if n else 0.0},
-    }  # fmt: skip
-    values = [mean["score_composed"], mean["score_route"], mean["score_penalty"]]
-    values += [per_km[k] for k in _LB_VALUE_KEYS]
-    return {
-        "_checkpoint": {"global_record": global_record, "progress": [n, total], "records": records},
-        "entry_status": "Finished" if all_done and not failed else ("Crashed" if failed else "Started"),
-        "eligible": bool(all_done and not failed),
-        "sensors": list(sensors),
-        "values": [f"{v:.3f}" for v in values],
-        "labels": list(LB_LABELS),
-    }
-
-
-_SCORE_COLS = {
-    "score_route": "route_completion",
-    "score_penalty": "infraction_score",
-    "score_composed": "driving_score",
-}
-
-
 # ------------------------------------------------------------------ the whole folder
 
 
-def write_tables(folder: Path, records: Iterable[Mapping], weather_order: Sequence[str], total: int) -> pd.DataFrame:
-    """Rebuild every table of ``folder`` from ``records``; returns the summary frame."""
+def write_tables(
+    folder: Path,
+    records: Iterable[Mapping],
+    weather_order: Sequence[str],
+    total: int,
+    sensors: Sequence[str] = ("carla_speedometer",),
+    seeds: Sequence[int] | None = None,
+) -> pd.DataFrame:
+    """Rebuild every table of ``folder`` from ``records``; returns the summary frame.
+    ``simulation_results.json`` is written as the Leaderboard of the records' scoring version
+    writes it, with ``sensors`` (the agent's sensor icons) and route ids numbered over
+    ``weather_order`` x ``seeds`` (default: the records' seeds)."""
     folder = Path(folder)
     records = list(records)
     episodes = episodes_frame(records, weather_order)
@@ -487,8 +379,27 @@ def write_tables(folder: Path, records: Iterable[Mapping], weather_order: Sequen
     write_csv(folder / "infractions.csv", infractions)
     write_csv(folder / "per_seed.csv", per_seed)
     write_csv(folder / "summary.csv", summary)
-    atomic_write_json(folder / "simulation_results.json", leaderboard_json(episodes, infractions, total))
+    version = scoring_version(records)
+    atomic_write_json(folder / "simulation_results.json",
+                      leaderboard_results(episodes, infractions, total, version, sensors,
+                                          run_pairs(weather_order, seeds, episodes)))  # fmt: skip
     return summary
+
+
+def scoring_version(records: Sequence[Mapping], default: str = "lb1") -> str:
+    """The scoring version of a run's records (one per run folder; ``default`` for none)."""
+    versions = {str(r["row"].get("scoring") or default) for r in records}
+    if len(versions) > 1:
+        raise ValueError(f"records of several scoring versions in one run: {sorted(versions)}")
+    return versions.pop() if versions else default
+
+
+def run_pairs(weather_order: Sequence[str], seeds: Sequence[int] | None, episodes: pd.DataFrame) -> list:
+    """The run's (weather, seed) pairs in the order that numbers the Leaderboard route ids'
+    ``_rep<k>``: weathers in ``weather_order``, then seeds ascending."""
+    weathers = [w for w in weather_order if w in set(episodes["weather"])] if seeds is None else list(weather_order)
+    seeds = sorted({int(s) for s in (episodes["seed"] if seeds is None else seeds)})
+    return [(str(w), s) for w in weathers for s in seeds]
 
 
 def read_episodes(folder: Path) -> pd.DataFrame:
@@ -519,10 +430,11 @@ def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame
     return frame
 
 
-def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = None) -> tuple[Path, Path]:
+def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = None) -> tuple[Path, Path, Path]:
     """Recompute IS, DS and the summary of ``folder`` with scoring ``version`` from its
-    ``episodes.csv`` and ``infractions.csv``, into ``episodes_<version>.csv`` and
-    ``summary_<version>.csv`` (the originals are never overwritten)."""
+    ``episodes.csv`` and ``infractions.csv``, into ``episodes_<version>.csv``,
+    ``summary_<version>.csv`` and ``simulation_results_<version>.json`` (the Leaderboard file of
+    that version; the originals are never overwritten)."""
     folder = Path(folder)
     episodes = read_episodes(folder)
     infractions = read_infractions(folder)
@@ -530,6 +442,12 @@ def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = No
     out = rescored_episodes(episodes, infractions, version)
     summary = summary_frame(per_seed_frame(out, order))
     ep_path, sum_path = folder / f"episodes_{version}.csv", folder / f"summary_{version}.csv"
+    lb_path = folder / f"simulation_results_{version}.json"
+    sensors = ["carla_speedometer"]
+    with contextlib.suppress(OSError, ValueError, TypeError):  # the run's own file names the sensors
+        sensors = list(json.loads((folder / "simulation_results.json").read_text())["sensors"]) or sensors
     write_csv(ep_path, out)
     write_csv(sum_path, summary)
-    return ep_path, sum_path
+    atomic_write_json(lb_path, leaderboard_results(out, infractions, len(out), version, sensors,
+                                                   run_pairs(order, None, out)))  # fmt: skip
+    return ep_path, sum_path, lb_path

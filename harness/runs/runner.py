@@ -53,6 +53,7 @@ from harness.core.versions import git_state, package_version
 from harness.core.workers import worker_guard
 from harness.eval.profiles import get_profile
 from harness.runs import results as R
+from harness.runs.leaderboard import sensor_icons
 from harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
@@ -454,9 +455,11 @@ def evaluate(cfg: RunConfig) -> RunReport:
     from harness.eval.loop import agent_sensors
 
     try:
-        probe_cameras = agent_sensors(probe).cameras
+        probe_sensors = agent_sensors(probe)
     except AgentError as exc:
         raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
+    probe_cameras = probe_sensors.cameras
+    icons = sensor_icons(len(probe_cameras), probe_sensors.privileged)
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
@@ -474,6 +477,10 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if skipped:
         log.info("resuming %s: %d of %d episodes already recorded", out, len(skipped), len(keys))
     total = len({*records, *keys})
+    seeds = sorted({k.seed for k in (*records, *keys)})
+
+    def tables():
+        return R.write_tables(out, records.values(), order, total, icons, seeds)
 
     # an agent that sees no camera and ignores the weather drives the same episode in every
     # weather (weather only enters the renderer): one run per (route, seed), recorded for each
@@ -496,13 +503,13 @@ def evaluate(cfg: RunConfig) -> RunReport:
             journal.add(r, steps)
             records[k] = r
             ran.append(k)
-        R.write_tables(out, records.values(), order, total)
+        tables()
         _advance(bar, records, keys, step=len(same))
 
     _advance(bar, records, keys, step=0)
     try:
         if not tasks:
-            R.write_tables(out, records.values(), order, total)
+            tables()
         elif cfg.backend == "ray":
             cuda = (device or "cpu").startswith("cuda")
             if cuda:  # Ray picks the GPU of each task and shows it as cuda:0
@@ -515,7 +522,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
     finally:
         if bar is not None:
             bar.close()
-    summary = R.write_tables(out, records.values(), order, total)
+    summary = tables()
     failed = tuple((k, records[k]["row"]["status"]) for k in keys if R.is_error_status(records[k]["row"]["status"]))
     return RunReport(out, tuple(keys), tuple(ran), skipped, failed, R.episodes_frame(records.values(), order), summary)
 

@@ -94,18 +94,19 @@ def test_leaderboard_json_agrees_with_episodes_csv(run):
     records = lb["_checkpoint"]["records"]
     assert lb["_checkpoint"]["progress"] == [len(ep), len(ep)]
     assert [r["index"] for r in records] == list(range(len(ep)))
-    for r, row in zip(records, ep.itertuples(), strict=True):
-        assert r["route_id"] == f"RouteScenario_{row.route_id}" and r["status"] == row.status
+    for k, (r, row) in enumerate(zip(records, ep.itertuples(), strict=True)):
+        assert r["route_id"] == f"RouteScenario_{row.route_id}_rep{k}" and r["status"] == "Failed - Agent timed out"
         assert r["meta"]["seed"] == row.seed and r["meta"]["weather"] == row.weather
         assert r["scores"] == {"score_route": row.route_completion, "score_penalty": row.infraction_score,
                                "score_composed": row.driving_score}  # fmt: skip
         assert r["meta"]["route_length"] == row.route_length_m and r["meta"]["duration_game"] == row.duration_game_s
         n = ((inf.route_id == row.route_id) & (inf.weather == row.weather) & (inf.seed == row.seed)).sum()
-        assert r["num_infractions"] == n and len(r["infractions"]["route_timeout"]) == row.timeout
+        assert sum(map(len, r["infractions"].values())) == n and len(r["infractions"]["route_timeout"]) == row.timeout
     g = lb["_checkpoint"]["global_record"]
-    assert g["scores_mean"]["score_composed"] == pytest.approx(ep.driving_score.mean())
+    assert g["scores"]["score_composed"] == pytest.approx(ep.driving_score.mean())
     assert lb["values"][0] == f"{ep.driving_score.mean():.3f}" and len(lb["values"]) == len(lb["labels"])
-    assert lb["entry_status"] == "Finished" and lb["eligible"] is True
+    # LB 1.0 says "with agent errors" when a status names the agent ("Failed - Agent timed out")
+    assert lb["entry_status"] == "Finished with agent errors" and lb["eligible"] is True
 
 
 # ------------------------------------------------------------------ pure functions, hand-checked
