@@ -250,6 +250,20 @@ def _attention(args) -> int:
     return 0
 
 
+def _report(args) -> int:
+    from harness.runs.report import read_runs, write_report
+
+    labels = [x.strip() for x in args.labels.split(",")] if args.labels is not None else None
+    runs = read_runs(args.run_dirs, labels)
+    res = write_report(runs, args.out, title=args.title, command=" ".join(["sumodrive", *args.argv]),
+                       force=args.force, progress=not args.no_progress)  # fmt: skip
+    for r in runs:
+        for note in r.notes:
+            print(f"note: {r.label}: {note}")
+    print(f"wrote {res.page} ({len(runs)} run(s), {res.n_figures} figures, {res.size_bytes / 1024:.0f} KiB)")
+    return 0
+
+
 def nonnegative_int(text: str) -> int:
     """argparse type of seeds and step counts."""
     try:
@@ -355,6 +369,16 @@ def build_parser() -> argparse.ArgumentParser:
     rs.add_argument("run_dir", help="a run folder written by evaluate")
     rs.add_argument("--scoring", required=True, choices=list(SCORING_VERSIONS))
     rs.set_defaults(func=_rescore)
+
+    rep = sub.add_parser("report", help="an HTML page of figures over run folders, several side by side")
+    rep.add_argument("run_dirs", nargs="+", metavar="RUN_DIR", help="run folders written by evaluate")
+    rep.add_argument("--out", default="results/runs/report", help="report folder: index.html and report.json "
+                     "(default: results/runs/report)")  # fmt: skip
+    rep.add_argument("--labels", help="comma-separated names of the runs (default: their folder names)")
+    rep.add_argument("--title", default="sumodrive report", help="the page's title")
+    rep.add_argument("--force", action="store_true", help="write into a non-empty --out that holds no report")
+    rep.add_argument("--no-progress", action="store_true", help="no progress bar")
+    rep.set_defaults(func=_report)
     co = sub.add_parser("collect", help="record expert demonstrations (images, masks' inputs, measurements)")
     co.add_argument("--town", default="town01")
     co.add_argument("--density", default="busy", help="empty, regular, dense or busy")
@@ -444,6 +468,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # what the report page records
     if not getattr(args, "func", None):
         parser.print_help()
         return 0

@@ -18,7 +18,7 @@ def test_towns_and_suites_tables():
 
 
 def test_help_everywhere():
-    for cmd in ([], ["towns"], ["suites"], ["render"], ["evaluate"], ["replay"], ["train"]):
+    for cmd in ([], ["towns"], ["suites"], ["render"], ["evaluate"], ["replay"], ["train"], ["report"]):
         r = run(*cmd, "--help")
         assert r.returncode == 0 and "usage" in r.stdout
 
@@ -32,6 +32,7 @@ def test_unknown_names_give_one_line_errors():
         (["evaluate", "--seeds", "a,b"], "--seeds"),
         (["evaluate", "--device", "gpu"], "--device must be cpu, cuda, cuda:N or auto"),
         (["train", "--data", "nowhere", "--device", "tpu"], "--device must be"),
+        (["report", "no/such/run", "--out", "no/such/report"], "run folder no/such/run does not exist"),
     ):
         r = run(*args)
         assert r.returncode == 2, (args, r.stderr)
