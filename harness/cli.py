@@ -251,11 +251,13 @@ def _attention(args) -> int:
 
 
 def _report(args) -> int:
+    import shlex
+
     from harness.runs.report import read_runs, write_report
 
     labels = [x.strip() for x in args.labels.split(",")] if args.labels is not None else None
     runs = read_runs(args.run_dirs, labels)
-    res = write_report(runs, args.out, title=args.title, command=" ".join(["sumodrive", *args.argv]),
+    res = write_report(runs, args.out, title=args.title, command=shlex.join(["sumodrive", *args.argv]),
                        force=args.force, progress=not args.no_progress)  # fmt: skip
     for r in runs:
         for note in r.notes:

@@ -1,6 +1,7 @@
 """Layer 6: runs of many episodes — what ``--agent`` names (``agents``, the one place that imports
 ``model``), the runner and its backends (``runner``), the result files (``results``), replay and
-video (``replay``, ``video``) and the ``sumodrive render`` tool (``render_tool``)."""
+video (``replay``, ``video``), the ``sumodrive render`` tool (``render_tool``) and the HTML report of
+run folders (``report``, drawn by ``report_figures``; matplotlib is imported only there)."""
 
 from harness.runs.agents import DEFAULT_AGENT, resolve_agent
 from harness.runs.replay import replay

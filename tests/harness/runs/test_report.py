@@ -150,7 +150,11 @@ def test_damaged_or_disagreeing_tables_are_one_line_errors(runs, tmp_path):
     _, brake = runs
     bad = tmp_path / "brake"
     shutil.copytree(brake, bad)
-    read_run(bad)  # as written: fine
+    assert read_run(bad).notes == ()  # as written: fine
+    (bad / "manifest.json").unlink()  # tables only: read from episodes.csv, routes from the packaged suite
+    run = read_run(bad)
+    assert (run.suite, run.town, run.agent, run.weathers) == ("quickstart", "town02", "brake", ("ClearNoon",))
+    assert [i for i, _, _ in run.routes] == [0, 1] and "no manifest.json" in run.notes[0]
     summary = pd.read_csv(bad / "summary.csv")
     summary.loc[0, "ds_mean"] = 12.5
     summary.to_csv(bad / "summary.csv", index=False)
