@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from pandas.api.types import is_numeric_dtype
 
 from harness.core.atomic import atomic_write_text
 from harness.core.config import Suite, parse_suite
@@ -147,8 +148,6 @@ def resolve_suite(name: str, manifest: dict | None) -> tuple[Suite | None, str]:
 def read_run(folder: str | os.PathLike, label: str | None = None) -> RunTables:
     """Read a run folder written by ``sumodrive evaluate``; a folder that is not one, or whose
     tables are damaged or disagree, is a one-line ``SumodriveError`` naming it and the fix."""
-    from harness.maps.mapinfo import plan_route
-
     folder = Path(folder)
     if not folder.exists():
         raise SumodriveError(f"run folder {folder} does not exist; pass the --out of sumodrive evaluate")
@@ -158,50 +157,88 @@ def read_run(folder: str | os.PathLike, label: str | None = None) -> RunTables:
         raise not_a_run(folder)
     manifest = read_manifest_of(folder)
     episodes = read_episodes(folder)
-    missing = [c for c in NEEDED_COLUMNS if c not in episodes.columns]
-    if missing:
-        raise SumodriveError(f"{folder / 'episodes.csv'} has no column {', '.join(missing)}; run the same evaluate "
-                             "again (it rewrites the tables from episodes/*.json)")  # fmt: skip
-    if episodes.empty:
-        raise SumodriveError(f"{folder} holds no recorded episode yet; run its evaluate to the end first")
+    check_columns(folder, episodes)
     infractions = read_infractions(folder)
-    notes = [] if manifest else ["no manifest.json: suite, agent and scoring read from episodes.csv"]
-    if manifest:
-        suite_name, agent = manifest["suite"]["name"], manifest["agent"]["name"]
-        scoring, weathers = manifest["scoring"], tuple(manifest["weathers"])
-        n_planned, commit = manifest.get("n_planned"), str(manifest.get("git", {}).get("commit", ""))[:10]
-    else:
-        suite_name = ",".join(dict.fromkeys(episodes["suite"].astype(str))) if "suite" in episodes else "?"
-        agent = ",".join(dict.fromkeys(episodes["agent"].astype(str))) if "agent" in episodes else "?"
-        scoring = ",".join(dict.fromkeys(episodes["scoring"].astype(str))) if "scoring" in episodes else "?"
-        weathers, n_planned, commit = tuple(dict.fromkeys(episodes["weather"])), None, ""
-    per_seed = per_seed_frame(episodes, weathers)
+    facts = run_facts(folder, manifest, episodes)
+    per_seed = per_seed_frame(episodes, facts.weathers)
     summary = summary_frame(per_seed)
     check_summary(folder, summary)
     counts = infractions["type"].value_counts() if len(infractions) else pd.Series(dtype=int)
     per_km = infractions_per_km({c: int(counts.get(c, 0)) for c in INFRACTION_CLASSES},
                                 episodes["route_length_m"].tolist(), episodes["route_completion"].tolist())  # fmt: skip
-    suite, note = resolve_suite(suite_name, manifest)
-    if note:
-        notes.append(note)
-    town = manifest["suite"].get("town") if manifest else None
-    town = town or (suite.town if suite else None)
-    if town is None:
-        notes.append("town unknown: no map")
-    routes = []
-    failed = episodes[episodes["success"] == 0].groupby("route_id").size()
-    if suite is not None:
-        for route_id, n in failed.items():
-            if not 0 <= int(route_id) < len(suite.routes):
-                notes.append(f"route {route_id} is not in suite {suite.name}: not drawn")
-                continue
-            spec = suite.routes[int(route_id)]
-            route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
-            routes.append((int(route_id), route.xy, int(n)))
-    if n_planned is not None and len(episodes) < n_planned:
-        notes.append(f"partial run: {len(episodes)} of {n_planned} episodes recorded")
-    return RunTables(folder, label or folder.name, suite_name, town, agent, scoring, weathers, n_planned, commit,
-                     episodes, infractions, per_seed, summary, per_km, tuple(routes), tuple(notes))  # fmt: skip
+    notes = [] if manifest else ["no manifest.json: suite, agent and scoring read from episodes.csv"]
+    suite, note = resolve_suite(facts.suite, manifest)
+    notes += [note] if note else []
+    town = facts.town or (suite.town if suite else None)
+    notes += [] if town else ["town unknown: no map"]
+    routes, missing = failed_routes(suite, episodes) if suite else ((), [])
+    notes += [f"route {i} is not in suite {facts.suite}: not drawn" for i in missing]
+    if facts.n_planned is not None and len(episodes) < facts.n_planned:
+        notes.append(f"partial run: {len(episodes)} of {facts.n_planned} episodes recorded")
+    return RunTables(folder, label or folder.name, facts.suite, town, facts.agent, facts.scoring,
+                     facts.weathers, facts.n_planned, facts.commit, episodes, infractions, per_seed, summary,
+                     per_km, routes, tuple(notes))  # fmt: skip
+
+
+def check_columns(folder: Path, episodes: pd.DataFrame) -> None:
+    """``episodes.csv`` has the ``NEEDED_COLUMNS``, numbers where numbers belong, and a row."""
+    fix = "run the same evaluate again (it rewrites the tables from episodes/*.json)"
+    missing = [c for c in NEEDED_COLUMNS if c not in episodes.columns]
+    if missing:
+        raise SumodriveError(f"{folder / 'episodes.csv'} has no column {', '.join(missing)}; {fix}")
+    if episodes.empty:
+        raise SumodriveError(f"{folder} holds no recorded episode yet; run its evaluate to the end first")
+    text = [c for c in NEEDED_COLUMNS if c not in ("weather", "status") and not is_numeric_dtype(episodes[c])]
+    if text:
+        raise SumodriveError(f"{folder / 'episodes.csv'}: column {text[0]} holds a value that is not a number; {fix}")
+
+
+@dataclass(frozen=True)
+class RunFacts:
+    """What a run was: ``suite`` name, ``town`` (None: unknown), ``agent`` and ``scoring`` names,
+    ``weathers`` in the suite's order, ``n_planned`` episodes (None: unknown), git ``commit``."""
+
+    suite: str
+    town: str | None
+    agent: str
+    scoring: str
+    weathers: tuple[str, ...]
+    n_planned: int | None
+    commit: str
+
+
+def run_facts(folder: Path, manifest: dict | None, episodes: pd.DataFrame) -> RunFacts:
+    """A run's facts from its manifest, else (a folder of tables alone) from ``episodes.csv``."""
+    if manifest is None:
+
+        def names(col: str) -> str:
+            return ",".join(dict.fromkeys(episodes[col].astype(str))) if col in episodes else "?"
+
+        weathers = tuple(dict.fromkeys(episodes["weather"]))
+        return RunFacts(names("suite"), None, names("agent"), names("scoring"), weathers, None, "")
+    try:
+        return RunFacts(str(manifest["suite"]["name"]), manifest["suite"].get("town"), str(manifest["agent"]["name"]),
+                        str(manifest["scoring"]), tuple(manifest["weathers"]), manifest.get("n_planned"),
+                        str(manifest.get("git", {}).get("commit", ""))[:10])  # fmt: skip
+    except (KeyError, TypeError, AttributeError) as exc:
+        raise SumodriveError(f"{folder / 'manifest.json'} lacks {exc}; it is not a manifest of sumodrive evaluate "
+                             "(repair it, or delete it to report the tables alone)") from None  # fmt: skip
+
+
+def failed_routes(suite: Suite, episodes: pd.DataFrame) -> tuple[tuple[tuple[int, np.ndarray, int], ...], list[int]]:
+    """((route id, (N, 2) planned waypoints [m], failed episodes) of every route of ``suite`` with
+    a failed episode, planned as the episode planned it; route ids that ``suite`` lacks)."""
+    from harness.maps.mapinfo import plan_route
+
+    routes, missing = [], []
+    for route_id, n in episodes[episodes["success"] == 0].groupby("route_id").size().items():
+        if not 0 <= int(route_id) < len(suite.routes):
+            missing.append(int(route_id))
+            continue
+        spec = suite.routes[int(route_id)]
+        route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+        routes.append((int(route_id), route.xy, int(n)))
+    return tuple(routes), missing
 
 
 def check_summary(folder: Path, summary: pd.DataFrame) -> None:

@@ -160,6 +160,15 @@ def test_damaged_or_disagreeing_tables_are_one_line_errors(runs, tmp_path):
     summary.to_csv(bad / "summary.csv", index=False)
     with pytest.raises(SumodriveError, match=r"summary.csv: ds_mean of weather all is 12.5, but .* gives 0"):
         read_run(bad)
+    (bad / "manifest.json").write_text('{"suite": {"name": "quickstart"}, "agent": {"name": "brake"}}')
+    with pytest.raises(SumodriveError, match=r"manifest.json lacks 'scoring'; .*delete it to report the tables"):
+        read_run(bad)
+    (bad / "manifest.json").unlink()
+    episodes = pd.read_csv(bad / "episodes.csv", dtype=str, keep_default_na=False)
+    episodes.loc[1, "success"] = "yes"
+    episodes.to_csv(bad / "episodes.csv", index=False)
+    with pytest.raises(SumodriveError, match="column success holds a value that is not a number"):
+        read_run(bad)
     (bad / "episodes.csv").write_text("route_id,weather\n0,ClearNoon\n")
     with pytest.raises(SumodriveError, match="has no column seed, status"):
         read_run(bad)
