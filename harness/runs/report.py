@@ -4,7 +4,8 @@
 ``manifest.json`` where there is one) into a ``RunTables``: the per-seed and summary figures come
 from the episode table through the same functions that wrote ``per_seed.csv`` and ``summary.csv``
 (``harness.runs.results``) and are checked against ``summary.csv``; infractions per km are the
-Leaderboard's (``harness.eval.scoring.infractions_per_km``, as in ``simulation_results.json``); the
+Leaderboard 2.x's definition (``harness.eval.scoring.infractions_per_km``: the total count over the
+total driven km, whatever the run's scoring version); the
 planned route of every route with a failed episode comes from the run's suite file through
 ``harness.maps.mapinfo.plan_route``, as the episode planned it (only when the suite file is the
 run's: same sha256).
@@ -38,9 +39,10 @@ from harness.core.atomic import atomic_write_text
 from harness.core.config import Suite, parse_suite
 from harness.core.errors import SumodriveError
 from harness.core.folders import DATASET, RUN, folder_kind, prepare_out
+from harness.eval.criteria import EVENT_TYPES
 from harness.eval.scoring import infractions_per_km
+from harness.runs.leaderboard import LB_KEY
 from harness.runs.results import (
-    LB_INFRACTION_KEYS,
     SUMMARY_COLUMNS,
     per_seed_frame,
     read_episodes,
@@ -52,8 +54,9 @@ from sumo_scenarios import SUITES_DIR
 REPORT_VERSION = 1
 REPORT_KIND = "report"
 PAGE, MARKER = "index.html", "report.json"
-#: The infraction classes counted per km: the event types the Leaderboard counts (``simulation_results.json``).
-INFRACTION_CLASSES = tuple(LB_INFRACTION_KEYS)
+#: The infraction classes counted per km: the event types the Leaderboard counts that this harness
+#: records, less outside route lanes (a distance, shown as a % in the tables).
+INFRACTION_CLASSES = tuple(k for k in LB_KEY if k in EVENT_TYPES and k != "outside_route_lanes")
 #: Columns of ``episodes.csv`` the report reads.
 NEEDED_COLUMNS = ("route_id", "weather", "seed", "status", "success", "route_completion", "infraction_score",
                   "driving_score", "route_length_m")  # fmt: skip
@@ -415,7 +418,7 @@ window.addEventListener("load", function () {
 
 SCORES_CAPTION = "Bars: the mean over seeds; whiskers: the sample std (none with one seed); dots: the seeds."
 PER_KM_CAPTION = ("Count of each class over the km driven (route length × RC / 100, at least 0.001 km), as the "
-                  "Leaderboard's simulation_results.json counts them.")  # fmt: skip
+                  "Leaderboard 2.x's simulation_results.json counts them.")  # fmt: skip
 MAP_CAPTION = ("the planned route of every route with a failed episode (r<id>×<failed episodes>; circle: start, "
                "square: goal) and a marker where each infraction of any episode happened (outside route lanes: "
                "once, where the episode ended).")  # fmt: skip

@@ -20,9 +20,10 @@ from harness.cli import main
 from harness.core.config import load_suite
 from harness.core.errors import SumodriveError
 from harness.maps.mapinfo import load_map, plan_route
+from harness.runs.leaderboard import LB_KEY, leaderboard_results
 from harness.runs.report import INFRACTION_CLASSES, fmt_pm, read_run, read_runs
 from harness.runs.report_figures import CLASS_STYLE, FailedRoute, map_figure
-from harness.runs.results import LB_INFRACTION_KEYS
+from harness.runs.results import read_episodes, read_infractions
 from harness.runs.runner import RunConfig, evaluate
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -114,8 +115,10 @@ def test_report_figures_are_those_of_the_runs_tables():
         pd.testing.assert_frame_equal(run.summary, written, check_dtype=False, rtol=1e-12)
         per_seed = pd.read_csv(run.folder / "per_seed.csv", keep_default_na=False)
         pd.testing.assert_frame_equal(run.per_seed, per_seed, check_dtype=False, rtol=1e-12)
-        lb = json.loads((run.folder / "simulation_results.json").read_text())["_checkpoint"]["global_record"]
-        assert run.per_km == pytest.approx({k: lb["infractions"][v] for k, v in LB_INFRACTION_KEYS.items()}, rel=1e-12)
+        ep, inf = read_episodes(run.folder), read_infractions(run.folder)  # the run's figures, as LB 2.x writes them
+        lb = leaderboard_results(ep, inf, len(ep), "lb2", ["carla_camera"])["_checkpoint"]["global_record"]
+        assert run.per_km == pytest.approx({k: lb["infractions"][LB_KEY[k]] for k in run.per_km}, abs=5e-4)
+        assert set(run.per_km) == set(LB_KEY) - {"outside_route_lanes", "yield_emergency_vehicle"}
         failed = run.episodes[run.episodes.success == 0].groupby("route_id").size()
         assert [(i, n) for i, _, n in run.routes] == list(failed.items()) and sum(failed) == run.n_failed == 150
         suite = load_suite("nocrash-town02-busy-newweather")
@@ -124,7 +127,7 @@ def test_report_figures_are_those_of_the_runs_tables():
             np.testing.assert_array_equal(xy, plan_route("town02", s.start_lane, s.start_pos_m, s.goal_lane,
                                                          s.goal_pos_m).xy)  # fmt: skip
     assert cilpp.per_km["collision_vehicle"] > att.per_km["collision_vehicle"] > 0
-    assert set(CLASS_STYLE) == set(INFRACTION_CLASSES)
+    assert set(INFRACTION_CLASSES) <= set(CLASS_STYLE)  # (outside route lanes has a map marker too)
 
 
 def test_map_draws_the_failed_routes_and_the_infractions_and_nothing_else():
