@@ -20,7 +20,7 @@ from harness.core.config import STEP_S, Suite
 from harness.core.types import EpisodeInfo
 from harness.eval import criteria as C
 from harness.eval.checks import EpisodeChecks
-from harness.eval.loop import Episode, LoopStep, render_seed, run_loop
+from harness.eval.loop import Episode, LoopEnd, LoopStep, render_seed, run_loop
 from harness.eval.profiles import get_profile
 from harness.eval.scenarios import ScenarioDirector
 from harness.eval.scoring import score_episode
@@ -85,6 +85,40 @@ def trajectory_sha256(trajectory: np.ndarray) -> str:
 # ------------------------------------------------------------------ the episode
 
 
+@dataclass(frozen=True)
+class PreparedEpisode:
+    """Everything one evaluation episode needs before it runs: where it runs (``episode``), its
+    fresh checks under the scoring profile, the route's scenario director (None without scenarios)
+    and what names its result row."""
+
+    suite: Suite
+    route_id: int
+    weather: str
+    seed: int
+    scoring: str
+    episode: Episode
+    checks: EpisodeChecks
+    scenarios: ScenarioDirector | None
+
+
+def prepare_episode(
+    suite: Suite, route_id: int, weather: str, seed: int, scoring: str = "lb1", stream: int | None = None
+) -> PreparedEpisode:
+    """Plan route ``route_id`` of ``suite`` and build its checks and scenarios; ``stream`` seeds the
+    traffic with the episode seed (default: the route id, as every suite run does)."""
+    spec = suite.routes[route_id]
+    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+    n_commands = 6 if load_map(suite.town).multi_lane else 4
+    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, n_commands, STEP_S, route.xy)
+    traffic = route_id if stream is None else stream
+    episode = Episode(suite.town, suite.density, seed, traffic, route, spec.start_lane, spec.start_pos_m, weather,
+                      render_seed(seed, route_id, weather), info)  # fmt: skip
+    profile = get_profile(scoring)
+    checks = EpisodeChecks(suite.town, route, suite.timeout, profile, suite.protocol)
+    director = ScenarioDirector(suite.town, route, spec.scenarios, seed, route_id) if spec.scenarios else None
+    return PreparedEpisode(suite, route_id, weather, seed, scoring, episode, checks, director)
+
+
 def run_episode(
     suite: Suite,
     route_id: int,
@@ -104,21 +138,21 @@ def run_episode(
     is in the world, before the first observation (scripted scenes: parked vehicles, ...); ``stream``
     seeds the traffic with the episode seed (default: the route id, as every suite run does)."""
     wall_start = time.perf_counter()
-    spec = suite.routes[route_id]
-    route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
-    n_commands = 6 if load_map(suite.town).multi_lane else 4
-    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, n_commands, STEP_S, route.xy)
-    traffic = route_id if stream is None else stream
-    episode = Episode(suite.town, suite.density, seed, traffic, route, spec.start_lane, spec.start_pos_m, weather,
-                      render_seed(seed, route_id, weather), info)  # fmt: skip
-    profile = get_profile(scoring)
-    checks = EpisodeChecks(suite.town, route, suite.timeout, profile, suite.protocol)
+    run = prepare_episode(suite, route_id, weather, seed, scoring, stream)
     recorder = Recorder()
-    director = ScenarioDirector(suite.town, route, spec.scenarios, seed, route_id) if spec.scenarios else None
-    end = run_loop(episode, agent, checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps, setup=setup,
-                   scenarios=director)  # fmt: skip
-    step, ego = end.steps, end.ego
+    end = run_loop(run.episode, agent, run.checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps,
+                   setup=setup, scenarios=run.scenarios)  # fmt: skip
+    return episode_result(run, agent_name(agent), end, recorder, wall_start, record=record)
 
+
+def episode_result(
+    run: PreparedEpisode, agent: str, end: LoopEnd, recorder: Recorder, wall_start: float, record: bool = True
+) -> EpisodeResult:
+    """Score a driven episode: the final events and RC of its checks, a finished one under its
+    protocol, one cut short (``max_steps``) as ``Running``; ``wall_start`` is the
+    ``time.perf_counter()`` of its start; ``record=False`` leaves the step log empty."""
+    step, ego, checks, scoring, suite = end.steps, end.ego, run.checks, run.scoring, run.suite
+    route = run.episode.route
     events, rc = checks.final_events(step * STEP_S, ego)
     goal = checks.goal_reached
     score = (
@@ -129,10 +163,10 @@ def run_episode(
     steplog = recorder.log()
     return EpisodeResult(
         suite=suite.name,
-        route_id=route_id,
-        weather=weather,
-        seed=seed,
-        agent=agent_name(agent),
+        route_id=run.route_id,
+        weather=run.weather,
+        seed=run.seed,
+        agent=agent,
         status=score.status,
         success=score.success,
         route_completion=score.rc,

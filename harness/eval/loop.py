@@ -12,6 +12,10 @@ Every 0.1 s step (``STEP_S``) it goes **observe → act → step → check → r
   update and say whether the episode is over;
 * record — ``on_step`` receives the whole step (``LoopStep``).
 
+``ClosedLoop`` is the loop as an object the caller steps (start / observe / step / finish /
+close); ``run_loop`` is built on it, with agents as the driver and the labeller, and so is the
+Gymnasium environment (``harness.gym_env``), where the caller supplies each control.
+
 The roles: evaluation — the agent drives, no labeller; expert collection — the expert drives and
 labels (its clean control), the noise injection between them; on-policy collection — a policy
 drives and the expert labels every frame.
@@ -25,7 +29,7 @@ from __future__ import annotations
 
 import hashlib
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -118,10 +122,152 @@ class LoopEnd:
     ego: dynamics.EgoState
 
 
+@dataclass(frozen=True)
+class Seen:
+    """What the world shows at one step, before anyone acts: the time [s], the ego's speed [m/s],
+    the route command, the rendered frames per rig (``{cameras: {camera: {modality: array}}}``),
+    the snapshot, the route and, when a role is privileged, the ego's facts."""
+
+    time_s: float
+    speed_mps: float
+    command: int
+    rendered: dict
+    snapshot: Snapshot
+    route: Route
+    facts: EgoFacts | None
+
+    def observation(self, sensors: Sensors) -> Observation:
+        """What an agent with ``sensors`` sees: its cameras' frames, and ground truth if privileged."""
+        frames = self.rendered[sensors.cameras] if sensors.cameras else {}
+        if sensors.privileged:
+            return Observation(self.time_s, self.speed_mps, self.command, frames, self.snapshot, self.route, self.facts)
+        return Observation(self.time_s, self.speed_mps, self.command, frames)
+
+
 def render_seed(seed: int, route_id: int, weather: str) -> int:
     """Render-noise seed of an episode; the renderer combines it with the step index."""
     digest = hashlib.sha256(f"{seed}/{route_id}/{weather}".encode()).digest()
     return int.from_bytes(digest[:4], "little")
+
+
+class ClosedLoop:
+    """The closed loop as an object its caller steps: ``start()`` opens the world and places the ego,
+    ``observe()`` renders what the ``sensors`` (one per role) and the recorder's ``rig`` ask for,
+    ``step(control, label)`` executes a control (through the ``injection`` and the ``scenarios``),
+    steps the world and updates the checks, ``finish()`` ends the route's scenarios, ``close()``
+    closes the world. Also a context manager (``start`` / ``close``).
+
+    ``run_loop`` drives it with agents; the Gymnasium environment (``harness.gym_env``) drives it
+    with the caller's actions. The constructor does no I/O."""
+
+    def __init__(
+        self,
+        episode: Episode,
+        checks: Checks,
+        *,
+        sensors: Sequence[Sensors] = (),
+        injection: Injection | None = None,
+        rig: Rig | None = None,
+        renderer=None,
+        setup: Callable[[World], None] | None = None,
+        scenarios: ScenarioDirector | None = None,
+    ) -> None:
+        self.episode, self.checks = episode, checks
+        self.injection, self.rig, self.renderer, self.setup, self.scenarios = injection, rig, renderer, setup, scenarios
+        self.requests = _render_requests([s.cameras and (s.cameras, s.modalities) for s in sensors] + [
+            rig and (rig.cameras, rig.modalities)])  # fmt: skip
+        self.privileged = any(s.privileged for s in sensors)
+        self.weather = None  # the episode's Weather, from start()
+        self.world: World | None = None
+        self.ego: dynamics.EgoState | None = None
+        self.snapshot: Snapshot | None = None
+        self.index = 0  # the steps taken so far (the next step's frame number)
+        self._seen: Seen | None = None
+        self._links_memo: dict = {}
+
+    def start(self) -> ClosedLoop:
+        """Load the renderer (when something is rendered), open the world, place the ego, run ``setup``."""
+        episode, route = self.episode, self.episode.route
+        if self.requests and self.renderer is None:
+            from render.renderer import renderer_for  # heavy: only when something is rendered
+
+            self.renderer = renderer_for(episode.town)
+        self.weather = get_weather(episode.weather)
+        start = route.xy[0]
+        world = World(episode.town, episode.density, episode.seed, stream=episode.stream, step_s=STEP_S,
+                      keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
+        self.world = world.start()
+        try:
+            self.snapshot = world.insert_ego(route, episode.start_lane, episode.start_pos_m)
+            self.ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
+            if self.setup is not None:
+                self.setup(world)
+        except BaseException:
+            self.close()  # ``with loop`` does not close what a failing ``__enter__`` opened
+            raise
+        return self
+
+    def done(self, max_steps: int | None = None) -> bool:
+        """Whether the checks ended the episode or ``max_steps`` steps were taken."""
+        return self.checks.finished or (max_steps is not None and self.index >= max_steps)
+
+    def observe(self) -> Seen:
+        """Render the current state for every rig asked for (one render per distinct rig)."""
+        ego, step, episode = self.ego, self.index, self.episode
+        command = int(episode.route.command[self.checks.progress.index])
+        rendered = {
+            cams: self.renderer.render(self.snapshot, ego.pose, self.weather, cams, mods, episode.render_seed, step)
+            for cams, mods in self.requests.items()
+        }
+        facts = _ego_facts(self.world, ego, self._links_memo) if self.privileged else None
+        self._seen = Seen(step * STEP_S, ego.speed_mps, command, rendered, self.snapshot, episode.route, facts)
+        return self._seen
+
+    def step(self, control: Control, label: Control | None = None) -> LoopStep:
+        """Execute ``control`` (the driver's, clipped) for the state last observed; ``label`` is the
+        labeller's (default: the control). Returns the whole step, after the check."""
+        seen, world, checks, scenarios = self._seen, self.world, self.checks, self.scenarios
+        if seen is None or world is None:
+            raise RuntimeError("ClosedLoop.step needs start() and observe() first")
+        self._seen = None
+        label = control if label is None else label
+        step = self.index
+        executed, perturbed = self.injection.apply(step, control, label) if self.injection else (control, False)
+        if scenarios is not None:
+            executed, lost = scenarios.perturb(seen.time_s, executed)
+            perturbed = perturbed or lost
+        # step
+        before = self.ego
+        ego = self.ego = dynamics.step(before, executed, STEP_S)
+        world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps)
+        snapshot = self.snapshot = world.step()
+        self.index = step + 1
+        # check
+        time_s = self.index * STEP_S
+        checks.update(time_s, ego, snapshot, world.ego_collisions(snapshot))
+        if scenarios is not None:
+            checks.add(scenarios.update(world, time_s, ego, checks.progress.completed_m, snapshot))
+        frames = seen.rendered[self.rig.cameras] if self.rig is not None else {}
+        return LoopStep(step, seen.time_s, before, ego, seen.command, frames, control, label, executed, perturbed,
+                        snapshot, checks, scenarios.active if scenarios is not None else 0)  # fmt: skip
+
+    def finish(self) -> LoopEnd:
+        """The episode ended: the route's scenarios give back what they hold. The world stays open."""
+        if self.scenarios is not None and self.world is not None:
+            self.scenarios.close(self.world)
+        return LoopEnd(self.index, self.ego)
+
+    def close(self) -> None:
+        """Close the world (idempotent)."""
+        world, self.world, self._seen = self.world, None, None
+        if world is not None:
+            world.close()
+
+    def __enter__(self) -> ClosedLoop:
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
 
 def run_loop(
@@ -145,75 +291,22 @@ def run_loop(
     (scripted scenes). ``scenarios`` (a route's ``ScenarioDirector``) may perturb the executed
     control and, after each step, starts, scripts and ends the route's scenarios; their events
     go to the checks (``checks.add``)."""
-    route = episode.route
     roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
         roles.append((labeller, agent_sensors(labeller)))
-    requests = _render_requests([s.cameras and (s.cameras, s.modalities) for _a, s in roles] + [
-        rig and (rig.cameras, rig.modalities)])  # fmt: skip
-    if requests and renderer is None:
-        from render.renderer import renderer_for  # heavy: only when something is rendered
-
-        renderer = renderer_for(episode.town)
-    weather = get_weather(episode.weather)
-    privileged = any(s.privileged for _a, s in roles)
+    loop = ClosedLoop(episode, checks, sensors=[s for _a, s in roles], injection=injection, rig=rig,
+                      renderer=renderer, setup=setup, scenarios=scenarios)  # fmt: skip
     for agent, _s in roles:
         _call(agent.reset, episode.info)
-
-    start = route.xy[0]
-    world = World(episode.town, episode.density, episode.seed, stream=episode.stream, step_s=STEP_S,
-                  keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
-    with world:
-        snapshot = world.insert_ego(route, episode.start_lane, episode.start_pos_m)
-        ego = dynamics.EgoState(float(start[0]), float(start[1]), float(route.heading[0]), 0.0)
-        if setup is not None:
-            setup(world)
-        step = 0
-        links_memo: dict = {}
-        while not checks.finished and (max_steps is None or step < max_steps):
-            # observe
-            time_s = step * STEP_S
-            command = int(route.command[checks.progress.index])
-            rendered = {
-                cams: renderer.render(snapshot, ego.pose, weather, cams, mods, episode.render_seed, step)
-                for cams, mods in requests.items()
-            }
-            facts = _ego_facts(world, ego, links_memo) if privileged else None
-
-            seen = (time_s, ego.speed_mps, command, rendered, snapshot, route, facts)
-            # act
-            control = _act(driver, _observation(roles[0][1], *seen), step)
-            label = _act(labeller, _observation(roles[1][1], *seen), step) if labeller is not None else control
-            executed, perturbed = injection.apply(step, control, label) if injection is not None else (control, False)
-            if scenarios is not None:
-                executed, lost = scenarios.perturb(time_s, executed)
-                perturbed = perturbed or lost
-            # step
-            before = ego
-            ego = dynamics.step(ego, executed, STEP_S)
-            world.set_ego_pose(ego.x_m, ego.y_m, ego.heading_rad, ego.speed_mps)
-            snapshot = world.step()
-            step += 1
-            # check
-            checks.update(step * STEP_S, ego, snapshot, world.ego_collisions(snapshot))
-            if scenarios is not None:
-                checks.add(scenarios.update(world, step * STEP_S, ego, checks.progress.completed_m, snapshot))
-            # record
-            if on_step is not None:
-                frames = rendered[rig.cameras] if rig is not None else {}
-                on_step(LoopStep(step - 1, time_s, before, ego, command, frames, control, label, executed, perturbed,
-                                 snapshot, checks, scenarios.active if scenarios is not None else 0))  # fmt: skip
-        if scenarios is not None:
-            scenarios.close(world)
-    return LoopEnd(step, ego)
-
-
-def _observation(sensors, time_s, speed_mps, command, rendered, snapshot, route, facts) -> Observation:
-    """What an agent with ``sensors`` sees: its cameras' frames, and ground truth if privileged."""
-    frames = rendered[sensors.cameras] if sensors.cameras else {}
-    if sensors.privileged:
-        return Observation(time_s, speed_mps, command, frames, snapshot, route, facts)
-    return Observation(time_s, speed_mps, command, frames)
+    with loop:
+        while not loop.done(max_steps):
+            seen = loop.observe()  # observe
+            control = _act(driver, seen.observation(roles[0][1]), loop.index)  # act
+            label = _act(labeller, seen.observation(roles[1][1]), loop.index) if labeller is not None else control
+            step = loop.step(control, label)  # step, check
+            if on_step is not None:  # record
+                on_step(step)
+        return loop.finish()
 
 
 def _render_requests(wanted) -> dict[tuple[CameraSpec, ...], frozenset[str]]:

@@ -89,3 +89,14 @@ def test_an_exception_in_the_agent_propagates_as_agent_error(make_suite):
     assert isinstance(info.value.__cause__, ZeroDivisionError)
     # the World was closed: another episode can run in this process
     assert run_episode(suite, 0, "ClearNoon", 0, BrakeAgent(), max_steps=5).steps == 5
+
+
+def test_a_setup_that_raises_leaves_no_world_running(make_suite):
+    suite = make_suite("town02", [SHORT])
+
+    def setup(world):
+        raise RuntimeError("bad scene")
+
+    with pytest.raises(RuntimeError, match="bad scene"):
+        run_episode(suite, 0, "ClearNoon", 0, BrakeAgent(), setup=setup)
+    assert run_episode(suite, 0, "ClearNoon", 0, BrakeAgent(), max_steps=5).steps == 5
