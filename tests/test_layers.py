@@ -11,6 +11,7 @@ Layers, from the bottom (``docs/architecture.md``)::
     4 harness.eval                 the closed loop, criteria, checks, scoring profiles, scoring
     5 model                        CIL++ and its training (imports only core, maps and render)
     6 harness.runs, harness.data   runner, results, replay, video, agent specs; collection
+    6 harness.gym_env              the Gymnasium environment
     7 harness.cli, harness.suitegen  the entry points
 """
 
@@ -33,6 +34,7 @@ LAYERS = {
     "model": 5,
     "harness.runs": 6,
     "harness.data": 6,
+    "harness.gym_env": 6,
     "harness.cli": 7,
     "harness.suitegen": 7,
     "harness": 7,  # the package's own __init__

@@ -11,9 +11,13 @@ from importlib import import_module
 _API = {
     "EpisodeChecks": "harness.eval.checks",
     "EpisodeResult": "harness.eval.episode",
+    "PreparedEpisode": "harness.eval.episode",
     "StepLog": "harness.eval.episode",
+    "episode_result": "harness.eval.episode",
+    "prepare_episode": "harness.eval.episode",
     "run_episode": "harness.eval.episode",
     "trajectory_sha256": "harness.eval.episode",
+    "ClosedLoop": "harness.eval.loop",
     "Episode": "harness.eval.loop",
     "LoopStep": "harness.eval.loop",
     "Rig": "harness.eval.loop",
