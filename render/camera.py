@@ -36,22 +36,49 @@ def camera_position_world(pose: Pose, spec: CameraSpec) -> np.ndarray:
     )
 
 
+def _cos_sin_deg(angle_deg: float) -> tuple[float, float]:
+    """cos and sin of an angle in degrees, exact (0, +-1) at multiples of 90 deg, so that a camera
+    pitched straight down or rolled upside down has an exactly axis-aligned rotation."""
+    quarter = angle_deg / 90.0
+    if quarter == round(quarter):
+        return ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))[int(round(quarter)) % 4]
+    a = math.radians(angle_deg)
+    return math.cos(a), math.sin(a)
+
+
 def world_to_camera(pose: Pose, spec: CameraSpec) -> np.ndarray:
     """(4, 4) homogeneous transform taking world points to the camera frame (x right, y down, z fwd).
 
     The ego stands on the ground (z = 0); the camera sits at ``(spec.x_m, spec.y_m, spec.z_m)`` in the
-    ego frame, turned by ``spec.yaw_deg`` to the left, with no pitch or roll.
+    ego frame, turned by ``spec.yaw_deg`` to the left, then pitched by ``spec.pitch_deg`` (up) and
+    rolled by ``spec.roll_deg`` (clockwise seen from behind), as ``CameraSpec`` describes. A camera
+    with no pitch and no roll takes the yaw-only expressions, whose matrices (and pixels) predate
+    pitch and roll.
     """
     yaw = camera_yaw_world_rad(pose, spec)
     c, s = math.cos(yaw), math.sin(yaw)
-    # Rows are the camera axes expressed in the world frame.
-    rot = np.array(
-        [
-            [s, -c, 0.0],  # x right = -(left) = -(-sin, cos, 0)
-            [0.0, 0.0, -1.0],  # y down = -up
-            [c, s, 0.0],  # z forward
-        ]
-    )
+    if spec.pitch_deg == 0.0 and spec.roll_deg == 0.0:
+        # Rows are the camera axes expressed in the world frame.
+        rot = np.array(
+            [
+                [s, -c, 0.0],  # x right = -(left) = -(-sin, cos, 0)
+                [0.0, 0.0, -1.0],  # y down = -up
+                [c, s, 0.0],  # z forward
+            ]
+        )
+    else:
+        cp, sp = _cos_sin_deg(spec.pitch_deg)
+        cr, sr = _cos_sin_deg(spec.roll_deg)
+        # The camera body's forward / left / up axes are Rz(yaw) Ry(-pitch) Rx(roll) applied to the
+        # ego's; in the world frame: forward (c cp, s cp, sp), left (-c sp sr - s cr, -s sp sr + c cr,
+        # cp sr), up (-c sp cr + s sr, -s sp cr - c sr, cp cr). Camera x = -left, y = -up, z = forward.
+        rot = np.array(
+            [
+                [c * sp * sr + s * cr, s * sp * sr - c * cr, -cp * sr],
+                [c * sp * cr - s * sr, s * sp * cr + c * sr, -cp * cr],
+                [c * cp, s * cp, sp],
+            ]
+        )
     out = np.eye(4)
     out[:3, :3] = rot
     out[:3, 3] = -rot @ camera_position_world(pose, spec)

@@ -38,8 +38,12 @@ class Control:
 class CameraSpec:
     """A pinhole camera mounted on the ego.
 
-    Pose in the ego frame (x forward, y left, z up, metres); ``yaw_deg`` positive turns the camera
-    to the left. ``fov_deg`` is the horizontal field of view.
+    Pose in the ego frame (x forward, y left, z up, metres). The camera is turned by ``yaw_deg``
+    about the ego's up axis (positive: to the left), then tilted by ``pitch_deg`` about its own
+    right axis (positive: the optical axis up), then rolled by ``roll_deg`` about its optical axis
+    (positive: clockwise as seen from behind the camera, its right side down) -- CARLA's order and
+    signs of pitch and roll, with yaw and y mirrored (CARLA's y points right, its yaw turns right).
+    ``fov_deg`` is the horizontal field of view.
     """
 
     name: str
@@ -50,6 +54,8 @@ class CameraSpec:
     x_m: float = 0.0
     y_m: float = 0.0
     z_m: float = 2.0
+    pitch_deg: float = 0.0
+    roll_deg: float = 0.0
 
     def intrinsics(self) -> np.ndarray:
         """(3, 3) pinhole matrix in pixels; pixel (u, v) has its centre at (u + 0.5, v + 0.5)."""

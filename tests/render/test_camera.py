@@ -142,3 +142,59 @@ def test_aabb_in_frustum_rejects_bad_shape():
     m, K = _central_setup()
     with pytest.raises(ValueError):
         aabb_in_frustum(np.zeros((3, 3)), m, K, 300, 300, 0.1, 10.0)
+
+
+# ------------------------------------------------------------------ pitch and roll (CARLA's axes)
+
+
+def _carla_axes(pitch_deg, yaw_deg, roll_deg):
+    """Forward, right, up of a CARLA rotation in CARLA's left-handed frame (x fwd, y right, z up):
+    the columns of CARLA's Transform matrix, written here independently of the renderer."""
+    p, y, r = np.radians([pitch_deg, yaw_deg, roll_deg])
+    cp, sp, cy, sy, cr, sr = np.cos(p), np.sin(p), np.cos(y), np.sin(y), np.cos(r), np.sin(r)
+    forward = np.array([cp * cy, cp * sy, sp])
+    right = np.array([cy * sp * sr - sy * cr, sy * sp * sr + cy * cr, -cp * sr])
+    up = np.array([-cy * sp * cr - sy * sr, -sy * sp * cr + cy * sr, cp * cr])
+    return forward, right, up
+
+
+def test_pitch_and_roll_turn_the_camera_as_carla_turns_its_sensors():
+    """A CARLA camera mounted with (pitch, yaw, roll) looks along its forward axis with its right
+    axis to the image's right; in sumodrive's right-handed ego frame the same mount is y and yaw
+    mirrored. Checked for random mounts on an ego facing east at the origin (world = ego frame)."""
+    rng = np.random.default_rng(7)
+    flip = np.array([1.0, -1.0, 1.0])  # CARLA <-> sumodrive: y mirrored
+    for pitch, yaw, roll in rng.uniform(-180.0, 180.0, (20, 3)):
+        forward, right, up = _carla_axes(pitch, yaw, roll)
+        spec = CameraSpec("c", yaw_deg=-yaw, pitch_deg=pitch, roll_deg=roll, x_m=1.0, y_m=-0.5, z_m=1.5)
+        m = world_to_camera(Pose(0.0, 0.0, 0.0), spec)
+        lens = np.array([1.0, -0.5, 1.5])
+        for d_cam, d_carla in (([1.0, 0.0, 0.0], right), ([0.0, -1.0, 0.0], up), ([0.0, 0.0, 1.0], forward)):
+            np.testing.assert_allclose(_to_cam(m, lens + 3.0 * d_carla * flip), 3.0 * np.array(d_cam), atol=1e-12)
+
+
+def test_pitch_down_puts_the_horizon_above_the_centre():
+    """Pitched down by 10 deg, a far point at the lens's height straight ahead projects f tan(10 deg)
+    above the principal point; a point on the new optical axis lands on it."""
+    _, central, _ = _rig()
+    spec = CameraSpec("c", pitch_deg=-10.0)
+    m, K = world_to_camera(Pose(0.0, 0.0, 0.0), spec), intrinsics(spec)
+    uv = project_points(_to_cam(m, (1000.0, 0.0, 2.0))[None], K)[0]
+    np.testing.assert_allclose(uv, [150.0, 150.0 - F_PX * math.tan(math.radians(10.0))], atol=1e-6)
+    down = (10.0 * math.cos(math.radians(10.0)), 0.0, 2.0 - 10.0 * math.sin(math.radians(10.0)))
+    np.testing.assert_allclose(_to_cam(m, down), [0.0, 0.0, 10.0], atol=1e-12)
+    assert central.pitch_deg == 0.0 and central.roll_deg == 0.0
+
+
+def test_right_angles_are_exact_and_no_pitch_keeps_the_yaw_only_matrix():
+    straight_down = world_to_camera(Pose(0.0, 0.0, 0.0), CameraSpec("c", pitch_deg=-90.0, z_m=50.0))
+    # looking down with the car's forward (east) at the image's top: x right = south, y down = west
+    np.testing.assert_array_equal(straight_down[:3, :3], [[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    upside_down = world_to_camera(Pose(0.0, 0.0, 0.0), CameraSpec("c", roll_deg=180.0))
+    np.testing.assert_array_equal(np.abs(upside_down[:3, :3]), [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+    pose = Pose(3.0, -4.0, 0.7)
+    for spec in default_rig():
+        yaw = pose.heading_rad + math.radians(spec.yaw_deg)
+        c, s = math.cos(yaw), math.sin(yaw)
+        expected = np.array([[s, -c, 0.0], [0.0, 0.0, -1.0], [c, s, 0.0]])
+        assert world_to_camera(pose, spec)[:3, :3].tobytes() == expected.tobytes()

@@ -82,6 +82,46 @@ def test_sky_and_ground_far_from_everything(town02, street, snapshot):
     assert out["seg"].dtype == np.uint8 and out["depth"].dtype == np.float32
 
 
+def test_a_pitched_camera_sees_the_car_ahead_where_its_angle_says(town02, street, snapshot):
+    """The car's rear face 7.7 m ahead: the ray to z = 0.5 m drops 1.5 m, atan(1.5 / 7.7) below the
+    horizon; pitched down by 8 deg it lands (angle - 8 deg) below the centre, at the depth along the
+    tilted axis |ray| cos(angle - 8 deg)."""
+    x, y = ahead(street, 10.0)
+    snap = snapshot(vehicles=[("c", "car", x, y, street.heading_rad, (4.6, 1.85, 1.5), (200, 30, 30))])
+    pitched = CameraSpec("central", 300, 300, 60.0, pitch_deg=-8.0)
+    out = town02.render(snap, street, get_weather("ClearNoon"), (pitched,))["central"]
+    angle = math.atan(1.5 / 7.7)
+    row = int(150 + FOCAL_PX * math.tan(angle - math.radians(8.0)))
+    assert out["seg"][row, 150] == L.VEHICLE
+    dist = math.hypot(7.7, 1.5)
+    assert out["depth"][row, 150] == pytest.approx(dist * math.cos(angle - math.radians(8.0)), rel=1e-3)
+    # level, the same face is at 7.7 m at every pixel, and that point 50 px lower
+    level = town02.render(snap, street, get_weather("ClearNoon"), (CENTRAL,))["central"]
+    assert level["depth"][int(150 + FOCAL_PX * 1.5 / 7.7), 150] == pytest.approx(7.7, rel=1e-4)
+    # pitched up instead, that row looks above the car
+    up = town02.render(snap, street, get_weather("ClearNoon"), (CameraSpec("central", pitch_deg=8.0),))["central"]
+    assert up["seg"][row, 150] != L.VEHICLE
+    # looking down shows more road and less sky than looking level
+    down = CameraSpec("central", 300, 300, 60.0, pitch_deg=-25.0)
+    low = town02.render(snapshot(), street, get_weather("ClearNoon"), (down,))["central"]["seg"]
+    flat = town02.render(snapshot(), street, get_weather("ClearNoon"), (CENTRAL,))["central"]["seg"]
+    assert np.mean(low == L.ROAD) > np.mean(flat == L.ROAD) + 0.1
+    assert np.mean(low == L.SKY) < np.mean(flat == L.SKY)
+
+
+def test_a_camera_rolled_upside_down_sees_the_image_turned_by_180_deg(real_frame):
+    r, snap, pose = real_frame
+    upright = CameraSpec("c", 200, 150, 70.0, 15.0, 0.5, 0.2, 1.8)
+    flipped = CameraSpec("c", 200, 150, 70.0, 15.0, 0.5, 0.2, 1.8, roll_deg=180.0)
+    w = get_weather("ClearNoon")
+    a = r.render(snap, pose, w, (upright,), modalities=frozenset({"seg", "depth"}))["c"]
+    b = r.render(snap, pose, w, (flipped,), modalities=frozenset({"seg", "depth"}))["c"]
+    assert len(np.unique(a["seg"])) >= 4
+    same = b["seg"] == a["seg"][::-1, ::-1]
+    assert same.mean() > 0.999, same.mean()
+    np.testing.assert_allclose(b["depth"][same], a["depth"][::-1, ::-1][same], rtol=1e-5)
+
+
 def test_a_real_frame_shows_the_town_classes(real_frame):
     r, snap, pose = real_frame
     out = r.render(snap, pose, get_weather("ClearNoon"), default_rig(), modalities=frozenset({"seg"}))
