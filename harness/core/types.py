@@ -102,6 +102,8 @@ class EpisodeInfo:
     n_commands: int
     step_s: float
     route_xy: np.ndarray  # (N, 2) metres, 1 m apart
+    #: (N,) int8 CARLA ``RoadOption`` of each route point (``Route.road_option``); None outside evaluation
+    road_option: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

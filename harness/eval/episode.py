@@ -107,7 +107,8 @@ def run_episode(
     spec = suite.routes[route_id]
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
     n_commands = 6 if load_map(suite.town).multi_lane else 4
-    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, n_commands, STEP_S, route.xy)
+    info = EpisodeInfo(suite.name, suite.town, route_id, weather, seed, n_commands, STEP_S, route.xy,
+                       route.road_option)  # fmt: skip
     traffic = route_id if stream is None else stream
     episode = Episode(suite.town, suite.density, seed, traffic, route, spec.start_lane, spec.start_pos_m, weather,
                       render_seed(seed, route_id, weather), info)  # fmt: skip

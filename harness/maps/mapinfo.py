@@ -333,7 +333,12 @@ class Route:
     xy (N, 2) waypoints 1 m apart; heading (N,) radians; lane (N,) the lane id each waypoint lies
     on (an internal lane inside junctions); command (N,) CIL++ command for a car at that waypoint;
     edges: the road edges in order; turns: ((junction id, 'l'|'r'|'s'), ...) at every junction
-    where the route had a choice; length_m."""
+    where the route had a choice; length_m; road_option (N,) int8 the waypoint's CARLA
+    ``RoadOption`` as the Leaderboard's route planner labels a route (same numbers as the CIL++
+    commands): LEFT / RIGHT / STRAIGHT on the junction's waypoints where the route had a choice,
+    CHANGELANELEFT / CHANGELANERIGHT on the first and the last waypoint of a lane change (the
+    planner's route jumps between those two; here the blend between them is LANEFOLLOW), LANEFOLLOW
+    elsewhere -- the commands without the ``COMMAND_LEAD_M`` announcement."""
 
     xy: np.ndarray
     heading: np.ndarray
@@ -342,6 +347,7 @@ class Route:
     edges: tuple[str, ...]
     turns: tuple[tuple[str, str], ...]
     length_m: float
+    road_option: np.ndarray
 
 
 def _polyline_cut(shape: np.ndarray, s0: float, s1: float) -> np.ndarray:
@@ -501,7 +507,20 @@ def plan_route(town: str, start_lane: str, start_pos_m: float, goal_lane: str, g
         edges=tuple(e.getID() for e in edges),
         turns=tuple(turns),
         length_m=float(s[-1]),
+        road_option=road_options(command),
     )
+
+
+def road_options(command: np.ndarray) -> np.ndarray:
+    """(N,) int8 CARLA road options of a route from its unannounced commands ``command (N,)``: a
+    lane change keeps its option on its first and last waypoint only (``Route.road_option``)."""
+    out = np.asarray(command, dtype=np.int8).copy()
+    change = np.isin(out, (CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT))
+    inner = change.copy()
+    inner[1:-1] = change[1:-1] & (out[:-2] == out[1:-1]) & (out[2:] == out[1:-1])
+    inner[[0, -1]] = False
+    out[inner] = CMD_FOLLOW
+    return out
 
 
 def _is_drive_lane(net, lane_id: str) -> bool:
