@@ -1,15 +1,20 @@
 """The agent interface and the simplest built-in agent.
 
 An agent declares what it wants to see (``sensors``), is told about each new episode (``reset``)
-and turns each ``Observation`` into a ``Control`` (``act``). What ``--agent`` accepts is resolved
-by ``harness.runs.agents.resolve_agent``.
+and turns each ``Observation`` into a ``Control`` (``act``). An agent may also have ``close()``,
+its clean-up once it has driven (a Leaderboard agent's ``destroy``): whoever builds an agent calls
+``close_agent`` when done with it. What ``--agent`` accepts is resolved by
+``harness.runs.agents.resolve_agent``.
 """
 
 from __future__ import annotations
 
+import logging
 from typing import Protocol, runtime_checkable
 
 from harness.core.types import Control, EpisodeInfo, Observation, Sensors
+
+log = logging.getLogger(__name__)
 
 
 class AgentError(Exception):
@@ -47,3 +52,18 @@ class BrakeAgent:
 def agent_name(agent: object) -> str:
     """A short name for result rows: the agent's ``name`` attribute or its class name."""
     return str(getattr(agent, "name", type(agent).__name__))
+
+
+def close_agent(agent: object, quiet: bool = False) -> None:
+    """Call ``agent.close()`` where the agent has one (nothing otherwise). An exception it raises
+    becomes an ``AgentError``; with ``quiet`` (clean-up after another error) it is logged instead."""
+    close = getattr(agent, "close", None)
+    if not callable(close):
+        return
+    try:
+        close()
+    except Exception as exc:  # an agent's clean-up can raise anything
+        message = f"agent {agent_name(agent)} close() raised {type(exc).__name__}: {exc}"
+        if not quiet:
+            raise AgentError(message) from exc
+        log.warning("%s", message)

@@ -120,6 +120,7 @@ def replay(
     ``device``: where a checkpoint agent's network runs (``cpu``, ``cuda``, ``cuda:N``, ``auto``);
     None = the run's own (its manifest's ``device``; ``cpu`` for runs that predate the field),
     the one that can give a bit-identical trajectory."""
+    from harness.agents.base import close_agent
     from harness.core.config import STEP_S, load_suite
     from harness.core.threads import single_thread
     from harness.eval.episode import run_episode, trajectory_sha256
@@ -167,7 +168,9 @@ def replay(
         renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
         result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
                              renderer=renderer)  # fmt: skip
+        close_agent(agent)
     except Exception as exc:  # an errored episode replays as the same error (and films up to it)
+        close_agent(agent, quiet=True)
         from harness.agents.base import AgentError
 
         kind = R.AGENT_ERROR if isinstance(exc, AgentError) else R.SIMULATION_ERROR

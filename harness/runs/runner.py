@@ -157,7 +157,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
     Never raises for an agent or simulation error: the error becomes the episode's status."""
-    from harness.agents.base import AgentError, agent_name
+    from harness.agents.base import AgentError, agent_name, close_agent
     from harness.eval.episode import run_episode
     from harness.eval.loop import agent_sensors
     from harness.runs.agents import resolve_agent
@@ -174,10 +174,15 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
         except Exception as exc:  # a user constructor or checkpoint loader can raise anything
             raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
         agent_label = agent_name(agent)
-        single_thread()  # the agent may have imported torch or numba
-        renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
-        result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
-                             renderer=renderer)  # fmt: skip
+        try:
+            single_thread()  # the agent may have imported torch or numba
+            renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
+            result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
+                                 renderer=renderer)  # fmt: skip
+        except BaseException:
+            close_agent(agent, quiet=True)
+            raise
+        close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
     except AgentError as exc:
         return _failed(suite, task, agent_label, R.AGENT_ERROR, exc, wall), None
     except Exception as exc:
@@ -450,13 +455,15 @@ def evaluate(cfg: RunConfig) -> RunReport:
     # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
     probe = resolve_agent(cfg.agent, device=cfg.device)
     device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
-    from harness.agents.base import AgentError
+    from harness.agents.base import AgentError, close_agent
     from harness.eval.loop import agent_sensors
 
     try:
         probe_cameras = agent_sensors(probe).cameras
     except AgentError as exc:
         raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
+    finally:
+        close_agent(probe, quiet=True)
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)

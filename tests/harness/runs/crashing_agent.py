@@ -88,3 +88,24 @@ class SlowExpert(ExpertAgent):
 
         time.sleep(0.01)
         return super().act(obs)
+
+
+#: The route of every ``ClosingExpert.close()`` in this process, in order (None: an agent that was
+#: never reset, as the runner's probe).
+CLOSED: list = []
+
+
+class ClosingExpert(ExpertAgent):
+    """The expert with a ``close()`` that records itself and raises after route 1."""
+
+    name = "closing_expert"
+    _route_id = None
+
+    def reset(self, info) -> None:
+        self._route_id = info.route_id
+        super().reset(info)
+
+    def close(self) -> None:
+        CLOSED.append(self._route_id)
+        if self._route_id == 1:
+            raise RuntimeError("deliberate close failure after route 1")

@@ -167,6 +167,19 @@ def test_an_agent_output_that_is_not_a_finite_control_is_the_agents_error(agent,
     assert "identical" in capsys.readouterr().out
 
 
+def test_every_agent_built_is_closed_and_a_failing_close_is_that_episodes_error(suite_file, tmp_path):
+    from tests.harness.runs import crashing_agent
+
+    crashing_agent.CLOSED.clear()
+    report = evaluate(RunConfig(suite=str(suite_file), agent="tests.harness.runs.crashing_agent:ClosingExpert",
+                                seeds=(0,), out=tmp_path, workers=0))  # fmt: skip
+    assert crashing_agent.CLOSED == [None, 0, 1]  # the probe, then each episode's agent once it drove
+    got = report.episodes.set_index("route_id")
+    assert got.status[0] == "Completed"
+    assert got.status[1].startswith("Failed - Agent error: agent closing_expert close() raised RuntimeError: "
+                                    "deliberate close failure after route 1")  # fmt: skip
+
+
 def test_an_agent_whose_sensors_are_not_sensors_is_refused_in_one_line(suite_file, tmp_path, capsys):
     rc = main(["evaluate", "--suite", str(suite_file), "--agent", "tests.harness.runs.crashing_agent:NoSensors",
                "--out", str(tmp_path / "run"), "--workers", "0", "--no-progress"])  # fmt: skip
