@@ -326,7 +326,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument(
         "--agent",
         default=None,
-        help="expert, brake, a checkpoint path, or package.module:Class (default: the shipped policy)",
+        help="expert, brake, a checkpoint path, package.module:Class, or leaderboard:PATH/agent.py[:CONFIG] "
+        "(a CARLA Leaderboard agent; default: the shipped policy)",
     )
     e.add_argument("--seeds", help="comma-separated seeds (default: the suite's)")
     e.add_argument("--routes", help="route ids, e.g. 0-4,7 (default: all)")

@@ -33,3 +33,9 @@ def test_wheel_ships_scenarios(tmp_path):
     assert expected and expected <= names, sorted(expected - names)[:5]
     for pkg in ("harness/sim/world.py", "harness/eval/criteria/__init__.py", "render/raster.py", "model/cilpp.py"):
         assert pkg in names
+    # the Leaderboard shim ships inside the package, never as top-level carla / leaderboard / ...
+    shim = "harness/agents/leaderboard_shim/"
+    for mod in ("carla/__init__.py", "leaderboard/autoagents/autonomous_agent.py", "srunner/scenariomanager/timer.py",
+                "agents/navigation/local_planner.py", "leaderboard/utils/route_manipulation.py"):  # fmt: skip
+        assert shim + mod in names
+    assert not [n for n in names if n.split("/")[0] in ("carla", "leaderboard", "srunner", "agents")]

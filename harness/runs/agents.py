@@ -4,7 +4,10 @@
 * ``brake`` — stands still (brake 1), a baseline for the failure rules;
 * a path to an existing file — a model checkpoint, via ``model.agent.load_policy_agent``, its
   network on ``device`` (``cpu``, ``cuda``, ``cuda:N`` or ``auto``; the other agents ignore it);
-* ``pkg.module:Class`` — a user class built with no arguments.
+* ``pkg.module:Class`` — a user class built with no arguments;
+* ``leaderboard:PATH/agent.py[:CONFIG]`` — a CARLA Leaderboard agent file, run unchanged through
+  ``harness.agents.leaderboard.LeaderboardAgent`` (``leaderboard-1.0:`` / ``leaderboard-2.0:``
+  force how it is built and called; ``leaderboard:`` reads it off the agent class).
 
 This is the one place of the harness that imports ``model/`` (the runs layer sits above it).
 """
@@ -22,7 +25,7 @@ from harness.core.errors import SumodriveError
 #: agent when present; ``expert`` otherwise.
 SHIPPED_POLICY = Path(__file__).resolve().parents[2] / "model" / "policies" / "cilpp-att-loss_town01-dagger-2h.pt"
 DEFAULT_AGENT = str(SHIPPED_POLICY) if SHIPPED_POLICY.is_file() else "expert"
-AGENT_FORMS = "'expert', 'brake', a checkpoint file path, or 'pkg.module:Class'"
+AGENT_FORMS = "'expert', 'brake', a checkpoint file path, 'pkg.module:Class', or 'leaderboard:PATH/agent.py[:CONFIG]'"
 
 
 def check_device(device: str) -> str:
@@ -46,6 +49,12 @@ def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu") -> Agent:
         return BrakeAgent()
     if spec and Path(spec).is_file():
         return _load_checkpoint_agent(Path(spec), device)
+    from harness.agents.leaderboard import is_leaderboard_spec
+
+    if is_leaderboard_spec(spec):
+        from harness.agents.leaderboard import LeaderboardAgent, parse_spec
+
+        return LeaderboardAgent(parse_spec(spec))
     if ":" in spec:
         module_name, _, class_name = spec.partition(":")
         if module_name and class_name.isidentifier():

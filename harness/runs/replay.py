@@ -147,8 +147,11 @@ def replay(
     if manifest["agent"].get("sha256"):
         import hashlib
 
-        if hashlib.sha256(Path(agent_spec).read_bytes()).hexdigest() != manifest["agent"]["sha256"]:
-            raise SumodriveError(f"checkpoint {agent_spec} changed since the run (sha256 differs)")
+        agent_file = Path(manifest["agent"].get("file", agent_spec))
+        recorded_sha = manifest["agent"]["sha256"]
+        if not agent_file.is_file() or hashlib.sha256(agent_file.read_bytes()).hexdigest() != recorded_sha:
+            what = "agent file" if manifest["agent"].get("kind") == "leaderboard" else "checkpoint"
+            raise SumodriveError(f"{what} {agent_file} changed since the run (sha256 differs or it is gone)")
     single_thread()
     recorded_device = manifest.get("device") or "cpu"
     try:

@@ -109,11 +109,18 @@ class RunReport:
 
 
 def agent_identity(spec: str) -> dict:
-    """Who drives: ``kind`` (builtin | checkpoint | class), ``name`` (used in the default folder)
-    and, for a checkpoint, its ``sha256``."""
+    """Who drives: ``kind`` (builtin | checkpoint | class | leaderboard), ``name`` (used in the
+    default folder) and, for a checkpoint or a Leaderboard agent, the ``sha256`` of its file (a
+    Leaderboard agent's ``file`` too)."""
     spec = str(spec).strip()
     if spec in ("expert", "brake"):
         return {"kind": "builtin", "spec": spec, "name": spec}
+    from harness.agents.leaderboard import file_sha256, is_leaderboard_spec, parse_spec
+
+    if is_leaderboard_spec(spec):
+        lb = parse_spec(spec)
+        return {"kind": "leaderboard", "spec": lb.spec(), "name": lb.name, "file": str(lb.path),
+                "sha256": file_sha256(lb.path)}  # fmt: skip
     p = Path(spec)
     if spec and p.is_file():
         return {"kind": "checkpoint", "spec": str(p.resolve()), "name": p.stem,

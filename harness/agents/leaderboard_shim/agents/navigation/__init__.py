@@ -1,0 +1,1 @@
+"""CARLA's navigation helpers: here only ``RoadOption`` (``local_planner``)."""

@@ -1,0 +1,1 @@
+"""sumodrive's stand-in for the CARLA Leaderboard package, as far as an agent imports it."""

@@ -1,0 +1,1 @@
+"""The Leaderboard's agent base class (``autonomous_agent``)."""

@@ -1,0 +1,1 @@
+"""Where a Leaderboard agent's sensor data arrive (``sensor_interface``)."""

@@ -1,0 +1,1 @@
+"""Route helpers of the Leaderboard (``route_manipulation``)."""

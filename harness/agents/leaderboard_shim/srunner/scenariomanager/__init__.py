@@ -1,0 +1,1 @@
+"""ScenarioRunner's scenario manager: here only its clock (``timer``)."""

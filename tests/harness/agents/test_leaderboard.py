@@ -1,0 +1,223 @@
+"""Leaderboard agents run unchanged: loading an agent file, the shim's isolation, how the agent is
+built and called (1.0 and 2.x), and what a real episode hands it (real SUMO, real frames)."""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import json
+import math
+import re
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from harness.agents import carla_sensors as cs
+from harness.agents.leaderboard import LeaderboardAgent, leaderboard_style, load_agent_class, parse_spec, shim_scope
+from harness.core.config import load_suite
+from harness.core.errors import SumodriveError
+from harness.eval.episode import run_episode
+from harness.maps.mapinfo import plan_route
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "runs" / "lb_agent_example.py"
+
+HEADER = """
+import carla
+from leaderboard.autoagents.autonomous_agent import AutonomousAgent
+
+def get_entry_point():
+    return "A"
+"""
+
+
+def _agent_file(tmp_path: Path, body: str, name: str = "agent.py") -> Path:
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(body))
+    return path
+
+
+@pytest.mark.parametrize(
+    "body, message",
+    [
+        ("x = 1\n", "has no get_entry_point()"),
+        ("def get_entry_point():\n    return 'Missing'\n", "names 'Missing', which is no class of the file"),
+        ("def get_entry_point():\n    raise RuntimeError('nope')\n", "get_entry_point() raised RuntimeError: nope"),
+        ("import torchvision_that_is_not_there\n", "ModuleNotFoundError"),
+        ("from srunner.scenariomanager.carla_data_provider import CarlaDataProvider\n", "without a CARLA server"),
+    ],
+)
+def test_a_bad_agent_file_is_a_one_line_error(tmp_path, body, message):
+    path = _agent_file(tmp_path, body)
+    with pytest.raises(SumodriveError, match=re.escape(message)) as err:
+        load_agent_class(path)
+    assert "\n" not in str(err.value)
+
+
+def test_bad_spec_forms_are_one_line_errors(tmp_path):
+    with pytest.raises(SumodriveError, match="no agent file"):
+        parse_spec(f"leaderboard:{tmp_path / 'missing.py'}")
+    with pytest.raises(SumodriveError, match="is not a .py file"):
+        parse_spec(f"leaderboard:{tmp_path}")
+    spec = parse_spec(f"leaderboard-1.0:{EXAMPLE}:conf/a:b.json")
+    assert (spec.style, spec.path, spec.config) == ("1.0", EXAMPLE, "conf/a:b.json")
+    assert spec.name == "leaderboard.lb_agent_example.a:b.json" and parse_spec(spec.spec()) == spec
+
+
+def test_the_style_is_read_off_the_agent_classes_constructor(tmp_path):
+    bodies = {
+        "v1.py": "class A(AutonomousAgent):\n    def __init__(self, path_to_conf_file):\n"
+        "        super().__init__(path_to_conf_file)\n",
+        "v1b.py": "class A(AutonomousAgent):\n    def __init__(self, conf):\n        super().__init__(conf)\n",
+        "v2.py": "class A(AutonomousAgent):\n    def __init__(self, carla_host, carla_port, debug=False):\n"
+        "        super().__init__(carla_host, carla_port, debug)\n",
+        "plain.py": "class A(AutonomousAgent):\n    pass\n",
+    }
+    styles = {n: leaderboard_style(load_agent_class(_agent_file(tmp_path, HEADER + b, n))) for n, b in bodies.items()}
+    assert styles == {"v1.py": "1.0", "v1b.py": "1.0", "v2.py": "2.0", "plain.py": "2.0"}
+
+
+def test_the_shim_is_seen_by_the_agent_only(tmp_path):
+    """A stand-in for a real ``carla`` installed in the process stays the one everybody else
+    imports; the agent's ``carla`` is sumodrive's shim; with none installed ``import carla`` fails."""
+    assert importlib.util.find_spec("carla") is None
+    path = _agent_file(tmp_path, HEADER + "class A(AutonomousAgent):\n    pass\nSEEN = carla\n")
+    real = tmp_path / "site" / "carla"
+    real.mkdir(parents=True)
+    (real / "__init__.py").write_text("REAL = True\n")
+    sys.path.insert(0, str(real.parent))
+    try:
+        import carla  # the stand-in
+
+        cls = load_agent_class(path)
+        agent_module = sys.modules[cls.__module__]
+        assert hasattr(agent_module.SEEN, "VehicleControl") and not hasattr(agent_module.SEEN, "REAL")
+        assert sys.modules["carla"] is carla and carla.REAL
+        assert "leaderboard" not in sys.modules and "leaderboard.autoagents.autonomous_agent" not in sys.modules
+        with shim_scope():
+            assert importlib.import_module("carla") is agent_module.SEEN  # the agent's, parked meanwhile
+        assert sys.modules["carla"] is carla
+    finally:
+        sys.path.remove(str(real.parent))
+        sys.modules.pop("carla", None)
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("carla")
+    assert not any(str(p).endswith("leaderboard_shim") for p in sys.path)
+
+
+def test_downsample_route_keeps_what_the_leaderboard_keeps():
+    with shim_scope():
+        carla = importlib.import_module("carla")
+        option = importlib.import_module("agents.navigation.local_planner").RoadOption
+        down = importlib.import_module("leaderboard.utils.route_manipulation").downsample_route
+    opts = [4] * 30 + [1] * 5 + [4] * 10 + [5, 4, 4, 4, 6] + [4] * 20
+    route = [(carla.Transform(carla.Location(float(i), 0.0, 0.0)), option(o)) for i, o in enumerate(opts)]
+    keep = down(route, 8)
+    # the first; the point once more than 8 m lie behind the last kept one (the distance is summed
+    # up to the point before); into and out of the junction; both lane-change points (the return
+    # to LANEFOLLOW after one is no change); the last
+    assert keep == [0, 10, 20, 30, 35, 45, 49, 59, 69]
+    assert [int(o) for o in option] == [-1, 1, 2, 3, 4, 5, 6]
+
+
+# ------------------------------------------------------------------ a real episode, in process
+
+
+class _Capture:
+    """Hands the adapter each observation and keeps it (the renderer's frames of the step)."""
+
+    def __init__(self, agent: LeaderboardAgent) -> None:
+        self.agent, self.obs = agent, []
+
+    def sensors(self):
+        return self.agent.sensors()
+
+    def reset(self, info):
+        self.info = info
+        self.agent.reset(info)
+
+    def act(self, obs):
+        self.obs.append(obs)
+        return self.agent.act(obs)
+
+
+def _episode(tmp_path: Path, prefix: str, steps: int, route_id: int = 1):
+    log = tmp_path / f"{prefix}.jsonl"
+    agent = LeaderboardAgent(parse_spec(f"{prefix}:{EXAMPLE}:{log}"))
+    cap = _Capture(agent)
+    result = run_episode(load_suite("quickstart"), route_id, "ClearNoon", 0, cap, max_steps=steps)
+    last = agent.instance.last_input
+    agent.close()
+    assert agent.instance is None
+    return cap, last, result, [json.loads(x) for x in log.read_text().splitlines()]
+
+
+@pytest.fixture(scope="module")
+def episode(tmp_path_factory):
+    return _episode(tmp_path_factory.mktemp("lb"), "leaderboard", 25)
+
+
+def test_the_agent_gets_the_renderers_frames_in_carlas_encodings(episode):
+    cap, data, result, log = episode
+    assert result.steps == 25
+    frames = cap.obs[-1].frames
+    assert set(frames) == {"front", "low_depth"}  # the rgb and the seg camera share one render
+    np.testing.assert_array_equal(data["front"][1][:, :, 2::-1], frames["front"]["rgb"])
+    np.testing.assert_array_equal(data["front_seg"][1][:, :, 2], frames["front"]["seg"])
+    seg = frames["front"]["seg"]
+    assert len(np.unique(seg)) >= 3
+    depth = frames["low_depth"]["depth"]
+    decoded = cs.decode_bgra_depth(data["low_depth"][1])
+    np.testing.assert_allclose(decoded, depth.astype(np.float64), atol=0.5 * 1000.0 / (2**24 - 1) + 1e-9)
+    assert depth.min() < 20.0  # pitched down, it sees the road close by
+    assert all(v[0] == 24 for v in data.values())  # (frame, data): the step index
+
+
+def test_speedometer_gnss_and_imu_read_the_egos_state(episode):
+    cap, data, _result, log = episode
+    obs = cap.obs[-1]
+    assert data["speed"][1] == {"speed": obs.speed_mps} and obs.speed_mps > 1.0
+    lat, lon, alt = data["gps"][1]
+    x, y = cs.gps_to_location(0.0, 0.0, lat, lon)
+    assert math.hypot(x - obs.ego.x_m, -y - obs.ego.y_m) < 2.0 and abs(alt) < 1e-3  # noise ~0.55 m
+    compass = data["imu"][1][6]
+    assert compass == pytest.approx((math.pi / 2 - obs.ego.heading_rad) % (2 * math.pi), abs=1e-9)
+    runs = [r for r in log if r["call"] == "run_step"]
+    assert len(runs) == 25 and not [r for r in runs if r["problems"]]
+    assert [r["t"] for r in runs[:3]] == pytest.approx([0.0, 0.1, 0.2])
+
+
+def test_2x_agents_get_the_plan_before_setup_and_destroy_at_the_end(episode):
+    cap, _data, _result, log = episode
+    calls = [r["call"] for r in log]
+    # a probe reads sensors() (set up without a plan, destroyed), then the Leaderboard 2.x order
+    assert calls[:4] == ["setup", "destroy", "set_global_plan", "setup"] and calls[-1] == "destroy"
+    assert log[0]["has_plan"] is False and log[3]["has_plan"] is True
+    plan = log[2]
+    route = plan_route("town02", *_route_ends(1))
+    assert plan["dense"] == len(route.xy) == len(cap.info.route_xy)
+    assert plan["options"] == [1, 3, 4]  # the route goes straight, then left ('sl'), LANEFOLLOW between
+    assert plan["first_world"] == pytest.approx([route.xy[0, 0], -route.xy[0, 1], -math.degrees(route.heading[0])])
+    assert log[-1]["steps"] == 25
+
+
+def _route_ends(route_id: int):
+    spec = load_suite("quickstart").routes[route_id]
+    return spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m
+
+
+def test_1_0_agents_are_set_up_by_their_constructor_and_keep_a_point_per_50_m(tmp_path):
+    _cap, _data, _result, log = _episode(tmp_path, "leaderboard-1.0", 3, route_id=0)
+    calls = [r["call"] for r in log]
+    assert calls[:2] == ["setup", "set_global_plan"] and calls[-1] == "destroy" and calls.count("run_step") == 3
+    assert log[0]["has_plan"] is False
+    route = plan_route("town02", *_route_ends(0))
+    with shim_scope():
+        carla = importlib.import_module("carla")
+        option = importlib.import_module("agents.navigation.local_planner").RoadOption
+        down = importlib.import_module("leaderboard.utils.route_manipulation").downsample_route
+    dense = [(carla.Transform(carla.Location(x, -y, 0.0)), option(int(o))) for (x, y), o in
+             zip(route.xy.tolist(), route.road_option, strict=True)]  # fmt: skip
+    assert log[1]["kept"] == len(down(dense, 50.0)) > len(down(dense, 200.0))  # 189 m: 2.x keeps the changes only
