@@ -10,8 +10,22 @@ import hashlib
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    StrictFloat,
+    StrictInt,
+    StrictStr,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
 from harness.core.errors import SumodriveError
 from sumo_scenarios import SUITES_DIR, WEATHERS_FILE
@@ -61,39 +75,16 @@ class Weather:
     wetness: float
 
 
-_WEATHER_FLOATS = (
-    "sun_elevation_deg", "sun_azimuth_deg", "sun_intensity", "ambient", "cloudiness",
-    "fog_density", "rain_intensity", "wetness",
-)  # fmt: skip
-_WEATHER_COLORS = ("sun_color", "sky_zenith", "sky_horizon", "fog_color")
-
-
 @lru_cache(maxsize=4)
 def load_weathers(path: Path = WEATHERS_FILE) -> dict[str, Weather]:
+    """The weather presets of ``path`` by name, validated against ``_WeatherPreset``."""
     raw = _read_yaml(path)
     if not isinstance(raw, dict):
         raise SumodriveError(f"{path}: expected a mapping of weather names to presets")
     out = {}
     for name, fields in raw.items():
-        where = f"{path}: weather {name!r}"
-        if not isinstance(fields, dict):
-            raise SumodriveError(f"{where}: expected a mapping of fields")
-        kw = {"name": name}
-        split = fields.get("split")
-        if split not in ("training", "new"):
-            raise SumodriveError(f"{where}: field 'split' must be 'training' or 'new', got {split!r}")
-        kw["split"] = split
-        for f in _WEATHER_FLOATS:
-            kw[f] = _number(fields, f, where)
-        for f in _WEATHER_COLORS:
-            v = fields.get(f)
-            if not (isinstance(v, list) and len(v) == 3 and all(isinstance(c, int) and 0 <= c <= 255 for c in v)):
-                raise SumodriveError(f"{where}: field {f!r} must be a list of three integers 0-255, got {v!r}")
-            kw[f] = tuple(v)
-        unknown = set(fields) - set(_WEATHER_FLOATS) - set(_WEATHER_COLORS) - {"split"}
-        if unknown:
-            raise SumodriveError(f"{where}: unknown field(s) {', '.join(sorted(unknown))}")
-        out[name] = Weather(**kw)
+        preset = _validate(_WeatherPreset, fields, f"{path}: weather {name!r}")
+        out[name] = Weather(name=name, **preset.model_dump())
     return out
 
 
@@ -162,7 +153,166 @@ class Suite:
         return hashlib.sha256(self.path.read_bytes()).hexdigest()
 
 
-SUITE_FIELDS = {"protocol", "town", "density", "weathers", "seeds", "timeout", "routes", "description"}
+# -------------------------------------------------------------------------------------- file schemas
+# What the YAML files may hold, as pydantic models: pydantic checks every type, range, name and
+# unknown field and reports each problem with its place in the file; ``_validate`` turns the first
+# one into a one-line ``SumodriveError``. The models stay private: the rest of the code sees the
+# frozen dataclasses above.
+
+_Number = Annotated[StrictFloat, Field(allow_inf_nan=False)]  # an int or float of YAML, finite
+_Metres = Annotated[StrictFloat, Field(ge=0, allow_inf_nan=False)]
+_Byte = Annotated[StrictInt, Field(ge=0, le=255)]
+_Seed = Annotated[StrictInt, Field(ge=0)]
+_Protocol = Literal[PROTOCOLS]
+_Town = Literal[TOWN_NAMES]
+_Density = Literal[DENSITY_NAMES]
+_TimeoutRule = Literal[TIMEOUT_RULES]
+_ScenarioType = Literal[tuple(SCENARIO_TYPES)]
+_Side = Literal[SCENARIO_SIDES]
+
+
+def _known_weather(name: str) -> str:
+    known = load_weathers()
+    if name not in known:
+        raise ValueError(f"unknown weather {name!r}; valid weathers: {', '.join(known)}")
+    return name
+
+
+class _Schema(BaseModel):
+    """A mapping with the model's fields and no others: a misspelt field is refused with the valid
+    names, a missing one with its description (each field's ``Field(description=...)``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _a_mapping_of_known_fields(cls, data: Any) -> Any:
+        fields = ", ".join(cls.model_fields)
+        if not isinstance(data, dict):
+            raise ValueError(f"must be a mapping with fields {fields}, got {_short(data)}")
+        unknown = sorted(str(k) for k in data if k not in cls.model_fields)
+        if unknown:
+            raise ValueError(f"unknown field(s) {', '.join(unknown)}; valid fields: {fields}")
+        for name, field in cls.model_fields.items():
+            if field.is_required() and name not in data:
+                raise ValueError(f"missing field {name!r}: {field.description}")
+        return data
+
+
+def _three_items(value: Any) -> Any:
+    if not (isinstance(value, list) and len(value) == 3):
+        raise ValueError(f"must be [r, g, b], three integers 0-255, got {_short(value)}")
+    return value
+
+
+_Rgb = Annotated[tuple[_Byte, _Byte, _Byte], BeforeValidator(_three_items)]
+
+
+def _rgb(what: str) -> Any:
+    return Field(description=f"{what}, [r, g, b] of integers 0-255")
+
+
+class _WeatherPreset(_Schema):
+    """One entry of ``weathers.yaml``: the fields of ``Weather`` but its name (units in the file's header)."""
+
+    split: Literal["training", "new"] = Field(description="'training' or 'new'")
+    sun_elevation_deg: _Number = Field(description="degrees above the horizon")
+    sun_azimuth_deg: _Number = Field(description="compass bearing the sunlight comes from, degrees")
+    sun_color: _Rgb = _rgb("sunlight colour")
+    sun_intensity: _Number = Field(description="a number, 1 = full sunlight")
+    ambient: _Number = Field(description="a number, the ambient light 0-1")
+    sky_zenith: _Rgb = _rgb("sky colour overhead")
+    sky_horizon: _Rgb = _rgb("sky colour at the horizon")
+    cloudiness: _Number = Field(description="a number 0-1")
+    fog_density: _Number = Field(description="fog extinction per metre")
+    fog_color: _Rgb = _rgb("fog colour")
+    rain_intensity: _Number = Field(description="a number 0-1")
+    wetness: _Number = Field(description="a number 0-1")
+
+
+class _Endpoint(_Schema):
+    """Where a route starts or ends."""
+
+    lane: StrictStr = Field(description="the id of a drivable lane")
+    pos_m: _Metres = Field(description="metres along the lane, >= 0")
+
+
+class _Scenario(_Schema):
+    """A scenario on a route (``ScenarioSpec``)."""
+
+    type: _ScenarioType = Field(description=f"one of {', '.join(SCENARIO_TYPES)}")
+    trigger_m: _Metres = Field(description="route metres from the start where it triggers, >= 0")
+    side: _Side | None = Field(None, description="left or right: where a crossing vehicle comes from")
+
+
+class _Route(_Schema):
+    """A route of a suite; ``length_m`` and ``turns`` are notes of the generator, not read."""
+
+    start: _Endpoint = Field(description="{lane: <lane id>, pos_m: <metres>}")
+    goal: _Endpoint = Field(description="{lane: <lane id>, pos_m: <metres>}")
+    length_m: float | None = None
+    turns: str | None = None
+    scenarios: list[_Scenario] = Field([], description="[{type: <scenario>, trigger_m: <metres>}, ...]")
+
+    @field_validator("scenarios")
+    @classmethod
+    def _in_trigger_order(cls, scenarios: list[_Scenario]) -> list[_Scenario]:
+        triggers = [s.trigger_m for s in scenarios]
+        if triggers != sorted(triggers):
+            raise ValueError(f"must be listed in the order of their trigger_m, got {triggers}")
+        return scenarios
+
+
+class _SuiteFile(_Schema):
+    """A suite file (``Suite``)."""
+
+    protocol: _Protocol = Field(description=f"one of {', '.join(PROTOCOLS)}")
+    town: _Town = Field(description=f"one of {', '.join(TOWN_NAMES)}")
+    density: _Density = Field(description=f"one of {', '.join(DENSITY_NAMES)}")
+    weathers: list[Annotated[StrictStr, AfterValidator(_known_weather)]] = Field(
+        min_length=1, description="a non-empty list of weather names, e.g. [ClearNoon]"
+    )
+    seeds: list[_Seed] = Field([0, 1, 2], min_length=1, description="non-negative integers (default [0, 1, 2])")
+    timeout: _TimeoutRule | None = Field(None, description="nocrash, lb1 or lb2 (default: the protocol's)")
+    routes: list[_Route] = Field(min_length=1, description="a non-empty list of {start: ..., goal: ...}")
+    description: StrictStr = ""
+
+
+SUITE_FIELDS = frozenset(_SuiteFile.model_fields)
+_SchemaT = TypeVar("_SchemaT", bound=_Schema)
+
+
+def _validate(schema: type[_SchemaT], data: Any, where: str) -> _SchemaT:
+    """``data`` checked against ``schema``; the first problem pydantic finds becomes one line of
+    ``SumodriveError``: ``where``, the field's place (``routes[0].goal.pos_m``), what it must be, what
+    it is, and how many other problems the file has."""
+    try:
+        return schema.model_validate(data)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        more = f" (and {len(errors) - 1} more problem(s) in the file)" if len(errors) > 1 else ""
+        raise SumodriveError(f"{_explain(errors[0], where)}{more}") from None
+
+
+def _explain(error: Any, where: str) -> str:
+    """One pydantic error (``ValidationError.errors()`` item) in the words of this project."""
+    place = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error["loc"]).lstrip(".")
+    kind, ctx = error["type"], error.get("ctx", {})
+    if kind == "value_error":  # the message of a check of ours, with its own 'got'
+        text = str(ctx["error"])
+    elif kind in ("too_short", "too_long"):
+        n = ctx["min_length"] if kind == "too_short" else ctx["max_length"]
+        text = f"must have at {'least' if kind == 'too_short' else 'most'} {n} item(s), got {_short(error['input'])}"
+    else:  # "Input should be a valid number" -> "must be a valid number, got 'x'"
+        text = f"{error['msg'].replace('Input should be', 'must be', 1)}, got {_short(error['input'])}"
+    if not place:
+        return f"{where}: {text}"
+    return f"{where}: field {place!r}{' ' if text.startswith('must') else ': '}{text}"
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def suite_names(folder: Path = SUITES_DIR) -> tuple[str, ...]:
@@ -183,102 +333,28 @@ def load_suite(name_or_path: str | Path, folder: Path = SUITES_DIR) -> Suite:
 
 
 def parse_suite(path: Path) -> Suite:
+    """Validate a suite file against ``_SuiteFile`` and build its ``Suite``."""
     raw = _read_yaml(path)
-    where = str(path)
     if not isinstance(raw, dict):
-        raise SumodriveError(f"{where}: expected a mapping with fields {', '.join(sorted(SUITE_FIELDS))}")
-    unknown = set(raw) - SUITE_FIELDS
-    if unknown:
-        raise SumodriveError(f"{where}: unknown field(s) {', '.join(sorted(unknown))}")
-    for f in ("protocol", "town", "density", "weathers", "routes"):
-        if f not in raw:
-            raise SumodriveError(f"{where}: missing field {f!r}")
-    protocol = raw["protocol"]
-    if protocol not in PROTOCOLS:
-        raise SumodriveError(f"{where}: field 'protocol' must be one of {', '.join(PROTOCOLS)}, got {protocol!r}")
-    town = raw["town"]
-    if town not in TOWN_NAMES:
-        raise SumodriveError(f"{where}: field 'town' must be one of {', '.join(TOWN_NAMES)}, got {town!r}")
-    density = raw["density"]
-    if density not in DENSITY_NAMES:
-        raise SumodriveError(f"{where}: field 'density' must be one of {', '.join(DENSITY_NAMES)}, got {density!r}")
-    weathers = raw["weathers"]
-    known = load_weathers()
-    if not (isinstance(weathers, list) and weathers and all(isinstance(w, str) for w in weathers)):
-        raise SumodriveError(f"{where}: field 'weathers' must be a non-empty list of weather names")
-    for w in weathers:
-        if w not in known:
-            raise SumodriveError(f"{where}: field 'weathers': unknown weather {w!r}; valid: {', '.join(known)}")
-    seeds = raw.get("seeds", [0, 1, 2])
-    if not (isinstance(seeds, list) and seeds and all(isinstance(s, int) and s >= 0 for s in seeds)):
-        raise SumodriveError(f"{where}: field 'seeds' must be a non-empty list of non-negative integers")
-    timeout = raw.get("timeout", "nocrash" if protocol == "nocrash" else "lb1")
-    if timeout not in TIMEOUT_RULES:
-        raise SumodriveError(f"{where}: field 'timeout' must be one of {', '.join(TIMEOUT_RULES)}, got {timeout!r}")
-    routes_raw = raw["routes"]
-    if not (isinstance(routes_raw, list) and routes_raw):
-        raise SumodriveError(f"{where}: field 'routes' must be a non-empty list")
-    routes = []
-    for i, r in enumerate(routes_raw):
-        rw = f"{where}: field 'routes[{i}]'"
-        if not isinstance(r, dict):
-            raise SumodriveError(f"{rw} must be a mapping with start and goal")
-        for end in ("start", "goal"):
-            v = r.get(end)
-            if not (
-                isinstance(v, dict)
-                and isinstance(v.get("lane"), str)
-                and isinstance(v.get("pos_m"), int | float)
-                and v["pos_m"] >= 0
-            ):
-                raise SumodriveError(
-                    f"{where}: field 'routes[{i}].{end}' must be {{lane: <lane id>, pos_m: <metres >= 0>}}, got {v!r}"
-                )
-        unknown = set(r) - {"start", "goal", "length_m", "turns", "scenarios"}
-        if unknown:
-            raise SumodriveError(f"{rw}: unknown field(s) {', '.join(sorted(unknown))}")
-        scenarios = _scenarios(r.get("scenarios", []), f"{where}: field 'routes[{i}].scenarios'")
-        routes.append(
-            RouteSpec(
-                r["start"]["lane"], float(r["start"]["pos_m"]), r["goal"]["lane"], float(r["goal"]["pos_m"]), scenarios
-            )  # fmt: skip
-        )
+        raise SumodriveError(f"{path}: expected a mapping with fields {', '.join(sorted(SUITE_FIELDS))}")
+    f = _validate(_SuiteFile, raw, str(path))
+    routes = tuple(
+        RouteSpec(r.start.lane, r.start.pos_m, r.goal.lane, r.goal.pos_m,
+                  tuple(ScenarioSpec(sc.type, sc.trigger_m, sc.side) for sc in r.scenarios))
+        for r in f.routes
+    )  # fmt: skip
     return Suite(
         name=path.stem,
-        protocol=protocol,
-        town=town,
-        density=density,
-        weathers=tuple(weathers),
-        seeds=tuple(seeds),
-        timeout=timeout,
-        routes=tuple(routes),
+        protocol=f.protocol,
+        town=f.town,
+        density=f.density,
+        weathers=tuple(f.weathers),
+        seeds=tuple(f.seeds),
+        timeout=f.timeout or ("nocrash" if f.protocol == "nocrash" else "lb1"),
+        routes=routes,
         path=path,
-        description=str(raw.get("description", "")),
+        description=f.description,
     )
-
-
-def _scenarios(raw, where: str) -> tuple[ScenarioSpec, ...]:
-    """The ``scenarios`` list of a route: ``{type: <name>, trigger_m: <metres >= 0>[, side: left|right]}``."""
-    if not isinstance(raw, list):
-        raise SumodriveError(f"{where} must be a list of {{type, trigger_m}}")
-    out = []
-    for k, sc in enumerate(raw):
-        if not (isinstance(sc, dict) and set(sc) <= {"type", "trigger_m", "side"} and {"type", "trigger_m"} <= set(sc)):
-            form = "{type: <scenario>, trigger_m: <metres>[, side: left|right]}"
-            raise SumodriveError(f"{where} item {k} must be {form}, got {sc!r}")
-        if sc["type"] not in SCENARIO_TYPES:
-            valid = ", ".join(SCENARIO_TYPES)
-            raise SumodriveError(f"{where} item {k}: unknown scenario type {sc['type']!r}; valid: {valid}")
-        t = sc["trigger_m"]
-        if isinstance(t, bool) or not isinstance(t, int | float) or not t >= 0:
-            raise SumodriveError(f"{where} item {k}: trigger_m must be a number of metres >= 0, got {t!r}")
-        side = sc.get("side")
-        if side is not None and side not in SCENARIO_SIDES:
-            raise SumodriveError(f"{where} item {k}: side must be one of {', '.join(SCENARIO_SIDES)}, got {side!r}")
-        out.append(ScenarioSpec(sc["type"], float(t), side))
-    if [s.trigger_m for s in out] != sorted(s.trigger_m for s in out):
-        raise SumodriveError(f"{where}: scenarios must be listed in the order of their trigger_m")
-    return tuple(out)
 
 
 def _read_yaml(path: Path):
@@ -291,10 +367,3 @@ def _read_yaml(path: Path):
         mark = getattr(exc, "problem_mark", None)
         line = f" (line {mark.line + 1})" if mark else ""
         raise SumodriveError(f"{path}: not valid YAML{line}: {getattr(exc, 'problem', exc)}") from None
-
-
-def _number(fields: dict, f: str, where: str) -> float:
-    v = fields.get(f)
-    if not isinstance(v, int | float) or isinstance(v, bool):
-        raise SumodriveError(f"{where}: field {f!r} must be a number, got {v!r}")
-    return float(v)

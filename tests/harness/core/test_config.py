@@ -4,6 +4,7 @@ import pytest
 
 from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, load_suite, load_weathers
 from harness.core.errors import SumodriveError
+from sumo_scenarios import WEATHERS_FILE
 
 
 def test_six_weathers_split_as_in_the_paper():
@@ -44,7 +45,7 @@ def test_a_good_suite_file_loads(tmp_path):
     [
         (("town: town02", "town: town99"), ["bad.yaml", "'town'", "town99"]),
         (("density: busy", "density: jammed"), ["'density'", "jammed"]),
-        (("[WetSunset]", "[Fog]"), ["'weathers'", "Fog"]),
+        (("[WetSunset]", "[Fog]"), ["'weathers[0]'", "Fog", "valid weathers: ClearNoon"]),
         (("pos_m: 20", "pos_m: -3"), ["routes[0].goal", "pos_m"]),
         (("protocol: nocrash", "protocol: carla"), ["'protocol'", "carla"]),
         (("density: busy", "density: busy\ncolour: red"), ["unknown field", "colour"]),
@@ -52,9 +53,21 @@ def test_a_good_suite_file_loads(tmp_path):
         ((_R, _R + _SC + "[{type: meteor, trigger_m: 5}]"), ["routes[0].scenarios", "meteor"]),
         ((_R, _R + _SC + "[{type: control_loss, trigger_m: -5}]"), ["trigger_m", "-5"]),
         ((_R, _R + _SC + "[{type: junction_crossing, trigger_m: 5, side: up}]"), ["side", "up"]),
-        ((_R, _R + _SC + "[{type: control_loss}]"), ["scenarios' item 0", "trigger_m"]),
+        ((_R, _R + _SC + "[{type: control_loss}]"), ["'routes[0].scenarios[0]'", "missing field 'trigger_m'"]),
         ((_R, _R + _SC + "[{type: control_loss, trigger_m: 50}, {type: control_loss, trigger_m: 5}]"), ["order"]),
         ((_R, _R + "\n    colour: red"), ["routes[0]", "colour"]),
+        (("density: busy", "density: busy\nseeds: [0, -1]"), ["'seeds[1]'", "greater than or equal to 0", "-1"]),
+        (("density: busy", "density: busy\nseeds: [true]"), ["'seeds[0]'", "integer", "True"]),
+        (("density: busy", "density: busy\nseeds: []"), ["'seeds'", "at least 1 item"]),
+        (("density: busy", "density: busy\ntimeout: lb3"), ["'timeout'", "'lb1'", "lb3"]),
+        (("density: busy", "density: busy\ndescription: [a]"), ["'description'", "string", "['a']"]),
+        (("pos_m: 20", "pos_m: '20'"), ["'routes[0].goal.pos_m'", "number", "'20'"]),
+        (("pos_m: 20", "pos_m: .nan"), ["'routes[0].goal.pos_m'", "finite"]),
+        (("{lane: j10_j20_1, pos_m: 20}", "5"), ["'routes[0].goal'", "mapping with fields lane, pos_m", "5"]),
+        (("{lane: j10_j20_1, pos_m: 20}", "{lane: j10_j20_1}"), ["'routes[0].goal'", "missing field 'pos_m'"]),
+        (("weathers: [WetSunset]\n", ""), ["missing field 'weathers'", "weather names"]),
+        (("routes:", "routez:"), ["unknown field(s) routez", "valid fields: protocol"]),
+        (("town: town02", "town: town99\nseeds: [-1]"), ["'town'", "(and 1 more problem(s) in the file)"]),
     ],
 )
 def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
@@ -62,6 +75,29 @@ def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
         load_suite(_suite(tmp_path, GOOD.replace(*change)))
     msg = str(e.value)
     assert "\n" not in msg
+    for w in words:
+        assert w in msg
+
+
+@pytest.mark.parametrize(
+    "change, words",
+    [
+        (("sun_color: [255, 250, 240]", "sun_color: [255, 250]"), ["'sun_color'", "[r, g, b]", "[255, 250]"]),
+        (("sun_color: [255, 250, 240]", "sun_color: [256, 250, 240]"), ["'sun_color[0]'", "255", "256"]),
+        (("ambient: 0.42", "ambient: bright"), ["'ambient'", "number", "'bright'"]),
+        (("ambient: 0.42", "ambiance: 0.42"), ["unknown field(s) ambiance", "valid fields: split"]),
+        (("  split: training\n", ""), ["missing field 'split'", "'training' or 'new'"]),
+    ],
+)
+def test_malformed_weather_file_names_file_preset_field_and_problem(tmp_path, change, words):
+    text = WEATHERS_FILE.read_text()
+    assert change[0] in text
+    path = tmp_path / "weathers.yaml"
+    path.write_text(text.replace(*change, 1))
+    with pytest.raises(SumodriveError) as e:
+        load_weathers(path)
+    msg = str(e.value)
+    assert "\n" not in msg and msg.startswith(f"{path}: weather 'ClearNoon': ")
     for w in words:
         assert w in msg
 

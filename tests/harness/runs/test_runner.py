@@ -322,7 +322,7 @@ def test_damaged_records_of_a_run_are_named_and_rerun_or_refused(reference, suit
 @pytest.mark.parametrize(("edit", "words"), [
     (lambda r: r[1]["goal"].update(lane="nowhere_0"), "route 1 goal lane 'nowhere_0' is not a drivable lane of town02"),
     (lambda r: r[0]["start"].update(pos_m=5000.0), "route 0 start pos_m 5000 is outside lane"),
-    (lambda r: r[0]["goal"].update(pos_m=-1.0), "field 'routes[0].goal' must be"),  # the parser's own check
+    (lambda r: r[0]["goal"].update(pos_m=-1.0), "field 'routes[0].goal.pos_m' must be"),  # the schema's own check
 ])  # fmt: skip
 def test_a_suite_route_off_its_lanes_is_refused_when_the_run_starts(edit, words, tmp_path, capsys):
     path = write_suite(tmp_path / "s.yaml")
