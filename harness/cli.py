@@ -286,8 +286,11 @@ def int_list(text: str, flag: str) -> list[int]:
 
 
 def _table(rows) -> str:
-    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows)
+    """A text table of string cells, ``rows[0]`` the header: tabulate's "simple" format (columns two
+    spaces apart, a rule of dashes under the header); cells print as given, numbers unparsed."""
+    from tabulate import tabulate
+
+    return tabulate(rows[1:], headers=rows[0], tablefmt="simple", disable_numparse=True)
 
 
 DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or auto (cuda if available)"

@@ -1,20 +1,38 @@
 """The console command: tables, help, and one-line errors with exit status 2."""
 
+import re
 import subprocess
 import sys
+
+from harness.core.config import load_suite, suite_names
 
 
 def run(*args):
     return subprocess.run([sys.executable, "-m", "harness.cli", *args], capture_output=True, text=True)
 
 
+def columns(table: str) -> list[dict[str, str]]:
+    """The rows of a printed table as {header: cell}, cut where the dashes under the header are."""
+    header, rule, *rows = table.splitlines()
+    spans = [(m.start(), m.end()) for m in re.finditer(r"-+", rule)]
+    names = [header[a:b].strip() for a, b in spans]
+    return [{n: row[a:b].strip() for n, (a, b) in zip(names, spans, strict=True)} for row in rows]
+
+
 def test_towns_and_suites_tables():
     t = run("towns")
     assert t.returncode == 0
-    lines = t.stdout.splitlines()
-    assert lines[0].split()[:3] == ["town", "size", "junctions"] and len(lines) == 4
+    towns = columns(t.stdout)
+    assert [r["town"] for r in towns] == ["town01", "town02", "town05"]
+    assert towns[2]["lanes"] == "2-3" and towns[0]["size"].endswith(" m")
     s = run("suites")
-    assert s.returncode == 0 and "nocrash-town02-busy-newweather" in s.stdout and "quickstart" in s.stdout
+    assert s.returncode == 0
+    suites = {r["suite"]: r for r in columns(s.stdout)}
+    assert set(suites) == set(suite_names())
+    quick = load_suite("quickstart")
+    assert suites["quickstart"] == {"suite": "quickstart", "town": quick.town, "protocol": quick.protocol,
+                                    "routes": str(len(quick.routes)), "density": quick.density,
+                                    "weathers": ",".join(quick.weathers)}  # fmt: skip
 
 
 def test_help_everywhere():

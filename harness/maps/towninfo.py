@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from tabulate import tabulate
 
 from harness.maps.mapinfo import load_map
 from harness.maps.towns import TOWN_NAMES, layout
@@ -56,6 +57,7 @@ def town_facts(name: str) -> TownFacts:
 
 
 def town_table() -> str:
+    """The facts of every town as a text table (tabulate's "simple" format, as the CLI's other tables)."""
     rows = [("town", "size", "junctions", "T/cross", "lights", "stop signs", "lanes", "crossings", "lane km")]
     for name in TOWN_NAMES:
         f = town_facts(name)
@@ -77,5 +79,4 @@ def town_table() -> str:
                 f"{f.drivable_km:.1f}",
             )
         )
-    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows)
+    return tabulate(rows[1:], headers=rows[0], tablefmt="simple", disable_numparse=True)
