@@ -259,7 +259,7 @@ class LocalLayout:
         renumber[sel] = np.arange(len(sel))
         part = PolygonSet(
             buildings.edge_a[edges], buildings.edge_b[edges], renumber[buildings.edge_polygon[edges]],
-            buildings.centre[sel], buildings.radius[sel], tuple(buildings.ids[k] for k in sel),
+            buildings.centre[sel], buildings.radius[sel], tuple(buildings.ids[k] for k in sel), buildings.shapes[sel],
         )  # fmt: skip
         near = np.nonzero(np.hypot(*(centres - xy).T) < NEAR_STATIC_M + far)[0]
         return part, centres[near], radii[near], tuple(ids[i] for i in near)

@@ -1,6 +1,11 @@
 """The geometry kernel shared by the rules (and by the replay video): angles, oriented boxes,
 circles, polygons, segments. Boxes are ``(x_m, y_m, heading_rad, length_m, width_m)``; a segment
-(2, 2) is two end points."""
+(2, 2) is two end points.
+
+Segment intersection and point-in-polygon are shapely 2's vectorised predicates (GEOS); the box,
+circle, quadrilateral and nearest-segment tests stay numpy, which is faster on the few boxes and
+circles of a step or gives answers shapely's do not match bit for bit (``benchmarks/criteria_bench.py``
+measures both on the inputs of real episodes)."""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 
 
 def wrap_angle(angle: np.ndarray | float) -> np.ndarray:
@@ -80,11 +86,12 @@ def box_hits_circles(box: np.ndarray, centres: np.ndarray, radii: np.ndarray) ->
 
 @dataclass(frozen=True)
 class PolygonSet:
-    """K static polygons (buildings) flattened for vectorised tests; build once with
+    """K static polygons (buildings, stop zones) flattened for vectorised tests; build once with
     ``from_polygons``.
 
     ``edge_a``/``edge_b`` (E, 2) edge end points, ``edge_polygon`` (E,) owning polygon index,
-    ``centre`` (K, 2) and ``radius`` (K,) bounding circles (broad phase), ``ids`` (K,) names.
+    ``centre`` (K, 2) and ``radius`` (K,) bounding circles (broad phase), ``ids`` (K,) names,
+    ``shapes`` (K,) the same polygons as prepared shapely polygons (point-in-polygon tests).
     """
 
     edge_a: np.ndarray
@@ -93,6 +100,7 @@ class PolygonSet:
     centre: np.ndarray
     radius: np.ndarray
     ids: tuple[str, ...]
+    shapes: np.ndarray
 
     @classmethod
     def from_polygons(cls, polygons: Sequence[np.ndarray], ids: Sequence[str] | None = None) -> PolygonSet:
@@ -110,25 +118,22 @@ class PolygonSet:
             radius.append(float(np.max(np.linalg.norm(p - c, axis=1))))
         if not a:
             z = np.zeros((0, 2))
-            return cls(z, z, np.zeros(0, int), z, np.zeros(0), ())
+            return cls(z, z, np.zeros(0, int), z, np.zeros(0), (), np.empty(0, object))
         names = tuple(ids) if ids is not None else tuple(str(k) for k in range(len(polygons)))
-        return cls(np.vstack(a), np.vstack(b), np.concatenate(owner), np.array(centre), np.array(radius), names)
+        shapes = np.empty(len(a), object)
+        shapes[:] = [shapely.Polygon(p) for p in a]
+        shapely.prepare(shapes)
+        return cls(np.vstack(a), np.vstack(b), np.concatenate(owner), np.array(centre), np.array(radius), names, shapes)
 
     def __len__(self) -> int:
         return len(self.radius)
 
 
 def points_in_polygons(points: np.ndarray, polygons: PolygonSet) -> np.ndarray:
-    """Even-odd test of P points against every polygon -> (P, K) bool."""
-    q = np.atleast_2d(np.asarray(points, dtype=float))[:, None, :]  # (P, 1, 2)
-    a, b = polygons.edge_a[None], polygons.edge_b[None]  # (1, E, 2)
-    straddle = (a[..., 1] > q[..., 1]) != (b[..., 1] > q[..., 1])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x_cross = a[..., 0] + (q[..., 1] - a[..., 1]) * (b[..., 0] - a[..., 0]) / (b[..., 1] - a[..., 1])
-    toggles = straddle & (q[..., 0] < x_cross)  # (P, E)
-    k = len(polygons)
-    counts = np.stack([np.bincount(polygons.edge_polygon[t], minlength=k) for t in toggles])
-    return counts % 2 == 1
+    """Which of P points (P, 2) lie inside each of the K polygons -> (P, K) bool; a point on an
+    edge is outside. shapely 2 (GEOS) on the prepared ``polygons.shapes``."""
+    q = np.atleast_2d(np.asarray(points, dtype=float))
+    return shapely.contains_xy(polygons.shapes[None, :], q[:, :1], q[:, 1:])
 
 
 def _segments_hit_rect(a: np.ndarray, b: np.ndarray, half: np.ndarray) -> np.ndarray:
@@ -171,46 +176,13 @@ def box_hits_polygons(box: np.ndarray, polygons: PolygonSet) -> np.ndarray:
     return hits | (inside & near)
 
 
-def _cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
-
-
 def segments_intersect(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Whether segments p (..., 2, 2) and q (..., 2, 2) intersect (touching counts) -> (...,)."""
-    p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
-    r, s = p[..., 1, :] - p[..., 0, :], q[..., 1, :] - q[..., 0, :]
-    qp = q[..., 0, :] - p[..., 0, :]
-    d1 = _cross(r, q[..., 0, :] - p[..., 0, :])
-    d2 = _cross(r, q[..., 1, :] - p[..., 0, :])
-    d3 = _cross(s, p[..., 0, :] - q[..., 0, :])
-    d4 = _cross(s, p[..., 1, :] - q[..., 0, :])
-    proper = (d1 * d2 <= 0) & (d3 * d4 <= 0)
-    # Collinear segments: the test above passes for any two on one line; require overlap too.
-    collinear = (np.abs(_cross(r, s)) < 1e-12) & (np.abs(_cross(r, qp)) < 1e-12)
-    rr = np.maximum(np.einsum("...i,...i", r, r), 1e-24)
-    t0 = np.einsum("...i,...i", qp, r) / rr
-    t1 = np.einsum("...i,...i", q[..., 1, :] - p[..., 0, :], r) / rr
-    overlap = (np.maximum(t0, t1) >= 0) & (np.minimum(t0, t1) <= 1)
-    hit = np.where(collinear, overlap, proper)
-    # A degenerate (point) segment meets the other only where it lies on it: the tests above would
-    # call a point collinear with, and overlapping, every segment.
-    hit = np.where(_is_point(r), _point_on_segment(p[..., 0, :], q), hit)
-    hit = np.where(_is_point(s), _point_on_segment(q[..., 0, :], p), hit)
-    return np.where(_is_point(r) & _is_point(s), np.hypot(*np.moveaxis(qp, -1, 0)) < 1e-9, hit)
-
-
-def _is_point(v: np.ndarray) -> np.ndarray:
-    return np.einsum("...i,...i", v, v) < 1e-18
-
-
-def _point_on_segment(pt: np.ndarray, seg: np.ndarray) -> np.ndarray:
-    """Whether points (..., 2) lie on segments (..., 2, 2) (within 1e-9 m)."""
-    a, b = seg[..., 0, :], seg[..., 1, :]
-    d = b - a
-    dd = np.maximum(np.einsum("...i,...i", d, d), 1e-24)
-    t = np.clip(np.einsum("...i,...i", pt - a, d) / dd, 0.0, 1.0)
-    near = a + t[..., None] * d
-    return np.hypot(*np.moveaxis(pt - near, -1, 0)) < 1e-9
+    """Whether segments p (..., 2, 2) and q (..., 2, 2) intersect (touching counts) -> (...,), the
+    shapes broadcast. shapely 2 (GEOS): the segments meet where their distance is 0, which also
+    holds for a zero-length segment (a point) lying on the other."""
+    return shapely.dwithin(
+        shapely.linestrings(np.asarray(p, dtype=float)), shapely.linestrings(np.asarray(q, dtype=float)), 0.0
+    )
 
 
 def in_convex_quad(quad: np.ndarray, points: np.ndarray) -> np.ndarray:

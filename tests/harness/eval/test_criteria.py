@@ -152,6 +152,21 @@ def test_non_convex_polygon_notch_is_free():
     assert box_hits_polygons(np.array([7.0, 4.5, 0.0, 2.0, 2.0]), polys).tolist() == [True]
 
 
+def test_points_in_polygons_edges_are_outside_and_sets_may_be_empty():
+    square = np.array([[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]], float)  # given closed: the same square
+    tri = np.array([[10, 0], [14, 0], [10, 4]], float)
+    polys = PolygonSet.from_polygons([square, tri])
+    pts = np.array([[2, 2], [4, 2], [0, 0], [11, 1], [12, 2], [13, 2], [2, 2.000001], [-1, 2]], float)
+    assert points_in_polygons(pts, polys).tolist() == [
+        [True, False], [False, False], [False, False], [False, True], [False, False], [False, False],
+        [True, False], [False, False],
+    ]  # fmt: skip
+    assert points_in_polygons(np.array([2.0, 2.0]), polys).shape == (1, 2)
+    empty = PolygonSet.from_polygons([])
+    assert points_in_polygons(pts, empty).shape == (8, 0)
+    assert box_hits_polygons(np.array([2.0, 2.0, 0.0, 1.0, 1.0]), empty).shape == (0,)
+
+
 # --- collisions -------------------------------------------------------------------------------
 
 
@@ -235,6 +250,42 @@ def test_segments_intersect_degenerate_point_segments():
     on = np.array([[50.0, 1.0], [50.0, 1.0]])
     assert segments_intersect(on, LINE) and segments_intersect(LINE, on)
     assert segments_intersect(on, on) and not segments_intersect(on, pt)
+
+
+def _exact_orient(a, b, c) -> int:
+    """Sign of the cross product (b - a) x (c - a) in integers: exact."""
+    v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    return (v > 0) - (v < 0)
+
+
+def _exact_on(a, b, c) -> bool:
+    """Integer point c on the segment a-b (a == b: c is that point)."""
+    return _exact_orient(a, b, c) == 0 and min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and \
+        min(a[1], b[1]) <= c[1] <= max(a[1], b[1])  # fmt: skip
+
+
+def _exact_segments_meet(p, q) -> bool:
+    """The textbook test on integer end points: proper crossing by orientations, or an end point
+    lying on the other segment (covers touching, collinear overlap and zero-length segments)."""
+    (a, b), (c, d) = p, q
+    o1, o2, o3, o4 = _exact_orient(a, b, c), _exact_orient(a, b, d), _exact_orient(c, d, a), _exact_orient(c, d, b)
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True
+    return _exact_on(a, b, c) or _exact_on(a, b, d) or _exact_on(c, d, a) or _exact_on(c, d, b)
+
+
+def test_segments_intersect_matches_an_exact_integer_test():
+    # end points on a 5 x 5 grid: many touching, collinear, overlapping and zero-length pairs
+    rng = np.random.default_rng(7)
+    p, q = rng.integers(0, 5, (2, 4000, 2, 2))
+    want = [_exact_segments_meet(a.tolist(), b.tolist()) for a, b in zip(p, q, strict=True)]
+    got = segments_intersect(p.astype(float), q.astype(float))
+    assert got.shape == (4000,) and got.tolist() == want
+    assert 0.2 < np.mean(want) < 0.8
+    # the shapes broadcast as crossed_stop_line uses them: (3, 1) sides against (1, L) lines
+    sides, lines = p[:3, None].astype(float), q[None, :5].astype(float)
+    assert segments_intersect(sides, lines).tolist() == [[want_ij for want_ij in (
+        _exact_segments_meet(p[i].tolist(), q[j].tolist()) for j in range(5))] for i in range(3)]  # fmt: skip
 
 
 def test_red_light_needs_exact_red_and_heading_along_lane():
