@@ -235,7 +235,13 @@ def sumo_angle_deg(heading_rad: float) -> float:
 def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:
     """SUMO floating-car-data XML: one ``<timestep>`` per step with the ego, every vehicle and
     every person. Vehicle ``x``/``y`` are the front bumper's centre (SUMO's convention), persons'
-    their centre; ``angle`` in SUMO degrees; ``speed`` m/s."""
+    their centre; ``angle`` in SUMO degrees; ``speed`` m/s.
+
+    Written from the snapshots rather than by SUMO's own ``--fcd-output``: SUMO writes the same
+    vehicle records, the ego's included (``benchmarks/fcd_compare.py``; a test checks it), but it
+    does not know the scripted actors of a route's scenarios, and its persons are its own, where
+    the snapshots keep people on their walking areas and give a jammed walker the speed it really
+    moves at: this file holds what was rendered and collided with."""
     from harness.sim.world import EGO_LENGTH_M
 
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',

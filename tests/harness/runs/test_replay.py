@@ -80,6 +80,35 @@ def test_fcd_export(run, tmp_path):
     assert 0.0 <= float(ego.get("angle")) < 360.0 and float(ego.get("speed")) >= 0.0
 
 
+def test_fcd_vehicles_are_what_sumos_own_fcd_output_writes(run, tmp_path, monkeypatch):
+    # the same replay with SUMO writing its own --fcd-output: every vehicle record (the ego included)
+    # is the same in x, y, speed and angle; the persons are the same people (their positions are the
+    # harness's, kept on the walking areas, so they may differ)
+    import libsumo
+
+    ours, sumos = tmp_path / "ours.xml", tmp_path / "sumo.xml"
+    start = libsumo.start
+    monkeypatch.setattr(libsumo, "start", lambda args, *a, **k: start([*args, "--fcd-output", str(sumos)], *a, **k))
+    assert main(["replay", str(run), "--episode", "1:ClearNoon:1", "--fcd", str(ours), "--check"]) == 0
+    monkeypatch.undo()
+    read = lambda path: {t.get("time"): {(c.tag, c.get("id")): c.attrib for c in t} for t in ET.parse(path).getroot()}  # noqa: E731
+    o, s = read(ours), read(sumos)
+    assert list(s)[: len(o)] == list(o) and len(s) == len(o) + 1  # SUMO also writes the state after the last step
+    vehicles = people = 0
+    for t, records in o.items():
+        for (tag, vid), rec in records.items():
+            assert (tag, vid) in s[t], (t, vid)
+            theirs = s[t][tag, vid]
+            if tag == "vehicle":
+                vehicles += 1
+                assert [rec[f] for f in ("x", "y", "speed")] == [theirs[f] for f in ("x", "y", "speed")], (t, vid)
+                assert float(rec["angle"]) % 360 == float(theirs["angle"]) % 360, (t, vid)  # SUMO writes 360.00
+            else:
+                people += 1
+        assert len(records) == len(s[t]), t
+    assert vehicles > 1000 and people > 1000
+
+
 def test_replay_video(run, tmp_path):
     pytest.importorskip("render.renderer")
     video = tmp_path / "ep.mp4"
