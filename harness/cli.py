@@ -62,6 +62,7 @@ def _render(args) -> int:
         args.out,
         dump_scene=args.dump_scene,
         export_scene=args.export_scene,
+        progress=not args.no_progress,
     )
     print(f"wrote {len(paths)} files to {args.out}")
     return 0
@@ -126,7 +127,8 @@ def _replay(args) -> int:
         raise SumodriveError(f"--video writes MP4: give a .mp4 file name, got {args.video}")
     if args.fcd and Path(args.fcd).suffix.lower() != ".xml":
         raise SumodriveError(f"--fcd writes SUMO FCD XML: give a .xml file name, got {args.fcd}")
-    res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale, device=args.device)
+    res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale, device=args.device,
+                 progress=not args.no_progress)  # fmt: skip
     print(f"episode {key}: {res.status}, {res.steps} steps")
     print(f"recorded trajectory_sha256 {res.recorded_sha256}")
     print(f"replayed trajectory_sha256 {res.replayed_sha256}")
@@ -152,7 +154,7 @@ def _rescore(args) -> int:
     from harness.runs.results import rescore
 
     manifest = read_manifest(args.run_dir)
-    ep_path, sum_path = rescore(args.run_dir, args.scoring, manifest["weathers"])
+    ep_path, sum_path = rescore(args.run_dir, args.scoring, manifest["weathers"], progress=not args.no_progress)
     print(f"wrote {ep_path} and {sum_path}")
     if args.scoring != manifest["scoring"]:
         print(f"note: detection settings (lane margin, collision dedup) stay those of {manifest['scoring']}")
@@ -180,7 +182,8 @@ def _collect(args) -> int:
 def _masks(args) -> int:
     from model.maskfig import mask_figure
 
-    path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step)
+    path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step,
+                       progress=not args.no_progress)  # fmt: skip
     print(f"wrote {path}")
     return 0
 
@@ -246,7 +249,7 @@ def _train_masks(args) -> int:
 def _attention(args) -> int:
     from model.attention_fig import attention_figure
 
-    print(f"wrote {attention_figure(args.checkpoint, args.data, args.frame, args.out)}")
+    print(f"wrote {attention_figure(args.checkpoint, args.data, args.frame, args.out, progress=not args.no_progress)}")
     return 0
 
 
@@ -322,6 +325,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="results/runs/render", help="output folder")
     r.add_argument("--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles")
     r.add_argument("--export-scene", metavar="FILE.glb", help="also write the town and the frame's actors as glTF")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=_render)
 
     e = sub.add_parser("evaluate", help="evaluate an agent on a suite (resumes an interrupted run)")
@@ -352,11 +356,13 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--fps", type=float, default=10.0, help="video frames per second (default 10)")
     rp.add_argument("--scale", type=float, default=0.5, help="video size factor (default 0.5)")
     rp.add_argument("--device", help=DEVICE_HELP + " (default: the run's, as its manifest.json records)")
+    rp.add_argument("--no-progress", action="store_true", help="no progress bars")
     rp.set_defaults(func=_replay)
 
     rs = sub.add_parser("rescore", help="recompute scores of a run with another scoring version")
     rs.add_argument("run_dir", help="a run folder written by evaluate")
     rs.add_argument("--scoring", required=True, choices=list(SCORING_VERSIONS))
+    rs.add_argument("--no-progress", action="store_true", help="no progress bar")
     rs.set_defaults(func=_rescore)
     co = sub.add_parser("collect", help="record expert demonstrations (images, masks' inputs, measurements)")
     co.add_argument("--town", default="town01")
@@ -385,6 +391,7 @@ def build_parser() -> argparse.ArgumentParser:
     mk.add_argument("--out", required=True, help="output PNG")
     mk.add_argument("--n-frames", type=int, default=3, help="rows: the frame and the ones after it")
     mk.add_argument("--step", type=int, default=10, help="frames between rows")
+    mk.add_argument("--no-progress", action="store_true", help="no progress bar")
     mk.set_defaults(func=_masks)
 
     tr = sub.add_parser("train", help="train CIL++ (or a variant) on a collection; re-running resumes")
@@ -440,6 +447,7 @@ def build_parser() -> argparse.ArgumentParser:
     at.add_argument("--data", required=True, help="a dataset folder written by collect")
     at.add_argument("--frame", required=True, help="EPISODE:FRAME, e.g. town01_ClearNoon_busy_s0_e0:40")
     at.add_argument("--out", required=True, help="output PNG")
+    at.add_argument("--no-progress", action="store_true", help="no progress bar (of the episode's cache build)")
     at.set_defaults(func=_attention)
     return p
 

@@ -87,8 +87,10 @@ def attention_figure_array(
 
 
 def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike, frame: str,
-                     out: str | os.PathLike) -> Path:  # fmt: skip
-    """Write the figure for ``frame`` (``EPISODE:FRAME``) of ``data_dir`` to ``out`` (PNG); returns it."""
+                     out: str | os.PathLike, progress: bool = False) -> Path:  # fmt: skip
+    """Write the figure for ``frame`` (``EPISODE:FRAME``) of ``data_dir`` to ``out`` (PNG); returns it.
+    The episode's training cache is built first where it is missing (the long part): ``progress``
+    shows that build's bar on stderr."""
     name, index = parse_frame(frame)
     ep = find_episode(data_dir, name)
     if index >= ep.frames:
@@ -100,7 +102,7 @@ def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike,
     cfg = model.config
     grid = token_grid(cfg)
     ds = DrivingDataset(data_dir, [ep], image_size=cfg.image_size, grid=grid, n_commands=cfg.n_commands,
-                        with_masks=cfg.mask_mode != "none", progress=False)  # fmt: skip
+                        with_masks=cfg.mask_mode != "none", progress=progress)  # fmt: skip
     sample = ds[index]
     masks = None
     if cfg.mask_mode != "none":

@@ -9,6 +9,7 @@ cell is enlarged with nearest-neighbour sampling so that pixels stay visible.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import cv2
@@ -54,8 +55,9 @@ def _text(canvas: np.ndarray, text: str, x: int, y: int, scale: float = 0.6) -> 
     cv2.putText(canvas, text, (x, y), cv2.FONT_HERSHEY_SIMPLEX, scale, TEXT, 1, cv2.LINE_AA)
 
 
-def mask_figure_array(ep: EpisodeRef, frames: list[int]) -> np.ndarray:
-    """The figure as an (H, W, 3) uint8 RGB array for ``frames`` of ``ep``."""
+def mask_figure_array(ep: EpisodeRef, frames: list[int], on_frame: Callable[[], object] | None = None) -> np.ndarray:
+    """The figure as an (H, W, 3) uint8 RGB array for ``frames`` of ``ep``; ``on_frame()`` is
+    called after each row (a progress bar)."""
     cam = CAMERAS.index("central")
     titles = ("RGB (central)", "M", "f(M)")
     width = LABEL_PX + 3 * CELL_PX + 4 * GAP_PX
@@ -71,13 +73,17 @@ def mask_figure_array(ep: EpisodeRef, frames: list[int]) -> np.ndarray:
         for c, image in enumerate((rgb[cam], m[cam].astype(np.float32), fm[cam])):
             x = LABEL_PX + GAP_PX + c * (CELL_PX + GAP_PX)
             canvas[y : y + CELL_PX, x : x + CELL_PX] = _cell(image)
+        if on_frame is not None:
+            on_frame()
     _text(canvas, f"{ep.name}: central camera, masks as the training dataset computes them", 8, 20, 0.5)
     return canvas
 
 
 def mask_figure(data_dir: str | os.PathLike, frame: str, out: str | os.PathLike, n_frames: int = 3,
-                step: int = 10) -> Path:  # fmt: skip
-    """Write the figure for ``frame`` (``EPISODE:FRAME``) of the collection ``data_dir`` to ``out``."""
+                step: int = 10, progress: bool = False) -> Path:  # fmt: skip
+    """Write the figure for ``frame`` (``EPISODE:FRAME``) of the collection ``data_dir`` to ``out``;
+    ``progress``: a bar of the rows' frames (read, masks computed) on stderr."""
+    from harness.core.progress import progress_bar
     from render.io import save_rgb_png
 
     if n_frames < 1 or step < 1:
@@ -95,5 +101,7 @@ def mask_figure(data_dir: str | os.PathLike, frame: str, out: str | os.PathLike,
     if out.suffix.lower() != ".png":
         raise SumodriveError(f"--out must be a .png file, got {out}")
     out.parent.mkdir(parents=True, exist_ok=True)
-    save_rgb_png(out, mask_figure_array(ep, frames))
+    with progress_bar(len(frames), "masks", "frame", progress) as bar:
+        figure = mask_figure_array(ep, frames, on_frame=bar.update)
+    save_rgb_png(out, figure)
     return out

@@ -47,7 +47,6 @@ import logging
 import math
 import os
 import shutil
-import sys
 import threading
 import zlib
 from collections.abc import Callable
@@ -675,10 +674,9 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
     planners = [ConditionPlanner(config, w) for w in config.weathers]
 
-    from tqdm import tqdm
+    from harness.core.progress import progress_bar
 
-    bar = tqdm(total=config.target_frames() * len(planners), unit="frame", desc="collect", file=sys.stderr,
-               disable=not config.progress, dynamic_ncols=True, smoothing=0.1)  # fmt: skip
+    bar = progress_bar(config.target_frames() * len(planners), "collect", "frame", config.progress, smoothing=0.1)
     try:
         if config.workers == 1:
             _collect_serial(config, planners, data_dir, versions, bar, on_episode)

@@ -97,12 +97,14 @@ def run_episode(
     max_steps: int | None = None,
     setup: Callable[[World], None] | None = None,
     stream: int | None = None,
+    on_step: Callable[[LoopStep], None] | None = None,
 ) -> EpisodeResult:
     """Drive route ``route_id`` of ``suite`` once and score it (``scoring``: lb1 | lb2 | lb21).
 
     ``max_steps`` cuts the run short (status ``Running``); ``setup(world)`` is called once the ego
     is in the world, before the first observation (scripted scenes: parked vehicles, ...); ``stream``
-    seeds the traffic with the episode seed (default: the route id, as every suite run does)."""
+    seeds the traffic with the episode seed (default: the route id, as every suite run does);
+    ``on_step`` is handed each step once it is recorded (a progress bar)."""
     wall_start = time.perf_counter()
     spec = suite.routes[route_id]
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
@@ -114,8 +116,14 @@ def run_episode(
     profile = get_profile(scoring)
     checks = EpisodeChecks(suite.town, route, suite.timeout, profile, suite.protocol)
     recorder = Recorder()
+
+    def after_step(step: LoopStep) -> None:
+        recorder.add(step)
+        if on_step is not None:
+            on_step(step)
+
     director = ScenarioDirector(suite.town, route, spec.scenarios, seed, route_id) if spec.scenarios else None
-    end = run_loop(episode, agent, checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps, setup=setup,
+    end = run_loop(episode, agent, checks, renderer=renderer, on_step=after_step, max_steps=max_steps, setup=setup,
                    scenarios=director)  # fmt: skip
     step, ego = end.steps, end.ego
 

@@ -98,10 +98,13 @@ def render_to_folder(
     out_dir: str | Path,
     dump_scene: bool = False,
     export_scene: str | Path | None = None,
+    progress: bool = False,
 ) -> list[Path]:
     """Run ``town`` with ``density`` traffic for ``warmup_steps`` steps, render the default rig and
     write the frames into ``out_dir``; returns the paths written. ``export_scene``: also write the
-    static town and the frame's actors as binary glTF there (``render.export``)."""
+    static town and the frame's actors as binary glTF there (``render.export``). ``progress``: a
+    bar of the warm-up steps on stderr."""
+    from harness.core.progress import progress_bar
     from harness.sim.world import World
     from render import io as rio
     from render.camera import intrinsics
@@ -111,10 +114,14 @@ def render_to_folder(
     if export_scene is not None and Path(export_scene).suffix.lower() != ".glb":
         raise SumodriveError(f"--export-scene writes binary glTF: give a .glb file name, got {export_scene}")
     out = prepare_out(out_dir, "renders")
-    with World(town, density, seed=seed) as world:
+    with (
+        World(town, density, seed=seed) as world,  # started before the bar: its errors print on a line of their own
+        progress_bar(int(warmup_steps), "warm-up", "step", progress and int(warmup_steps) > 0) as bar,
+    ):
         snap = world.snapshot()
         for _ in range(int(warmup_steps)):
             snap = world.step()
+            bar.update()
         mapinfo = world.map
     pose, _lane = choose_ego_pose(mapinfo, snap, seed)
     rig = default_rig()

@@ -114,13 +114,16 @@ def replay(
     fps: float = 10.0,
     scale: float = 0.5,
     device: str | None = None,
+    progress: bool = False,
 ) -> ReplayResult:
     """Re-run episode ``key`` of ``run_dir``; optionally write an MP4 and an FCD XML of it.
 
     ``device``: where a checkpoint agent's network runs (``cpu``, ``cuda``, ``cuda:N``, ``auto``);
     None = the run's own (its manifest's ``device``; ``cpu`` for runs that predate the field),
-    the one that can give a bit-identical trajectory."""
+    the one that can give a bit-identical trajectory. ``progress``: bars of the episode's steps
+    and of the video's frames on stderr."""
     from harness.core.config import STEP_S, load_suite
+    from harness.core.progress import progress_bar
     from harness.core.threads import single_thread
     from harness.eval.episode import run_episode, trajectory_sha256
     from harness.eval.loop import agent_sensors
@@ -165,8 +168,9 @@ def replay(
     driver = capture or agent
     try:
         renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
-        result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
-                             renderer=renderer)  # fmt: skip
+        with progress_bar(int(row.iloc[0]["steps"]) or None, f"replay {key}", "step", progress) as bar:
+            result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
+                                 renderer=renderer, on_step=lambda _step: bar.update())  # fmt: skip
     except Exception as exc:  # an errored episode replays as the same error (and films up to it)
         from harness.agents.base import AgentError
 
@@ -181,8 +185,9 @@ def replay(
     if video and capture.steps:
         from harness.runs.video import write_replay_video
 
-        write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
-                           step_s=STEP_S)  # fmt: skip
+        with progress_bar(len(capture.steps), "video", "step", progress) as bar:
+            write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
+                               step_s=STEP_S, on_step=bar.update)  # fmt: skip
     if fcd:
         write_fcd(fcd, capture.steps)
     note = "; ".join(n for n in (_code_note(manifest), _device_note(manifest, replay_device)) if n)

@@ -23,7 +23,7 @@ import json
 import logging
 import math
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -324,15 +324,20 @@ def summary_frame(per_seed: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=list(SUMMARY_COLUMNS))
 
 
-def rescored_episodes(episodes: pd.DataFrame, infractions: pd.DataFrame, version: str) -> pd.DataFrame:
+def rescored_episodes(
+    episodes: pd.DataFrame, infractions: pd.DataFrame, version: str, on_episode: Callable[[], object] | None = None
+) -> pd.DataFrame:
     """``episodes.csv`` with IS and DS recomputed by scoring ``version`` from the recorded events.
 
     Status, success and RC do not depend on the scoring version (detection settings are fixed
-    when the run is made, see ``docs/results.md``); errored episodes keep IS 1, DS 0."""
+    when the run is made, see ``docs/results.md``); errored episodes keep IS 1, DS 0.
+    ``on_episode()`` is called after each episode (a progress bar)."""
     out = episodes.copy()
     groups = {k: g for k, g in infractions.groupby(["route_id", "weather", "seed"], sort=False)}
     is_, ds = [], []
     for r in out.itertuples(index=False):
+        if on_episode is not None:
+            on_episode()
         g = groups.get((r.route_id, r.weather, r.seed))
         events = [] if g is None else [
             Event(float(e.time_s), str(e.type), float(e.x), float(e.y), "" if pd.isna(e.other) else str(e.other),
@@ -519,15 +524,21 @@ def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame
     return frame
 
 
-def rescore(folder: Path, version: str, weather_order: Sequence[str] | None = None) -> tuple[Path, Path]:
+def rescore(
+    folder: Path, version: str, weather_order: Sequence[str] | None = None, progress: bool = False
+) -> tuple[Path, Path]:
     """Recompute IS, DS and the summary of ``folder`` with scoring ``version`` from its
     ``episodes.csv`` and ``infractions.csv``, into ``episodes_<version>.csv`` and
-    ``summary_<version>.csv`` (the originals are never overwritten)."""
+    ``summary_<version>.csv`` (the originals are never overwritten); ``progress``: a bar of the
+    episodes on stderr."""
+    from harness.core.progress import progress_bar
+
     folder = Path(folder)
     episodes = read_episodes(folder)
     infractions = read_infractions(folder)
     order = list(weather_order) if weather_order is not None else list(dict.fromkeys(episodes["weather"]))
-    out = rescored_episodes(episodes, infractions, version)
+    with progress_bar(len(episodes), f"rescore {version}", "ep", progress) as bar:
+        out = rescored_episodes(episodes, infractions, version, on_episode=bar.update)
     summary = summary_frame(per_seed_frame(out, order))
     ep_path, sum_path = folder / f"episodes_{version}.csv", folder / f"summary_{version}.csv"
     write_csv(ep_path, out)

@@ -523,9 +523,9 @@ def evaluate(cfg: RunConfig) -> RunReport:
 def _progress(total: int, initial: int, enabled: bool):
     if not enabled:
         return None
-    from tqdm import tqdm
+    from harness.core.progress import progress_bar
 
-    return tqdm(total=total, initial=initial, file=sys.stderr, unit="ep", dynamic_ncols=True, desc="episodes")
+    return progress_bar(total, "episodes", "ep", initial=initial)
 
 
 def _advance(bar, records: dict, keys: Sequence[EpisodeKey], step: int = 1) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -159,11 +160,13 @@ def write_replay_video(
     fps: float = 10.0,
     scale: float = 0.5,
     step_s: float = 0.1,
+    on_step: Callable[[], object] | None = None,
 ) -> Path:
     """Render and encode an MP4 of captured ``steps`` (``harness.runs.replay.StepCapture``).
 
     ``scale`` resizes the 300 x 300 cameras (0.5 -> 150 px each; the BEV is as wide as the three);
-    one frame every ``round(1 / (fps * step_s))`` steps, so the video plays in real time."""
+    one frame every ``round(1 / (fps * step_s))`` steps, so the video plays in real time.
+    ``on_step()`` is called once per captured step (a progress bar)."""
     from harness.core.config import get_weather
     from harness.core.types import Pose, default_rig
     from harness.eval.loop import render_seed
@@ -181,6 +184,8 @@ def write_replay_video(
     trail: list[tuple[float, float]] = []
     frames = []
     for s in steps:
+        if on_step is not None:
+            on_step()
         trail.append((s.x_m, s.y_m))
         if s.step % every:
             continue

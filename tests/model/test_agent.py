@@ -4,6 +4,7 @@ clear errors for bad files, and the attention figure."""
 from __future__ import annotations
 
 import json
+import shutil
 from dataclasses import replace
 from pathlib import Path
 
@@ -239,6 +240,20 @@ def test_attention_figure_is_written_with_its_size(data, checkpoint, tmp_path, c
     image = cv2.imread(str(out))
     assert image.shape == (*figure_size(3), 3)
     assert image.std() > 10  # not a blank canvas
+    # on a copy of the collection without its cache, the cache build (the long part) shows its bar,
+    # unless --no-progress; the figure is the same
+    capsys.readouterr()
+    for name, flags in (("bar", []), ("quiet", ["--no-progress"])):
+        shutil.copytree(data, tmp_path / name, ignore=shutil.ignore_patterns("cache"))
+        assert main(["attention", str(checkpoint), "--data", str(tmp_path / name), "--frame", f"{ep.name}:5",
+                     "--out", str(tmp_path / f"{name}.png"), *flags]) == 0  # fmt: skip
+        assert (tmp_path / f"{name}.png").read_bytes() == out.read_bytes()
+        err = capsys.readouterr().err
+        if flags:
+            assert err == ""
+        else:
+            bar = err.rsplit("\r", 1)[-1]
+            assert bar.startswith("cache ") and "100%|" in bar and f"| {ep.frames}/{ep.frames} [" in bar, err
     err = _error_line(capsys, ["attention", str(checkpoint), "--data", str(data), "--frame", f"{ep.name}:9999",
                                "--out", str(out)])  # fmt: skip
     assert "frames 0.." in err

@@ -238,6 +238,8 @@ def test_masks_figure_command(data, tmp_path):
     assert r.returncode == 0, r.stderr
     fig = cv2.imread(str(out))[:, :, ::-1]
     rows = len(range(2, ep.frames, 5)[:3])
+    bar = r.stderr.splitlines()[-1]  # the progress bar's last state (text mode reads its CRs as new lines)
+    assert bar.startswith("masks: 100%|") and f"| {rows}/{rows} [" in bar, r.stderr
     assert fig.shape == (HEADER_PX + rows * (CELL_PX + GAP_PX) + GAP_PX, LABEL_PX + 3 * CELL_PX + 4 * GAP_PX, 3)
     # the M cell of the first row is the central camera's mask, enlarged
     _rgb, m, _fm = frame_masks(ep, 2)

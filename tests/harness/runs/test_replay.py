@@ -109,9 +109,27 @@ def test_fcd_vehicles_are_what_sumos_own_fcd_output_writes(run, tmp_path, monkey
     assert vehicles > 1000 and people > 1000
 
 
-def test_replay_video(run, tmp_path):
+def final_bar_lines(err: str) -> list[str]:
+    """The last state of each tqdm bar written to stderr (bars redraw their line after a CR)."""
+    return [line.rsplit("\r", 1)[-1] for line in err.split("\n") if line.strip()]
+
+
+def test_replay_shows_its_steps_on_stderr_unless_no_progress(run, capsys):
+    steps = int(read_episodes(run).query("route_id == 0 and seed == 0").steps.iloc[0])
+    capsys.readouterr()
+    assert main(["replay", str(run), "--episode", "0:ClearNoon:0", "--check"]) == 0
+    out, err = capsys.readouterr()
+    assert "check: identical" in out and "%|" not in out
+    (bar,) = final_bar_lines(err)
+    assert bar.startswith("replay 0:ClearNoon:0: 100%|") and f"| {steps}/{steps} [" in bar and "step/s" in bar, err
+    assert main(["replay", str(run), "--episode", "0:ClearNoon:0", "--check", "--no-progress"]) == 0
+    assert capsys.readouterr().err == ""
+
+
+def test_replay_video(run, tmp_path, capsys):
     pytest.importorskip("render.renderer")
     video = tmp_path / "ep.mp4"
+    capsys.readouterr()
     assert main(["replay", str(run), "--episode", "1:ClearNoon:0", "--video", str(video), "--fps", "1",
                  "--scale", "0.2"]) == 0  # fmt: skip
     import imageio_ffmpeg
@@ -120,6 +138,9 @@ def test_replay_video(run, tmp_path):
     meta = next(reader)
     frames = list(reader)
     steps = int(read_episodes(run).query("route_id == 1 and seed == 0").steps.iloc[0])
+    replayed, filmed = final_bar_lines(capsys.readouterr().err)  # the episode's steps, then the video's
+    assert replayed.startswith("replay 1:ClearNoon:0: 100%|") and f"| {steps}/{steps} [" in replayed
+    assert filmed.startswith("video: 100%|") and f"| {steps}/{steps} [" in filmed
     assert len(frames) == -(-steps // 10)  # one frame a second
     assert meta["size"] == (180, 60 + 180)  # three 60 px cameras above a 180 px bird's-eye view
     assert len(frames[0]) == 180 * 240 * 3

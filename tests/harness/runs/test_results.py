@@ -150,7 +150,10 @@ def test_rescore_lb21_by_hand(tmp_path, capsys):
     R.write_tables(tmp_path, recs, ["ClearNoon"], 2)
     R.atomic_write_json(tmp_path / "manifest.json", {"scoring": "lb1", "weathers": ["ClearNoon"]})
     before = (tmp_path / "episodes.csv").read_bytes()
+    capsys.readouterr()
     assert main(["rescore", str(tmp_path), "--scoring", "lb21"]) == 0
+    bar = capsys.readouterr().err.rsplit("\r", 1)[-1]  # the bar's last state: both episodes rescored
+    assert bar.startswith("rescore lb21: 100%|") and "| 2/2 [" in bar, bar
     out = pd.read_csv(tmp_path / "episodes_lb21.csv", keep_default_na=False)
     expected_is = 0.9 / (1 + 0.7 + 0.4)  # = 0.428571...
     assert out.infraction_score[0] == pytest.approx(expected_is, abs=1e-12)
@@ -163,3 +166,5 @@ def test_rescore_lb21_by_hand(tmp_path, capsys):
     # lb1 again reproduces the recorded figures
     R.rescore(tmp_path, "lb1", ["ClearNoon"])
     assert pd.read_csv(tmp_path / "episodes_lb1.csv").infraction_score[0] == pytest.approx(lb1, abs=1e-12)
+    assert main(["rescore", str(tmp_path), "--scoring", "lb2", "--no-progress"]) == 0
+    assert capsys.readouterr().err == ""  # neither the function by default nor --no-progress draws a bar
