@@ -132,16 +132,24 @@ def run_episode(
     max_steps: int | None = None,
     setup: Callable[[World], None] | None = None,
     stream: int | None = None,
+    on_step: Callable[[LoopStep], None] | None = None,
 ) -> EpisodeResult:
     """Drive route ``route_id`` of ``suite`` once and score it (``scoring``: lb1 | lb2 | lb21).
 
     ``max_steps`` cuts the run short (status ``Running``); ``setup(world)`` is called once the ego
     is in the world, before the first observation (scripted scenes: parked vehicles, ...); ``stream``
-    seeds the traffic with the episode seed (default: the route id, as every suite run does)."""
+    seeds the traffic with the episode seed (default: the route id, as every suite run does);
+    ``on_step`` is handed each step once it is recorded (a progress bar)."""
     wall_start = time.perf_counter()
     run = prepare_episode(suite, route_id, weather, seed, scoring, stream)
     recorder = Recorder()
-    end = run_loop(run.episode, agent, run.checks, renderer=renderer, on_step=recorder.add, max_steps=max_steps,
+
+    def after_step(step: LoopStep) -> None:
+        recorder.add(step)
+        if on_step is not None:
+            on_step(step)
+
+    end = run_loop(run.episode, agent, run.checks, renderer=renderer, on_step=after_step, max_steps=max_steps,
                    setup=setup, scenarios=run.scenarios)  # fmt: skip
     return episode_result(run, agent_name(agent), end, recorder, wall_start, record=record)
 

@@ -29,6 +29,8 @@ def test_a_leaderboard_agent_drives_a_quickstart_route(tmp_path):
     assert row.agent == "leaderboard.lb_agent_example.calls.jsonl"
     # it follows the GPS plan with GNSS and compass, keeps its speed on the speedometer: the whole route
     assert row.status == "Completed" and row.route_completion == 100.0, row.to_dict()
+    lb = json.loads((out / "simulation_results.json").read_text())  # the Leaderboard's icons of its sensors
+    assert lb["sensors"] == ["carla_camera"] * 3 + ["carla_speedometer", "carla_gnss", "carla_imu"]
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["agent"]["kind"] == "leaderboard" and manifest["agent"]["file"] == str(EXAMPLE)
     calls = [json.loads(x) for x in log.read_text().splitlines()]
