@@ -21,8 +21,9 @@ carla-simulator/leaderboard and the matching scenario_runner branches):
 * **values / labels** — 1.0: 12, formatted ``{:.3f}``; 2.x: 15 (adds yield to emergency
   vehicles, scenario timeouts, min speed), ``str`` of the rounded figure;
 * **entry status** — 1.0: ``Finished``, ``Finished with agent errors`` (any record's status
-  holds "Agent"), ``Finished with missing data``; 2.x: ``Finished``, ``Crashed`` (a simulation
-  crash), ``Invalid`` (missing data), ``Started`` while running.
+  holds "Agent"); 2.x: ``Finished``, ``Crashed`` (a simulation crash), ``Invalid`` (no sensors);
+  in both ``Started`` while planned episodes are missing (the file is rewritten after every
+  episode, as the Leaderboard rewrites its checkpoint).
 
 Route ids are ``RouteScenario_<route>_rep<k>`` in every version, unique per (route, weather, seed):
 ``k`` numbers the run's (weather, seed) pairs in the suite's weather order, then by seed, so that
@@ -289,7 +290,7 @@ def leaderboard_results(
         g = _global_lb1(records, total)
         values = [f"{g['scores'][k]:.3f}" for k in ("score_composed", "score_route", "score_penalty")]
         values += [f"{g['infractions'][k]:.3f}" for k in VALUE_KEYS[version]]
-        entry = "Finished" if done else "Finished with missing data"
+        entry = "Finished" if done else "Started"
         if done and any("Agent" in s for s in statuses):
             entry = "Finished with agent errors"
         eligible = done

@@ -151,3 +151,14 @@ def test_rescore_writes_the_file_of_the_new_version(runs):
     assert lb["labels"] == list(LB.LABELS["lb21"]) and len(lb["_checkpoint"]["records"]) == 2
     assert lb["sensors"] == ["carla_speedometer"] and lb["entry_status"] == "Finished"
     assert (run / "simulation_results.json").read_bytes() == before
+
+
+@pytest.mark.parametrize("version", VERSIONS)
+def test_a_run_with_episodes_missing_is_started_and_not_eligible(version):
+    ep, inf = frames(version)
+    doc = LB.leaderboard_results(ep.iloc[:3], inf, len(ep), version, SENSORS)
+    assert doc["_checkpoint"]["progress"] == [3, 4]
+    assert doc["entry_status"] == "Started" and doc["eligible"] is False
+    # the Leaderboard divides by the routes planned: the mean of three over four
+    mean = doc["_checkpoint"]["global_record"]["scores" if version == "lb1" else "scores_mean"]
+    assert mean["score_route"] == pytest.approx(ep.route_completion.iloc[:3].sum() / 4, abs=1e-6)
