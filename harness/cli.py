@@ -173,6 +173,7 @@ def _collect(args) -> int:
         seed=args.seed, noise_injection=args.noise_injection, workers=args.workers,
         image_size_px=args.image_size, max_episode_s=args.max_episode_s, progress=not args.no_progress,
         driver=args.driver, beta=args.beta, round=args.round, segment_s=args.segment_s,
+        allow_test_weather=args.allow_test_weather,
     )  # fmt: skip
     m = collect(config)
     print(f"{args.out}: {m['episodes']} episodes, {m['frames']} frames, {m['hours']:.4f} h"
@@ -206,12 +207,13 @@ def _train(args) -> int:
     preset = get_preset(args.preset)
     overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep),
                                    ("precision", args.precision), ("speed_loss_weight", args.speed_weight),
-                                   ("balance_bins", args.balance_bins or None)) if v is not None}  # fmt: skip
+                                   ("balance_bins", args.balance_bins or None), ("augment", args.augment),
+                                   ("aux_weight", args.aux_weight)) if v is not None}  # fmt: skip
     if overrides:
         try:
             preset = dataclasses.replace(preset, **overrides)
         except ValueError as e:
-            raise SumodriveError(f"--frame-stride / --standstill-keep / --speed-weight: {e}") from None
+            raise SumodriveError(f"--frame-stride / --standstill-keep / --speed-weight / --aux-weight: {e}") from None
     cfg = TrainConfig(
         data=Path(args.data), out=Path(args.out or f"results/runs/train/{args.method}"), preset=preset,
         method=args.method, att_weight=args.att_weight, hours=args.hours, weathers=weathers,
@@ -220,12 +222,34 @@ def _train(args) -> int:
         mask_predictor=Path(args.mask_predictor) if args.mask_predictor else None,
         allow_appearance_mismatch=args.allow_appearance_mismatch, loader_workers=args.loader_workers,
         threads=args.threads, progress=not args.no_progress, device=args.device,
+        allow_test_weather=args.allow_test_weather,
     )  # fmt: skip
     res = train(cfg)
     if os.environ.get("RANK", "0") != "0":  # torchrun: rank 0 reports
         return 0
     print(f"{res.out}: epochs {res.start_epoch}..{res.epochs - 1}, best objective {res.best_val_loss:.4f}, "
           f"{res.samples_per_s:.1f} samples/s; wrote {res.best}, {res.last}, {res.metrics}")  # fmt: skip
+    return 0
+
+
+def _pretrain(args) -> int:
+    import logging
+    from pathlib import Path
+
+    from model.presets import get_preset
+    from model.pretrain import PretrainConfig, pretrain
+
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    data = tuple(Path(d.strip()) for d in args.data.split(",") if d.strip())
+    towns = tuple(t.strip() for t in args.towns.split(",") if t.strip())
+    cfg = PretrainConfig(data=data, out=Path(args.out), preset=get_preset(args.preset), towns=towns,
+                         epochs=args.epochs, lr=args.lr, batch_size=args.batch_size, frame_stride=args.frame_stride,
+                         standstill_keep=args.standstill_keep, augment=not args.no_augment, seed=args.seed,
+                         allow_test_weather=args.allow_test_weather, threads=args.threads,
+                         loader_workers=args.loader_workers, progress=not args.no_progress)  # fmt: skip
+    meta = pretrain(cfg)
+    print(f"{args.out}: {meta['epochs_done']} epochs on {len(meta['episodes'])} episodes "
+          f"({meta['hours_used']:.2f} h); wrote {Path(args.out) / 'backbone.pt'}")  # fmt: skip
     return 0
 
 
@@ -411,6 +435,8 @@ def build_parser() -> argparse.ArgumentParser:
     co.add_argument("--round", type=int, default=0, help="on-policy round: names and seeds its episodes "
                     "(0: the expert's data); rounds append to --out")  # fmt: skip
     co.add_argument("--segment-s", type=float, default=2.0, help="with --driver: length of a mixture segment (s)")
+    co.add_argument("--allow-test-weather", action="store_true", help="collect in a validation or test weather "
+                    "(refused by default: policies learn from the four training weathers; the manifest records it)")
     co.set_defaults(func=_collect)
 
     mk = sub.add_parser("masks", help="figure of RGB | saliency mask M | noisy mask f(M) for a few frames")
@@ -444,9 +470,16 @@ def build_parser() -> argparse.ArgumentParser:
                     "(speed, accelerating) bins instead of thinning the waits alone")  # fmt: skip
     tr.add_argument("--precision", choices=["fp32", "bf16"], help="the training forward's precision (bf16: autocast; "
                     "default: the preset's)")  # fmt: skip
+    tr.add_argument("--augment", action="store_true", default=None, help="photometric augmentation of the training "
+                    "images (model/augment.py; default: the preset's)")  # fmt: skip
+    tr.add_argument("--aux-weight", type=float, help="weight of auxiliary segmentation + depth losses on the "
+                    "backbone's features (0: none; default: the preset's)")  # fmt: skip
+    tr.add_argument("--allow-test-weather", action="store_true", help="train on episodes of a validation or test "
+                    "weather (refused by default; the checkpoint records it)")  # fmt: skip
     tr.add_argument("--seed", type=nonnegative_int, default=0)
     tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
-    tr.add_argument("--backbone-weights", help="torchvision ResNet weights (.pth) to start the backbone from")
+    tr.add_argument("--backbone-weights", help="backbone weights to start from: backbone.pt of sumodrive pretrain, "
+                    "or a torchvision ResNet .pth of the preset's depth and width")  # fmt: skip
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
     tr.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
@@ -459,6 +492,26 @@ def build_parser() -> argparse.ArgumentParser:
     )
     tr.add_argument("--no-progress", action="store_true", help="no progress bar")
     tr.set_defaults(func=_train)
+
+    pt = sub.add_parser("pretrain", help="pretrain the policy's backbone on segmentation and depth of collected "
+                        "frames (the stand-in for ImageNet weights); re-running resumes")  # fmt: skip
+    pt.add_argument("--data", required=True, help="comma-separated dataset folders written by collect (pooled)")
+    pt.add_argument("--out", required=True, help="output folder (backbone.pt, last.pt, pretrain.json, metrics.csv)")
+    pt.add_argument("--preset", default="cpu", choices=["paper", "cpu"], help="whose backbone (default: cpu)")
+    pt.add_argument("--towns", default="town01", help="comma-separated towns whose episodes go in (default: town01)")
+    pt.add_argument("--epochs", type=int, default=8)
+    pt.add_argument("--lr", type=float, default=1e-3, help="AdamW learning rate, cosine to 5 %% of it")
+    pt.add_argument("--batch-size", type=int, default=32, help="samples (of three cameras) per step")
+    pt.add_argument("--frame-stride", type=int, default=3, help="every n-th frame per epoch (the offset moves)")
+    pt.add_argument("--standstill-keep", type=float, default=0.2, help="share of standing frames kept per epoch")
+    pt.add_argument("--no-augment", action="store_true", help="without the photometric augmentation")
+    pt.add_argument("--allow-test-weather", action="store_true", help="also episodes of validation or test weathers "
+                    "(refused by default; pretrain.json records it)")  # fmt: skip
+    pt.add_argument("--seed", type=nonnegative_int, default=0)
+    pt.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
+    pt.add_argument("--threads", type=int, help="torch CPU threads")
+    pt.add_argument("--no-progress", action="store_true", help="no progress bar")
+    pt.set_defaults(func=_pretrain)
 
     tm = sub.add_parser("train-masks", help="train the U2-Net mask predictor of the soft/hard-mask baselines")
     tm.add_argument("--data", required=True, help="a dataset folder written by collect")

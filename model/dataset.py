@@ -461,6 +461,12 @@ class DrivingDataset(Dataset):
         source: "cache" (build if needed, then memory-map) or "png" (decode per sample; slow).
         progress: show the cache build's progress bar.
         cache_workers: processes that build the cache.
+        augment: a ``model.augment.PhotometricAugment`` applied to the uint8 images of every sample
+            (seeded per epoch, episode, frame and camera); None for validation.
+        with_labels: also return the renderer's segmentation and depth of each camera at the
+            token grid's 4x resolution (``seg`` (K, 4h, 4w) int64 class ids of
+            ``model.pretrain.SEG_CLASSES``, ``depth`` (K, 4h, 4w) float32 log-metres), from a
+            label cache built once like the image cache (``model.pretrain``).
     """
 
     def __init__(
@@ -479,6 +485,8 @@ class DrivingDataset(Dataset):
         progress: bool = True,
         cache_workers: int = 1,
         balance_bins: bool = False,
+        augment=None,
+        with_labels: bool = False,
     ):
         if source not in ("cache", "png"):
             raise SumodriveError(f"source must be 'cache' or 'png', got {source!r}")
@@ -502,12 +510,24 @@ class DrivingDataset(Dataset):
         self.seed = int(seed)
         self.balance_bins = bool(balance_bins)
         self.source = source
+        self.augment = augment
+        self.with_labels = bool(with_labels)
         self._load_measurements()
         if source == "cache":
             self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
                                          cache_workers, noisy=noisy)  # fmt: skip
+        if self.with_labels:
+            from model.pretrain import build_label_cache
+
+            self.label_dir = build_label_cache(self.data_dir, self.episodes, self.label_size, progress)
         self._maps: dict[int, dict[str, np.ndarray]] = {}
+        self._label_maps: dict[int, dict[str, np.ndarray]] = {}
         self.set_epoch(0)
+
+    @property
+    def label_size(self) -> tuple[int, int]:
+        """(H, W) of the segmentation and depth labels: 4x the token grid (stride 4 at the cpu preset)."""
+        return 4 * self.grid[0], 4 * self.grid[1]
 
     def _load_measurements(self) -> None:
         cols = ["frame", "speed_mps", "command", "steer", "acceleration", "noise"]
@@ -537,6 +557,7 @@ class DrivingDataset(Dataset):
     def set_epoch(self, epoch: int) -> None:
         """Select the frames of ``epoch``: those with ``frame % stride == epoch % stride``, less the
         standstill frames not drawn for this epoch (``standstill_keep``)."""
+        self._epoch = int(epoch)
         offset = int(epoch) % self.frame_stride
         rows = np.nonzero(self._frame % self.frame_stride == offset)[0]
         if self.standstill_keep < 1.0:
@@ -557,6 +578,7 @@ class DrivingDataset(Dataset):
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
         state["_maps"] = {}  # each process opens its own memory maps
+        state["_label_maps"] = {}
         return state
 
     def _map(self, episode: int) -> dict[str, np.ndarray]:
@@ -584,8 +606,12 @@ class DrivingDataset(Dataset):
             raise IndexError(f"sample {index} of {len(self)}")
         row = int(self._rows[index])
         a = self.arrays(index)
+        images = a["images"]
+        if self.augment is not None:
+            ep_name = self.episodes[int(self._episode[row])].name
+            images = self.augment(images, self._epoch, ep_name, int(self._frame[row]))
         sample = {
-            "images": torch.from_numpy(normalise_images_np(a["images"])),
+            "images": torch.from_numpy(normalise_images_np(images)),
             "speed": normalise_speed(torch.tensor(self._speed[row])),
             "command": torch.from_numpy(np.eye(self.n_commands, dtype=np.float32)[self._command[row] - 1]),
             "action": torch.from_numpy(self._action[row].copy()),
@@ -597,4 +623,13 @@ class DrivingDataset(Dataset):
         if self.with_masks:
             m = a["noisy_masks" if self.noisy else "masks"]
             sample["masks"] = torch.from_numpy(np.asarray(m, dtype=np.float32) / np.float32(255.0))
+        if self.with_labels:
+            e, f = int(self._episode[row]), int(self._frame[row])
+            lm = self._label_maps.get(e)
+            if lm is None:
+                folder = self.label_dir / self.episodes[e].name
+                lm = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in ("seg", "depth")}
+                self._label_maps[e] = lm
+            sample["seg"] = torch.from_numpy(np.asarray(lm["seg"][f], dtype=np.int64))
+            sample["depth"] = torch.from_numpy(np.asarray(lm["depth"][f], dtype=np.float32))
         return sample

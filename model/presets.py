@@ -39,6 +39,10 @@ class TrainPreset:
     balance_bins: each epoch draws its frames (as many as it has) with probabilities that give every
       (speed, acceleration-sign) bin the same share, instead of thinning the waits; the bins: speed
       below 0.5, 3 and 6 m/s and above, times accelerating or not.
+    augment: the photometric augmentation of ``model.augment`` on every training image (seeded per
+      epoch, sample and camera; never on validation).
+    aux_weight: weight of auxiliary segmentation + depth losses (``model.pretrain.DenseHeads`` on the
+      backbone's feature map, the renderer's labels) added to the imitation loss (0: none).
     precision: ``fp32``, or ``bf16``: the training forward under bf16 autocast (fp32 master
       weights, losses and optimiser; validation in fp32).
     channels_last: the network's weights (and so its convolutions) in channels-last memory format.
@@ -62,12 +66,16 @@ class TrainPreset:
     channels_last: bool = False
     speed_loss_weight: float = 0.0
     balance_bins: bool = False
+    augment: bool = False
+    aux_weight: float = 0.0
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
             raise ValueError("epochs, batch_size and frame_stride must be positive")
         if not 0 < self.standstill_keep <= 1:
             raise ValueError(f"standstill_keep must be in (0, 1], got {self.standstill_keep}")
+        if not self.aux_weight >= 0:
+            raise ValueError(f"aux_weight must be >= 0, got {self.aux_weight}")
         if self.speed_loss_weight < 0:
             raise ValueError(f"speed_loss_weight must be >= 0, got {self.speed_loss_weight}")
         if self.precision not in PRECISIONS:

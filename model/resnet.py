@@ -228,9 +228,31 @@ def _read_state_dict(state_dict_or_path: Mapping[str, torch.Tensor] | str | os.P
             raise ResNetWeightsError(f"{path!r} is not a readable torch weights file: {exc}") from exc
     else:
         loaded = state_dict_or_path
+    if isinstance(loaded, Mapping) and loaded.get("format") == "sumodrive-cilpp":
+        raise ResNetWeightsError("this is a sumodrive policy checkpoint, not backbone weights; pass backbone.pt of "
+                                 "sumodrive pretrain or a torchvision ResNet .pth")  # fmt: skip
     if not isinstance(loaded, Mapping) or not all(isinstance(v, torch.Tensor) for v in loaded.values()):
-        raise ResNetWeightsError("expected a flat state dict {name: tensor}, as torchvision's resnet files hold")
+        raise ResNetWeightsError("expected a flat state dict {name: tensor}, as torchvision's resnet files and "
+                                 "sumodrive pretrain's backbone.pt hold")  # fmt: skip
     return dict(loaded)
+
+
+def describe_state_dict(sd: Mapping[str, torch.Tensor]) -> str:
+    """What ResNet a state dict holds, in words: depth, width, last stage and conv1's shape."""
+    conv1 = sd.get("conv1.weight")
+    if conv1 is None or conv1.ndim != 4:
+        return f"no ResNet (no 4-d conv1.weight among its {len(sd)} tensors)"
+    blocks = []
+    for stage in STAGES:
+        idx = {k.split(".")[1] for k in sd if k.startswith(f"{stage}.") and k.split(".")[1].isdigit()}
+        if not idx:
+            break
+        blocks.append(len(idx))
+    names = [f"ResNet-{d}" for d, per_stage in BLOCKS_PER_STAGE.items() if per_stage[: len(blocks)] == tuple(blocks)]
+    depth_s = "/".join(names) if names else f"a ResNet with blocks {blocks}"
+    last = STAGES[len(blocks) - 1] if blocks else "the stem"
+    return (f"{depth_s} of width {conv1.shape[0]} up to {last} with {conv1.shape[1]} input channels "
+            f"(conv1.weight {tuple(conv1.shape)})")
 
 
 def load_torchvision_state_dict(
@@ -262,11 +284,16 @@ def load_torchvision_state_dict(
     )
     if missing or unexpected or mismatched:
         depth = {v: k for k, v in BLOCKS_PER_STAGE.items()}.get(model.blocks_per_stage, "?")
+        conv1_bad = [m for m in mismatched if m.startswith("conv1.weight")]
+        if mismatched:
+            first = (conv1_bad or mismatched)[0]
+        else:
+            first = f"missing {missing[0]}" if missing else f"unexpected {unexpected[0]}"
         raise ResNetWeightsError(
-            f"state dict does not fit ResNet-{depth} (width {model.width}, cut {model.cut}, "
-            f"{model.in_channels} input channels): missing {missing[:5]}{'...' if len(missing) > 5 else ''} "
-            f"({len(missing)}), unexpected {unexpected[:5]}{'...' if len(unexpected) > 5 else ''} "
-            f"({len(unexpected)}), shape mismatches {mismatched[:5]} ({len(mismatched)}). "
-            "Use torchvision weights of the same depth with width=64, or train from scratch."
+            f"the file holds {describe_state_dict(source)} but the model is ResNet-{depth} of width {model.width} "
+            f"cut after {model.cut} with {model.in_channels} input channels (conv1.weight "
+            f"{tuple(target['conv1.weight'].shape)}); first difference: {first} ({len(missing)} missing, "
+            f"{len(unexpected)} unexpected, {len(mismatched)} of another shape). Use weights of the same depth and "
+            "width (sumodrive pretrain --preset P writes the preset's), or train from scratch."
         )
     model.load_state_dict(wanted, strict=model.fc is None)

@@ -109,6 +109,8 @@ class TrainConfig:
     backbone_weights: torchvision ResNet weights to start the backbone from.
     mask_predictor: a ``train-masks`` checkpoint stored in the policy's checkpoint (soft/hard-mask).
     allow_appearance_mismatch: train on data of another renderer appearance version.
+    allow_test_weather: train on episodes of a validation or test weather (refused by default;
+      recorded in the checkpoint's metadata).
     loader_workers: DataLoader worker processes (0 = in the training process).
     threads: torch CPU threads of the training process (None = torch's default, one per core). On
       shared cores 1 is often several times faster: intra-op threads of the small per-sample ops
@@ -136,6 +138,7 @@ class TrainConfig:
     threads: int | None = None
     progress: bool = True
     device: str = "cpu"
+    allow_test_weather: bool = False
 
     def __post_init__(self) -> None:
         from model.device import check_device_spec
@@ -353,6 +356,9 @@ def train(cfg: TrainConfig) -> TrainResult:
     if not chosen:
         raise SumodriveError(f"no episode of {data} matches --weathers {cfg.weathers} / --hours {cfg.hours}; "
                              "widen the selection")  # fmt: skip
+    from harness.core.config import check_learning_weathers
+
+    check_learning_weathers(sorted({e.weather for e in chosen}), "train", cfg.allow_test_weather)
     n_commands = max(e.n_commands for e in chosen)
     preset = cfg.preset
     model_cfg = CILppConfig.from_dict({**preset.model.to_dict(), "n_commands": n_commands,
@@ -399,7 +405,12 @@ def train(cfg: TrainConfig) -> TrainResult:
         "mask_predictor": mask_meta,
         "batch_size": cfg.batch_size or preset.batch_size,
         "device": str(device),  # information only: not a resume key
+        "allow_test_weather": cfg.allow_test_weather,
     }
+    if preset.augment:
+        from model.augment import PhotometricAugment
+
+        run_meta["augment"] = PhotometricAugment(cfg.seed).meta()
 
     torch.manual_seed(cfg.seed)
     np.random.seed(cfg.seed % 2**32)
@@ -411,14 +422,24 @@ def train(cfg: TrainConfig) -> TrainResult:
             load_torchvision_state_dict(model.backbone, cfg.backbone_weights)
         except (ResNetWeightsError, OSError) as exc:
             raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
+    heads = None
+    if preset.aux_weight > 0:  # auxiliary segmentation + depth heads on the backbone's feature map
+        from model.pretrain import DenseHeads
+
+        heads = DenseHeads(model.backbone.out_channels)
+        model.backbone.register_forward_hook(_keep_features)
+        heads.to(device)
+        if preset.channels_last:
+            heads.to(memory_format=torch.channels_last)
     model.to(device)
     prepare_for_training(model, preset)
-    optimizer = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
+    params = list(model.parameters()) + (list(heads.parameters()) if heads is not None else [])
+    optimizer = torch.optim.AdamW(params, lr=preset.lr, weight_decay=preset.weight_decay)
 
     last_path, best_path, metrics_path = out / "last.pt", out / "best.pt", out / "metrics.csv"
     start_epoch, best_val, rows = 0, math.inf, []
     if last_path.exists():
-        start_epoch, best_val = _resume(last_path, run_meta, model, optimizer, device)
+        start_epoch, best_val = _resume(last_path, run_meta, model, optimizer, device, heads)
         rows = [r for r in read_metrics(metrics_path) if r["epoch"] < start_epoch]
         log.info("resuming %s after epoch %d", out, start_epoch - 1)
     if start_epoch >= cfg.total_epochs:
@@ -435,8 +456,13 @@ def train(cfg: TrainConfig) -> TrainResult:
     ds_kw = dict(image_size=model_cfg.image_size, grid=preset.token_grid, n_commands=n_commands, noisy=cfg.noisy_masks,
                  with_masks=model_cfg.mask_mode != "none", progress=cfg.progress and dist_info.main,
                  frame_stride=preset.frame_stride, standstill_keep=preset.standstill_keep, seed=cfg.seed,
-                 balance_bins=preset.balance_bins)  # fmt: skip
-    train_ds = DrivingDataset(data, train_eps, **ds_kw)
+                 balance_bins=preset.balance_bins, with_labels=heads is not None)  # fmt: skip
+    augment = None
+    if preset.augment:
+        from model.augment import PhotometricAugment
+
+        augment = PhotometricAugment(cfg.seed)
+    train_ds = DrivingDataset(data, train_eps, augment=augment, **ds_kw)
     val_ds = DrivingDataset(data, val_eps, **ds_kw) if val_eps else None
     batch = cfg.batch_size or preset.batch_size
 
@@ -472,7 +498,8 @@ def train(cfg: TrainConfig) -> TrainResult:
             t0 = time.perf_counter()
             train_act, train_att, n_train = _run_epoch(ddp_model, loader, optimizer, preset, lam, device,
                                                        desc=f"epoch {epoch + 1}/{cfg.total_epochs}",
-                                                       progress=cfg.progress and dist_info.main)  # fmt: skip
+                                                       progress=cfg.progress and dist_info.main,
+                                                       heads=heads)  # fmt: skip
             train_s = time.perf_counter() - t0
             n_all, act_sum, att_sum = _all_reduce_sum([n_train, train_act * n_train, train_att * n_train],
                                                       dist_info, device)  # fmt: skip
@@ -494,12 +521,16 @@ def train(cfg: TrainConfig) -> TrainResult:
             best_val = min(best_val, val_obj)
             if dist_info.main:
                 extra = {"mask_predictor": mask_state} if mask_state is not None else {}
+                if heads is not None:  # training-only heads: kept in last.pt for a resume
+                    extra_last = {**extra, "aux_heads": heads.state_dict()}
+                else:
+                    extra_last = extra
                 meta = {**run_meta, "epoch": epoch, "val_objective": val_obj, "best_val_objective": best_val}
                 if improved:
                     save_checkpoint(best_path, model, model_cfg, meta, extra)
                 opt_flat, groups = optimizer_tensors(optimizer)
                 save_checkpoint(last_path, model, model_cfg, {**meta, "optimizer_param_groups": groups},
-                                {**extra, "optimizer": opt_flat})  # fmt: skip
+                                {**extra_last, "optimizer": opt_flat})  # fmt: skip
                 write_metrics(metrics_path, rows)
                 for k, v in row.items():
                     if k != "epoch":
@@ -519,7 +550,8 @@ def train(cfg: TrainConfig) -> TrainResult:
 
 #: Preset fields added after runs were stored: left out of the run's record at their defaults, so
 #: that those runs still resume.
-_NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False, "speed_loss_weight": 0.0, "balance_bins": False}
+_NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False, "speed_loss_weight": 0.0, "balance_bins": False,
+                      "augment": False, "aux_weight": 0.0}
 
 
 def _preset_dict(preset: TrainPreset) -> dict:
@@ -532,7 +564,7 @@ def _preset_dict(preset: TrainPreset) -> dict:
     return d
 
 
-def _resume(last_path: Path, run_meta: dict, model: CILpp, optimizer, device) -> tuple[int, float]:
+def _resume(last_path: Path, run_meta: dict, model: CILpp, optimizer, device, heads=None) -> tuple[int, float]:
     try:
         # read onto the CPU: load_state_dict copies the weights to the model's device, and the
         # optimiser's load_state_dict moves its moments there but keeps Adam's step counts on the
@@ -555,6 +587,10 @@ def _resume(last_path: Path, run_meta: dict, model: CILpp, optimizer, device) ->
         raise SumodriveError(f"{last_path} has no optimiser state; it is not a training run's last.pt")
     model.load_state_dict(contents.state_dict)
     model.to(device)
+    if heads is not None:
+        if "aux_heads" not in contents.extra_state:
+            raise SumodriveError(f"{last_path} has no auxiliary heads; it is not a run of this configuration")
+        heads.load_state_dict(contents.extra_state["aux_heads"])
     load_optimizer_tensors(optimizer, contents.extra_state["optimizer"], stored["optimizer_param_groups"])
     return int(stored["epoch"]) + 1, float(stored["best_val_objective"])
 
@@ -577,9 +613,19 @@ def forward_precision(preset: TrainPreset, device: torch.device):
     return torch.autocast(device.type, dtype=torch.bfloat16) if preset.precision == "bf16" else nullcontext()
 
 
-def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, device, with_masks: bool):
+_FEATURES: dict = {}
+
+
+def _keep_features(module, inputs, output) -> None:
+    """Forward hook on the backbone: its feature map, for the auxiliary heads."""
+    _FEATURES["backbone"] = output
+
+
+def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, device, with_masks: bool,
+               heads=None):  # fmt: skip
     """One optimiser step on a loader batch: forward (in ``forward_precision``), action loss +
-    ``lam`` x attention loss in fp32, backward, gradient clipping, AdamW. Returns (action loss,
+    ``lam`` x attention loss in fp32 (+ ``preset.aux_weight`` x the auxiliary segmentation and
+    depth losses of ``heads``), backward, gradient clipping, AdamW. Returns (action loss,
     attention loss, batch size)."""
     images, speed, command, masks = _batch_inputs(batch, device, with_masks)
     action_target = batch["action"].to(device)
@@ -587,31 +633,41 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
     with_speed = preset.speed_loss_weight > 0
     with forward_precision(preset, device):
         out = model(images, speed, command, masks, return_speed=with_speed)
+        aux = heads(_FEATURES.pop("backbone")) if heads is not None else None
     pred, attentions = out[0], out[1]
     l_act = action_loss(pred.float(), action_target)
     l_att = attention_loss(attentions[preset.attention_layer].float(), target, check_target=False)
     loss = l_act + lam * l_att if lam > 0 else l_act
     if with_speed:  # CILRS: the speed from the images alone, L1 on the normalised speed
         loss = loss + preset.speed_loss_weight * (out[2].float() - speed).abs().mean()
+    if aux is not None:
+        from model.pretrain import dense_losses
+
+        ce, l1 = dense_losses(aux, batch["seg"].to(device), batch["depth"].to(device))
+        loss = loss + preset.aux_weight * (ce + l1)
     optimizer.zero_grad(set_to_none=True)
     loss.backward()
-    torch.nn.utils.clip_grad_norm_(model.parameters(), preset.grad_clip_norm)
+    params = [p for g in optimizer.param_groups for p in g["params"]]
+    torch.nn.utils.clip_grad_norm_(params, preset.grad_clip_norm)
     optimizer.step()
     return l_act, l_att, images.shape[0]
 
 
-def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device, desc: str, progress: bool):
+def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device, desc: str, progress: bool,
+               heads=None):  # fmt: skip
     """One pass over ``loader``; returns (mean action loss, mean attention loss, samples)."""
     from tqdm import tqdm
 
     net = model.module if hasattr(model, "module") else model
     with_masks = net.config.mask_mode != "none"
     model.train()
+    if heads is not None:
+        heads.train()
     act_sum = att_sum = 0.0
     n = 0
     bar = tqdm(loader, desc=desc, unit="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True, leave=False)
     for batch in bar:
-        l_act, l_att, b = train_step(model, optimizer, batch, preset, lam, device, with_masks)
+        l_act, l_att, b = train_step(model, optimizer, batch, preset, lam, device, with_masks, heads)
         act_sum += float(l_act.detach()) * b
         att_sum += float(l_att.detach()) * b
         n += b

@@ -1,4 +1,9 @@
-# The six weather presets of the paper, as data for the renderer.
+# The weather presets, as data for the renderer. split: training (the paper's four training
+# weathers: everything a policy learns from), new (the paper's two test weathers: final tables
+# only) or validation (CARLA's eight other presets: for choosing recipes and checkpoints, never
+# for training). The six of the paper were set by eye; the validation ones are derived from
+# CARLA's own preset parameters by harness/maps/weathergen.py (interpolating between training
+# weathers only; a test checks these entries against it).
 # sun_elevation_deg: above the horizon; sun_azimuth_deg: compass bearing the sunlight comes from
 # (0 = north, 90 = east). Colours are linear-ish RGB 0-255. fog_density: per metre (extinction of
 # exp(-density * depth)); rain_intensity, wetness, cloudiness: 0-1.
@@ -86,3 +91,115 @@ WetSunset:
   fog_color: [220, 145, 100]
   rain_intensity: 0.0
   wetness: 0.9
+CloudyNoon:
+  split: validation
+  sun_elevation_deg: 68.0
+  sun_azimuth_deg: 160.0
+  sun_color: [223, 224, 223]
+  sun_intensity: 0.5947
+  ambient: 0.4663
+  sky_zenith: [84, 111, 150]
+  sky_horizon: [155, 170, 186]
+  cloudiness: 0.5921
+  fog_density: 0.00304
+  fog_color: [162, 172, 181]
+  rain_intensity: 0.0
+  wetness: 0.0
+WetCloudyNoon:
+  split: validation
+  sun_elevation_deg: 68.0
+  sun_azimuth_deg: 160.0
+  sun_color: [223, 224, 223]
+  sun_intensity: 0.5947
+  ambient: 0.4663
+  sky_zenith: [84, 111, 150]
+  sky_horizon: [155, 170, 186]
+  cloudiness: 0.5921
+  fog_density: 0.00304
+  fog_color: [162, 172, 181]
+  rain_intensity: 0.0
+  wetness: 0.85
+MidRainyNoon:
+  split: validation
+  sun_elevation_deg: 68.0
+  sun_azimuth_deg: 160.0
+  sun_color: [223, 224, 223]
+  sun_intensity: 0.5947
+  ambient: 0.4663
+  sky_zenith: [84, 111, 150]
+  sky_horizon: [155, 170, 186]
+  cloudiness: 0.5921
+  fog_density: 0.00304
+  fog_color: [162, 172, 181]
+  rain_intensity: 0.54
+  wetness: 1.0
+SoftRainNoon:
+  split: validation
+  sun_elevation_deg: 68.0
+  sun_azimuth_deg: 160.0
+  sun_color: [246, 243, 235]
+  sun_intensity: 0.8895
+  ambient: 0.4326
+  sky_zenith: [74, 121, 190]
+  sky_horizon: [169, 196, 222]
+  cloudiness: 0.2342
+  fog_density: 0.00304
+  fog_color: [190, 203, 217]
+  rain_intensity: 0.27
+  wetness: 0.85
+CloudySunset:
+  split: validation
+  sun_elevation_deg: 8.0
+  sun_azimuth_deg: 255.0
+  sun_color: [223, 190, 162]
+  sun_intensity: 0.5353
+  ambient: 0.3331
+  sky_zenith: [68, 79, 113]
+  sky_horizon: [168, 133, 105]
+  cloudiness: 0.6342
+  fog_density: 0.004
+  fog_color: [160, 133, 116]
+  rain_intensity: 0.0
+  wetness: 0.0
+WetCloudySunset:
+  split: validation
+  sun_elevation_deg: 8.0
+  sun_azimuth_deg: 255.0
+  sun_color: [223, 190, 162]
+  sun_intensity: 0.5353
+  ambient: 0.3331
+  sky_zenith: [68, 79, 113]
+  sky_horizon: [168, 133, 105]
+  cloudiness: 0.6342
+  fog_density: 0.002
+  fog_color: [160, 133, 116]
+  rain_intensity: 0.0
+  wetness: 0.85
+MidRainSunset:
+  split: validation
+  sun_elevation_deg: 8.0
+  sun_azimuth_deg: 255.0
+  sun_color: [223, 190, 162]
+  sun_intensity: 0.5353
+  ambient: 0.3331
+  sky_zenith: [68, 79, 113]
+  sky_horizon: [168, 133, 105]
+  cloudiness: 0.6342
+  fog_density: 0.004
+  fog_color: [160, 133, 116]
+  rain_intensity: 0.54
+  wetness: 1.0
+HardRainSunset:
+  split: validation
+  sun_elevation_deg: 8.0
+  sun_azimuth_deg: 255.0
+  sun_color: [200, 205, 210]
+  sun_intensity: 0.27
+  ambient: 0.3571
+  sky_zenith: [74, 78, 86]
+  sky_horizon: [109, 113, 117]
+  cloudiness: 0.95
+  fog_density: 0.012
+  fog_color: [105, 109, 113]
+  rain_intensity: 0.9
+  wetness: 1.0

@@ -32,7 +32,11 @@ from sumo_scenarios import SUITES_DIR, WEATHERS_FILE
 
 STEP_S = 0.1  # [s] the simulation step of every closed loop (10 Hz); datasets record one frame per step
 TRAINING_WEATHERS = ("ClearNoon", "WetNoon", "HardRainNoon", "ClearSunset")
-NEW_WEATHERS = ("SoftRainSunset", "WetSunset")
+NEW_WEATHERS = ("SoftRainSunset", "WetSunset")  # the paper's test weathers: final tables only
+TEST_WEATHERS = NEW_WEATHERS
+#: CARLA's other presets (``harness.maps.weathergen``): for choosing recipes and checkpoints, never for training
+VALIDATION_WEATHERS = ("CloudyNoon", "WetCloudyNoon", "MidRainyNoon", "SoftRainNoon",
+                       "CloudySunset", "WetCloudySunset", "MidRainSunset", "HardRainSunset")  # fmt: skip
 
 #: (vehicles, pedestrians) per town and density name — the table of ``docs/metrics.md``.
 DENSITIES: dict[str, dict[str, tuple[int, int]]] = {
@@ -60,7 +64,7 @@ class Weather:
     """One weather preset (see ``sumo_scenarios/weathers.yaml`` for units)."""
 
     name: str
-    split: str  # "training" or "new"
+    split: str  # "training", "validation" or "new" (the test weathers)
     sun_elevation_deg: float
     sun_azimuth_deg: float
     sun_color: tuple[int, int, int]
@@ -86,6 +90,23 @@ def load_weathers(path: Path = WEATHERS_FILE) -> dict[str, Weather]:
         preset = _validate(_WeatherPreset, fields, f"{path}: weather {name!r}")
         out[name] = Weather(name=name, **preset.model_dump())
     return out
+
+
+def check_learning_weathers(weathers, what: str, allow_test_weather: bool = False) -> None:
+    """Refuse, in one line, data a policy would learn from in a weather outside the four training
+    weathers (the paper's protocol: validation weathers are for choosing, test weathers for the
+    final tables), unless ``allow_test_weather`` (``--allow-test-weather``, which the output's
+    metadata records). ``what`` names the command for the message."""
+    if allow_test_weather:
+        return
+    bad = [w for w in weathers if w not in TRAINING_WEATHERS]
+    if not bad:
+        return
+    kinds = {w: "a test weather" if w in TEST_WEATHERS else
+             "a validation weather" if w in VALIDATION_WEATHERS else "not a training weather" for w in bad}  # fmt: skip
+    listed = ", ".join(f"{w} ({k})" for w, k in kinds.items())
+    raise SumodriveError(f"{what} learns from the training weathers only ({', '.join(TRAINING_WEATHERS)}); "
+                         f"got {listed}: drop it, or pass --allow-test-weather (recorded in the metadata)")
 
 
 def get_weather(name: str) -> Weather:
@@ -215,7 +236,7 @@ def _rgb(what: str) -> Any:
 class _WeatherPreset(_Schema):
     """One entry of ``weathers.yaml``: the fields of ``Weather`` but its name (units in the file's header)."""
 
-    split: Literal["training", "new"] = Field(description="'training' or 'new'")
+    split: Literal["training", "validation", "new"] = Field(description="'training', 'validation' or 'new' (test)")
     sun_elevation_deg: _Number = Field(description="degrees above the horizon")
     sun_azimuth_deg: _Number = Field(description="compass bearing the sunlight comes from, degrees")
     sun_color: _Rgb = _rgb("sunlight colour")

@@ -56,7 +56,7 @@ from pathlib import Path
 import numpy as np
 
 from harness.core.atomic import atomic_write_text
-from harness.core.config import STEP_S
+from harness.core.config import STEP_S, TRAINING_WEATHERS
 from harness.core.dataformat import (
     CAMERAS,
     DEPTH_ENCODING,
@@ -131,6 +131,7 @@ class CollectConfig:
     beta: float = 0.0
     round: int = 0
     segment_s: float = SEGMENT_S
+    allow_test_weather: bool = False  # collect in a validation or test weather (the manifest records it)
 
     def target_frames(self) -> int:
         """Frames per weather."""
@@ -189,6 +190,9 @@ def validate_config(config: CollectConfig) -> None:
         raise SumodriveError(f"--weathers repeats a name: {','.join(config.weathers)}")
     for w in config.weathers:
         get_weather(w)  # raises with the list of valid names
+    from harness.core.config import check_learning_weathers
+
+    check_learning_weathers(config.weathers, "collect", config.allow_test_weather)
     if not (config.hours > 0 and math.isfinite(config.hours)):
         raise SumodriveError(f"--hours must be a positive number, got {config.hours}")
     if config.target_frames() < 1:
@@ -580,6 +584,9 @@ def build_manifest(data_dir: Path) -> dict:
         "noise_frames": sum(e["noise_frames"] for e in eps),
         "by_town": group("town"),
         "by_weather": group("weather"),
+        # weathers outside the four training ones (collected with --allow-test-weather): training
+        # refuses such a dataset's episodes unless it is given the flag too
+        "non_training_weathers": sorted({e["weather"] for e in eps} - set(TRAINING_WEATHERS)),
         "by_density": group("density"),
         "by_round": group("round"),
         "policy_frames": sum(e.get("policy_frames", 0) for e in eps),

@@ -15,7 +15,7 @@ import numpy as np
 import yaml
 
 from harness.core.atomic import atomic_write_text
-from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS
+from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS
 from harness.core.errors import SumodriveError
 from harness.maps.mapinfo import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, draw_route_between, load_map
 from sumo_scenarios import SUITES_DIR
@@ -65,6 +65,12 @@ def _edge(town: str, lane_id: str) -> str:
     return next(ln.edge for ln in load_map(town).drivable_lanes() if ln.id == lane_id)
 
 
+#: The validation suite's weathers: two sunsets and a noon with rain or wet roads, one overcast sunset
+#: (of ``VALIDATION_WEATHERS``; the test weathers are wet and rainy sunsets)
+VALIDATION_SUITE_WEATHERS = ("WetCloudySunset", "MidRainSunset", "CloudySunset", "MidRainyNoon")
+assert set(VALIDATION_SUITE_WEATHERS) <= set(VALIDATION_WEATHERS)
+
+
 def write_suite(name: str, body: dict, folder: Path) -> Path:
     path = folder / f"{name}.yaml"
     header = (
@@ -109,6 +115,24 @@ def generate_all(folder: Path = SUITES_DIR) -> list[Path]:
                 "town": "town01",
                 "density": "regular",
                 "weathers": ["ClearNoon", "HardRainNoon"],
+                "seeds": [100, 101],
+                "timeout": "nocrash",
+                "routes": val,
+            },
+            folder,
+        )
+    )
+    written.append(
+        write_suite(
+            "validation-town01-busy-newweather",
+            {
+                "description": "Choosing recipes and checkpoints for unseen weathers, not a test: the validation "
+                "routes in busy traffic, four validation weathers (CARLA presets that are neither training nor "
+                "test weathers; all eight with --weathers), seeds no test uses",
+                "protocol": "nocrash",
+                "town": "town01",
+                "density": "busy",
+                "weathers": list(VALIDATION_SUITE_WEATHERS),
                 "seeds": [100, 101],
                 "timeout": "nocrash",
                 "routes": val,
