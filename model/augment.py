@@ -4,10 +4,10 @@ A policy that has seen four weathers learns what they look like; this teaches it
 to how the picture is lit, coloured and degraded. Each camera image of a training sample gets its
 own draw of generic photometric changes (none is a copy of a test weather), in this order:
 
-* brightness and contrast (±30 %), gamma (0.7-1.4);
+* brightness and contrast (±25 %), gamma (0.75-1.35);
 * saturation (±35) and hue (±8) in HSV, colour temperature (3500-10000 K, a black-body tint);
 * local light: a soft bright or dark gradient or spot (``Illumination``), dark shadow polygons;
-* blur (Gaussian or motion, 3-7 px) and sensor noise (Gaussian or ISO-like).
+* blur (Gaussian or motion, 3-7 px) and Gaussian sensor noise (1-5 % of the range).
 
 The draws come from albumentations (2.0: every one of these is a maintained transform there,
 vectorised over the image with OpenCV). Measured on this machine's 96 px cameras
@@ -38,8 +38,8 @@ def _build(seed: int):
     cv2.setNumThreads(1)  # loader workers share the cores with the training step
     return A.Compose(
         [
-            A.RandomBrightnessContrast(brightness_limit=0.3, contrast_limit=0.3, p=0.8),
-            A.RandomGamma(gamma_limit=(70, 140), p=0.5),
+            A.RandomBrightnessContrast(brightness_limit=0.25, contrast_limit=0.25, p=0.8),
+            A.RandomGamma(gamma_limit=(75, 135), p=0.5),
             A.HueSaturationValue(hue_shift_limit=8, sat_shift_limit=35, val_shift_limit=0, p=0.6),
             A.PlanckianJitter(mode="blackbody", temperature_limit=(3500, 10000), p=0.4),
             A.OneOf([A.Illumination(mode="gaussian", intensity_range=(0.05, 0.2), effect_type="both"),
@@ -49,8 +49,7 @@ def _build(seed: int):
                            shadow_intensity_range=(0.3, 0.6), p=0.2),  # fmt: skip
             A.OneOf([A.GaussianBlur(blur_limit=(3, 5), sigma_limit=(0.3, 1.2)), A.MotionBlur(blur_limit=(3, 7))],
                     p=0.25),  # fmt: skip
-            A.OneOf([A.GaussNoise(std_range=(0.01, 0.06)), A.ISONoise(color_shift=(0.01, 0.04), intensity=(0.1, 0.4))],
-                    p=0.35),  # fmt: skip
+            A.GaussNoise(std_range=(0.01, 0.05), p=0.3),
         ],
         seed=seed,
     )

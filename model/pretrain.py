@@ -136,6 +136,9 @@ def build_label_cache(data_dir, episodes, size: tuple[int, int], progress: bool 
                 shutil.rmtree(tmp, ignore_errors=True)
                 raise
             final = root / ep.name
+            if _label_valid(final, key):  # another process finished the same build meanwhile
+                shutil.rmtree(tmp, ignore_errors=True)
+                continue
             if final.exists():
                 shutil.rmtree(final, ignore_errors=True)
             os.replace(tmp, final)
