@@ -423,8 +423,8 @@ def pretrain(cfg: PretrainConfig) -> dict:
             torch.nn.utils.clip_grad_norm_(params, 1.0)
             optimizer.step()
             k = b["images"].shape[0]
-            sums[0] += float(ce) * k
-            sums[1] += float(l1) * k
+            sums[0] += float(ce.detach()) * k
+            sums[1] += float(l1.detach()) * k
             n += k
             bar.update(1)
         bar.close()
@@ -434,10 +434,11 @@ def pretrain(cfg: PretrainConfig) -> dict:
                "val_seg_ce": vce, "val_depth_l1": vl1, "val_pixel_acc": vacc, "samples_per_s": n / max(train_s, 1e-9),
                "wall_s": time.perf_counter() - t0}  # fmt: skip
         rows.append(row)
+        # last.pt is the commit point: a kill before it repeats the epoch (metrics keep rows before its epoch)
+        _write_metrics(metrics_path, rows)
         _save(out / "backbone.pt", {k: v.detach().clone().contiguous() for k, v in backbone.state_dict().items()})
         _save(state_path, {"backbone": backbone.state_dict(), "heads": heads.state_dict(),
                            "optimizer": optimizer.state_dict(), "epoch": epoch})  # fmt: skip
-        _write_metrics(metrics_path, rows)
         log.info("pretrain epoch %d: seg CE %.4f depth L1 %.4f | val CE %.4f L1 %.4f acc %.3f | %.1f samples/s",
                  epoch, row["train_seg_ce"], row["train_depth_l1"], vce, vl1, vacc, row["samples_per_s"])  # fmt: skip
     meta["epochs_done"] = len(rows)

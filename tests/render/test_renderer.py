@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, get_weather
+from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS, get_weather
 from harness.core.types import CameraSpec, Pose, default_rig
 from harness.maps.mapinfo import load_map
 from render import labels as L
@@ -174,6 +174,20 @@ def test_the_six_weathers_look_different(real_frame):
     assert stats["ClearNoon"][2] > stats["ClearNoon"][0] - 5.0
     # rain lowers the contrast against a clear noon
     assert stats["HardRainNoon"][3] < stats["ClearNoon"][3]
+
+
+def test_validation_weathers_render_unlike_every_training_weather(real_frame):
+    r, snap, pose = real_frame
+    cams = default_rig()[1:2]
+    stats = {n: _stats(r.render(snap, pose, get_weather(n), cams, seed=1)["central"]["rgb"])
+             for n in TRAINING_WEATHERS + VALIDATION_WEATHERS}  # fmt: skip
+    for v in VALIDATION_WEATHERS:
+        for t in TRAINING_WEATHERS:
+            d = np.abs(stats[v] - stats[t])
+            assert d[:3].max() > 6.0 or d[3] > 4.0, f"{v} looks like the training weather {t}"
+    for n in ("CloudySunset", "WetCloudySunset", "MidRainSunset"):
+        assert stats[n][0] > stats[n][2]  # warm (a hard-rain sunset is grey)
+    assert stats["HardRainSunset"][3] < stats["ClearSunset"][3]  # rain lowers the contrast
 
 
 def test_modalities_and_version(town02, street, snapshot):

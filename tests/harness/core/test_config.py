@@ -2,17 +2,55 @@
 
 import pytest
 
-from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, load_suite, load_weathers
+import yaml
+
+from harness.core.config import (
+    NEW_WEATHERS,
+    TRAINING_WEATHERS,
+    VALIDATION_WEATHERS,
+    check_learning_weathers,
+    load_suite,
+    load_weathers,
+)
 from harness.core.errors import SumodriveError
+from harness.maps.weathergen import CARLA_PRESETS, derive, validation_presets
 from sumo_scenarios import WEATHERS_FILE
 
 
-def test_six_weathers_split_as_in_the_paper():
+def test_weathers_split_into_training_validation_and_test():
     w = load_weathers()
-    assert set(w) == set(TRAINING_WEATHERS) | set(NEW_WEATHERS)
+    assert set(w) == set(TRAINING_WEATHERS) | set(NEW_WEATHERS) | set(VALIDATION_WEATHERS)
+    assert len(w) == 14 and set(w) == set(CARLA_PRESETS)
     assert {n for n, x in w.items() if x.split == "new"} == set(NEW_WEATHERS)
+    assert {n for n, x in w.items() if x.split == "training"} == set(TRAINING_WEATHERS)
+    assert {n for n, x in w.items() if x.split == "validation"} == set(VALIDATION_WEATHERS)
     assert w["HardRainNoon"].rain_intensity > w["SoftRainSunset"].rain_intensity > w["ClearNoon"].rain_intensity
     assert w["ClearSunset"].sun_elevation_deg < 15 < w["ClearNoon"].sun_elevation_deg
+
+
+def test_validation_weathers_are_the_mapping_of_carla_presets():
+    raw = yaml.safe_load(WEATHERS_FILE.read_text())
+    assert {n: raw[n] for n in VALIDATION_WEATHERS} == validation_presets(raw)
+    # the mapping gives back the clear anchors exactly, and hard rain in all but the sun's position
+    for name in ("ClearNoon", "ClearSunset"):
+        assert derive(name, raw) == {k: v for k, v in raw[name].items() if k != "split"}
+    hard = derive("HardRainNoon", raw)
+    assert {k: v for k, v in hard.items() if not k.startswith("sun_") or k in ("sun_color", "sun_intensity")} == {
+        k: v for k, v in raw["HardRainNoon"].items() if k != "split" and k not in ("sun_elevation_deg", "sun_azimuth_deg")}
+    w = load_weathers()
+    # CARLA's knobs order them: more rain, more wetness, lower sun at sunset
+    assert w["HardRainSunset"].rain_intensity > w["MidRainSunset"].rain_intensity > w["SoftRainNoon"].rain_intensity > 0
+    assert w["WetCloudySunset"].wetness > w["CloudySunset"].wetness == 0
+    assert w["CloudySunset"].sun_elevation_deg < 15 < w["CloudyNoon"].sun_elevation_deg
+    assert w["CloudyNoon"].cloudiness > w["ClearNoon"].cloudiness
+
+
+def test_learning_weathers_refuse_validation_and_test_weathers():
+    check_learning_weathers(TRAINING_WEATHERS, "train")
+    for bad, kind in (("WetSunset", "a test weather"), ("MidRainSunset", "a validation weather")):
+        with pytest.raises(SumodriveError, match=f"{bad} \\({kind}\\).*--allow-test-weather"):
+            check_learning_weathers(("ClearNoon", bad), "collect")
+        check_learning_weathers(("ClearNoon", bad), "collect", allow_test_weather=True)
 
 
 def _suite(tmp_path, text):
@@ -86,7 +124,7 @@ def test_malformed_suite_names_file_field_and_problem(tmp_path, change, words):
         (("sun_color: [255, 250, 240]", "sun_color: [256, 250, 240]"), ["'sun_color[0]'", "255", "256"]),
         (("ambient: 0.42", "ambient: bright"), ["'ambient'", "number", "'bright'"]),
         (("ambient: 0.42", "ambiance: 0.42"), ["unknown field(s) ambiance", "valid fields: split"]),
-        (("  split: training\n", ""), ["missing field 'split'", "'training' or 'new'"]),
+        (("  split: training\n", ""), ["missing field 'split'", "'training', 'validation' or 'new'"]),
     ],
 )
 def test_malformed_weather_file_names_file_preset_field_and_problem(tmp_path, change, words):
