@@ -69,7 +69,8 @@ def test_pretraining_lowers_its_losses_and_writes_torchvision_backbone_weights(r
     assert meta["weathers_used"] == ["ClearNoon"] and meta["towns_used"] == ["town01"]
     assert meta["allow_test_weather"] is False and meta["epochs_done"] == 3
     sd = torch.load(out / "backbone.pt", weights_only=True)
-    assert all(isinstance(v, torch.Tensor) for v in sd.values()) and "conv1.weight" in sd and "layer3.1.bn2.running_var" in sd
+    assert all(isinstance(v, torch.Tensor) for v in sd.values())
+    assert "conv1.weight" in sd and "layer3.1.bn2.running_var" in sd
     model = CILpp(tiny_preset.model)
     load_torchvision_state_dict(model.backbone, out / "backbone.pt")
     assert torch.equal(model.backbone.conv1.weight, sd["conv1.weight"])

@@ -1,7 +1,6 @@
 """Weathers and suites load, and malformed files are refused with a message naming the problem."""
 
 import pytest
-
 import yaml
 
 from harness.core.config import (
@@ -35,8 +34,10 @@ def test_validation_weathers_are_the_mapping_of_carla_presets():
     for name in ("ClearNoon", "ClearSunset"):
         assert derive(name, raw) == {k: v for k, v in raw[name].items() if k != "split"}
     hard = derive("HardRainNoon", raw)
-    assert {k: v for k, v in hard.items() if not k.startswith("sun_") or k in ("sun_color", "sun_intensity")} == {
-        k: v for k, v in raw["HardRainNoon"].items() if k != "split" and k not in ("sun_elevation_deg", "sun_azimuth_deg")}
+    sun_position = ("sun_elevation_deg", "sun_azimuth_deg")
+    assert {k: v for k, v in hard.items() if k not in sun_position} == {
+        k: v for k, v in raw["HardRainNoon"].items() if k != "split" and k not in sun_position
+    }
     w = load_weathers()
     # CARLA's knobs order them: more rain, more wetness, lower sun at sunset
     assert w["HardRainSunset"].rain_intensity > w["MidRainSunset"].rain_intensity > w["SoftRainNoon"].rain_intensity > 0
