@@ -83,6 +83,9 @@ METRIC_COLUMNS = (
     "val_attention_loss",
     "samples_per_s",
     "wall_s",
+    "steps_s",
+    "data_s",
+    "val_s",
 )
 #: Meta keys of the training configuration that a resumed run must share with the stored one.
 RESUME_KEYS = ("preset", "method", "att_weight", "hours", "weathers", "noisy_masks", "seed", "dataset_sha256",
@@ -225,7 +228,7 @@ def write_metrics(path: Path, rows: list[dict]) -> None:
     writer = csv.DictWriter(buf, fieldnames=list(METRIC_COLUMNS), lineterminator="\n")
     writer.writeheader()
     for row in rows:
-        writer.writerow({k: _fmt(row[k]) for k in METRIC_COLUMNS})
+        writer.writerow({k: _fmt(row.get(k, math.nan)) for k in METRIC_COLUMNS})  # older runs lack the timings
     atomic_write_text(path, buf.getvalue())
 
 
@@ -496,15 +499,17 @@ def train(cfg: TrainConfig) -> TrainResult:
                 group["lr"] = lr
             loader = epoch_loader(epoch)
             t0 = time.perf_counter()
+            timing: dict[str, float] = {}
             train_act, train_att, n_train = _run_epoch(ddp_model, loader, optimizer, preset, lam, device,
                                                        desc=f"epoch {epoch + 1}/{cfg.total_epochs}",
                                                        progress=cfg.progress and dist_info.main,
-                                                       heads=heads)  # fmt: skip
+                                                       heads=heads, timing=timing)  # fmt: skip
             train_s = time.perf_counter() - t0
             n_all, act_sum, att_sum = _all_reduce_sum([n_train, train_act * n_train, train_att * n_train],
                                                       dist_info, device)  # fmt: skip
             train_act, train_att = act_sum / max(n_all, 1), att_sum / max(n_all, 1)
             samples_per_s = n_all / train_s if train_s > 0 else float("nan")
+            t_val = time.perf_counter()
             if val_ds is not None:
                 val_ds.set_epoch(0)
                 val_act, val_att = _evaluate(model, val_ds, batch, preset, device)
@@ -515,7 +520,8 @@ def train(cfg: TrainConfig) -> TrainResult:
             wall_s = time.perf_counter() - t0
             row = {"epoch": epoch, "lr": lr, "train_action_loss": train_act, "train_attention_loss": train_att,
                    "val_action_loss": val_act, "val_attention_loss": val_att, "samples_per_s": samples_per_s,
-                   "wall_s": wall_s}  # fmt: skip
+                   "wall_s": wall_s, "steps_s": timing["steps_s"], "data_s": timing["data_s"],
+                   "val_s": time.perf_counter() - t_val}  # fmt: skip
             rows.append(row)
             improved = val_obj < best_val
             best_val = min(best_val, val_obj)
@@ -654,8 +660,10 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
 
 
 def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device, desc: str, progress: bool,
-               heads=None):  # fmt: skip
-    """One pass over ``loader``; returns (mean action loss, mean attention loss, samples)."""
+               heads=None, timing: dict | None = None):  # fmt: skip
+    """One pass over ``loader``; returns (mean action loss, mean attention loss, samples). ``timing``
+    (if given) receives ``steps_s``, the seconds spent in optimiser steps, and ``data_s``, the
+    seconds spent waiting for the loader's batches (worker start-up included)."""
     from tqdm import tqdm
 
     net = model.module if hasattr(model, "module") else model
@@ -666,13 +674,21 @@ def _run_epoch(model, loader, optimizer, preset: TrainPreset, lam: float, device
     act_sum = att_sum = 0.0
     n = 0
     bar = tqdm(loader, desc=desc, unit="batch", file=sys.stderr, disable=not progress, dynamic_ncols=True, leave=False)
+    steps_s = data_s = 0.0
+    t_wait = time.perf_counter()
     for batch in bar:
+        t_step = time.perf_counter()
+        data_s += t_step - t_wait
         l_act, l_att, b = train_step(model, optimizer, batch, preset, lam, device, with_masks, heads)
         act_sum += float(l_act.detach()) * b
         att_sum += float(l_att.detach()) * b
         n += b
         bar.set_postfix(act=f"{act_sum / n:.4f}", att=f"{att_sum / n:.4f}")
+        t_wait = time.perf_counter()
+        steps_s += t_wait - t_step
     bar.close()
+    if timing is not None:
+        timing.update(steps_s=steps_s, data_s=data_s)
     if n == 0:
         raise SumodriveError(f"{desc} ran no optimiser step: fewer training frames than one batch per process; "
                              "lower --batch-size or train on more data")  # fmt: skip

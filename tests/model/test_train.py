@@ -56,6 +56,11 @@ def test_att_loss_training_lowers_both_losses_and_writes_outputs(run3):
     assert float(last["train_action_loss"]) < float(first["train_action_loss"])
     assert float(last["train_attention_loss"]) < 0.7 * float(first["train_attention_loss"])
     assert all(float(r["samples_per_s"]) > 0 and float(r["wall_s"]) > 0 for r in rows)
+    # the epoch's wall time splits into optimiser steps, waiting for batches and validation
+    for r in rows:
+        parts = float(r["steps_s"]) + float(r["data_s"]) + float(r["val_s"])
+        assert float(r["steps_s"]) > 0 and float(r["data_s"]) >= 0 and float(r["val_s"]) > 0
+        assert parts <= float(r["wall_s"]) + 1e-3 and parts > 0.8 * float(r["wall_s"])
     assert all(float(r["val_action_loss"]) >= 0 for r in rows)  # a validation episode exists
     assert run3.best.is_file() and run3.last.is_file()
     assert any(p.name.startswith("events.out.tfevents") for p in (run3.out / "tb").iterdir())

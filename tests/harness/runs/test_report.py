@@ -40,11 +40,26 @@ def runs(tmp_path_factory) -> tuple[Path, Path]:
     return root / "expert", root / "brake"
 
 
-def chromium(page: Path, profile: Path, *flags: str) -> subprocess.CompletedProcess:
-    """Debian's chromium, headless, on ``page`` (root needs --no-sandbox; its own profile folder)."""
+def require_chromium() -> str:
+    """Debian's chromium on PATH; otherwise the test is skipped with how to get it, except under CI
+    (``CI`` set), where a missing browser fails: CI must run every test."""
     exe = shutil.which("chromium")
     if exe is None:
-        pytest.fail("no chromium on PATH: apt-get install -y chromium (.ci/run installs it)")
+        why = "no chromium on PATH (Debian's package, not on the Python index): apt-get install -y chromium"
+        if os.environ.get("CI"):
+            pytest.fail(f"{why}; under CI every test runs (.ci/run installs it)")
+        pytest.skip(why)
+    return exe
+
+
+@pytest.fixture
+def browser() -> str:
+    return require_chromium()
+
+
+def chromium(page: Path, profile: Path, *flags: str) -> subprocess.CompletedProcess:
+    """Debian's chromium, headless, on ``page`` (root needs --no-sandbox; its own profile folder)."""
+    exe = require_chromium()
     cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars", f"--user-data-dir={profile}",
            "--virtual-time-budget=10000", *flags, page.resolve().as_uri()]  # fmt: skip
     return subprocess.run(cmd, capture_output=True, text=True, timeout=60)
@@ -61,7 +76,7 @@ def loaded_figures(page: Path, profile: Path) -> tuple[int, int]:
     return int(loaded.group(1)), int(total.group(1))
 
 
-def test_report_of_two_real_runs_renders_in_chromium_with_every_figure(runs, tmp_path):
+def test_report_of_two_real_runs_renders_in_chromium_with_every_figure(browser, runs, tmp_path):
     expert, brake = runs
     out = tmp_path / "report"
     r = subprocess.run([sys.executable, "-m", "harness.cli", "report", str(expert), str(brake), "--out", str(out),
@@ -93,7 +108,7 @@ def test_report_of_two_real_runs_renders_in_chromium_with_every_figure(runs, tmp
     assert "brake: per seed (4 rows), failed episodes (4)" in text  # (all, ClearNoon) x 2 seeds; 2 routes x 2 seeds
 
 
-def test_a_page_whose_figures_do_not_decode_is_caught(runs, tmp_path):
+def test_a_page_whose_figures_do_not_decode_is_caught(browser, runs, tmp_path):
     """The figure check can fail: the same page with its PNGs cut short loads none of them."""
     expert, _ = runs
     out = tmp_path / "report"
