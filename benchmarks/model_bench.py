@@ -13,7 +13,8 @@ steps (``--paper-steps``). Figures are medians over the timed steps.
     python benchmarks/model_bench.py --train-paths [--steps 10] [--train-threads 1]
 
 compares the cpu preset's training step (``model.train.train_step``, batch 32) along the paths of
-``TRAIN_PATHS`` -- today's fp32 as the baseline, bf16 autocast, channels-last weights -- interleaved
+``TRAIN_PATHS`` -- today's fp32 as the baseline, bf16 autocast, channels-last weights, with every layer's
+attention weights materialised (the step before) or only the supervised layer's -- interleaved
 in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the cpu preset's path),
 baseline = fp32 and their ratio.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
@@ -279,8 +280,12 @@ def print_policy(res: dict, threads: int) -> None:
 
 #: Training paths compared by ``--train-paths``: (precision, channels_last); the first (the fp32
 #: path that was the default before) is the baseline, the cpu preset's own path is the value.
-TRAIN_PATHS = {"fp32": ("fp32", False), "fp32 channels_last": ("fp32", True), "bf16": ("bf16", False),
-               "bf16 channels_last": ("bf16", True)}  # fmt: skip
+#: The third field: every layer's attention weights materialised (the step before the fused kernel
+#: ran the layers the Attention Loss does not read), else only the supervised layer's.
+TRAIN_PATHS = {"fp32": ("fp32", False, False), "fp32, all weights (before)": ("fp32", False, True),
+               "fp32 channels_last": ("fp32", True, False), "bf16": ("bf16", False, False),
+               "bf16 channels_last, all weights (before)": ("bf16", True, True),
+               "bf16 channels_last (the preset's)": ("bf16", True, False)}  # fmt: skip
 
 
 def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str, list[float]]:
@@ -301,21 +306,21 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     loader_batch = {"images": d["images"], "speed": d["speed"], "command": d["command_onehot"],
                     "action": d["actions"], "target": d["att_target"]}  # fmt: skip
     jobs = {}
-    for name, (precision, channels_last) in TRAIN_PATHS.items():
+    for name, (precision, channels_last, all_attention) in TRAIN_PATHS.items():
         preset = replace(base, precision=precision, channels_last=channels_last)
         torch.manual_seed(0)
         model = prepare_for_training(CILpp(cfg).train(), preset)
         opt = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
-        jobs[name] = (model, opt, preset)
+        jobs[name] = (model, opt, preset, all_attention)
         for _ in range(2):
-            train_step(model, opt, loader_batch, preset, 10.0, device, False)
+            train_step(model, opt, loader_batch, preset, 10.0, device, False, all_attention=all_attention)
     times: dict[str, list[float]] = {name: [] for name in jobs}
     names = list(jobs)
     for i in range(steps):
         for name in names[i % len(names) :] + names[: i % len(names)]:
-            model, opt, preset = jobs[name]
+            model, opt, preset, all_attention = jobs[name]
             t0 = time.perf_counter()
-            train_step(model, opt, loader_batch, preset, 10.0, device, False)
+            train_step(model, opt, loader_batch, preset, 10.0, device, False, all_attention=all_attention)
             times[name].append(time.perf_counter() - t0)
     return times
 
@@ -345,12 +350,15 @@ def main() -> None:
         base = sps["fp32"]
         print(f"cpu preset training step, batch {batch}, {args.train_threads} thread(s), {args.steps} timed steps each")
         for name, v in sps.items():
-            print(f"  {name:<20} {v:7.1f} samples/s  x{v / base:.2f}")
+            print(f"  {name:<42} {v:7.1f} samples/s  x{v / base:.2f}")
         cpu = PRESETS["cpu"]
-        adopted = next(n for n, path in TRAIN_PATHS.items() if path == (cpu.precision, cpu.channels_last))
+        adopted = next(n for n, path in TRAIN_PATHS.items() if path == (cpu.precision, cpu.channels_last, False))
+        old_fp32 = sps["fp32, all weights (before)"]
         print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[adopted], 2), "unit": "samples/s",
-                          "path": adopted, "baseline": round(base, 2), "baseline_path": "fp32",
+                          "path": adopted, "baseline": round(base, 2),
+                          "baseline_path": "fp32 eager, the same step (fused attention where no weights are read)",
                           "ratio": round(sps[adopted] / base, 3),
+                          "ratio_to_fp32_all_weights": round(sps[adopted] / old_fp32, 3),
                           "paths": {k: round(v, 2) for k, v in sps.items()}}))  # fmt: skip
         return
     if args.policy_only:

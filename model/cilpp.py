@@ -179,17 +179,22 @@ class SelfAttention(nn.Module):
         self.qkv = nn.Linear(d_model, 3 * d_model)
         self.out = nn.Linear(d_model, d_model)
 
-    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    def forward(self, x: torch.Tensor, need_weights: bool = True) -> tuple[torch.Tensor, torch.Tensor | None]:
         """x (B, N, d) -> (output (B, N, d), attention (B, N, N) averaged over heads), in fp32 also
         under training's bf16 autocast: the attention weights are what the Attention Loss compares
         with the masks, and of the bf16 variants measured (``model.presets``) only this one kept a
-        short training's validation loss within 2 % of fp32's."""
+        short training's validation loss within 2 % of fp32's. ``need_weights=False`` computes the
+        same fp32 attention with PyTorch's fused ``scaled_dot_product_attention`` (the weights are
+        never materialised; the output agrees to float rounding) and returns None for them."""
         with torch.autocast(x.device.type, enabled=False):
             x = x.float()
             b, n, d = x.shape
             head_dim = d // self.n_heads
             qkv = self.qkv(x).reshape(b, n, 3, self.n_heads, head_dim).permute(2, 0, 3, 1, 4)  # (3, B, H, N, hd)
             q, k, v = qkv[0], qkv[1], qkv[2]
+            if not need_weights:
+                out = nn.functional.scaled_dot_product_attention(q, k, v)  # (B, H, N, hd)
+                return self.out(out.transpose(1, 2).reshape(b, n, d)), None
             weights = torch.softmax(q @ k.transpose(-2, -1) * head_dim**-0.5, dim=-1)  # (B, H, N, N)
             out = (weights @ v).transpose(1, 2).reshape(b, n, d)  # (B, N, d)
             return self.out(out), weights.mean(dim=1)
@@ -205,9 +210,9 @@ class EncoderLayer(nn.Module):
         self.norm2 = nn.LayerNorm(d_model)
         self.ffn = nn.Sequential(nn.Linear(d_model, ffn_dim), nn.ReLU(), nn.Linear(ffn_dim, d_model))
 
-    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """x (B, N, d) -> (x (B, N, d), attention (B, N, N))."""
-        attended, attention = self.attn(self.norm1(x))
+    def forward(self, x: torch.Tensor, need_weights: bool = True) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """x (B, N, d) -> (x (B, N, d), attention (B, N, N), or None without ``need_weights``)."""
+        attended, attention = self.attn(self.norm1(x), need_weights)
         x = x + attended
         x = x + self.ffn(self.norm2(x))
         return x, attention
@@ -303,11 +308,14 @@ class CILpp(nn.Module):
         command_onehot: torch.Tensor,
         masks: torch.Tensor | None = None,
         return_speed: bool = False,
+        attention_layers: tuple[int, ...] | None = None,
     ) -> tuple[torch.Tensor, list[torch.Tensor]] | tuple[torch.Tensor, list[torch.Tensor], torch.Tensor]:
         """Predict actions (and, with ``return_speed``, the speed head's (B,) normalised speeds).
 
         images: (B, K, 3, H, W) ImageNet-normalised RGB; speed: (B,) normalised ((s + 1) / 12);
-        command_onehot: (B, n_commands); masks: (B, K, H, W) in [0, 1], only for soft/hard modes.
+        command_onehot: (B, n_commands); masks: (B, K, H, W) in [0, 1], only for soft/hard modes;
+        attention_layers: the layers (indices, negative from the end) whose attention weights are
+        needed (None: all); the others run the fused attention kernel and give None in the list.
         Returns (actions (B, 2) = steer, acceleration; attentions: list of n_layers (B, N, N)).
         """
         self._check_inputs(images, speed, command_onehot, masks)
@@ -324,8 +332,10 @@ class CILpp(nn.Module):
         )  # (B, d)
         x = tokens + cond.unsqueeze(1) + self.pos_embed  # (B, N, d)
         attentions = []
-        for layer in self.layers:
-            x, attention = layer(x)
+        n_layers = len(self.layers)
+        wanted = None if attention_layers is None else {i % n_layers for i in attention_layers}
+        for i, layer in enumerate(self.layers):
+            x, attention = layer(x, wanted is None or i in wanted)
             attentions.append(attention)
         x = self.final_norm(x)
         actions = self.action_head(x.mean(dim=1))  # (B, 2)

@@ -465,8 +465,8 @@ class DrivingDataset(Dataset):
             (seeded per epoch, episode, frame and camera); None for validation.
         with_labels: also return the renderer's segmentation and depth of each camera at the
             token grid's 4x resolution (``seg`` (K, 4h, 4w) int64 class ids of
-            ``model.pretrain.SEG_CLASSES``, ``depth`` (K, 4h, 4w) float32 log-metres), from a
-            label cache built once like the image cache (``model.pretrain``).
+            ``model.dense.SEG_CLASSES``, ``depth`` (K, 4h, 4w) float32 log-metres), from a
+            label cache built once like the image cache (``model.dense``).
     """
 
     def __init__(
@@ -517,7 +517,7 @@ class DrivingDataset(Dataset):
             self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
                                          cache_workers, noisy=noisy)  # fmt: skip
         if self.with_labels:
-            from model.pretrain import build_label_cache
+            from model.dense import build_label_cache
 
             self.label_dir = build_label_cache(self.data_dir, self.episodes, self.label_size, progress)
         self._maps: dict[int, dict[str, np.ndarray]] = {}

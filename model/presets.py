@@ -41,7 +41,7 @@ class TrainPreset:
       below 0.5, 3 and 6 m/s and above, times accelerating or not.
     augment: the photometric augmentation of ``model.augment`` on every training image (seeded per
       epoch, sample and camera; never on validation).
-    aux_weight: weight of auxiliary segmentation + depth losses (``model.pretrain.DenseHeads`` on the
+    aux_weight: weight of auxiliary segmentation + depth losses (``model.dense.DenseHeads`` on the
       backbone's feature map, the renderer's labels) added to the imitation loss (0: none).
     precision: ``fp32``, or ``bf16``: the training forward under bf16 autocast (fp32 master
       weights, losses and optimiser; validation in fp32).

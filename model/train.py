@@ -427,7 +427,7 @@ def train(cfg: TrainConfig) -> TrainResult:
             raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
     heads = None
     if preset.aux_weight > 0:  # auxiliary segmentation + depth heads on the backbone's feature map
-        from model.pretrain import DenseHeads
+        from model.dense import DenseHeads
 
         heads = DenseHeads(model.backbone.out_channels)
         model.backbone.register_forward_hook(_keep_features)
@@ -628,17 +628,20 @@ def _keep_features(module, inputs, output) -> None:
 
 
 def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, device, with_masks: bool,
-               heads=None):  # fmt: skip
+               heads=None, all_attention: bool = False):  # fmt: skip
     """One optimiser step on a loader batch: forward (in ``forward_precision``), action loss +
     ``lam`` x attention loss in fp32 (+ ``preset.aux_weight`` x the auxiliary segmentation and
     depth losses of ``heads``), backward, gradient clipping, AdamW. Returns (action loss,
-    attention loss, batch size)."""
+    attention loss, batch size). Only the supervised layer's attention weights are materialised (the
+    other layers run the fused kernel, the same fp32 arithmetic); ``all_attention`` computes every
+    layer's, as before (the benchmark's baseline)."""
     images, speed, command, masks = _batch_inputs(batch, device, with_masks)
     action_target = batch["action"].to(device)
     target = batch["target"].to(device)
     with_speed = preset.speed_loss_weight > 0
     with forward_precision(preset, device):
-        out = model(images, speed, command, masks, return_speed=with_speed)
+        out = model(images, speed, command, masks, return_speed=with_speed,
+                    attention_layers=None if all_attention else (preset.attention_layer,))
         aux = heads(_FEATURES.pop("backbone")) if heads is not None else None
     pred, attentions = out[0], out[1]
     l_act = action_loss(pred.float(), action_target)
@@ -647,7 +650,7 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
     if with_speed:  # CILRS: the speed from the images alone, L1 on the normalised speed
         loss = loss + preset.speed_loss_weight * (out[2].float() - speed).abs().mean()
     if aux is not None:
-        from model.pretrain import dense_losses
+        from model.dense import dense_losses
 
         ce, l1 = dense_losses(aux, batch["seg"].to(device), batch["depth"].to(device))
         loss = loss + preset.aux_weight * (ce + l1)
@@ -704,7 +707,7 @@ def _evaluate(model: CILpp, dataset: DrivingDataset, batch: int, preset: TrainPr
     n = 0
     for b in DataLoader(dataset, batch_size=batch, shuffle=False, pin_memory=device.type == "cuda"):
         images, speed, command, masks = _batch_inputs(b, device, with_masks)
-        pred, attentions = model(images, speed, command, masks)
+        pred, attentions = model(images, speed, command, masks, attention_layers=(preset.attention_layer,))
         k = images.shape[0]
         act_sum += float(action_loss(pred, b["action"].to(device))) * k
         att_sum += float(attention_loss(attentions[preset.attention_layer], b["target"].to(device),

@@ -19,7 +19,8 @@ from harness.data.collect import CollectConfig, collect
 from model.checkpoint import read_checkpoint
 from model.cilpp import CILpp
 from model.dataset import DrivingDataset, list_episodes
-from model.pretrain import DEPTH_MAX_M, PretrainConfig, frame_labels, pretrain
+from model.dense import DEPTH_MAX_M, frame_labels
+from model.pretrain import PretrainConfig, pretrain
 from model.resnet import load_torchvision_state_dict
 from model.train import TrainConfig, train
 
