@@ -50,6 +50,7 @@ from torch import nn
 from harness.core.atomic import atomic_file, atomic_write_text
 from harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, frame_file
 from harness.core.errors import SumodriveError
+from harness.core.folders import PRETRAINING, check_out
 from render.labels import NUM_LABELS
 
 log = logging.getLogger(__name__)
@@ -287,11 +288,7 @@ def _split_names(cfg: PretrainConfig, chosen) -> tuple[list[str], list[str]]:
 
 def _check_out(out: Path) -> None:
     """``out`` must be missing, empty, or a pretraining folder (resume)."""
-    if out.exists() and not out.is_dir():
-        raise SumodriveError(f"--out {out} is a file, not a folder; pass a folder path")
-    if out.is_dir() and any(out.iterdir()) and not (out / "pretrain.json").is_file():
-        raise SumodriveError(f"--out {out} is not empty and holds no pretraining run (no pretrain.json); use an "
-                             "empty or new folder")  # fmt: skip
+    check_out(out, PRETRAINING)
 
 
 def _write_metrics(path: Path, rows: list[dict]) -> None:

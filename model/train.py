@@ -55,7 +55,7 @@ from torch.utils.data import DataLoader, Sampler
 from harness.core.atomic import atomic_write_text
 from harness.core.dataformat import CAMERAS, MANIFEST
 from harness.core.errors import SumodriveError
-from harness.core.folders import RUN, folder_kind
+from harness.core.folders import RUN, TRAINING, check_out, folder_kind
 from harness.core.versions import head_commit
 from model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
 from model.cilpp import (
@@ -151,8 +151,10 @@ class TrainConfig:
             raise SumodriveError(f"--threads must be >= 1; got {self.threads}")
         if self.method not in METHODS:
             raise SumodriveError(f"--method must be one of {', '.join(METHODS)}; got {self.method!r}")
-        if self.hours is not None and not self.hours > 0:
-            raise SumodriveError(f"--hours must be > 0; got {self.hours}")
+        if self.hours is not None and not (self.hours > 0 and math.isfinite(self.hours)):
+            raise SumodriveError(f"--hours must be a finite number > 0; got {self.hours}")
+        if self.loader_workers < 0:
+            raise SumodriveError(f"--loader-workers must be >= 0; got {self.loader_workers}")
         if self.epochs is not None and self.epochs < 1:
             raise SumodriveError(f"--epochs must be >= 1; got {self.epochs}")
         if self.att_weight is not None and not self.att_weight >= 0:
@@ -348,6 +350,7 @@ def train(cfg: TrainConfig) -> TrainResult:
     if folder_kind(data) == RUN:
         raise SumodriveError(f"--data {data} is an evaluation run folder, not a dataset; pass a folder written by "
                              "sumodrive collect")  # fmt: skip
+    check_out(out, TRAINING)  # before the cache is built: missing, empty or a training run (resume)
     manifest, manifest_sha = read_manifest(data)
     appearance = check_appearance(manifest, data, cfg.allow_appearance_mismatch)
     render_px = manifest.get("image_size_px")

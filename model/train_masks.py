@@ -23,6 +23,7 @@ import torch
 from torch.utils.data import DataLoader
 
 from harness.core.errors import SumodriveError
+from harness.core.folders import TRAINING, check_out
 from model.dataset import DrivingDataset, list_episodes, split_episodes
 from model.presets import TrainPreset
 from model.train import EpochSampler, atomic_write_text, check_appearance, read_manifest
@@ -83,6 +84,7 @@ def train_masks(cfg: MaskTrainConfig) -> MaskTrainResult:
     from tqdm import tqdm
 
     data, out = Path(cfg.data), Path(cfg.out)
+    check_out(out, TRAINING)
     manifest, manifest_sha = read_manifest(data)
     appearance = check_appearance(manifest, data, cfg.allow_appearance_mismatch)
     episodes = list_episodes(data)

@@ -20,7 +20,7 @@ import numpy as np
 from harness.core.atomic import atomic_write_bytes
 from harness.core.config import get_weather
 from harness.core.errors import SumodriveError
-from harness.core.folders import prepare_out
+from harness.core.folders import RENDER, prepare_out
 from harness.core.types import Pose, Snapshot, default_rig
 from harness.maps.mapinfo import MapInfo
 
@@ -113,7 +113,7 @@ def render_to_folder(
     w = get_weather(weather)
     if export_scene is not None and Path(export_scene).suffix.lower() != ".glb":
         raise SumodriveError(f"--export-scene writes binary glTF: give a .glb file name, got {export_scene}")
-    out = prepare_out(out_dir, "renders")
+    out = prepare_out(out_dir, RENDER)
     with (
         World(town, density, seed=seed) as world,  # started before the bar: its errors print on a line of their own
         progress_bar(int(warmup_steps), "warm-up", "step", progress and int(warmup_steps) > 0) as bar,

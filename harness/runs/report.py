@@ -38,7 +38,7 @@ from pandas.api.types import is_numeric_dtype
 from harness.core.atomic import atomic_write_text
 from harness.core.config import Suite, parse_suite
 from harness.core.errors import SumodriveError
-from harness.core.folders import DATASET, RUN, folder_kind, prepare_out
+from harness.core.folders import DATASET, REPORT, RUN, folder_kind, prepare_out
 from harness.eval.criteria import EVENT_TYPES
 from harness.eval.scoring import infractions_per_km
 from harness.runs.leaderboard import LB_KEY
@@ -310,11 +310,13 @@ def prepare_report_out(out: str | os.PathLike, force: bool = False) -> Path:
     """Make ``out`` ready: a new or empty folder, or a previous report (rewritten); a non-empty
     other folder only with ``force`` (then only ``index.html`` and ``report.json`` are written in
     it); never a run folder or dataset."""
+    if not str(out).strip():
+        raise SumodriveError("--out is an empty string; name a folder, e.g. --out results/runs/report")
     out = Path(out)
     if out.is_dir() and any(out.iterdir()) and not is_report_folder(out) and folder_kind(out) is None and not force:
         raise SumodriveError(f"--out {out} is not empty and holds no report ({MARKER}); pass a new or empty folder, "
                              f"or --force to write {PAGE} and {MARKER} into it")  # fmt: skip
-    return prepare_out(out, "a report (sumodrive report)")
+    return prepare_out(out, REPORT, foreign_ok=force)
 
 
 # ------------------------------------------------------------------ the page
