@@ -1,7 +1,11 @@
 """The ``sumodrive`` command: parse, validate, call one function per subcommand.
 
-Heavy imports (libsumo, numba, torch) happen inside the subcommand that needs them. A
-``SumodriveError`` becomes a one-line ``error: ...`` on stderr and exit status 2, with no traceback.
+Heavy imports (libsumo, numba, torch) happen inside the subcommand that needs them. ``main`` is
+the one error boundary: a ``SumodriveError``, an ``OSError`` (a full disk, a read-only folder, a
+name too long, a folder given for a file...), a validation error and a bad flag each become one
+line ``error: <what, naming the path or flag>; <the fix>`` on stderr and exit status 2, with no
+traceback; the workers' failures are re-raised here too. Every numeric flag is bounded by a type
+of ``harness.core.argtypes``.
 """
 
 from __future__ import annotations
@@ -11,6 +15,8 @@ import dataclasses
 import sys
 from pathlib import Path
 
+from harness.core import argtypes as T
+from harness.core.argtypes import nonnegative_int
 from harness.core.errors import SumodriveError
 
 
@@ -68,6 +74,18 @@ def _render(args) -> int:
     return 0
 
 
+def name_list(text: str | None, flag: str) -> tuple[str, ...] | None:
+    """Comma-separated names (``--weathers``, ``--towns``, ``--data``) in order; a repeat is refused
+    (it would count an episode twice)."""
+    if text is None:
+        return None
+    names = tuple(w.strip() for w in text.split(",") if w.strip())
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        raise SumodriveError(f"{flag} {text!r} names {', '.join(twice)} twice; give each once")
+    return names
+
+
 def _evaluate(args) -> int:
     from harness.runs.agents import DEFAULT_AGENT
     from harness.runs.runner import RunConfig, evaluate
@@ -77,7 +95,7 @@ def _evaluate(args) -> int:
         agent=args.agent or DEFAULT_AGENT,
         seeds=tuple(int_list(args.seeds, "--seeds")) if args.seeds else None,
         routes=tuple(int_list(args.routes, "--routes")) if args.routes else None,
-        weathers=tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None,
+        weathers=name_list(args.weathers, "--weathers") if args.weathers else None,
         workers=args.workers,
         backend=args.backend,
         ray_address=args.ray_address,
@@ -127,6 +145,11 @@ def _replay(args) -> int:
         raise SumodriveError(f"--video writes MP4: give a .mp4 file name, got {args.video}")
     if args.fcd and Path(args.fcd).suffix.lower() != ".xml":
         raise SumodriveError(f"--fcd writes SUMO FCD XML: give a .xml file name, got {args.fcd}")
+    from harness.core.folders import check_file_out
+
+    for flag, path in (("--video", args.video), ("--fcd", args.fcd)):
+        if path:
+            check_file_out(path, flag)  # before the episode runs, not after it
     res = replay(args.run_dir, key, video=args.video, fcd=args.fcd, fps=args.fps, scale=args.scale, device=args.device,
                  progress=not args.no_progress)  # fmt: skip
     print(f"episode {key}: {res.status}, {res.steps} steps")
@@ -167,7 +190,7 @@ def _collect(args) -> int:
 
     from harness.data.collect import CollectConfig, collect
 
-    weathers = tuple(w.strip() for w in args.weathers.split(",") if w.strip())
+    weathers = name_list(args.weathers, "--weathers")
     config = CollectConfig(
         town=args.town, density=args.density, weathers=weathers, hours=args.hours, out=Path(args.out),
         seed=args.seed, noise_injection=args.noise_injection, workers=args.workers,
@@ -182,8 +205,10 @@ def _collect(args) -> int:
 
 
 def _masks(args) -> int:
+    from harness.core.folders import check_file_out
     from model.maskfig import mask_figure
 
+    check_file_out(args.out, "--out")
     path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step,
                        progress=not args.no_progress)  # fmt: skip
     print(f"wrote {path}")
@@ -199,7 +224,7 @@ def _train(args) -> int:
     from model.train import TrainConfig, train
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    weathers = tuple(w.strip() for w in args.weathers.split(",") if w.strip()) if args.weathers else None
+    weathers = name_list(args.weathers, "--weathers") if args.weathers else None
     for flag in ("backbone_weights", "mask_predictor"):
         value = getattr(args, flag)
         if value and not Path(value).is_file():
@@ -240,8 +265,8 @@ def _pretrain(args) -> int:
     from model.pretrain import PretrainConfig, pretrain
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
-    data = tuple(Path(d.strip()) for d in args.data.split(",") if d.strip())
-    towns = tuple(t.strip() for t in args.towns.split(",") if t.strip())
+    data = tuple(Path(d) for d in name_list(args.data, "--data"))
+    towns = name_list(args.towns, "--towns")
     cfg = PretrainConfig(data=data, out=Path(args.out), preset=get_preset(args.preset), towns=towns,
                          epochs=args.epochs, lr=args.lr, batch_size=args.batch_size, frame_stride=args.frame_stride,
                          standstill_keep=args.standstill_keep, augment=not args.no_augment, seed=args.seed,
@@ -272,8 +297,10 @@ def _train_masks(args) -> int:
 
 
 def _attention(args) -> int:
+    from harness.core.folders import check_file_out
     from model.attention_fig import attention_figure
 
+    check_file_out(args.out, "--out")
     print(f"wrote {attention_figure(args.checkpoint, args.data, args.frame, args.out, progress=not args.no_progress)}")
     return 0
 
@@ -294,17 +321,6 @@ def _report(args) -> int:
     return 0
 
 
-def nonnegative_int(text: str) -> int:
-    """argparse type of seeds and step counts."""
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be a non-negative integer, got {text!r}")
-    return value
-
-
 #: The most integers a list flag (``--seeds``, ``--routes``) may name: more seeds than this is a typo.
 MAX_LIST = 10_000
 
@@ -319,6 +335,8 @@ def int_list(text: str, flag: str) -> list[int]:
         if not a.isdecimal() or (sep and not b.isdecimal()):
             raise SumodriveError(usage)
         lo, hi = int(a), int(b) if sep else int(a)
+        if hi > T.MAX_SEED:
+            raise SumodriveError(f"{flag}: {hi} is above {T.MAX_SEED}; give smaller integers")
         if hi < lo:
             raise SumodriveError(f"{flag}: range {part.strip()} runs backwards; write {hi}-{lo}")
         if len(out) + hi - lo + 1 > MAX_LIST:
@@ -337,13 +355,20 @@ def _table(rows) -> str:
     return tabulate(rows[1:], headers=rows[0], tablefmt="simple", disable_numparse=True)
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse, whose refusals are one ``error:`` line (the flag, the problem, where help is)."""
+
+    def error(self, message: str):
+        self.exit(2, f"error: {message}; see {self.prog} --help\n")
+
+
 DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or auto (cuda if available)"
 
 
 def build_parser() -> argparse.ArgumentParser:
     from harness.eval.profiles import SCORING_VERSIONS
 
-    p = argparse.ArgumentParser(
+    p = Parser(
         prog="sumodrive",
         description="Closed-loop evaluation of vision-based driving policies on SUMO.",
     )
@@ -362,10 +387,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--weather", default="ClearNoon")
     r.add_argument("--seed", type=nonnegative_int, default=0)
     r.add_argument("--density", default="busy", help="empty, regular, dense or busy")
-    r.add_argument("--warmup", type=nonnegative_int, default=100, help="traffic steps before the frame")
-    r.add_argument("--out", default="results/runs/render", help="output folder")
+    r.add_argument("--warmup", type=T.integer(0, 100_000), default=100, help="traffic steps before the frame")
+    r.add_argument("--out", type=T.out_path, default="results/runs/render", help="output folder")
     r.add_argument("--dump-scene", action="store_true", help="also write scene.npz with the rasterized triangles")
-    r.add_argument("--export-scene", metavar="FILE.glb", help="also write the town and the frame's actors as glTF")
+    r.add_argument("--export-scene", type=T.file_path, metavar="FILE.glb",
+                   help="also write the town and the frame's actors as glTF")  # fmt: skip
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.set_defaults(func=_render)
 
@@ -380,11 +406,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--seeds", help="comma-separated seeds (default: the suite's)")
     e.add_argument("--routes", help="route ids, e.g. 0-4,7 (default: all)")
     e.add_argument("--weathers", help="comma-separated weathers (default: the suite's)")
-    e.add_argument("--workers", type=int, default=1, help="parallel episodes (0: in this process)")
+    e.add_argument("--workers", type=T.WORKERS_OR_INLINE, default=1, help="parallel episodes (0: in this process)")
     e.add_argument("--backend", default="local", choices=["local", "ray"])
     e.add_argument("--ray-address", help="address of an existing Ray cluster (default: a local ray.init())")
     e.add_argument("--scoring", default="lb1", choices=list(SCORING_VERSIONS))
-    e.add_argument("--out", help="run folder (default: results/runs/<suite>/<agent>/)")
+    e.add_argument("--out", type=T.out_path, help="run folder (default: results/runs/<suite>/<agent>/)")
     e.add_argument("--device", default="auto", help=DEVICE_HELP + " (default: auto, cuda where present)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
@@ -393,10 +419,11 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("run_dir", help="a run folder written by evaluate")
     rp.add_argument("--episode", required=True, help="ROUTE:WEATHER:SEED, e.g. 0:ClearNoon:0")
     rp.add_argument("--check", action="store_true", help="exit 1 unless the trajectory is bit-identical")
-    rp.add_argument("--video", help="write an MP4: three cameras above a bird's-eye view")
-    rp.add_argument("--fcd", help="write SUMO floating-car-data XML (sumo-gui can play it)")
-    rp.add_argument("--fps", type=float, default=10.0, help="video frames per second (default 10)")
-    rp.add_argument("--scale", type=float, default=0.5, help="video size factor (default 0.5)")
+    rp.add_argument("--video", type=T.file_path, help="write an MP4: three cameras above a bird's-eye view")
+    rp.add_argument("--fcd", type=T.file_path, help="write SUMO floating-car-data XML (sumo-gui can play it)")
+    rp.add_argument("--fps", type=T.number(0.1, 60.0), default=10.0,
+                    help="video frames per second, 0.1-60 (default 10)")  # fmt: skip
+    rp.add_argument("--scale", type=T.number(0.25, 4.0), default=0.5, help="video size factor, 0.25-4 (default 0.5)")
     rp.add_argument("--device", help=DEVICE_HELP + " (default: the run's, as its manifest.json records)")
     rp.add_argument("--no-progress", action="store_true", help="no progress bars")
     rp.set_defaults(func=_replay)
@@ -409,8 +436,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("report", help="an HTML page of figures over run folders, several side by side")
     rep.add_argument("run_dirs", nargs="+", metavar="RUN_DIR", help="run folders written by evaluate")
-    rep.add_argument("--out", default="results/runs/report", help="report folder: index.html and report.json "
-                     "(default: results/runs/report)")  # fmt: skip
+    rep.add_argument("--out", type=T.out_path, default="results/runs/report", help="report folder: index.html and "
+                     "report.json (default: results/runs/report)")  # fmt: skip
     rep.add_argument("--labels", help="comma-separated names of the runs (default: their folder names)")
     rep.add_argument("--title", default="sumodrive report", help="the page's title")
     rep.add_argument("--force", action="store_true", help="write into a non-empty --out that holds no report")
@@ -420,21 +447,25 @@ def build_parser() -> argparse.ArgumentParser:
     co.add_argument("--town", default="town01")
     co.add_argument("--density", default="busy", help="empty, regular, dense or busy")
     co.add_argument("--weathers", default="ClearNoon", help="comma-separated weathers; hours are split evenly")
-    co.add_argument("--hours", type=float, required=True, help="simulated hours in total (10 frames per second)")
-    co.add_argument("--out", required=True, help="dataset folder (DATA); re-running resumes, other conditions append")
+    co.add_argument("--hours", type=T.HOURS, required=True, help="simulated hours in total (10 frames per second)")
+    co.add_argument("--out", type=T.out_path, required=True,
+                    help="dataset folder (DATA); re-running resumes, other conditions append")  # fmt: skip
     co.add_argument("--seed", type=nonnegative_int, default=0)
-    co.add_argument("--noise-injection", type=float, default=0.0, help="perturbation probability per second")
-    co.add_argument("--workers", type=int, default=1, help="episodes in parallel processes (one SUMO each)")
-    co.add_argument("--image-size", type=int, default=96, help="camera width = height in px (cpu preset: 96)")
-    co.add_argument("--max-episode-s", type=float, default=240.0, help="duration cap of one episode (s)")
+    co.add_argument("--noise-injection", type=T.probability, default=0.0, help="perturbation probability per second")
+    co.add_argument("--workers", type=T.WORKERS, default=1, help="episodes in parallel processes (one SUMO each)")
+    co.add_argument("--image-size", type=T.integer(16, 1024), default=96,
+                    help="camera width = height in px (cpu preset: 96)")  # fmt: skip
+    co.add_argument("--max-episode-s", type=T.number(0.1, 86_400.0), default=240.0,
+                    help="duration cap of one episode (s)")  # fmt: skip
     co.add_argument("--no-progress", action="store_true", help="no progress bar")
     co.add_argument("--driver", default=None, help="on-policy collection: a policy checkpoint drives, the expert "
                     "labels every frame (DAgger)")  # fmt: skip
-    co.add_argument("--beta", type=float, default=0.0, help="with --driver: probability that the expert drives a "
-                    "segment instead (1: the expert's own frames)")  # fmt: skip
-    co.add_argument("--round", type=int, default=0, help="on-policy round: names and seeds its episodes "
-                    "(0: the expert's data); rounds append to --out")  # fmt: skip
-    co.add_argument("--segment-s", type=float, default=2.0, help="with --driver: length of a mixture segment (s)")
+    co.add_argument("--beta", type=T.probability, default=0.0, help="with --driver: probability that the expert "
+                    "drives a segment instead (1: the expert's own frames)")  # fmt: skip
+    co.add_argument("--round", type=T.integer(0, 100_000), default=0, help="on-policy round: names and seeds its "
+                    "episodes (0: the expert's data); rounds append to --out")  # fmt: skip
+    co.add_argument("--segment-s", type=T.number(0.1, 3600.0), default=2.0,
+                    help="with --driver: length of a mixture segment (s)")  # fmt: skip
     co.add_argument("--allow-test-weather", action="store_true", help="collect in a validation or test weather "
                     "(refused by default: policies learn from the four training weathers; the manifest records it)")
     co.set_defaults(func=_collect)
@@ -442,9 +473,9 @@ def build_parser() -> argparse.ArgumentParser:
     mk = sub.add_parser("masks", help="figure of RGB | saliency mask M | noisy mask f(M) for a few frames")
     mk.add_argument("data", help="a dataset folder written by collect")
     mk.add_argument("--frame", required=True, help="EPISODE:FRAME, e.g. town01_ClearNoon_busy_s0_e0:40")
-    mk.add_argument("--out", required=True, help="output PNG")
-    mk.add_argument("--n-frames", type=int, default=3, help="rows: the frame and the ones after it")
-    mk.add_argument("--step", type=int, default=10, help="frames between rows")
+    mk.add_argument("--out", type=T.file_path, required=True, help="output PNG")
+    mk.add_argument("--n-frames", type=T.integer(1, 100), default=3, help="rows: the frame and the ones after it")
+    mk.add_argument("--step", type=T.integer(1, 100_000), default=10, help="frames between rows")
     mk.add_argument("--no-progress", action="store_true", help="no progress bar")
     mk.set_defaults(func=_masks)
 
@@ -452,19 +483,19 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--data", required=True, help="a dataset folder written by collect")
     tr.add_argument("--preset", default="cpu", choices=["paper", "cpu"])
     tr.add_argument("--method", default="cilpp", choices=["cilpp", "att-loss", "soft-mask", "hard-mask"])
-    tr.add_argument("--att-weight", type=float, help="attention-loss weight (default: the preset's, 10)")
-    tr.add_argument("--hours", type=float, help="train on a seeded random subset of about this many hours")
+    tr.add_argument("--att-weight", type=T.weight, help="attention-loss weight (default: the preset's, 10)")
+    tr.add_argument("--hours", type=T.HOURS, help="train on a seeded random subset of about this many hours")
     tr.add_argument("--weathers", help="comma-separated weathers to train on (default: all)")
     tr.add_argument("--noisy-masks", action="store_true", help="masks/targets from f(M) instead of M")
-    tr.add_argument("--epochs", type=int, help="total epochs (default: the preset's)")
-    tr.add_argument("--batch-size", type=int, help="samples per step (default: the preset's)")
-    tr.add_argument("--frame-stride", type=int, help="use every n-th frame per epoch (default: the preset's)")
+    tr.add_argument("--epochs", type=T.EPOCHS, help="total epochs (default: the preset's)")
+    tr.add_argument("--batch-size", type=T.BATCH, help="samples per step (default: the preset's)")
+    tr.add_argument("--frame-stride", type=T.STRIDE, help="use every n-th frame per epoch (default: the preset's)")
     tr.add_argument(
         "--standstill-keep",
-        type=float,
+        type=T.fraction,
         help="fraction of standing-and-braking frames kept per epoch (default: the preset's)",
     )
-    tr.add_argument("--speed-weight", type=float, help="weight of an auxiliary speed-from-images loss (CILRS; "
+    tr.add_argument("--speed-weight", type=T.weight, help="weight of an auxiliary speed-from-images loss (CILRS; "
                     "0: none; default: the preset's)")  # fmt: skip
     tr.add_argument("--balance-bins", action="store_true", help="draw each epoch's frames balanced over "
                     "(speed, accelerating) bins instead of thinning the waits alone")  # fmt: skip
@@ -472,18 +503,19 @@ def build_parser() -> argparse.ArgumentParser:
                     "default: the preset's)")  # fmt: skip
     tr.add_argument("--augment", action="store_true", default=None, help="photometric augmentation of the training "
                     "images (model/augment.py; default: the preset's)")  # fmt: skip
-    tr.add_argument("--aux-weight", type=float, help="weight of auxiliary segmentation + depth losses on the "
+    tr.add_argument("--aux-weight", type=T.weight, help="weight of auxiliary segmentation + depth losses on the "
                     "backbone's features (0: none; default: the preset's)")  # fmt: skip
     tr.add_argument("--allow-test-weather", action="store_true", help="train on episodes of a validation or test "
                     "weather (refused by default; the checkpoint records it)")  # fmt: skip
     tr.add_argument("--seed", type=nonnegative_int, default=0)
-    tr.add_argument("--out", help="run folder (default: results/runs/train/<method>)")
+    tr.add_argument("--out", type=T.out_path, help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="backbone weights to start from: backbone.pt of sumodrive pretrain, "
                     "or a torchvision ResNet .pth of the preset's depth and width")  # fmt: skip
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
-    tr.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
-    tr.add_argument("--threads", type=int, help="torch CPU threads (default: one per core; 1 is faster on busy cores)")
+    tr.add_argument("--loader-workers", type=T.LOADER_WORKERS, default=0, help="DataLoader worker processes")
+    tr.add_argument("--threads", type=T.THREADS,
+                    help="torch CPU threads (default: one per core; 1 is faster on busy cores)")  # fmt: skip
     tr.add_argument(
         "--device",
         default="auto",
@@ -496,29 +528,31 @@ def build_parser() -> argparse.ArgumentParser:
     pt = sub.add_parser("pretrain", help="pretrain the policy's backbone on segmentation and depth of collected "
                         "frames (the stand-in for ImageNet weights); re-running resumes")  # fmt: skip
     pt.add_argument("--data", required=True, help="comma-separated dataset folders written by collect (pooled)")
-    pt.add_argument("--out", required=True, help="output folder (backbone.pt, last.pt, pretrain.json, metrics.csv)")
+    pt.add_argument("--out", type=T.out_path, required=True,
+                    help="output folder (backbone.pt, last.pt, pretrain.json, metrics.csv)")  # fmt: skip
     pt.add_argument("--preset", default="cpu", choices=["paper", "cpu"], help="whose backbone (default: cpu)")
     pt.add_argument("--towns", default="town01", help="comma-separated towns whose episodes go in (default: town01)")
-    pt.add_argument("--epochs", type=int, default=8)
-    pt.add_argument("--lr", type=float, default=1e-3, help="AdamW learning rate, cosine to 5 %% of it")
-    pt.add_argument("--batch-size", type=int, default=32, help="samples (of three cameras) per step")
-    pt.add_argument("--frame-stride", type=int, default=3, help="every n-th frame per epoch (the offset moves)")
-    pt.add_argument("--standstill-keep", type=float, default=0.2, help="share of standing frames kept per epoch")
+    pt.add_argument("--epochs", type=T.EPOCHS, default=8)
+    pt.add_argument("--lr", type=T.number(0.0, 10.0, lo_open=True), default=1e-3,
+                    help="AdamW learning rate, cosine to 5 %% of it")  # fmt: skip
+    pt.add_argument("--batch-size", type=T.BATCH, default=32, help="samples (of three cameras) per step")
+    pt.add_argument("--frame-stride", type=T.STRIDE, default=3, help="every n-th frame per epoch (the offset moves)")
+    pt.add_argument("--standstill-keep", type=T.fraction, default=0.2, help="share of standing frames kept per epoch")
     pt.add_argument("--no-augment", action="store_true", help="without the photometric augmentation")
     pt.add_argument("--allow-test-weather", action="store_true", help="also episodes of validation or test weathers "
                     "(refused by default; pretrain.json records it)")  # fmt: skip
     pt.add_argument("--seed", type=nonnegative_int, default=0)
-    pt.add_argument("--loader-workers", type=int, default=0, help="DataLoader worker processes")
-    pt.add_argument("--threads", type=int, help="torch CPU threads")
+    pt.add_argument("--loader-workers", type=T.LOADER_WORKERS, default=0, help="DataLoader worker processes")
+    pt.add_argument("--threads", type=T.THREADS, help="torch CPU threads")
     pt.add_argument("--no-progress", action="store_true", help="no progress bar")
     pt.set_defaults(func=_pretrain)
 
     tm = sub.add_parser("train-masks", help="train the U2-Net mask predictor of the soft/hard-mask baselines")
     tm.add_argument("--data", required=True, help="a dataset folder written by collect")
-    tm.add_argument("--out", required=True, help="output folder (best.pt, last.pt, metrics.csv)")
+    tm.add_argument("--out", type=T.out_path, required=True, help="output folder (best.pt, last.pt, metrics.csv)")
     tm.add_argument("--preset", default="cpu", choices=["paper", "cpu"], help="image size, stride and batch")
-    tm.add_argument("--epochs", type=int, default=10)
-    tm.add_argument("--width", type=int, default=8, help="U2-Net base width")
+    tm.add_argument("--epochs", type=T.EPOCHS, default=10)
+    tm.add_argument("--width", type=T.integer(1, 256), default=8, help="U2-Net base width")
     tm.add_argument("--seed", type=nonnegative_int, default=0)
     tm.add_argument("--no-progress", action="store_true", help="no progress bar")
     tm.set_defaults(func=_train_masks)
@@ -527,15 +561,20 @@ def build_parser() -> argparse.ArgumentParser:
     at.add_argument("checkpoint", help="a checkpoint written by train")
     at.add_argument("--data", required=True, help="a dataset folder written by collect")
     at.add_argument("--frame", required=True, help="EPISODE:FRAME, e.g. town01_ClearNoon_busy_s0_e0:40")
-    at.add_argument("--out", required=True, help="output PNG")
+    at.add_argument("--out", type=T.file_path, required=True, help="output PNG")
     at.add_argument("--no-progress", action="store_true", help="no progress bar (of the episode's cache build)")
     at.set_defaults(func=_attention)
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run one command: its exit status (0; 1 where a command says so: failed episodes, a replay
+    mismatch; 2 for bad input or an unusable environment; 130 on SIGINT, 143 on SIGTERM)."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help (0) or a refused flag (2), already printed
+        return int(exc.code or 0)
     args.argv = list(sys.argv[1:] if argv is None else argv)  # what the report page records
     if not getattr(args, "func", None):
         parser.print_help()
@@ -546,14 +585,40 @@ def main(argv: list[str] | None = None) -> int:
         with terminate_on_sigterm():
             return int(args.func(args) or 0)
     except SumodriveError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return _refuse(str(exc))
+    except OSError as exc:  # a full disk, a read-only folder, a name too long, ...: here or in a worker
+        return _refuse(os_error_line(exc))
     except KeyboardInterrupt:
         print("interrupted (what was recorded is kept; the same command again resumes)", file=sys.stderr)
         return 130
     except Terminated:
         print("terminated (what was recorded is kept; the same command again resumes)", file=sys.stderr)
         return 143
+    except Exception as exc:
+        from pydantic import ValidationError
+
+        if isinstance(exc, ValidationError):
+            errors = exc.errors(include_url=False)
+            first = errors[0]
+            place = ".".join(str(p) for p in first["loc"]) or exc.title
+            return _refuse(f"{exc.title}: {place}: {first['msg']}; fix that value")
+        raise
+
+
+def _refuse(message: str) -> int:
+    print(f"error: {' '.join(message.split())}", file=sys.stderr)
+    return 2
+
+
+def os_error_line(exc: OSError) -> str:
+    """The one-line message of an ``OSError``: the path(s), what went wrong, what to do."""
+    from harness.core.folders import fix_for
+
+    paths = " -> ".join(str(p) for p in (exc.filename, exc.filename2) if p is not None)
+    what = exc.strerror or type(exc).__name__
+    if len(paths) > 200:
+        paths = paths[:100] + "..." + paths[-60:]
+    return f"{paths + ': ' if paths else ''}{what}; {fix_for(exc)}"
 
 
 if __name__ == "__main__":

@@ -2,6 +2,8 @@
 
 A reader (or a run that is killed half-way) never sees half a file: the path holds either the old
 content or the new. Every writer of results, datasets, checkpoints and images goes through here.
+An ``OSError`` on the way (a full disk: ``write`` raises one without a file name) names ``path``,
+so that the CLI's one-line message says which file could not be written.
 """
 
 from __future__ import annotations
@@ -20,8 +22,11 @@ def atomic_file(path: str | os.PathLike, mode: str = "wb") -> Iterator[IO]:
 
     On an exception the temporary file is removed and ``path`` is left as it was."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as exc:
+        raise named(exc, path) from None
     try:
         text = {} if "b" in mode else {"encoding": "utf-8", "newline": ""}
         with os.fdopen(fd, mode, **text) as f:
@@ -29,16 +34,32 @@ def atomic_file(path: str | os.PathLike, mode: str = "wb") -> Iterator[IO]:
             f.flush()
             os.fsync(f.fileno())
         os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise named(exc, path) from None
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
+def named(exc: OSError, path: str | os.PathLike) -> OSError:
+    """``exc``, with ``path`` as its file name where it has none."""
+    if exc.filename is not None or exc.errno is None:
+        return exc
+    return type(exc)(exc.errno, exc.strerror or os.strerror(exc.errno), str(path))
+
+
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    with atomic_file(path, "wb") as f:
-        f.write(data)
+    try:
+        with atomic_file(path, "wb") as f:
+            f.write(data)
+    except OSError as exc:
+        raise named(exc, path) from None
 
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
-    with atomic_file(path, "w") as f:
-        f.write(text)
+    try:
+        with atomic_file(path, "w") as f:
+            f.write(text)
+    except OSError as exc:
+        raise named(exc, path) from None
