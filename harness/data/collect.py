@@ -49,7 +49,7 @@ import os
 import shutil
 import threading
 import zlib
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -226,47 +226,48 @@ def validate_config(config: CollectConfig) -> None:
 # ------------------------------------------------------------------ planning
 
 
-def split_frames(total: int, cap: int) -> list[int]:
-    """Split ``total`` frames into the fewest episodes of at most ``cap`` frames, evenly."""
+def frame_caps(total: int, cap: int) -> tuple[int, Iterator[int]]:
+    """``total`` frames split into the fewest episodes of at most ``cap`` frames, evenly: (how many,
+    their caps one by one). Lazy: a huge ``total`` allocates nothing up front."""
     if total <= 0:
-        return []
+        return 0, iter(())
     n = -(-total // cap)
     base, extra = divmod(total, n)
-    return [base + 1] * extra + [base] * (n - extra)
+    return n, (base + 1 if i < extra else base for i in range(n))
+
+
+def split_frames(total: int, cap: int) -> list[int]:
+    """``frame_caps`` as a list."""
+    return list(frame_caps(total, cap)[1])
 
 
 class ConditionPlanner:
     """The episodes of one (town, weather, density, seed): rounds of plans whose frame caps fill
-    what the previous rounds left short of the target. Deterministic given episode results."""
+    what the previous rounds left short of the target. Deterministic given episode results. Plans
+    are made one at a time as they are asked for (``next_round`` is lazy), so that no request
+    for a huge amount of data plans every episode first."""
 
     def __init__(self, config: CollectConfig, weather: str):
         self.config = config
         self.weather = weather
         self.target = config.target_frames()
         self.cap = max(1, int(round(config.max_episode_s * FPS)))
-        self.frames: dict[int, int] = {}
-        self.pending: list[EpisodePlan] = []
+        self.total_frames = 0
+        self.pending = 0  # plans of the current round not done yet
         self.next_index = 0
 
-    @property
-    def total_frames(self) -> int:
-        return sum(self.frames.values())
-
-    def next_round(self) -> list[EpisodePlan]:
-        """The next round's plans ([] once the target is reached). Call when a round is done."""
+    def next_round(self) -> Iterator[EpisodePlan]:
+        """The next round's plans, lazily (none once the target is reached). Call when a round is done."""
         c = self.config
-        plans = []
-        for n in split_frames(self.target - self.total_frames, self.cap):
-            plans.append(EpisodePlan(c.town, self.weather, c.density, c.seed, self.next_index, n, self.target,
-                                     c.noise_injection, c.image_size_px, c.round, c.driver, c.beta,
-                                     c.segment_s))  # fmt: skip
-            self.next_index += 1
-        self.pending = list(plans)
-        return plans
+        n, caps = frame_caps(self.target - self.total_frames, self.cap)
+        first, self.next_index, self.pending = self.next_index, self.next_index + n, n
+        return (EpisodePlan(c.town, self.weather, c.density, c.seed, first + i, frames, self.target,
+                            c.noise_injection, c.image_size_px, c.round, c.driver, c.beta, c.segment_s)
+                for i, frames in enumerate(caps))  # fmt: skip
 
     def done(self, plan: EpisodePlan, frames: int) -> None:
-        self.frames[plan.index] = frames
-        self.pending = [p for p in self.pending if p.index != plan.index]
+        self.total_frames += frames
+        self.pending -= 1
 
 
 # ------------------------------------------------------------------ routes and noise
@@ -463,16 +464,23 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
     """Drive and record one episode into ``data_dir/episodes/<name>/`` (atomically).
 
     ``on_frame(n)`` is called as frames are written. Returns the episode's metadata."""
-    from harness.agents.expert import ExpertAgent
-    from model.masks import max_depth_for_town
-    from render.version import APPEARANCE_VERSION
-
     episodes = Path(data_dir) / EPISODES_DIR
     final = episodes / plan.name
     tmp = episodes / f".tmp-{plan.name}"
     if tmp.exists():
         shutil.rmtree(tmp)
     tmp.mkdir(parents=True)
+    try:
+        return _record_into(plan, tmp, final, on_frame, versions)
+    except BaseException:  # a full disk, a crash, Ctrl-C: no half episode stays behind
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _record_into(plan: EpisodePlan, tmp: Path, final: Path, on_frame, versions) -> dict:
+    from harness.agents.expert import ExpertAgent
+    from model.masks import max_depth_for_town
+    from render.version import APPEARANCE_VERSION
 
     mapinfo = load_map(plan.town)
     choice, route = draw_route(plan.town, np.random.default_rng([plan.seed, plan.stream, 1]))
@@ -694,9 +702,10 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     return write_manifest(data_dir)
 
 
-def _ready_plans(planners: list[ConditionPlanner], data_dir: Path, bar) -> list[tuple[ConditionPlanner, EpisodePlan]]:
-    """Plans to run now; complete episodes on disk are taken as done (resume)."""
-    todo = []
+def _ready_plans(planners: list[ConditionPlanner], data_dir: Path, bar) -> Iterator[tuple[ConditionPlanner,
+                                                                                          EpisodePlan]]:
+    """Plans to run now, one at a time; complete episodes on disk are taken as done (resume). A
+    planner starts its next round only once every plan of its round is done."""
     progressed = True
     while progressed:
         progressed = False
@@ -710,16 +719,15 @@ def _ready_plans(planners: list[ConditionPlanner], data_dir: Path, bar) -> list[
                     bar.update(meta["frames"])
                     progressed = True
                 else:
-                    todo.append((pl, plan))
-    return todo
+                    yield pl, plan
 
 
 def _collect_serial(config, planners, data_dir, versions, bar, on_episode) -> None:
-    while True:
-        todo = _ready_plans(planners, data_dir, bar)
-        if not todo:
-            return
-        for pl, plan in todo:
+    ran = True
+    while ran:  # until a pass over the planners has nothing left to run
+        ran = False
+        for pl, plan in _ready_plans(planners, data_dir, bar):
+            ran = True
             meta = record_episode(plan, data_dir, on_frame=bar.update, versions=versions)
             pl.done(plan, meta["frames"])
             write_manifest(data_dir)
@@ -751,8 +759,16 @@ def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> 
         with ProcessPoolExecutor(config.workers, mp_context=ctx, initializer=_worker_init,
                                  initargs=(queue, os.getpid())) as pool:  # fmt: skip
             running: dict = {}
+            ready: Iterator = iter(())
             while True:
-                for pl, plan in _ready_plans(planners, data_dir, bar):
+                while len(running) < 2 * config.workers:  # submitted as workers free up, not all at once
+                    nxt = next(ready, None)
+                    if nxt is None:  # this pass is over: a fresh one (a finished round starts the next)
+                        ready = _ready_plans(planners, data_dir, bar)
+                        nxt = next(ready, None)
+                        if nxt is None:
+                            break
+                    pl, plan = nxt
                     running[pool.submit(_worker_run, plan, str(data_dir), versions)] = (pl, plan)
                 if not running:
                     return
