@@ -4,9 +4,11 @@
 # for training). The six of the paper were set by eye; the validation ones are derived from
 # CARLA's own preset parameters by harness/maps/weathergen.py (interpolating between training
 # weathers only; a test checks these entries against it).
-# sun_elevation_deg: above the horizon; sun_azimuth_deg: compass bearing the sunlight comes from
-# (0 = north, 90 = east). Colours are linear-ish RGB 0-255. fog_density: per metre (extinction of
-# exp(-density * depth)); rain_intensity, wetness, cloudiness: 0-1.
+# sun_elevation_deg: above the horizon, -90..90; sun_azimuth_deg: compass bearing the sunlight
+# comes from, 0..360 (0 = north, 90 = east). Colours are linear-ish RGB 0-255. sun_intensity: >= 0
+# (1 = full sunlight); ambient: 0-1. fog_density: per metre, >= 0 (extinction of
+# exp(-density * depth)); rain_intensity, wetness, cloudiness: 0-1. harness/core/config.py checks
+# every value against these ranges, and refuses a name given twice.
 ClearNoon:
   split: training
   sun_elevation_deg: 68.0

@@ -181,6 +181,8 @@ class Suite:
 # frozen dataclasses above.
 
 _Number = Annotated[StrictFloat, Field(allow_inf_nan=False)]  # an int or float of YAML, finite
+_Unit = Annotated[StrictFloat, Field(ge=0, le=1, allow_inf_nan=False)]  # 0-1
+_NonNegative = Annotated[StrictFloat, Field(ge=0, allow_inf_nan=False)]
 _Metres = Annotated[StrictFloat, Field(ge=0, allow_inf_nan=False)]
 _Byte = Annotated[StrictInt, Field(ge=0, le=255)]
 _Seed = Annotated[StrictInt, Field(ge=0)]
@@ -237,18 +239,20 @@ class _WeatherPreset(_Schema):
     """One entry of ``weathers.yaml``: the fields of ``Weather`` but its name (units in the file's header)."""
 
     split: Literal["training", "validation", "new"] = Field(description="'training', 'validation' or 'new' (test)")
-    sun_elevation_deg: _Number = Field(description="degrees above the horizon")
-    sun_azimuth_deg: _Number = Field(description="compass bearing the sunlight comes from, degrees")
+    sun_elevation_deg: Annotated[_Number, Field(ge=-90, le=90)] = Field(
+        description="degrees above the horizon, -90 to 90")
+    sun_azimuth_deg: Annotated[_Number, Field(ge=0, le=360)] = Field(
+        description="compass bearing the sunlight comes from, degrees 0 to 360")
     sun_color: _Rgb = _rgb("sunlight colour")
-    sun_intensity: _Number = Field(description="a number, 1 = full sunlight")
-    ambient: _Number = Field(description="a number, the ambient light 0-1")
+    sun_intensity: _NonNegative = Field(description="a number >= 0, 1 = full sunlight")
+    ambient: _Unit = Field(description="a number, the ambient light 0-1")
     sky_zenith: _Rgb = _rgb("sky colour overhead")
     sky_horizon: _Rgb = _rgb("sky colour at the horizon")
-    cloudiness: _Number = Field(description="a number 0-1")
-    fog_density: _Number = Field(description="fog extinction per metre")
+    cloudiness: _Unit = Field(description="a number 0-1")
+    fog_density: _NonNegative = Field(description="fog extinction per metre, >= 0")
     fog_color: _Rgb = _rgb("fog colour")
-    rain_intensity: _Number = Field(description="a number 0-1")
-    wetness: _Number = Field(description="a number 0-1")
+    rain_intensity: _Unit = Field(description="a number 0-1")
+    wetness: _Unit = Field(description="a number 0-1")
 
 
 class _Endpoint(_Schema):
@@ -275,6 +279,13 @@ class _Route(_Schema):
     turns: str | None = None
     scenarios: list[_Scenario] = Field([], description="[{type: <scenario>, trigger_m: <metres>}, ...]")
 
+    @model_validator(mode="after")
+    def _goes_somewhere(self) -> _Route:
+        if (self.start.lane, self.start.pos_m) == (self.goal.lane, self.goal.pos_m):
+            raise ValueError(f"start equals goal ({self.goal.lane} at {self.goal.pos_m:g} m): a route that goes "
+                             "nowhere; move the goal")  # fmt: skip
+        return self
+
     @field_validator("scenarios")
     @classmethod
     def _in_trigger_order(cls, scenarios: list[_Scenario]) -> list[_Scenario]:
@@ -284,16 +295,25 @@ class _Route(_Schema):
         return scenarios
 
 
+def _distinct(items: list) -> list:
+    twice = [x for i, x in enumerate(items) if x in items[:i]]
+    if twice:
+        raise ValueError(f"lists {twice[0]!r} twice (an episode would count twice); give each once, "
+                         f"got {_short(items)}")
+    return items
+
+
 class _SuiteFile(_Schema):
     """A suite file (``Suite``)."""
 
     protocol: _Protocol = Field(description=f"one of {', '.join(PROTOCOLS)}")
     town: _Town = Field(description=f"one of {', '.join(TOWN_NAMES)}")
     density: _Density = Field(description=f"one of {', '.join(DENSITY_NAMES)}")
-    weathers: list[Annotated[StrictStr, AfterValidator(_known_weather)]] = Field(
-        min_length=1, description="a non-empty list of weather names, e.g. [ClearNoon]"
+    weathers: Annotated[list[Annotated[StrictStr, AfterValidator(_known_weather)]], AfterValidator(_distinct)] = Field(
+        min_length=1, description="a non-empty list of distinct weather names, e.g. [ClearNoon]"
     )
-    seeds: list[_Seed] = Field([0, 1, 2], min_length=1, description="non-negative integers (default [0, 1, 2])")
+    seeds: Annotated[list[_Seed], AfterValidator(_distinct)] = Field(
+        [0, 1, 2], min_length=1, description="distinct non-negative integers (default [0, 1, 2])")
     timeout: _TimeoutRule | None = Field(None, description="nocrash, lb1 or lb2 (default: the protocol's)")
     routes: list[_Route] = Field(min_length=1, description="a non-empty list of {start: ..., goal: ...}")
     description: StrictStr = ""
@@ -378,12 +398,36 @@ def parse_suite(path: Path) -> Suite:
     )
 
 
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """YAML's safe loader, refusing a mapping that gives a key twice (where the last would silently win)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen: dict = {}
+        for key_node, _value in node.value:
+            key = self.construct_object(key_node, deep=True)
+            try:
+                hash(key)
+            except TypeError:
+                continue  # the base class reports an unhashable key
+            if key in seen:
+                lines = f"lines {seen[key] + 1} and {key_node.start_mark.line + 1}"
+                raise yaml.constructor.ConstructorError(None, None, f"key {key!r} is given twice ({lines}); keep one",
+                                                        key_node.start_mark)  # fmt: skip
+            seen[key] = key_node.start_mark.line
+        return super().construct_mapping(node, deep=deep)
+
+
 def _read_yaml(path: Path):
     try:
         with open(path) as f:
-            return yaml.safe_load(f)
+            return yaml.load(f, Loader=_UniqueKeyLoader)  # noqa: S506 -- a SafeLoader
     except FileNotFoundError:
         raise SumodriveError(f"{path}: file not found") from None
+    except IsADirectoryError:
+        raise SumodriveError(f"{path} is a folder, not a YAML file; give the suite's .yaml file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SumodriveError(f"{path} cannot be read ({getattr(exc, 'strerror', None) or type(exc).__name__}); "
+                             "check the path and its permissions") from None  # fmt: skip
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f" (line {mark.line + 1})" if mark else ""

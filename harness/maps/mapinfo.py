@@ -389,10 +389,15 @@ _DIR_COMMAND = {
 }
 
 
+#: [m] the shortest route a suite may hold: a shorter one starts where it ends (degenerate)
+MIN_SUITE_ROUTE_M = 1.0
+
+
 def check_suite_routes(suite) -> None:
     """Every route end of ``suite`` (a ``harness.core.config.Suite``) lies on a drivable lane of its
-    town, within the lane's length; else a one-line ``SumodriveError`` naming the route (checked
-    when a run starts, not when the episode comes up, and never clamped silently)."""
+    town, within the lane's length, and a drivable path of at least ``MIN_SUITE_ROUTE_M`` leads
+    from its start to its goal; else a one-line ``SumodriveError`` naming the suite file and the
+    route (checked when a run starts, not when the episode comes up, and never clamped silently)."""
     net = read_net(suite.town)
     for i, spec in enumerate(suite.routes):
         for end, lane_id, pos in (("start", spec.start_lane, spec.start_pos_m), ("goal", spec.goal_lane,
@@ -404,6 +409,14 @@ def check_suite_routes(suite) -> None:
             if not 0.0 <= pos <= length:
                 raise SumodriveError(f"{suite.path}: route {i} {end} pos_m {pos:g} is outside lane {lane_id} "
                                      f"(0 to {length:.1f} m); fix the suite file")  # fmt: skip
+        try:
+            route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
+        except SumodriveError as exc:
+            raise SumodriveError(f"{suite.path}: route {i} has no path: {exc}; fix the suite file") from None
+        if route.length_m < MIN_SUITE_ROUTE_M:
+            raise SumodriveError(f"{suite.path}: route {i} goes nowhere: its goal ({spec.goal_lane} at "
+                                 f"{spec.goal_pos_m:g} m) is {route.length_m:.1f} m from its start; fix the suite "
+                                 "file")  # fmt: skip
 
 
 def plan_route(town: str, start_lane: str, start_pos_m: float, goal_lane: str, goal_pos_m: float) -> Route:
