@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.core.atomic import named
 from harness.core.config import STEP_S
 from harness.core.errors import SumodriveError
 from harness.core.types import MODALITIES as RENDERED
@@ -98,20 +99,28 @@ def decode_depth_cm(depth_cm: np.ndarray) -> np.ndarray:
     return d
 
 
-def _write_png(path: Path, image: np.ndarray) -> None:
+def write_png(path: Path, image: np.ndarray) -> None:
+    """One frame image into an episode's ``.tmp-`` folder (renamed into place once complete, so no
+    per-file atomic write); a failed write (a full disk) raises the ``OSError`` that names it."""
     import cv2
 
-    if not cv2.imwrite(str(path), image):
-        raise OSError(f"cannot write {path}")
+    ok, buf = cv2.imencode(".png", image)
+    if not ok:
+        raise SumodriveError(f"cannot encode {path} as PNG (array {image.shape} {image.dtype})")
+    try:
+        with open(path, "wb") as f:
+            f.write(buf.tobytes())
+    except OSError as exc:
+        raise named(exc, path) from None
 
 
 def write_frame_images(folder: Path, frame: int, frames: dict) -> None:
     """Write one frame's ``frames[camera][modality]`` arrays (the renderer's output)."""
     for cam in CAMERAS:
         f = frames[cam]
-        _write_png(folder / frame_file("rgb", cam, frame), np.ascontiguousarray(f["rgb"][:, :, ::-1]))
-        _write_png(folder / frame_file("seg", cam, frame), np.asarray(f["seg"], dtype=np.uint8))
-        _write_png(folder / frame_file("depth", cam, frame), encode_depth_cm(f["depth"]))
+        write_png(folder / frame_file("rgb", cam, frame), np.ascontiguousarray(f["rgb"][:, :, ::-1]))
+        write_png(folder / frame_file("seg", cam, frame), np.asarray(f["seg"], dtype=np.uint8))
+        write_png(folder / frame_file("depth", cam, frame), encode_depth_cm(f["depth"]))
 
 
 def read_frame_images(folder: Path, frame: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
