@@ -423,7 +423,7 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--fcd", type=T.file_path, help="write SUMO floating-car-data XML (sumo-gui can play it)")
     rp.add_argument("--fps", type=T.number(0.1, 60.0), default=10.0,
                     help="video frames per second, 0.1-60 (default 10)")  # fmt: skip
-    rp.add_argument("--scale", type=T.number(0.25, 4.0), default=0.5, help="video size factor, 0.25-4 (default 0.5)")
+    rp.add_argument("--scale", type=T.number(0.1, 4.0), default=0.5, help="video size factor, 0.1-4 (default 0.5)")
     rp.add_argument("--device", help=DEVICE_HELP + " (default: the run's, as its manifest.json records)")
     rp.add_argument("--no-progress", action="store_true", help="no progress bars")
     rp.set_defaults(func=_replay)

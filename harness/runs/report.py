@@ -123,7 +123,7 @@ def not_a_run(folder: Path) -> SumodriveError:
 
 def read_manifest_of(folder: Path) -> dict | None:
     """The run's ``manifest.json``, None where the folder holds only tables."""
-    if folder_kind(folder) != RUN:
+    if not (folder / "manifest.json").is_file() or folder_kind(folder) != RUN:
         return None
     return json.loads((folder / "manifest.json").read_text())
 
