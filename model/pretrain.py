@@ -43,6 +43,7 @@ import torch
 
 from harness.core.atomic import atomic_file, atomic_write_text
 from harness.core.errors import SumodriveError
+from harness.core.folders import PRETRAINING, check_out
 from model.dense import DEPTH_MAX_M, DEPTH_MIN_M, SEG_CLASSES, DenseHeads, dense_losses
 
 log = logging.getLogger(__name__)
@@ -159,11 +160,7 @@ def _split_names(cfg: PretrainConfig, chosen) -> tuple[list[str], list[str]]:
 
 def _check_out(out: Path) -> None:
     """``out`` must be missing, empty, or a pretraining folder (resume)."""
-    if out.exists() and not out.is_dir():
-        raise SumodriveError(f"--out {out} is a file, not a folder; pass a folder path")
-    if out.is_dir() and any(out.iterdir()) and not (out / "pretrain.json").is_file():
-        raise SumodriveError(f"--out {out} is not empty and holds no pretraining run (no pretrain.json); use an "
-                             "empty or new folder")  # fmt: skip
+    check_out(out, PRETRAINING)
 
 
 def _write_metrics(path: Path, rows: list[dict]) -> None:
