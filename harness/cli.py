@@ -225,6 +225,14 @@ def _train(args) -> int:
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     weathers = name_list(args.weathers, "--weathers") if args.weathers else None
+    if args.backbone_weights and Path(args.backbone_weights).is_dir():  # a pretraining folder: its backbone.pt
+        folder = Path(args.backbone_weights)
+        if not (folder / "backbone.pt").is_file():
+            what = "holds a pretraining that finished no epoch" if (folder / "pretrain.json").is_file() else \
+                "is not a pretraining folder"  # fmt: skip
+            raise SumodriveError(f"--backbone-weights {folder} {what} (no backbone.pt); run sumodrive pretrain "
+                                 f"--out {folder}, or pass a weights file")  # fmt: skip
+        args.backbone_weights = str(folder / "backbone.pt")
     for flag in ("backbone_weights", "mask_predictor"):
         value = getattr(args, flag)
         if value and not Path(value).is_file():
@@ -509,8 +517,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "weather (refused by default; the checkpoint records it)")  # fmt: skip
     tr.add_argument("--seed", type=nonnegative_int, default=0)
     tr.add_argument("--out", type=T.out_path, help="run folder (default: results/runs/train/<method>)")
-    tr.add_argument("--backbone-weights", help="backbone weights to start from: backbone.pt of sumodrive pretrain, "
-                    "or a torchvision ResNet .pth of the preset's depth and width")  # fmt: skip
+    tr.add_argument("--backbone-weights", help="backbone weights to start from: a sumodrive pretrain folder (its "
+                    "backbone.pt), or a torchvision ResNet .pth of the preset's depth and width")  # fmt: skip
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
     tr.add_argument("--loader-workers", type=T.LOADER_WORKERS, default=0, help="DataLoader worker processes")

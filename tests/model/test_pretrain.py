@@ -169,6 +169,23 @@ def test_refusals_are_one_line_and_write_nothing(run, data, tmp_path, tiny_prese
         train(TrainConfig(data=data, out=tmp_path / "w", preset=wide, epochs=1, progress=False,
                           backbone_weights=out / "backbone.pt"))  # fmt: skip
     assert not (tmp_path / "w" / "last.pt").exists()
+    # a pretraining folder stands for its backbone.pt; an empty or damaged one is one line
+    for folder, words in ((empty, "is not a pretraining folder"), (damaged, "is not a pretraining folder")):
+        assert main(["train", "--data", str(data), "--out", str(tmp_path / "t9"), "--backbone-weights", str(folder),
+                     "--no-progress"]) == 2  # fmt: skip
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and words in err[0] and "run sumodrive pretrain" in err[0], err
+    broken = tmp_path / "broken.pt"
+    broken.write_bytes((out / "backbone.pt").read_bytes()[:1000])
+    assert main(["train", "--data", str(data), "--out", str(tmp_path / "t9"), "--backbone-weights", str(broken),
+                 "--no-progress"]) == 2  # fmt: skip
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "not a readable torch weights file" in err[0], err
+    assert not (tmp_path / "t9" / "last.pt").exists()
+    assert main(["train", "--data", str(data), "--out", str(tmp_path / "t10"), "--backbone-weights", str(out),
+                 "--epochs", "1", "--no-progress", "--device", "cpu", "--preset", "cpu", "--frame-stride", "9"]) == 2
+    err = capsys.readouterr().err  # the cpu preset's width 16 against the tiny pretraining's width 8
+    assert "width 8" in err and "width 16" in err and err.count("error:") == 1
 
 
 def test_test_weathers_are_refused_for_learning_unless_allowed(data, tmp_path, tiny_preset, capsys):
