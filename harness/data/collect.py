@@ -77,6 +77,7 @@ from harness.core.dataformat import (
 )
 from harness.core.errors import SumodriveError
 from harness.core.folders import DATASET, prepare_out
+from harness.core.lock import folder_lock
 from harness.core.threads import single_thread
 from harness.core.types import Control, EpisodeInfo, default_rig
 from harness.core.versions import git_commit_label, sumodrive_version
@@ -676,22 +677,23 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
     main process after each newly recorded episode (tests use it to interrupt a run)."""
     validate_config(config)
     data_dir = prepare_out(config.out, DATASET)
-    (data_dir / EPISODES_DIR).mkdir(parents=True, exist_ok=True)
-    check_appendable(data_dir, config.image_size_px)
-    versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
-    planners = [ConditionPlanner(config, w) for w in config.weathers]
+    with folder_lock(data_dir):  # one writer per dataset
+        (data_dir / EPISODES_DIR).mkdir(parents=True, exist_ok=True)
+        check_appendable(data_dir, config.image_size_px)
+        versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
+        planners = [ConditionPlanner(config, w) for w in config.weathers]
 
-    from harness.core.progress import progress_bar
+        from harness.core.progress import progress_bar
 
-    bar = progress_bar(config.target_frames() * len(planners), "collect", "frame", config.progress, smoothing=0.1)
-    try:
-        if config.workers == 1:
-            _collect_serial(config, planners, data_dir, versions, bar, on_episode)
-        else:
-            _collect_parallel(config, planners, data_dir, versions, bar, on_episode)
-    finally:
-        bar.close()
-    return write_manifest(data_dir)
+        bar = progress_bar(config.target_frames() * len(planners), "collect", "frame", config.progress, smoothing=0.1)
+        try:
+            if config.workers == 1:
+                _collect_serial(config, planners, data_dir, versions, bar, on_episode)
+            else:
+                _collect_parallel(config, planners, data_dir, versions, bar, on_episode)
+        finally:
+            bar.close()
+        return write_manifest(data_dir)
 
 
 def _ready_plans(planners: list[ConditionPlanner], data_dir: Path, bar) -> list[tuple[ConditionPlanner, EpisodePlan]]:
