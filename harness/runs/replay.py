@@ -12,7 +12,6 @@ Asking for ground truth only reads SUMO, so the episode is unchanged — ``--che
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 from dataclasses import dataclass
@@ -86,24 +85,50 @@ class ReplayResult:
     code_note: str = ""  # set when the git commit (or dirty state), or the policy's device, differs from the run's
     device: str = "cpu"  # where the replay's policy ran
     log_missing: Path | None = None  # the step log of an episode that drove, when it is not on disk
+    agent_timeout: bool = False  # the recorded episode was ended by the agent-call limit
 
     @property
     def matches(self) -> bool:
-        """The replay equals the record (trajectory hash) and its step log step by step; a
-        driven episode whose step log is gone does not match (nothing to compare it with)."""
+        """The replay equals what was recorded of it: the trajectory hash of ``episodes.csv`` and,
+        where the step log is on disk, that log step by step (without one, the hash alone)."""
         return (
             self.recorded_sha256 == self.replayed_sha256
-            and self.log_missing is None
             and self.log_sha256 in (None, self.replayed_sha256)
             and self.log_mismatch_step is None
         )
 
 
-def read_manifest(run_dir: Path) -> dict:
+def read_manifest(run_dir: Path, schema=None) -> dict:
+    """The run's ``manifest.json``, checked against ``schema`` (default: the whole
+    ``harness.runs.schemas.RunManifest``); one line naming the field when it is damaged."""
+    from harness.runs import schemas
+
     path = Path(run_dir) / "manifest.json"
     if not path.exists():
         raise SumodriveError(f"{run_dir} is not a run folder (no manifest.json); pass the --out of an evaluate run")
-    return json.loads(path.read_text())
+    return schemas.read_manifest(run_dir, schema or schemas.RunManifest,
+                                 fix="repair it (docs/results.md lists its keys)")  # fmt: skip
+
+
+def run_file(recorded: str, sha256: str) -> Path | None:
+    """The file a run used, found by its sha256: at its recorded path, else, for a run folder
+    that moved with the repository (the committed ``results/``), at the same path relative to
+    this checkout or the working folder (the longest tail of the recorded path that exists there)."""
+    import hashlib
+
+    def same(p: Path) -> bool:
+        return p.is_file() and hashlib.sha256(p.read_bytes()).hexdigest() == sha256
+
+    path = Path(recorded)
+    if same(path):
+        return path
+    roots = (Path(__file__).resolve().parents[2], Path.cwd())
+    for i in range(1, len(path.parts)):
+        tail = Path(*path.parts[i:])
+        for root in roots:
+            if same(root / tail):
+                return root / tail
+    return None
 
 
 def replay(
@@ -135,9 +160,11 @@ def replay(
     if device is not None:
         check_device(device)
     manifest = read_manifest(run_dir)
-    suite = load_suite(manifest["suite"]["path"])
-    if suite.sha256 != manifest["suite"]["sha256"]:
-        raise SumodriveError(f"suite file {suite.path} changed since the run (sha256 differs); it cannot be replayed")
+    suite_path = run_file(manifest["suite"]["path"], manifest["suite"]["sha256"])
+    if suite_path is None:
+        raise SumodriveError(f"suite file {manifest['suite']['path']} changed since the run (sha256 differs) or is "
+                             "gone; it cannot be replayed")  # fmt: skip
+    suite = load_suite(suite_path)
     episodes = R.read_episodes(run_dir)
     row = episodes[
         (episodes.route_id == key.route_id) & (episodes.weather == key.weather) & (episodes.seed == key.seed)
@@ -146,15 +173,17 @@ def replay(
         known = ", ".join(f"{r.route_id}:{r.weather}:{r.seed}" for r in episodes.itertuples())
         raise SumodriveError(f"no episode {key} in {run_dir}/episodes.csv; recorded: {known}")
     recorded = str(row.iloc[0]["trajectory_sha256"])
+    timed_out = R.is_agent_timeout(str(row.iloc[0]["status"]))
     agent_spec = manifest["agent"]["spec"]
     if manifest["agent"].get("sha256"):
-        import hashlib
-
-        agent_file = Path(manifest["agent"].get("file", agent_spec))
-        recorded_sha = manifest["agent"]["sha256"]
-        if not agent_file.is_file() or hashlib.sha256(agent_file.read_bytes()).hexdigest() != recorded_sha:
+        agent_file = Path(manifest["agent"].get("file") or agent_spec)
+        found = run_file(str(agent_file), manifest["agent"]["sha256"])
+        if found is None:
             what = "agent file" if manifest["agent"].get("kind") == "leaderboard" else "checkpoint"
             raise SumodriveError(f"{what} {agent_file} changed since the run (sha256 differs or it is gone)")
+        if found != agent_file:  # the run folder moved with the checkout: the same file there
+            agent_spec = agent_spec.replace(str(agent_file), str(found)) if manifest["agent"].get("kind") == \
+                "leaderboard" else str(found)  # fmt: skip
     single_thread()
     recorded_device = manifest.get("device") or "cpu"
     try:
@@ -170,17 +199,21 @@ def replay(
         else recorded_device  # fmt: skip
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
+    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S, AgentError, AgentTimeout
+
+    limit = manifest.get("agent_timeout_s", DEFAULT_AGENT_TIMEOUT_S) or None  # the run's; 0: none
     try:
         renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
         with progress_bar(int(row.iloc[0]["steps"]) or None, f"replay {key}", "step", progress) as bar:
             result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
-                                 renderer=renderer, on_step=lambda _step: bar.update())  # fmt: skip
+                                 renderer=renderer, on_step=lambda _step: bar.update(),
+                                 agent_timeout_s=limit)  # fmt: skip
         close_agent(agent)
     except Exception as exc:  # an errored episode replays as the same error (and films up to it)
-        close_agent(agent, quiet=True)
-        from harness.agents.base import AgentError
-
-        kind = R.AGENT_ERROR if isinstance(exc, AgentError) else R.SIMULATION_ERROR
+        if not isinstance(exc, AgentTimeout):  # a hung call may still hold the agent: leave it
+            close_agent(agent, quiet=True)
+        kind = R.AGENT_TIMEOUT if isinstance(exc, AgentTimeout) else R.AGENT_ERROR if isinstance(exc, AgentError) \
+            else R.SIMULATION_ERROR  # fmt: skip
         status, n_steps, replayed, events = f"{kind}: {' '.join(str(exc).split())}", 0, "", ()
         log_sha, mismatch, log_missing = None, None, None
     else:
@@ -197,7 +230,8 @@ def replay(
     if fcd:
         write_fcd(fcd, capture.steps)
     note = "; ".join(n for n in (_code_note(manifest), _device_note(manifest, replay_device)) if n)
-    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device, log_missing)
+    return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device, log_missing,
+                        timed_out)  # fmt: skip
 
 
 def _device_note(manifest: dict, device: str) -> str:

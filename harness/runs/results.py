@@ -76,6 +76,8 @@ LEGACY_STEP_COLUMNS = STEP_COLUMNS[:-1]
 WALL_CLOCK_COLUMNS = ("duration_system_s",)
 ALL_WEATHERS = "all"
 AGENT_ERROR, SIMULATION_ERROR = "Failed - Agent error", "Failed - Simulation error"
+#: an agent call that overran ``--agent-timeout`` (not the route's timeout, ``Failed - Timeout``)
+AGENT_TIMEOUT = "Failed - Agent call timed out"
 
 
 @dataclass(frozen=True, order=True)
@@ -104,8 +106,15 @@ class EpisodeKey:
 
 
 def is_error_status(status: str) -> bool:
-    """An episode that did not run to a verdict (an exception): it is retried on resume."""
-    return status.startswith((AGENT_ERROR, SIMULATION_ERROR))
+    """An episode that did not run to a verdict (an exception, an agent call over its limit): it
+    is retried on resume."""
+    return status.startswith((AGENT_ERROR, SIMULATION_ERROR, AGENT_TIMEOUT))
+
+
+def is_agent_timeout(status: str) -> bool:
+    """An episode ended by the agent-call limit (``--agent-timeout``): the one outcome that
+    depends on the machine's speed, so it need not replay bit for bit."""
+    return status.startswith(AGENT_TIMEOUT)
 
 
 # ------------------------------------------------------------------ records
@@ -201,29 +210,44 @@ class Journal:
         return self.folder / "steps" / f"{key.tag}.csv.gz"
 
     def load(self) -> dict[EpisodeKey, dict]:
-        """The records on disk. A damaged one (truncated, empty, not a record) is renamed to
-        ``<tag>.json.damaged`` (its bytes kept) with a one-line warning naming it, so that its
-        episode runs again."""
+        """The records on disk. A damaged one (truncated, empty, not a record of the schema,
+        ``harness.runs.schemas.JournalRecord``, or of another episode than its name) is renamed to
+        ``<tag>.json.damaged`` (its bytes kept) with a one-line warning naming it and the field,
+        so that its episode runs again."""
         out: dict[EpisodeKey, dict] = {}
         for p in sorted((self.folder / "episodes").glob("*.json")):
-            try:
-                rec = json.loads(p.read_text())
-                key = record_key(rec)
-                rec["row"]["status"]  # noqa: B018 -- a record without its row is damaged too
-            except (OSError, UnicodeDecodeError, ValueError, KeyError, TypeError) as exc:
+            rec, why = read_record(p)
+            if why is not None:
                 damaged = p.with_name(p.name + ".damaged")
                 os.replace(p, damaged)
-                log.warning("%s is damaged (%s): kept as %s, and its episode runs again", p, type(exc).__name__,
-                            damaged.name)  # fmt: skip
+                log.warning("%s is damaged (%s): kept as %s, and its episode runs again", p, why, damaged.name)
                 continue
-            out[key] = rec
+            out[record_key(rec)] = rec
         return out
+
+    def add_steps(self, key: EpisodeKey, steps: np.ndarray) -> None:
+        """Write the step log of a recorded episode (one rebuilt on resume)."""
+        atomic_write_bytes(self.steps_path(key), steps_csv_gz(steps))
 
     def add(self, record: dict, steps: np.ndarray | None) -> None:
         key = record_key(record)
         if steps is not None:
             atomic_write_bytes(self.steps_path(key), steps_csv_gz(steps))
         atomic_write_json(self.record_path(key), record)
+
+
+def read_record(path: Path) -> tuple[dict | None, str | None]:
+    """(the journal record at ``path``, None) or (None, what is wrong with it)."""
+    from harness.runs.schemas import record_problem
+
+    try:
+        rec = json.loads(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        return None, type(exc).__name__
+    why = record_problem(rec)
+    if why is None and record_key(rec).tag != Path(path).stem:
+        why = f"it records episode {record_key(rec)}, not the one its name says"
+    return (None, why) if why is not None else (rec, None)
 
 
 def steps_csv_gz(steps: np.ndarray) -> bytes:
@@ -242,7 +266,7 @@ def read_steps(path: Path) -> pd.DataFrame:
     """A step log, floats parsed exactly (Python ``float``), ``command`` and ``scenario`` as int (a
     log from before route scenarios reads with ``scenario`` 0); a damaged one is a one-line
     ``SumodriveError`` naming it."""
-    exact = {c: float for c in STEP_COLUMNS if c not in ("command", "scenario")}
+    exact = {c: _exact_float(c) for c in STEP_COLUMNS if c not in ("command", "scenario")}
     try:
         frame = pd.read_csv(path, converters=exact)
         if list(frame.columns) == list(LEGACY_STEP_COLUMNS):
@@ -255,6 +279,16 @@ def read_steps(path: Path) -> pd.DataFrame:
                              f"episodes/{Path(path).name.removesuffix('.csv.gz')}.json, then run the same evaluate "
                              "again to re-run that episode") from None  # fmt: skip
     return frame
+
+
+def _exact_float(column: str) -> Callable[[str], float]:
+    def parse(text: str) -> float:
+        try:
+            return float(text)
+        except ValueError:
+            raise ValueError(f"field {column!r} must be a number, got {text[:40]!r}") from None
+
+    return parse
 
 
 def steplog_array(log) -> np.ndarray:
@@ -417,19 +451,25 @@ def read_infractions(folder: Path) -> pd.DataFrame:
 
 
 def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame:
-    """A run folder's table, or a one-line ``SumodriveError`` naming it (the tables are written
-    from the journal, so running the same evaluate again rewrites them)."""
+    """A run folder's table checked against its schema (``harness.runs.schemas.TABLES``), or a
+    one-line ``SumodriveError`` naming it, the line and the field (the tables are written from
+    the journal, so running the same evaluate again rewrites them)."""
+    from harness.runs.schemas import check_table
+
     fix = "run the same evaluate again (it rewrites the tables from episodes/*.json)"
     if not path.is_file():
         raise SumodriveError(f"{path} is missing; {fix}")
     try:
-        frame = pd.read_csv(path, dtype=dtype, keep_default_na=False)
-        for c in numeric:
-            if len(frame) and c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
-                bad = pd.to_numeric(frame[c], errors="coerce").isna().to_numpy().nonzero()[0]
-                line = f" (line {int(bad[0]) + 2})" if len(bad) else ""
-                raise ValueError(f"column {c} holds a value that is not a number{line}")
-    except (OSError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SumodriveError(f"{path} is damaged ({type(exc).__name__}); {fix}") from None
+    check_table(path, text, fix)
+    try:
+        frame = pd.read_csv(io.StringIO(text), dtype=dtype, keep_default_na=False)
+        for c in numeric:  # an empty table's columns, and the schema's numbers, as numbers
+            if c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
+                frame[c] = pd.to_numeric(frame[c], errors="coerce")  # '' (NaN) only: checked
+    except (ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
         reason = " ".join(str(exc).split())[:120] or type(exc).__name__
         raise SumodriveError(f"{path} is damaged ({reason}); {fix}") from None
     return frame
