@@ -86,6 +86,7 @@ def _evaluate(args) -> int:
         command=" ".join(["sumodrive", *sys.argv[1:]]),
         progress=not args.no_progress,
         device=args.device,
+        agent_timeout_s=args.agent_timeout,
     )
     report = evaluate(cfg)
     ep = report.episodes
@@ -100,7 +101,17 @@ def _evaluate(args) -> int:
         srows.append((r.weather, str(r.n_seeds), str(r.n_episodes), _pm(r.sr_mean, r.sr_std),
                       _pm(r.ds_mean, r.ds_std), _pm(r.rc_mean, r.rc_std), _pm(r.is_mean, r.is_std, 3)))  # fmt: skip
     print(_table(srows))
-    print(f"\nresults: {report.out} ({len(report.ran)} run, {len(report.skipped)} already recorded)")
+    rebuilt = f", {len(report.rebuilt)} step log(s) rebuilt" if report.rebuilt else ""
+    print(f"\nresults: {report.out} ({len(report.ran)} run, {len(report.skipped)} already recorded{rebuilt})")
+    if report.no_step_log:
+        names = ", ".join(map(str, report.no_step_log[:6])) + (" ..." if len(report.no_step_log) > 6 else "")
+        print(f"note: {len(report.no_step_log)} recorded episode(s) have no step log: {names} (replay --check compares "
+              "their trajectory_sha256 only)", file=sys.stderr)  # fmt: skip
+    if report.agent_timeouts:
+        names, n = ", ".join(map(str, report.agent_timeouts)), len(report.agent_timeouts)
+        print(f"note: the agent-call limit (--agent-timeout {args.agent_timeout:g} s) ended {n} "
+              f"episode(s): {names}; such an episode depends on the machine's speed and does not replay bit for bit "
+              "(manifest.json: agent_timeouts)", file=sys.stderr)  # fmt: skip
     if report.failed:
         names = "; ".join(f"{k} ({status})" for k, status in report.failed)
         print(f"error: {len(report.failed)} episode(s) failed: {names}", file=sys.stderr)
@@ -135,7 +146,11 @@ def _replay(args) -> int:
     if res.log_mismatch_step is not None:
         print(f"step log differs from the replay at step {res.log_mismatch_step}")
     if res.log_missing is not None:
-        print(f"step log {res.log_missing} is missing: nothing to compare the replay with step by step")
+        print(f"step log {res.log_missing} is missing: the replay is compared with the recorded trajectory_sha256 only "
+              "(the same evaluate again rebuilds the log)")  # fmt: skip
+    if res.agent_timeout:
+        print(f"note: episode {key} was ended by the agent-call limit (--agent-timeout), which depends on the "
+              "machine's speed: it need not replay bit for bit", file=sys.stderr)  # fmt: skip
     for path in (args.video, args.fcd):
         if path:
             print(f"wrote {path}")
@@ -150,12 +165,15 @@ def _replay(args) -> int:
 
 
 def _rescore(args) -> int:
+    from harness.core.lock import folder_lock
     from harness.runs.replay import read_manifest
     from harness.runs.results import rescore
+    from harness.runs.schemas import TablesManifest
 
-    manifest = read_manifest(args.run_dir)
-    ep_path, sum_path, lb_path = rescore(args.run_dir, args.scoring, manifest["weathers"],
-                                         progress=not args.no_progress)
+    manifest = read_manifest(args.run_dir, TablesManifest)
+    with folder_lock(args.run_dir, fix="wait for it, then rescore"):  # rescore writes tables into the folder
+        ep_path, sum_path, lb_path = rescore(args.run_dir, args.scoring, manifest["weathers"],
+                                             progress=not args.no_progress)  # fmt: skip
     print(f"wrote {ep_path}, {sum_path} and {lb_path}")
     if args.scoring != manifest["scoring"]:
         print(f"note: detection settings (lane margin, collision dedup) stay those of {manifest['scoring']}")
@@ -294,6 +312,19 @@ def _report(args) -> int:
     return 0
 
 
+def _seconds(text: str) -> float:
+    """``--agent-timeout``: a finite number of seconds >= 0."""
+    import math
+
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"must be a number of seconds > 0 (0: no limit), got {text!r}")
+    return value
+
+
 def nonnegative_int(text: str) -> int:
     """argparse type of seeds and step counts."""
     try:
@@ -341,6 +372,7 @@ DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or aut
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
     from harness.eval.profiles import SCORING_VERSIONS
 
     p = argparse.ArgumentParser(
@@ -386,6 +418,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--scoring", default="lb1", choices=list(SCORING_VERSIONS))
     e.add_argument("--out", help="run folder (default: results/runs/<suite>/<agent>/)")
     e.add_argument("--device", default="auto", help=DEVICE_HELP + " (default: auto, cuda where present)")
+    e.add_argument("--agent-timeout", type=_seconds, default=DEFAULT_AGENT_TIMEOUT_S, metavar="SECONDS",
+                   help="wall-clock limit of one agent call: an agent that overruns it ends its episode as 'Failed - "
+                        f"Agent call timed out' and the run goes on (default {DEFAULT_AGENT_TIMEOUT_S:g}; 0: none)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
 

@@ -16,9 +16,18 @@ from harness.core.types import Control, EpisodeInfo, Observation, Sensors
 
 log = logging.getLogger(__name__)
 
+#: the wall-clock limit of one agent call [s] (``evaluate --agent-timeout``): generous, so that a
+#: loaded machine never trips it; only a hung agent does
+DEFAULT_AGENT_TIMEOUT_S = 60.0
+
 
 class AgentError(Exception):
     """An exception raised inside an agent's ``reset`` or ``act``; the original is ``__cause__``."""
+
+
+class AgentTimeout(AgentError):
+    """An agent's ``reset`` or ``act`` that did not return within its wall-clock limit
+    (``evaluate --agent-timeout``); the call may still be running in its abandoned thread."""
 
 
 @runtime_checkable
@@ -62,7 +71,7 @@ def close_agent(agent: object, quiet: bool = False) -> None:
         return
     try:
         close()
-    except Exception as exc:  # an agent's clean-up can raise anything
+    except (Exception, SystemExit) as exc:  # an agent's clean-up can raise anything, or exit
         message = f"agent {agent_name(agent)} close() raised {type(exc).__name__}: {exc}"
         if not quiet:
             raise AgentError(message) from exc

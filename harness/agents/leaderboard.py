@@ -179,13 +179,15 @@ def load_agent_class(path: Path) -> type:
         try:
             with shim_scope(path.parent):
                 spec.loader.exec_module(module)
-        except Exception as exc:  # an agent file's import can raise anything
+        except (Exception, SystemExit) as exc:  # an agent file's import can raise anything, or exit
             sys.modules.pop(name, None)
             hint = ""
             if isinstance(exc, ImportError) and _shim_side(getattr(exc, "name", None) or ""):
                 hint = (f" (sumodrive's carla shim provides {', '.join(SHIM_NAMES)} only as far as an agent needs "
                         "them without a CARLA server; see README, Leaderboard agents)")  # fmt: skip
-            raise SumodriveError(f"cannot import Leaderboard agent {path}: {type(exc).__name__}: {exc}{hint}") from None
+            what = f"SystemExit: it called sys.exit({exc.code!r})" if isinstance(exc, SystemExit) else \
+                f"{type(exc).__name__}: {exc}"  # fmt: skip
+            raise SumodriveError(f"cannot import Leaderboard agent {path}: {what}{hint}") from None
         _MODULES[path] = module
     entry = getattr(module, "get_entry_point", None)
     if not callable(entry):
@@ -194,7 +196,7 @@ def load_agent_class(path: Path) -> type:
     try:
         with shim_scope(path.parent):
             class_name = entry()
-    except Exception as exc:
+    except (Exception, SystemExit) as exc:
         raise SumodriveError(f"{path}: get_entry_point() raised {type(exc).__name__}: {exc}") from None
     cls = getattr(module, str(class_name), None) if isinstance(class_name, str) else None
     if not isinstance(cls, type):
@@ -334,7 +336,7 @@ class LeaderboardAgent:
         try:
             with shim_scope(self.spec.path.parent):
                 return fn(*args)
-        except Exception as exc:  # agent code can raise anything
+        except (Exception, SystemExit) as exc:  # agent code can raise anything, or exit
             raise LeaderboardAgentError(f"{self.cls.__name__}.{what} raised {type(exc).__name__}: {exc}") from exc
 
     def _construct(self, *args):

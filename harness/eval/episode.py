@@ -133,13 +133,16 @@ def run_episode(
     setup: Callable[[World], None] | None = None,
     stream: int | None = None,
     on_step: Callable[[LoopStep], None] | None = None,
+    agent_timeout_s: float | None = None,
 ) -> EpisodeResult:
     """Drive route ``route_id`` of ``suite`` once and score it (``scoring``: lb1 | lb2 | lb21).
 
     ``max_steps`` cuts the run short (status ``Running``); ``setup(world)`` is called once the ego
     is in the world, before the first observation (scripted scenes: parked vehicles, ...); ``stream``
     seeds the traffic with the episode seed (default: the route id, as every suite run does);
-    ``on_step`` is handed each step once it is recorded (a progress bar)."""
+    ``on_step`` is handed each step once it is recorded (a progress bar); ``agent_timeout_s``: the
+    wall-clock limit of each agent call (``harness.eval.loop.CallLimit``; None: unlimited), whose
+    overrun raises ``AgentTimeout``."""
     wall_start = time.perf_counter()
     run = prepare_episode(suite, route_id, weather, seed, scoring, stream)
     recorder = Recorder()
@@ -150,7 +153,7 @@ def run_episode(
             on_step(step)
 
     end = run_loop(run.episode, agent, run.checks, renderer=renderer, on_step=after_step, max_steps=max_steps,
-                   setup=setup, scenarios=run.scenarios)  # fmt: skip
+                   setup=setup, scenarios=run.scenarios, call_limit_s=agent_timeout_s)  # fmt: skip
     return episode_result(run, agent_name(agent), end, recorder, wall_start, record=record)
 
 

@@ -29,11 +29,13 @@ from __future__ import annotations
 
 import hashlib
 import math
+import queue
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from harness.agents.base import Agent, AgentError
+from harness.agents.base import Agent, AgentError, AgentTimeout
 from harness.core.config import STEP_S, get_weather
 from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
 from harness.eval.scenarios import ScenarioDirector
@@ -283,30 +285,39 @@ def run_loop(
     max_steps: int | None = None,
     setup: Callable[[World], None] | None = None,
     scenarios: ScenarioDirector | None = None,
+    call_limit_s: float | None = None,
 ) -> LoopEnd:
     """Drive ``episode`` until ``checks.finished`` or ``max_steps`` steps; see the module docstring.
 
     An exception raised by the driver's or the labeller's ``reset``/``act`` becomes an
-    ``AgentError``. ``setup(world)`` runs once the ego is in the world, before the first observation
-    (scripted scenes). ``scenarios`` (a route's ``ScenarioDirector``) may perturb the executed
-    control and, after each step, starts, scripts and ends the route's scenarios; their events
-    go to the checks (``checks.add``)."""
+    ``AgentError``. ``call_limit_s``: each of those calls runs under that wall-clock limit
+    (``CallLimit``), one that overruns it ends the episode with an ``AgentTimeout``; None: the
+    calls run on this thread, unlimited. ``setup(world)`` runs once the ego is in the world,
+    before the first observation (scripted scenes). ``scenarios`` (a route's
+    ``ScenarioDirector``) may perturb the executed control and, after each step, starts, scripts
+    and ends the route's scenarios; their events go to the checks (``checks.add``)."""
     roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
         roles.append((labeller, agent_sensors(labeller)))
     loop = ClosedLoop(episode, checks, sensors=[s for _a, s in roles], injection=injection, rig=rig,
                       renderer=renderer, setup=setup, scenarios=scenarios)  # fmt: skip
-    for agent, _s in roles:
-        _call(agent.reset, episode.info)
-    with loop:
-        while not loop.done(max_steps):
-            seen = loop.observe()  # observe
-            control = _act(driver, seen.observation(roles[0][1]), loop.index)  # act
-            label = _act(labeller, seen.observation(roles[1][1]), loop.index) if labeller is not None else control
-            step = loop.step(control, label)  # step, check
-            if on_step is not None:  # record
-                on_step(step)
-        return loop.finish()
+    limit = CallLimit(call_limit_s) if call_limit_s else None
+    try:
+        for agent, _s in roles:
+            _call(agent.reset, episode.info, limit=limit)
+        with loop:
+            while not loop.done(max_steps):
+                seen = loop.observe()  # observe
+                control = _act(driver, seen.observation(roles[0][1]), loop.index, limit)  # act
+                label = _act(labeller, seen.observation(roles[1][1]), loop.index, limit) if labeller is not None \
+                    else control  # fmt: skip
+                step = loop.step(control, label)  # step, check
+                if on_step is not None:  # record
+                    on_step(step)
+            return loop.finish()
+    finally:
+        if limit is not None:
+            limit.close()
 
 
 def _render_requests(wanted) -> dict[tuple[CameraSpec, ...], frozenset[str]]:
@@ -319,9 +330,59 @@ def _render_requests(wanted) -> dict[tuple[CameraSpec, ...], frozenset[str]]:
     return out
 
 
-def _call(fn, *args):
+class CallLimit:
+    """Runs an agent's calls on one helper thread, each under a wall-clock limit of ``limit_s``
+    seconds (``evaluate --agent-timeout``): the calling thread waits for the result at most that
+    long, then raises ``AgentTimeout``. Python cannot stop a thread, so the overrunning call goes
+    on in its (daemon) thread, which is then abandoned: the episode worker process that holds it
+    is ended by the runner (``harness.runs.runner``); in the calling process itself (``--workers
+    0``, ``replay``) it stays until the process exits. What the agent computes is unchanged: the
+    same calls, in the same order, one at a time."""
+
+    def __init__(self, limit_s: float) -> None:
+        self.limit_s = float(limit_s)
+        self.expired = False
+        self._jobs: queue.SimpleQueue = queue.SimpleQueue()
+        self._thread: threading.Thread | None = None
+
+    def __call__(self, fn, *args):
+        if self.expired:
+            raise AgentTimeout("the agent's previous call overran the limit and has not returned")
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._serve, name="sumodrive-agent-call", daemon=True)
+            self._thread.start()
+        job = (fn, args, threading.Event(), [])
+        self._jobs.put(job)
+        if not job[2].wait(self.limit_s):
+            self.expired = True
+            raise AgentTimeout(f"did not return within {self.limit_s:g} s (--agent-timeout)")
+        ok, value = job[3]
+        if not ok:
+            raise value
+        return value
+
+    def _serve(self) -> None:
+        while (job := self._jobs.get()) is not None:
+            fn, args, done, out = job
+            try:
+                out.extend((True, fn(*args)))
+            except BaseException as exc:  # handed to the caller, which judges it
+                out.extend((False, exc))
+            del fn, args
+            done.set()
+
+    def close(self) -> None:
+        """Let the helper thread end (an abandoned one ends, if ever, when its call returns)."""
+        if self._thread is not None:
+            self._jobs.put(None)
+            self._thread = None
+
+
+def _call(fn, *args, limit: CallLimit | None = None, when: str = ""):
     try:
-        return fn(*args)
+        return limit(fn, *args) if limit is not None else fn(*args)
+    except AgentTimeout as exc:
+        raise AgentTimeout(f"agent {getattr(fn, '__qualname__', fn)} {exc}{when}") from None
     except SystemExit as exc:  # an agent's sys.exit is its error, not the run's end
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} called sys.exit({exc.code!r})") from None
     except Exception as exc:
@@ -336,11 +397,11 @@ def agent_sensors(agent: Agent) -> Sensors:
     return sensors
 
 
-def _act(agent: Agent, obs: Observation, step: int) -> Control:
+def _act(agent: Agent, obs: Observation, step: int, limit: CallLimit | None = None) -> Control:
     """``agent.act(obs)`` clipped to its ranges; an ``AgentError`` when it raises, returns something
     that is not a ``Control``, or a control with a non-finite or non-numeric field (clipping keeps
     a NaN, and a NaN pose would end the episode as a timeout with no infraction)."""
-    control = _call(agent.act, obs)
+    control = _call(agent.act, obs, limit=limit, when=f" at step {step}")
     if not isinstance(control, Control):
         raise AgentError(f"act() returned {_describe(control)}, not a Control")
     values = {"steer": control.steer, "throttle": control.throttle, "brake": control.brake}

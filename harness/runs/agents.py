@@ -62,6 +62,14 @@ def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu") -> Agent:
     raise SumodriveError(f"unknown agent {spec!r}; valid forms: {AGENT_FORMS}")
 
 
+def raised(exc: BaseException) -> str:
+    """What an agent's code did, for a message: ``raised RuntimeError: boom``, ``called sys.exit(0)``."""
+    if isinstance(exc, SystemExit):
+        return f"called sys.exit({exc.code!r})"
+    text = " ".join(str(exc).split())
+    return f"raised {type(exc).__name__}" + (f": {text}" if text else "")
+
+
 def _load_checkpoint_agent(path: Path, device: str) -> Agent:
     try:
         from model.agent import load_policy_agent
@@ -78,13 +86,17 @@ def _load_user_agent(module_name: str, class_name: str) -> Agent:
         module = importlib.import_module(module_name)
     except ImportError as exc:
         raise SumodriveError(f"cannot import agent module {module_name!r}: {exc}") from None
+    except (Exception, SystemExit) as exc:  # a module's import runs its code: it can raise anything, or exit
+        raise SumodriveError(f"cannot import agent module {module_name!r}: its import {raised(exc)}; fix the "
+                             "module") from None  # fmt: skip
     cls = getattr(module, class_name, None)
     if cls is None:
         raise SumodriveError(f"module {module_name!r} has no class {class_name!r}")
     try:
         agent = cls()
-    except Exception as exc:  # a user constructor can raise anything
-        raise SumodriveError(f"could not build {module_name}:{class_name}() with no arguments: {exc}") from None
+    except (Exception, SystemExit) as exc:  # a user constructor can raise anything, or exit
+        raise SumodriveError(f"could not build {module_name}:{class_name}() with no arguments: it {raised(exc)}") \
+            from None  # fmt: skip
     missing = [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]
     if missing:
         raise SumodriveError(f"{module_name}:{class_name} lacks agent method(s) {', '.join(missing)}")

@@ -13,7 +13,9 @@ carla-simulator/leaderboard and the matching scenario_runner branches):
 * **status** — 1.0: ``Completed`` or ``Failed - <reason>``; 2.x: ``Perfect`` (completed with no
   infraction), ``Completed`` or ``Failed - <reason>``; reasons ``Agent timed out``,
   ``Agent deviated from the route``, ``Agent got blocked``, ``Agent crashed``,
-  ``Simulation crashed`` (NoCrash's collision ending keeps ours, ``Failed - Collision``);
+  ``Simulation crashed`` (NoCrash's collision ending keeps ours, ``Failed - Collision``); an agent
+  call over ``--agent-timeout`` is ``Agent crashed``, as the Leaderboard's agent watchdog ends a
+  hung agent (its ``Agent timed out`` is the route timeout);
 * **infractions per km** in the global record — 1.0: the sum over routes of each route's count ÷
   its driven km (routes with RC 0 left out); 2.x: the total count ÷ the total driven km (floor
   0.001 km), and ``outside_route_lanes`` the km driven outside the lanes (from the metres in each
@@ -89,6 +91,10 @@ FAILURE_REASONS = {
     "Failed - Route deviation": "Agent deviated from the route",
 }
 _AGENT_ERROR, _SIMULATION_ERROR = "Failed - Agent error", "Failed - Simulation error"
+#: an agent call over ``--agent-timeout``: the Leaderboard's agent watchdog raises inside the agent's
+#: call, which its scenario manager turns into an ``AgentError``: the record says "Agent crashed"
+#: ("Agent timed out" is its *route* timeout, our ``Failed - Timeout``)
+_AGENT_TIMEOUT = "Failed - Agent call timed out"
 _ROUND_DIGITS, _ROUND_DIGITS_SCORE = 3, 6
 
 
@@ -113,7 +119,7 @@ def leaderboard_status(status: str, num_infractions: int, version: str) -> str:
     """The record status the Leaderboard of ``version`` writes for one of our episode statuses."""
     if status == "Completed":
         return "Perfect" if version != "lb1" and num_infractions == 0 else "Completed"
-    if status.startswith(_AGENT_ERROR):
+    if status.startswith((_AGENT_ERROR, _AGENT_TIMEOUT)):
         return "Failed - Agent crashed"
     if status.startswith(_SIMULATION_ERROR):
         return "Failed - Simulation crashed"

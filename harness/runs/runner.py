@@ -35,7 +35,9 @@ import contextlib
 import dataclasses
 import hashlib
 import logging
+import math
 import os
+import signal
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -45,6 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
 from harness.core.config import Suite, load_suite, load_weathers
 from harness.core.errors import SumodriveError
 from harness.core.folders import RUN, prepare_out
@@ -81,18 +84,21 @@ class RunConfig:
     command: str = ""
     progress: bool = False
     device: str = "cpu"
+    agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S  # 0: no limit
 
 
 @dataclass(frozen=True)
 class EpisodeTask:
     """What a worker needs to run one episode (picklable, no handles). ``device``: where a
-    checkpoint agent's network runs (resolved: ``cpu`` or ``cuda:N``)."""
+    checkpoint agent's network runs (resolved: ``cpu`` or ``cuda:N``); ``agent_timeout_s``: the
+    limit of each agent call (0: none)."""
 
     suite_path: str
     key: EpisodeKey
     agent: str
     scoring: str
     device: str = "cpu"
+    agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,9 @@ class RunReport:
     failed: tuple[tuple[EpisodeKey, str], ...]  # (episode, status) of every errored episode of the run
     episodes: object = field(repr=False)  # pandas DataFrame of episodes.csv
     summary: object = field(repr=False)  # pandas DataFrame of summary.csv
+    rebuilt: tuple[EpisodeKey, ...] = ()  # recorded episodes whose missing step log was rebuilt
+    agent_timeouts: tuple[EpisodeKey, ...] = ()  # episodes of the plan ended by the agent-call limit
+    no_step_log: tuple[EpisodeKey, ...] = ()  # recorded episodes (that drove) still without a step log
 
 
 # ------------------------------------------------------------------ planning
@@ -164,8 +173,10 @@ def default_out(suite: Suite, agent: dict) -> Path:
 def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
-    Never raises for an agent or simulation error: the error becomes the episode's status."""
-    from harness.agents.base import AgentError, agent_name, close_agent
+    Never raises for an agent or simulation error: the error becomes the episode's status; an
+    agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
+    agent is then not closed: its hung call may still hold it)."""
+    from harness.agents.base import AgentError, AgentTimeout, agent_name, close_agent
     from harness.eval.episode import run_episode
     from harness.eval.loop import agent_sensors
     from harness.runs.agents import resolve_agent
@@ -179,18 +190,22 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     try:
         try:
             agent = resolve_agent(task.agent, device=task.device)
-        except Exception as exc:  # a user constructor or checkpoint loader can raise anything
+        except (Exception, SystemExit) as exc:  # a user constructor or checkpoint loader can raise anything
             raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
         agent_label = agent_name(agent)
         try:
             single_thread()  # the agent may have imported torch or numba
             renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
             result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
-                                 renderer=renderer)  # fmt: skip
+                                 renderer=renderer, agent_timeout_s=task.agent_timeout_s or None)  # fmt: skip
+        except AgentTimeout:
+            raise
         except BaseException:
             close_agent(agent, quiet=True)
             raise
         close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
+    except AgentTimeout as exc:
+        return _failed(suite, task, agent_label, R.AGENT_TIMEOUT, exc, wall), None
     except AgentError as exc:
         return _failed(suite, task, agent_label, R.AGENT_ERROR, exc, wall), None
     except Exception as exc:
@@ -217,6 +232,13 @@ def _route_length(suite: Suite, route_id: int) -> float:
         return plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
     except Exception:
         return float("nan")
+
+
+def _pool_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None, int | None]:
+    """``run_task`` in a pool worker, with this process's pid when the episode was ended by the
+    agent-call limit: its hung call goes on in a thread of this process, which must go."""
+    rec, steps = run_task(task)
+    return rec, steps, os.getpid() if R.is_agent_timeout(rec["row"]["status"]) else None
 
 
 def _worker_init(parent_pid: int) -> None:
@@ -252,7 +274,11 @@ def _run_inline(tasks: Sequence[EpisodeTask], done: Done) -> None:
 
 def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
     """At most ``workers`` episodes in flight. When a worker process dies (segfault, OOM kill)
-    the episodes then in flight are recorded as simulation errors and a fresh pool runs the rest."""
+    the episodes then in flight are recorded as simulation errors and a fresh pool runs the rest.
+    A worker whose episode was ended by the agent-call limit still runs the hung call in a thread:
+    once its record is in, the pool's workers are killed, the episodes then in flight on the others
+    are put back (they are deterministic: running them again gives the same rows) and a fresh pool
+    goes on."""
     import multiprocessing as mp
     from concurrent.futures.process import BrokenProcessPool
 
@@ -270,17 +296,34 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                 while queue or inflight:
                     while queue and len(inflight) < workers:
                         t = queue.pop(0)
-                        inflight[pool.submit(run_task, t)] = t
+                        inflight[pool.submit(_pool_task, t)] = t
                     finished, _ = wait(inflight, return_when=FIRST_COMPLETED)
-                    broken = False
+                    broken, hung = False, []
                     for fut in finished:
                         t = inflight.pop(fut)
                         try:
-                            rec, steps = fut.result()
+                            rec, steps, hung_pid = fut.result()
                         except BrokenProcessPool:
                             broken = True
-                            rec, steps = _lost(t, "the worker process died (crash or kill)"), None
+                            rec, steps, hung_pid = _lost(t, "the worker process died (crash or kill)"), None, None
                         done(rec, steps)
+                        if hung_pid is not None:
+                            hung.append(hung_pid)
+                    if hung and not broken:
+                        # every worker goes, not the hung one alone: one killed by itself may hold the
+                        # pool's queue lock (it waits for its next task), and the others would wait on
+                        # it for ever; the pool then breaks, as when a worker dies
+                        for proc in list(getattr(pool, "_processes", {}).values()):
+                            with contextlib.suppress(OSError):
+                                proc.kill()
+                        for pid in hung:
+                            with contextlib.suppress(ProcessLookupError):
+                                os.kill(pid, signal.SIGKILL)
+                        queue[:0] = list(inflight.values())
+                        inflight.clear()
+                        log.warning("an agent call overran its limit: the worker processes are ended; %d episodes "
+                                    "left for a fresh pool", len(queue))  # fmt: skip
+                        break
                     if broken:
                         for t in inflight.values():
                             done(_lost(t, "the worker process died (crash or kill)"), None)
@@ -380,6 +423,7 @@ def build_manifest(
         "device": device,
         "devices": [device] if device is not None else [],
         "command": cfg.command,
+        "agent_timeout_s": cfg.agent_timeout_s,
         "detection": detection_settings(suite, cfg.scoring),
         "versions": {
             "sumodrive": package_version("sumodrive"),
@@ -398,12 +442,11 @@ def build_manifest(
 def _check_manifest(folder: Path, new: dict) -> dict:
     """Refuse a folder holding another suite file, agent or scoring; returns the manifest to write
     (the selection is the union of both runs)."""
-    path = folder / "manifest.json"
-    if not path.exists():
+    if not (folder / "manifest.json").exists():
         return new
-    import json
+    from harness.runs.schemas import read_manifest
 
-    old = json.loads(path.read_text())
+    old = read_manifest(folder)
     if old["suite"]["sha256"] != new["suite"]["sha256"]:
         raise SumodriveError(
             f"{folder} holds a run of suite file {old['suite']['path']} (sha256 {old['suite']['sha256'][:12]}), but "
@@ -425,7 +468,9 @@ def _check_manifest(folder: Path, new: dict) -> dict:
     merged["seeds"] = sorted(set(old["seeds"]) | set(new["seeds"]))
     merged["routes"] = sorted(set(old["routes"]) | set(new["routes"]))
     merged["weathers"] = list(dict.fromkeys([*old["weathers"], *new["weathers"]]))
-    old_devices = old.get("devices", ["cpu"] if old["agent"].get("kind") == "checkpoint" else [])  # before the field
+    old_devices = old.get("devices")
+    if old_devices is None:  # before the field
+        old_devices = ["cpu"] if old["agent"].get("kind") == "checkpoint" else []
     merged["devices"] = list(dict.fromkeys([*old_devices, *new["devices"]]))
     if new["device"] is not None and old_devices and new["device"] not in old_devices:
         log.warning("%s: resuming on %s a run made on %s (the device is recorded in manifest.json)", folder,
@@ -451,6 +496,9 @@ def evaluate(cfg: RunConfig) -> RunReport:
         _check_reachable(cfg.ray_address)
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
+    limit = cfg.agent_timeout_s
+    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not (math.isfinite(limit) and limit >= 0):
+        raise SumodriveError(f"--agent-timeout must be a number of seconds > 0 (0: no limit); got {limit!r}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
     suite = load_suite(cfg.suite)
     from harness.maps.mapinfo import check_suite_routes
@@ -482,6 +530,15 @@ def evaluate(cfg: RunConfig) -> RunReport:
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
     out = prepare_out(cfg.out if cfg.out is not None else default_out(suite, agent), RUN)
+    from harness.core.lock import folder_lock
+
+    with folder_lock(out):  # one writer per run folder
+        return _evaluate_in(out, cfg, suite, agent, keys, device, icons, weather_blind)
+
+
+def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey], device: str | None,
+                 icons: list, weather_blind: bool) -> RunReport:  # fmt: skip
+    """``evaluate`` once the run folder ``out`` is locked."""
     manifest = _check_manifest(out, build_manifest(cfg, suite, agent, keys, device))
     R.atomic_write_json(out / "manifest.json", manifest)
 
@@ -491,9 +548,16 @@ def evaluate(cfg: RunConfig) -> RunReport:
     records = journal.load()
     order = weather_order(suite, manifest["weathers"])
     todo = [k for k in keys if k not in records or R.is_error_status(records[k]["row"]["status"])]
-    skipped = tuple(k for k in keys if k not in todo)
+    # a recorded episode that drove but whose step log is gone runs again to rebuild it
+    lacking = {k for k in keys if k not in todo and not journal.steps_path(k).exists() and _drove(records[k])}
+    skipped = tuple(k for k in keys if k not in todo and k not in lacking)
     if skipped:
         log.info("resuming %s: %d of %d episodes already recorded", out, len(skipped), len(keys))
+    others = sorted(k for k, r in records.items() if k not in keys and _drove(r) and not journal.steps_path(k).exists())
+    if others:
+        log.warning("%s: %d recorded episode(s) outside this command's selection have no step log (%s): run evaluate "
+                    "with their routes, weathers and seeds to rebuild them", out, len(others),
+                    ", ".join(map(str, others[:6])) + (" ..." if len(others) > 6 else ""))  # fmt: skip
     total = len({*records, *keys})
     seeds = sorted({k.seed for k in (*records, *keys)})
 
@@ -507,10 +571,13 @@ def evaluate(cfg: RunConfig) -> RunReport:
         return (k.route_id, k.seed) if weather_blind else (k.route_id, k.seed, k.weather)
 
     copies: dict[tuple, list[EpisodeKey]] = {}
-    for k in todo:
-        copies.setdefault(drive(k), []).append(k)
-    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu") for ks in copies.values()]
+    for k in keys:
+        if k in todo or k in lacking:
+            copies.setdefault(drive(k), []).append(k)
+    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s))
+             for ks in copies.values()]  # fmt: skip
     ran: list[EpisodeKey] = []
+    rebuilt: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)
 
     def done(rec: dict, steps: np.ndarray | None) -> None:
@@ -518,6 +585,10 @@ def evaluate(cfg: RunConfig) -> RunReport:
         same = copies.get(drive(key), [key])
         for k in same:
             r = rec if k == key else {**rec, "row": {**rec["row"], "weather": k.weather}}
+            if k in lacking:  # the record stays; the re-run gives its step log if it drove the same
+                if _rebuild_log(journal, k, records[k], r, steps):
+                    rebuilt.append(k)
+                continue
             journal.add(r, steps)
             records[k] = r
             ran.append(k)
@@ -541,8 +612,32 @@ def evaluate(cfg: RunConfig) -> RunReport:
         if bar is not None:
             bar.close()
     summary = tables()
+    timeouts = tuple(k for k in sorted(records) if R.is_agent_timeout(records[k]["row"]["status"]))
+    manifest["agent_timeouts"] = [str(k) for k in timeouts]  # the run's episodes ended by the agent-call limit
+    R.atomic_write_json(out / "manifest.json", manifest)
     failed = tuple((k, records[k]["row"]["status"]) for k in keys if R.is_error_status(records[k]["row"]["status"]))
-    return RunReport(out, tuple(keys), tuple(ran), skipped, failed, R.episodes_frame(records.values(), order), summary)
+    no_log = tuple(k for k in sorted(records) if _drove(records[k]) and not journal.steps_path(k).exists())
+    return RunReport(out, tuple(keys), tuple(ran), skipped, failed, R.episodes_frame(records.values(), order), summary,
+                     tuple(rebuilt), tuple(k for k in timeouts if k in set(keys)), no_log)  # fmt: skip
+
+
+def _drove(record: dict) -> bool:
+    """A record of an episode that was driven (and so has a step log): not an error."""
+    return not R.is_error_status(str(record["row"]["status"]))
+
+
+def _rebuild_log(journal: R.Journal, key: EpisodeKey, old: dict, new: dict, steps: np.ndarray | None) -> bool:
+    """Write the step log of recorded episode ``key`` from its re-run ``new`` when that drove the
+    recorded trajectory; otherwise keep the record as it is, still without a log, and say why."""
+    then, now = old["row"]["trajectory_sha256"], new["row"]["trajectory_sha256"]
+    if steps is not None and now == then:
+        journal.add_steps(key, steps)
+        log.info("episode %s: its missing step log is rebuilt", key)
+        return True
+    why = new["row"]["status"] if steps is None else f"trajectory_sha256 {now[:12]}, recorded {then[:12]}"
+    log.warning("episode %s has no step log and its re-run did not drive the recorded trajectory (%s; a code "
+                "change?): the record is kept, without a step log", key, why)  # fmt: skip
+    return False
 
 
 def _progress(total: int, initial: int, enabled: bool):

@@ -13,6 +13,7 @@ agent-output classes, which need a run in flight or an episode, are tested besid
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -64,6 +65,14 @@ CASES: list[tuple[str, str, list[str], str]] = [
                                                       "{W}/bad/appearance.pt"], "appearance"),
     ("evaluate", "unreachable Ray head", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--backend", "ray",
                                           "--ray-address", "127.0.0.1:9", "--out", "{W}/rayrun"], "cannot reach"),
+    ("evaluate", "agent module raising at import", ["evaluate", "--suite", "{suite}", "--agent", "agent_raises:Agent",
+                                                    "--out", "{W}/agentrun"], "its import raised RuntimeError: boom"),
+    ("evaluate", "agent module not Python", ["evaluate", "--suite", "{suite}", "--agent", "agent_syntax:Agent", "--out",
+                                             "{W}/agentrun"], "its import raised SyntaxError"),
+    ("evaluate", "agent module exiting at import", ["evaluate", "--suite", "{suite}", "--agent", "agent_exits:Agent",
+                                                    "--out", "{W}/agentrun"], "its import called sys.exit(0)"),
+    ("evaluate", "agent constructor exiting", ["evaluate", "--suite", "{suite}", "--agent", "agent_exit_init:Agent",
+                                               "--out", "{W}/agentrun"], "it called sys.exit(0)"),
     ("evaluate", "device unknown", ["evaluate", "--suite", "{suite}", "--device", "tpu"], "--device"),
     ("evaluate", "device cuda without cuda", ["evaluate", "--suite", "{suite}", "--device", "cuda"], "cuda"),
     ("evaluate", "out is a file", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out", "{W}/file.txt"],
@@ -76,6 +85,10 @@ CASES: list[tuple[str, str, list[str], str]] = [
                                                    "{run}"], "agent"),
     ("evaluate", "out holds a damaged manifest", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out",
                                                   "{W}/badrun"], "manifest.json is damaged"),
+    ("evaluate", "manifest field deleted", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out",
+                                            "{W}/noroutes_run"], "manifest.json: field 'routes' is missing"),
+    ("evaluate", "manifest list made a string", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out",
+                                                 "{W}/strseeds_run"], "field 'seeds' must be a valid list"),
     ("collect", "out is a run folder", ["collect", "--out", "{run}", "--hours", "0.001"], "holds an evaluation run"),
     ("collect", "out is a file", ["collect", "--out", "{W}/file.txt", "--hours", "0.001"], "is a file"),
     ("collect", "hours zero", ["collect", "--out", "{W}/new", "--hours", "0"], "--hours"),
@@ -122,12 +135,17 @@ CASES: list[tuple[str, str, list[str], str]] = [
     ("replay", "episode malformed", ["replay", "{run}", "--episode", "zero"], "ROUTE:WEATHER:SEED"),
     ("replay", "episode not in the run", ["replay", "{run}", "--episode", "0:ClearNoon:9"], "no episode"),
     ("replay", "damaged step log", ["replay", "{W}/badlog", "--episode", "0:ClearNoon:0", "--check"], "is damaged"),
+    ("replay", "manifest list made a string", ["replay", "{W}/strseeds_run", "--episode", "0:ClearNoon:0"],
+     "field 'seeds' must be a valid list"),
     ("replay", "video without .mp4", ["replay", "{run}", "--episode", "0:ClearNoon:0", "--video", "{W}/v"],
      ".mp4"),
     ("replay", "fcd without .xml", ["replay", "{run}", "--episode", "0:ClearNoon:0", "--fcd", "{W}/f.csv"], ".xml"),
     ("rescore", "not a run folder", ["rescore", "{W}/nowhere", "--scoring", "lb2"], "not a run folder"),
     ("rescore", "garbage row in episodes.csv", ["rescore", "{W}/badtable", "--scoring", "lb2"],
      "episodes.csv is damaged"),
+    ("rescore", "episodes.csv cut mid-line", ["rescore", "{W}/cuttable", "--scoring", "lb2"], "cut short"),
+    ("rescore", "infractions.csv a word for a number", ["rescore", "{W}/badevent", "--scoring", "lb2"],
+     "field 'time_s'"),
     ("render", "unknown town", ["render", "--town", "town99", "--out", "{W}/r"], "valid towns"),
     ("render", "unknown weather", ["render", "--weather", "Foggy", "--out", "{W}/r"], "valid weathers"),
     ("render", "unknown density", ["render", "--density", "jam", "--out", "{W}/r"], "jam"),
@@ -152,7 +170,7 @@ CASES: list[tuple[str, str, list[str], str]] = [
 
 
 def _cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
-    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONDONTWRITEBYTECODE": "1"}  # an agent module: no __pycache__
     return subprocess.run([sys.executable, "-m", "harness.cli", *argv], cwd=cwd, env=env, capture_output=True,
                           text=True, timeout=300)  # fmt: skip
 
@@ -189,6 +207,12 @@ def workspace(tmp_path_factory) -> Path:
                 "--image-size", "32", "--max-episode-s", "2", "--no-progress", cwd=w).returncode == 0  # fmt: skip
     shutil.copy(SHIPPED, w / "ckpt.pt")
     (w / "file.txt").write_text("a user's file\n")
+    # module agents that fail while imported or built (``python -m`` finds them in the working folder)
+    (w / "agent_raises.py").write_text("raise RuntimeError('boom')\n")
+    (w / "agent_syntax.py").write_text("class Agent(:\n")
+    (w / "agent_exits.py").write_text("import sys\nsys.exit(0)\n")
+    (w / "agent_exit_init.py").write_text("import sys\n\n\nclass Agent:\n    def __init__(self):\n"
+                                          "        sys.exit(0)\n")
     bad = w / "bad"
     bad.mkdir()
     suites = {
@@ -218,6 +242,18 @@ def workspace(tmp_path_factory) -> Path:
     (w / "badrun" / "manifest.json").write_text('{"suite": ')
     shutil.copytree(w / "run", w / "badlog")
     next((w / "badlog" / "steps").glob("*.csv.gz")).write_bytes(b"\x1f\x8b\x08garbage")
+    for name, edit in (("noroutes_run", lambda m: m.pop("routes")), ("strseeds_run", lambda m: m.update(seeds="0"))):
+        shutil.copytree(w / "run", w / name)
+        manifest = json.loads((w / name / "manifest.json").read_text())
+        edit(manifest)
+        (w / name / "manifest.json").write_text(json.dumps(manifest))
+    shutil.copytree(w / "run", w / "cuttable")
+    text = (w / "cuttable" / "episodes.csv").read_text()
+    (w / "cuttable" / "episodes.csv").write_text(text[: text.index("\n") + 40])
+    shutil.copytree(w / "run", w / "badevent")
+    lines = (w / "badevent" / "infractions.csv").read_text().splitlines()
+    lines[1] = _set("\n".join(lines), 1, "time_s", "soon").splitlines()[1]
+    (w / "badevent" / "infractions.csv").write_text("\n".join(lines) + "\n")
     shutil.copytree(w / "run", w / "badtable")
     lines = (w / "badtable" / "episodes.csv").read_text().splitlines()
     lines[1] = _set("\n".join(lines), 1, "seed", "x?").splitlines()[1]

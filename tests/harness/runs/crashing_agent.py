@@ -109,3 +109,35 @@ class ClosingExpert(ExpertAgent):
         CLOSED.append(self._route_id)
         if self._route_id == 1:
             raise RuntimeError("deliberate close failure after route 1")
+
+
+class SleepOnRoute1(CrashOnRoute1):
+    """Like ``CrashOnRoute1``, but at that step its ``act`` never returns (it sleeps for ever)."""
+
+    name = "sleep_on_route1"
+
+    def act(self, obs):
+        if self._route_id == 1 and self._step == CRASH_STEP:
+            import time
+
+            time.sleep(1e9)
+        return super().act(obs)
+
+
+class LoopOnRoute0(ExpertAgent):
+    """The expert, but on route 0 its ``act`` loops for ever at step ``CRASH_STEP`` (pure Python,
+    holding the interpreter): a hung agent no signal can interrupt."""
+
+    name = "loop_on_route0"
+
+    def reset(self, info) -> None:
+        self._route_id = info.route_id
+        self._step = 0
+        super().reset(info)
+
+    def act(self, obs):
+        if self._route_id == 0 and self._step == CRASH_STEP:
+            while True:
+                pass
+        self._step += 1
+        return super().act(obs)

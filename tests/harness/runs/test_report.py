@@ -185,10 +185,10 @@ def test_damaged_or_disagreeing_tables_are_one_line_errors(runs, tmp_path):
     episodes = pd.read_csv(bad / "episodes.csv", dtype=str, keep_default_na=False)
     episodes.loc[1, "success"] = "yes"
     episodes.to_csv(bad / "episodes.csv", index=False)
-    with pytest.raises(SumodriveError, match="column success holds a value that is not a number"):
+    with pytest.raises(SumodriveError, match="line 3: field 'success' must be a valid integer"):  # the schema's
         read_run(bad)
     (bad / "episodes.csv").write_text("route_id,weather\n0,ClearNoon\n")
-    with pytest.raises(SumodriveError, match="has no column seed, status"):
+    with pytest.raises(SumodriveError, match=r"episodes.csv is damaged \(no column suite, seed, agent, status"):
         read_run(bad)
 
 

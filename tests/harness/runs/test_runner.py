@@ -299,13 +299,15 @@ def test_damaged_records_of_a_run_are_named_and_rerun_or_refused(reference, suit
     records = sorted((run / "episodes").glob("*.json"))
     records[0].write_text(records[0].read_text()[:40])
     records[1].write_text("")
+    records[2].write_text(records[2].read_text().replace('"route_completion": ', '"route_completion": "x", "_": ', 1))
     with caplog.at_level(logging.WARNING):
         assert main(["evaluate", "--suite", str(suite_file), "--agent", "expert", "--out", str(run), "--workers", "1",
                      "--no-progress"]) == 0  # fmt: skip
     damaged = [r.getMessage() for r in caplog.records if "is damaged" in r.getMessage()]
-    assert len(damaged) == 2 and all("runs again" in m for m in damaged)
+    assert len(damaged) == 3 and all("runs again" in m for m in damaged)
+    assert "field 'row.route_completion' must be a valid number, got 'x'" in damaged[2]  # the field, named
     assert sorted(p.name for p in (run / "episodes").glob("*.damaged")) == sorted(p.name + ".damaged"
-                                                                                  for p in records[:2])  # fmt: skip
+                                                                                  for p in records[:3])  # fmt: skip
     pd.testing.assert_frame_equal(driving_columns(run), driving_columns(reference))
 
     lines = (run / "episodes.csv").read_text().splitlines()
@@ -326,10 +328,11 @@ def test_damaged_records_of_a_run_are_named_and_rerun_or_refused(reference, suit
     assert main(["replay", str(run), "--episode", key, "--check"]) == 2
     err = capsys.readouterr().err
     assert err.count("error:") == 1 and "is damaged" in err and str(target) in err and "Traceback" not in err
-    target.unlink()
-    assert main(["replay", str(run), "--episode", key, "--check"]) == 1
+    target.unlink()  # a missing log: the replay is compared with what exists, the recorded hash
+    assert main(["replay", str(run), "--episode", key, "--check"]) == 0
     out = capsys.readouterr()
-    assert "is missing: nothing to compare" in out.out and "MISMATCH" in out.err
+    assert "is missing: the replay is compared with the recorded trajectory_sha256 only" in out.out
+    assert "check: identical" in out.out
 
 
 @pytest.mark.parametrize(("edit", "words"), [
@@ -382,3 +385,103 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
                  "--no-progress"]) == 0  # fmt: skip
     got, ref = driving_columns(tmp_path), driving_columns(reference)
     pd.testing.assert_frame_equal(got.drop(columns=["agent"]), ref.drop(columns=["agent"]))
+
+
+def test_a_lost_step_log_is_rebuilt_on_resume(reference, suite_file, tmp_path):
+    """``steps/`` deleted: the same evaluate runs those episodes again and writes their logs
+    (byte for byte the originals), keeping every record as it was."""
+    import shutil
+
+    run = tmp_path / "run"
+    shutil.copytree(reference, run)
+    shutil.rmtree(run / "steps")
+    before = {p.name: p.read_bytes() for p in (run / "episodes").glob("*.json")}
+    report = evaluate(RunConfig(suite=str(suite_file), agent="expert", workers=1, out=run))
+    assert len(report.rebuilt) == 4 and report.ran == () and report.no_step_log == ()
+    assert {p.name: p.read_bytes() for p in (run / "episodes").glob("*.json")} == before
+    assert _tree(run / "steps") == _tree(reference / "steps")
+
+
+def test_a_hung_agent_ends_its_episode_under_the_agent_timeout_and_the_run_goes_on(reference, suite_file, tmp_path,
+                                                                                   capsys):  # fmt: skip
+    """An ``act()`` that sleeps for ever (route 1): with ``--agent-timeout 2`` its episode ends as
+    ``Failed - Agent call timed out`` (the Leaderboard file's ``Failed - Agent crashed``, not its
+    route timeout), its worker is ended, the other route drives as the reference, and the run says
+    which episodes the limit ended; a replay of it says it need not be bit for bit."""
+    import json
+
+    agent = "tests.harness.runs.crashing_agent:SleepOnRoute1"
+    rc = main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "1",
+               "--seeds", "0", "--agent-timeout", "2", "--no-progress"])  # fmt: skip
+    assert rc == 1
+    err = capsys.readouterr().err
+    assert "the agent-call limit (--agent-timeout 2 s) ended 1 episode(s): 1:ClearNoon:0" in err
+    got, ref = driving_columns(tmp_path), driving_columns(reference)
+    assert got.status[1] == ("Failed - Agent call timed out: agent SleepOnRoute1.act did not return within 2 s "
+                             "(--agent-timeout) at step 5")  # fmt: skip
+    assert got.driving_score[1] == 0 and got.steps[1] == 0
+    same = [c for c in got.columns if c not in ("agent", "error")]
+    pd.testing.assert_frame_equal(got.loc[[0], same], ref[ref.seed == 0].reset_index(drop=True).loc[[0], same])
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    assert manifest["agent_timeout_s"] == 2 and manifest["agent_timeouts"] == ["1:ClearNoon:0"]
+    records = json.loads((tmp_path / "simulation_results.json").read_text())["_checkpoint"]["records"]
+    assert [r["status"] for r in records] == ["Completed", "Failed - Agent crashed"]
+    assert main(["replay", str(tmp_path), "--episode", "1:ClearNoon:0", "--check", "--no-progress"]) == 0
+    out = capsys.readouterr()
+    assert "Failed - Agent call timed out" in out.out and "need not replay bit for bit" in out.err
+
+
+def test_an_agent_looping_for_ever_in_the_cli_process_is_ended_too(reference, suite_file, tmp_path):
+    """``--workers 0``: a pure-Python endless loop in ``act()`` (route 0) is ended by the limit; its
+    thread stays in the process (it cannot be killed) but the run goes on to route 1 and exits."""
+    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent",
+           "tests.harness.runs.crashing_agent:LoopOnRoute0", "--out", str(tmp_path), "--workers", "0", "--seeds", "0",
+           "--agent-timeout", "2", "--no-progress"]  # fmt: skip
+    r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1 and "Traceback" not in r.stderr, r.stderr[-800:]
+    got, ref = driving_columns(tmp_path), driving_columns(reference)
+    assert got.status[0].startswith("Failed - Agent call timed out: agent LoopOnRoute0.act did not return")
+    same = [c for c in got.columns if c not in ("agent", "error")]
+    pd.testing.assert_frame_equal(got.loc[[1], same], ref[ref.seed == 0].reset_index(drop=True).loc[[1], same])
+
+
+def test_one_writer_per_folder(suite_file, tmp_path):
+    """A second ``evaluate`` (another seed) or a ``rescore`` of a folder that an ``evaluate`` is
+    writing is refused in one line naming that process; so is a ``collect`` into a locked
+    dataset. The lock goes with its process (``kill -9``): the same command then runs."""
+    from harness.core.lock import LOCK_NAME, folder_lock, holder_pid
+
+    run = tmp_path / "run"
+    base = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent",
+            "tests.harness.runs.crashing_agent:SlowExpert", "--out", str(run), "--workers", "0", "--no-progress"]
+    first = subprocess.Popen([*base, "--seeds", "0"], cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)  # fmt: skip
+    try:
+        deadline = time.monotonic() + 120
+        while holder_pid(run / LOCK_NAME) != first.pid:
+            assert first.poll() is None, "the first evaluate ended before it was seen holding the lock"
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        words = f"{run} is being written by another sumodrive process (pid {first.pid}); wait for it"
+        for argv in ([*base, "--seeds", "1"], [sys.executable, "-m", "harness.cli", "rescore", str(run), "--scoring",
+                                               "lb2"]):  # fmt: skip
+            r = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, timeout=120)
+            lines = [ln for ln in r.stderr.splitlines() if "error:" in ln]
+            assert r.returncode == 2 and len(lines) == 1 and words in lines[0], r.stderr[-800:]
+            assert "Traceback" not in r.stderr
+        assert first.poll() is None, "the refusals must land while the first holds the folder"
+    finally:
+        kill_group(first.pid)
+        first.wait()
+    assert main(["evaluate", "--suite", str(suite_file), "--agent", "tests.harness.runs.crashing_agent:SlowExpert",
+                 "--out", str(run), "--workers", "0", "--seeds", "1", "--routes", "0", "--no-progress"]) == 0
+    rows = pd.read_csv(run / "episodes.csv")
+    assert len(rows) == len(list((run / "episodes").glob("*.json"))) and 1 in set(rows.seed)
+    assert not (run / LOCK_NAME).exists()
+    data = tmp_path / "data"
+    data.mkdir()
+    with folder_lock(data):
+        r = subprocess.run([sys.executable, "-m", "harness.cli", "collect", "--out", str(data), "--hours", "0.001",
+                            "--no-progress"], cwd=REPO, capture_output=True, text=True, timeout=120)  # fmt: skip
+    assert r.returncode == 2 and f"(pid {os.getpid()})" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert list(data.iterdir()) == []
