@@ -439,7 +439,8 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--scoring", default="lb1", choices=list(SCORING_VERSIONS))
     e.add_argument("--out", type=T.out_path, help="run folder (default: results/runs/<suite>/<agent>/)")
     e.add_argument("--device", default="auto", help=DEVICE_HELP + " (default: auto, cuda where present)")
-    e.add_argument("--agent-timeout", type=T.number(0.0, 86400.0, what="seconds (0: no limit)"), default=DEFAULT_AGENT_TIMEOUT_S, metavar="SECONDS",
+    e.add_argument("--agent-timeout", type=T.number(0.0, 86400.0, what="seconds (0: no limit)"),
+                   default=DEFAULT_AGENT_TIMEOUT_S, metavar="SECONDS",
                    help="wall-clock limit of one agent call: an agent that overruns it ends its episode as 'Failed - "
                         f"Agent call timed out' and the run goes on (default {DEFAULT_AGENT_TIMEOUT_S:g}; 0: none)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
