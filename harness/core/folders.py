@@ -20,6 +20,7 @@ import re
 from pathlib import Path
 
 from harness.core.errors import SumodriveError
+from harness.core.lock import LOCK_NAME
 
 RUN, DATASET = "run", "dataset"
 TRAINING, PRETRAINING, REPORT, RENDER = "training", "pretraining", "report", "renders"
@@ -76,7 +77,7 @@ def folder_kind(folder: Path) -> str | None:
     if (folder / "episodes.csv").is_file() or (folder / "simulation_results.json").is_file() \
             or any((folder / "episodes").glob("*.json")):  # a run before manifest.json, or killed  # fmt: skip
         return RUN
-    names = [p.name for p in folder.iterdir()]
+    names = [p.name for p in folder.iterdir() if p.name != LOCK_NAME]  # a writer's lock is no content
     episodes = folder / "episodes"
     if names == ["episodes"] and episodes.is_dir() and all(p.is_dir() for p in episodes.iterdir()):
         return DATASET  # a collection killed in its first episode
@@ -106,7 +107,7 @@ def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign
         if found is not None and found != kind:
             raise SumodriveError(f"{flag} {folder} holds {describe(found)}, not {describe(kind)}; use another {flag}")
         if found is None and not foreign_ok:
-            names = sorted(p.name for p in folder.iterdir())
+            names = sorted(p.name for p in folder.iterdir() if p.name != LOCK_NAME)
             if names:
                 shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
                 raise SumodriveError(f"{flag} {folder} is not empty ({shown}) and holds nothing sumodrive wrote; "

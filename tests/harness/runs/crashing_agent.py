@@ -141,3 +141,20 @@ class LoopOnRoute0(ExpertAgent):
                 pass
         self._step += 1
         return super().act(obs)
+
+
+class Holds(ExpertAgent):
+    """The expert, but each ``act`` waits while the file named by ``SUMODRIVE_HOLD_FILE`` exists: a
+    writer that holds its run folder for as long as a test needs, whatever the machine's load (run
+    it with ``--agent-timeout 0``)."""
+
+    name = "holds"
+
+    def act(self, obs):
+        import os
+        import time
+
+        hold = os.environ.get("SUMODRIVE_HOLD_FILE")
+        while hold and os.path.exists(hold):
+            time.sleep(0.05)
+        return super().act(obs)

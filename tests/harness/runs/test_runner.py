@@ -454,8 +454,12 @@ def test_one_writer_per_folder(suite_file, tmp_path):
     run = tmp_path / "run"
     base = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent",
             "tests.harness.runs.crashing_agent:SlowExpert", "--out", str(run), "--workers", "0", "--no-progress"]
+    # the first writer holds the folder while the hold file exists, whatever the machine's load
+    base = [a.replace("SlowExpert", "Holds") for a in base] + ["--agent-timeout", "0"]
+    hold = tmp_path / "hold"
+    hold.write_text("")
     first = subprocess.Popen([*base, "--seeds", "0"], cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL)  # fmt: skip
+                             stderr=subprocess.DEVNULL, env={**os.environ, "SUMODRIVE_HOLD_FILE": str(hold)})  # fmt: skip
     try:
         deadline = time.monotonic() + 120
         while holder_pid(run / LOCK_NAME) != first.pid:
@@ -473,8 +477,10 @@ def test_one_writer_per_folder(suite_file, tmp_path):
     finally:
         kill_group(first.pid)
         first.wait()
-    assert main(["evaluate", "--suite", str(suite_file), "--agent", "tests.harness.runs.crashing_agent:SlowExpert",
-                 "--out", str(run), "--workers", "0", "--seeds", "1", "--routes", "0", "--no-progress"]) == 0
+    hold.unlink()
+    assert main(["evaluate", "--suite", str(suite_file), "--agent", "tests.harness.runs.crashing_agent:Holds",
+                 "--out", str(run), "--workers", "0", "--seeds", "1", "--routes", "0", "--agent-timeout", "0",
+                 "--no-progress"]) == 0  # fmt: skip
     rows = pd.read_csv(run / "episodes.csv")
     assert len(rows) == len(list((run / "episodes").glob("*.json"))) and 1 in set(rows.seed)
     assert not (run / LOCK_NAME).exists()
