@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import contextlib
 import errno
-import hashlib
 import os
 import shutil
 import time
@@ -29,15 +28,11 @@ import yaml
 from harness.cli import main
 from harness.core import atomic
 from harness.core.errors import SumodriveError
+from tests.faults.workspace import build_tiny_workspace
+from tests.faults.workspace import tree as _tree
 
-REPO = Path(__file__).resolve().parents[2]
 LONG = "n" * 300
 ROOT = os.geteuid() == 0
-
-
-def _tree(folder: Path) -> dict[str, str]:
-    return {str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(folder.rglob("*")) if p.is_file()}  # fmt: skip
 
 
 def _fill(arg: str, w: Path) -> str:
@@ -47,17 +42,7 @@ def _fill(arg: str, w: Path) -> str:
 @pytest.fixture(scope="module")
 def workspace(tmp_path_factory) -> Path:
     w = tmp_path_factory.mktemp("robust")
-    raw = yaml.safe_load((REPO / "sumo_scenarios" / "suites" / "quickstart.yaml").read_text())
-    raw["routes"] = raw["routes"][:1]
-    raw["weathers"], raw["seeds"] = ["ClearNoon"], [0]
-    (w / "suite.yaml").write_text(yaml.safe_dump(raw))
-    assert main(["evaluate", "--suite", str(w / "suite.yaml"), "--agent", "brake", "--out", str(w / "run"),
-                 "--workers", "0", "--no-progress"]) == 0  # fmt: skip
-    assert main(["collect", "--out", str(w / "data"), "--density", "empty", "--hours", "0.0005", "--image-size",
-                 "32", "--max-episode-s", "2", "--no-progress"]) == 0  # fmt: skip
-    (w / "file.txt").write_text("a user's file\n")
-    (w / "kept").mkdir()
-    (w / "kept" / "summary.csv").write_text("a table the user keeps\n")
+    raw = build_tiny_workspace(w)
     (w / "dir.yaml").mkdir()
     (w / "video.mp4").mkdir()
     (w / "readonly").mkdir()
