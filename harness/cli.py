@@ -24,7 +24,7 @@ def _towns(args) -> int:
     from harness.maps.towns import TOWN_NAMES, build_town
 
     if args.action == "build":
-        names = [args.name] if args.name else list(TOWN_NAMES)
+        names = [args.name] if args.name is not None else list(TOWN_NAMES)  # '' is no town, not all
         for n in names:
             if n not in TOWN_NAMES:
                 raise SumodriveError(f"unknown town {n!r}; valid towns: {', '.join(TOWN_NAMES)}")
@@ -50,11 +50,12 @@ def _suites(args) -> int:
 
 
 def _render(args) -> int:
-    from harness.core.config import get_weather, load_weathers
+    from harness.core.config import density_counts, get_weather, load_weathers
     from harness.maps.towns import TOWN_NAMES
 
     if args.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {args.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
+    density_counts(args.town, args.density)  # an unknown density is refused before --out is made
     if args.weather not in load_weathers():
         get_weather(args.weather)  # raises with the list of valid names
     from harness.runs.render_tool import render_to_folder
@@ -327,6 +328,8 @@ def _attention(args) -> int:
     from model.attention_fig import attention_figure
 
     check_file_out(args.out, "--out")
+    if Path(args.out).suffix.lower() != ".png":  # not after the cache is built, and no user's other file
+        raise SumodriveError(f"--out writes a PNG: give a .png file name, got {args.out}")
     print(f"wrote {attention_figure(args.checkpoint, args.data, args.frame, args.out, progress=not args.no_progress)}")
     return 0
 
