@@ -87,6 +87,9 @@ def load_weathers(path: Path = WEATHERS_FILE) -> dict[str, Weather]:
         raise SumodriveError(f"{path}: expected a mapping of weather names to presets")
     out = {}
     for name, fields in raw.items():
+        if not (isinstance(name, str) and name and name == name.strip() and "," not in name):
+            raise SumodriveError(f"{path}: weather name {name!r} must be a non-empty string without commas or "
+                                 "surrounding spaces (--weathers lists names with commas); rename it")  # fmt: skip
         preset = _validate(_WeatherPreset, fields, f"{path}: weather {name!r}")
         out[name] = Weather(name=name, **preset.model_dump())
     return out
