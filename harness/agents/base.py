@@ -13,12 +13,26 @@ import logging
 from typing import Protocol, runtime_checkable
 
 from harness.core.types import Control, EpisodeInfo, Observation, Sensors
+from harness.core.workers import Terminated
 
 log = logging.getLogger(__name__)
 
 #: the wall-clock limit of one agent call [s] (``evaluate --agent-timeout``): generous, so that a
 #: loaded machine never trips it; only a hung agent does
 DEFAULT_AGENT_TIMEOUT_S = 60.0
+
+
+#: What an agent's code may raise that ends the run, not its episode: Ctrl-C and SIGTERM (exit 130 /
+#: 143). Anything else it raises (any exception, ``sys.exit``, a ``BaseException`` of its own) is its error.
+INTERRUPTS = (KeyboardInterrupt, Terminated)
+
+
+def exc_text(exc: BaseException) -> str:
+    """``str(exc)`` on one line; an exception whose ``__str__`` itself raises is shown by its type alone."""
+    try:
+        return " ".join(str(exc).split())
+    except Exception:
+        return f"<{type(exc).__name__} whose str() raised>"
 
 
 class AgentError(Exception):
@@ -71,8 +85,10 @@ def close_agent(agent: object, quiet: bool = False) -> None:
         return
     try:
         close()
-    except (Exception, SystemExit) as exc:  # an agent's clean-up can raise anything, or exit
-        message = f"agent {agent_name(agent)} close() raised {type(exc).__name__}: {exc}"
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:  # an agent's clean-up can raise anything, or exit
+        message = f"agent {agent_name(agent)} close() raised {type(exc).__name__}: {exc_text(exc)}"
         if not quiet:
             raise AgentError(message) from exc
         log.warning("%s", message)

@@ -52,6 +52,7 @@ from types import ModuleType
 import numpy as np
 
 from harness.agents import carla_sensors as cs
+from harness.agents.base import INTERRUPTS, exc_text
 from harness.core.errors import SumodriveError
 from harness.core.types import Control, EpisodeInfo, Observation, Sensors
 
@@ -179,14 +180,17 @@ def load_agent_class(path: Path) -> type:
         try:
             with shim_scope(path.parent):
                 spec.loader.exec_module(module)
-        except (Exception, SystemExit) as exc:  # an agent file's import can raise anything, or exit
+        except INTERRUPTS:
+            sys.modules.pop(name, None)
+            raise
+        except BaseException as exc:  # an agent file's import can raise anything, or exit
             sys.modules.pop(name, None)
             hint = ""
             if isinstance(exc, ImportError) and _shim_side(getattr(exc, "name", None) or ""):
                 hint = (f" (sumodrive's carla shim provides {', '.join(SHIM_NAMES)} only as far as an agent needs "
                         "them without a CARLA server; see README, Leaderboard agents)")  # fmt: skip
             what = f"SystemExit: it called sys.exit({exc.code!r})" if isinstance(exc, SystemExit) else \
-                f"{type(exc).__name__}: {exc}"  # fmt: skip
+                f"{type(exc).__name__}: {exc_text(exc)}"  # fmt: skip
             raise SumodriveError(f"cannot import Leaderboard agent {path}: {what}{hint}") from None
         _MODULES[path] = module
     entry = getattr(module, "get_entry_point", None)
@@ -196,8 +200,10 @@ def load_agent_class(path: Path) -> type:
     try:
         with shim_scope(path.parent):
             class_name = entry()
-    except (Exception, SystemExit) as exc:
-        raise SumodriveError(f"{path}: get_entry_point() raised {type(exc).__name__}: {exc}") from None
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:
+        raise SumodriveError(f"{path}: get_entry_point() raised {type(exc).__name__}: {exc_text(exc)}") from None
     cls = getattr(module, str(class_name), None) if isinstance(class_name, str) else None
     if not isinstance(cls, type):
         raise SumodriveError(f"{path}: get_entry_point() names {class_name!r}, which is no class of the file; "
@@ -336,8 +342,11 @@ class LeaderboardAgent:
         try:
             with shim_scope(self.spec.path.parent):
                 return fn(*args)
-        except (Exception, SystemExit) as exc:  # agent code can raise anything, or exit
-            raise LeaderboardAgentError(f"{self.cls.__name__}.{what} raised {type(exc).__name__}: {exc}") from exc
+        except INTERRUPTS:
+            raise
+        except BaseException as exc:  # agent code can raise anything, or exit
+            raise LeaderboardAgentError(f"{self.cls.__name__}.{what} raised {type(exc).__name__}: {exc_text(exc)}") \
+                from exc  # fmt: skip
 
     def _construct(self, *args):
         return self._run("__init__", self.cls, *args)

@@ -35,7 +35,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from harness.agents.base import Agent, AgentError, AgentTimeout
+from harness.agents.base import INTERRUPTS, Agent, AgentError, AgentTimeout, exc_text
 from harness.core.config import STEP_S, get_weather
 from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
 from harness.eval.scenarios import ScenarioDirector
@@ -385,8 +385,11 @@ def _call(fn, *args, limit: CallLimit | None = None, when: str = ""):
         raise AgentTimeout(f"agent {getattr(fn, '__qualname__', fn)} {exc}{when}") from None
     except SystemExit as exc:  # an agent's sys.exit is its error, not the run's end
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} called sys.exit({exc.code!r})") from None
-    except Exception as exc:
-        raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc}") from exc
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:  # any exception, or a BaseException of the agent's own
+        raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc_text(exc)}") \
+            from exc  # fmt: skip
 
 
 def agent_sensors(agent: Agent) -> Sensors:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import importlib
 from pathlib import Path
 
-from harness.agents.base import Agent, BrakeAgent
+from harness.agents.base import INTERRUPTS, Agent, BrakeAgent, exc_text
 from harness.core.errors import SumodriveError
 
 #: The learned policy shipped with sumodrive: CIL++ trained with the Attention Loss (cpu preset) on
@@ -66,7 +66,7 @@ def raised(exc: BaseException) -> str:
     """What an agent's code did, for a message: ``raised RuntimeError: boom``, ``called sys.exit(0)``."""
     if isinstance(exc, SystemExit):
         return f"called sys.exit({exc.code!r})"
-    text = " ".join(str(exc).split())
+    text = exc_text(exc)
     return f"raised {type(exc).__name__}" + (f": {text}" if text else "")
 
 
@@ -86,7 +86,9 @@ def _load_user_agent(module_name: str, class_name: str) -> Agent:
         module = importlib.import_module(module_name)
     except ImportError as exc:
         raise SumodriveError(f"cannot import agent module {module_name!r}: {exc}") from None
-    except (Exception, SystemExit) as exc:  # a module's import runs its code: it can raise anything, or exit
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:  # a module's import runs its code: it can raise anything, or exit
         raise SumodriveError(f"cannot import agent module {module_name!r}: its import {raised(exc)}; fix the "
                              "module") from None  # fmt: skip
     cls = getattr(module, class_name, None)
@@ -94,7 +96,9 @@ def _load_user_agent(module_name: str, class_name: str) -> Agent:
         raise SumodriveError(f"module {module_name!r} has no class {class_name!r}")
     try:
         agent = cls()
-    except (Exception, SystemExit) as exc:  # a user constructor can raise anything, or exit
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:  # a user constructor can raise anything, or exit
         raise SumodriveError(f"could not build {module_name}:{class_name}() with no arguments: it {raised(exc)}") \
             from None  # fmt: skip
     missing = [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]

@@ -176,7 +176,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     Never raises for an agent or simulation error: the error becomes the episode's status; an
     agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
     agent is then not closed: its hung call may still hold it)."""
-    from harness.agents.base import AgentError, AgentTimeout, agent_name, close_agent
+    from harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
     from harness.eval.episode import run_episode
     from harness.eval.loop import agent_sensors
     from harness.runs.agents import resolve_agent
@@ -190,8 +190,10 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     try:
         try:
             agent = resolve_agent(task.agent, device=task.device)
-        except (Exception, SystemExit) as exc:  # a user constructor or checkpoint loader can raise anything
-            raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc}") from exc
+        except INTERRUPTS:
+            raise
+        except BaseException as exc:  # a user constructor or checkpoint loader can raise anything
+            raise AgentError(f"could not build agent {task.agent!r}: {type(exc).__name__}: {exc_text(exc)}") from exc
         agent_label = agent_name(agent)
         try:
             single_thread()  # the agent may have imported torch or numba
