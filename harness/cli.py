@@ -604,6 +604,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Run one command: its exit status (0; 1 where a command says so: failed episodes, a replay
     mismatch; 2 for bad input or an unusable environment; 130 on SIGINT, 143 on SIGTERM)."""
+    for stream in (sys.stdout, sys.stderr):  # a path of bytes that are no UTF-8 prints escaped, not a traceback
+        if callable(getattr(stream, "reconfigure", None)):
+            stream.reconfigure(errors="backslashreplace")
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

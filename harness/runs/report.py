@@ -35,7 +35,7 @@ import numpy as np
 import pandas as pd
 from pandas.api.types import is_numeric_dtype
 
-from harness.core.atomic import atomic_write_text
+from harness.core.atomic import atomic_write_bytes, atomic_write_text
 from harness.core.config import Suite, parse_suite
 from harness.core.errors import SumodriveError
 from harness.core.folders import DATASET, REPORT, RUN, folder_kind, prepare_out
@@ -511,5 +511,7 @@ def write_report(
                                             "agent": r.agent, "episodes": len(r.episodes)} for r in runs],
     }  # fmt: skip
     atomic_write_text(out / MARKER, json.dumps(marker, indent=2) + "\n")  # first: a rerun may then rewrite the page
-    atomic_write_text(out / PAGE, page)
-    return ReportResult(out / PAGE, len(page.encode()), len(figures))
+    # a title, label or path of bytes that are no UTF-8 (a surrogate escape in argv) shows as \udcff
+    data = page.encode("utf-8", "backslashreplace")
+    atomic_write_bytes(out / PAGE, data)
+    return ReportResult(out / PAGE, len(data), len(figures))
