@@ -434,8 +434,9 @@ def _doc_edits(places):
 @example(edits=[("set", "routes.0.goal.pos_m", 1e300)], text=None, at=0)
 @example(edits=[("set", "seeds", [2**70])], text=None, at=0)
 def test_generated_suite_files(edits, text, at, in_ws, capfd):
-    """``evaluate --suite FILE`` of a mutated suite into the workspace's run (valid or not, the
-    mutated file is another suite: refused there, after every check of the file)."""
+    """``evaluate --suite FILE`` of a mutated suite into a copy of the workspace's run (valid or
+    not, the mutated file is another suite: refused there, after every check of the file; a
+    mutation that leaves the bytes as they were resumes it)."""
     import copy
 
     case = Case(in_ws, "suite files")
@@ -445,7 +446,8 @@ def test_generated_suite_files(edits, text, at, in_ws, capfd):
     body = yaml.safe_dump(doc, allow_unicode=True)
     path = case.own / "mutated.yaml"
     path.write_bytes(_text_edit(body, text, at) if text else body.encode())
-    argv = ["evaluate", "--suite", str(path), "--agent", "brake", "--workers", "0", "--out", str(in_ws / "run"),
+    shutil.copytree(in_ws / "run", case.own / "run")  # a resume would record the file's path in the shared run
+    argv = ["evaluate", "--suite", str(path), "--agent", "brake", "--workers", "0", "--out", str(case.own / "run"),
             "--no-progress"]  # fmt: skip
     case.snapshot()
     _run(case, argv, capfd, {0, 2})
