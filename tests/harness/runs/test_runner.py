@@ -458,8 +458,9 @@ def test_one_writer_per_folder(suite_file, tmp_path):
     base = [a.replace("SlowExpert", "Holds") for a in base] + ["--agent-timeout", "0"]
     hold = tmp_path / "hold"
     hold.write_text("")
+    env = {**os.environ, "SUMODRIVE_HOLD_FILE": str(hold)}
     first = subprocess.Popen([*base, "--seeds", "0"], cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL, env={**os.environ, "SUMODRIVE_HOLD_FILE": str(hold)})  # fmt: skip
+                             stderr=subprocess.DEVNULL, env=env)  # fmt: skip
     try:
         deadline = time.monotonic() + 120
         while holder_pid(run / LOCK_NAME) != first.pid:
