@@ -4,7 +4,8 @@
 
 Each worker process builds the agent once and then drives episodes one after another, as
 ``evaluate``'s pool workers do: the quickstart routes in turn (seed = episode number), each cut at
-``--steps`` steps, with the agent's cameras rendered (the shipped policy by default). Sampled per
+``--steps`` steps, with the agent's cameras rendered (the shipped policy by default), each agent
+call under ``evaluate``'s default time limit (its helper thread, as in ``evaluate``). Sampled per
 worker after every episode: resident memory (``/proc/self/statm``) and open file descriptors
 (``/proc/self/fd``); in the main process, the processes of its group before and after. Printed: per
 worker RSS at the start (after its first episode), middle and end, its growth from the first to the
@@ -39,6 +40,7 @@ def _worker(index: int, episodes: list[int], steps: int, agent_spec: str, out) -
     from harness.core.threads import single_thread
     from harness.eval.episode import run_episode
     from harness.runs.agents import resolve_agent
+    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
     from render.renderer import renderer_for
 
     single_thread()
@@ -48,7 +50,7 @@ def _worker(index: int, episodes: list[int], steps: int, agent_spec: str, out) -
     renderer = renderer_for(suite.town) if agent.sensors().cameras else None
     for i in episodes:
         res = run_episode(suite, i % len(suite.routes), suite.weathers[0], i, agent, renderer=renderer,
-                          max_steps=steps, record=False)  # fmt: skip
+                          max_steps=steps, record=False, agent_timeout_s=DEFAULT_AGENT_TIMEOUT_S)  # fmt: skip
         out.put((index, i, res.steps, _rss_mb(), len(os.listdir("/proc/self/fd")), time.perf_counter()))
     out.put((index, None, 0, _rss_mb(), len(os.listdir("/proc/self/fd")), time.perf_counter()))
 

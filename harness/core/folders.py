@@ -58,6 +58,11 @@ def _report_marker(path: Path) -> bool:
         return False
 
 
+def _ours_in_passing(name: str) -> bool:
+    """A writer's lock, or a temporary file of an atomic write that a kill left behind: no content."""
+    return name == LOCK_NAME or (name.startswith(".") and name.endswith(".tmp"))
+
+
 def folder_kind(folder: Path) -> str | None:
     """Which of this tool's outputs ``folder`` holds (``RUN``, ``DATASET``, ``TRAINING``,
     ``PRETRAINING``, ``REPORT``, ``RENDER``), or ``None`` (missing, empty, or not ours); a
@@ -77,7 +82,7 @@ def folder_kind(folder: Path) -> str | None:
     if (folder / "episodes.csv").is_file() or (folder / "simulation_results.json").is_file() \
             or any((folder / "episodes").glob("*.json")):  # a run before manifest.json, or killed  # fmt: skip
         return RUN
-    names = [p.name for p in folder.iterdir() if p.name != LOCK_NAME]  # a writer's lock is no content
+    names = [p.name for p in folder.iterdir() if not _ours_in_passing(p.name)]
     episodes = folder / "episodes"
     if names == ["episodes"] and episodes.is_dir() and all(p.is_dir() for p in episodes.iterdir()):
         return DATASET  # a collection killed in its first episode
@@ -107,7 +112,7 @@ def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign
         if found is not None and found != kind:
             raise SumodriveError(f"{flag} {folder} holds {describe(found)}, not {describe(kind)}; use another {flag}")
         if found is None and not foreign_ok:
-            names = sorted(p.name for p in folder.iterdir() if p.name != LOCK_NAME)
+            names = sorted(p.name for p in folder.iterdir() if not _ours_in_passing(p.name))
             if names:
                 shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
                 raise SumodriveError(f"{flag} {folder} is not empty ({shown}) and holds nothing sumodrive wrote; "

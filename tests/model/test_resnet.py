@@ -162,12 +162,14 @@ def test_expand_input_filters_hand_case():
 
 def test_mismatch_errors():
     sd = synthetic_torchvision_state_dict(18)
-    with pytest.raises(ResNetWeightsError, match="shape mismatches"):
+    # one line naming both architectures, widths and conv1 shapes
+    with pytest.raises(ResNetWeightsError, match=r"holds ResNet-18 of width 64 .*\(64, 3, 7, 7\).* ResNet-18 of "
+                                                 r"width 32 .*\(32, 3, 7, 7\).*[1-9]\d* of another shape"):
         load_torchvision_state_dict(resnet18(width=32), sd)
     missing = {k: v for k, v in sd.items() if k != "layer2.0.downsample.0.weight"}
-    with pytest.raises(ResNetWeightsError, match="layer2.0.downsample.0.weight"):
+    with pytest.raises(ResNetWeightsError, match="missing layer2.0.downsample.0.weight .*1 missing"):
         load_torchvision_state_dict(resnet18(), missing)
-    with pytest.raises(ResNetWeightsError, match="unexpected"):
+    with pytest.raises(ResNetWeightsError, match=r"holds ResNet-34 .* ResNet-18 .*[1-9]\d* unexpected"):
         load_torchvision_state_dict(resnet18(), synthetic_torchvision_state_dict(34))
 
 

@@ -157,3 +157,25 @@ def test_route_scenarios_load(tmp_path):
 def test_unknown_suite_lists_valid_names():
     with pytest.raises(SumodriveError, match="valid suites: .*quickstart"):
         load_suite("no-such-suite")
+
+
+def test_a_killed_writers_lock_and_temporaries_are_no_content(tmp_path):
+    """``kill -9`` can leave a writer's lock and an atomic write's temporary file: the folder still
+    counts as what it was (a dataset killed in its first episode), or as empty."""
+    from harness.core.folders import DATASET, RUN, check_out, folder_kind
+    from harness.core.lock import LOCK_NAME
+
+    data = tmp_path / "data"
+    (data / "episodes" / "town01_ClearNoon_busy_s0_e0").mkdir(parents=True)
+    (data / ".manifest.json.x1y2.tmp").write_text("{")
+    (data / LOCK_NAME).write_text("123\n")
+    assert folder_kind(data) == DATASET
+    check_out(data, DATASET)
+    lone = tmp_path / "lone"
+    lone.mkdir()
+    (lone / LOCK_NAME).write_text("123\n")
+    assert folder_kind(lone) is None
+    check_out(lone, RUN)  # empty but for the lock: any kind may write there
+    (lone / "notes.txt").write_text("mine")
+    with pytest.raises(SumodriveError, match="not empty \\(notes.txt\\)"):
+        check_out(lone, RUN)
