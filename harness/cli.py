@@ -252,7 +252,7 @@ def _train(args) -> int:
             raise SumodriveError(f"--backbone-weights {folder} {what} (no backbone.pt); run sumodrive pretrain "
                                  f"--out {folder}, or pass a weights file")  # fmt: skip
         args.backbone_weights = str(folder / "backbone.pt")
-    for flag in ("backbone_weights", "mask_predictor"):
+    for flag in ("backbone_weights", "mask_predictor", "init_from"):
         value = getattr(args, flag)
         if value and not Path(value).is_file():
             raise SumodriveError(f"--{flag.replace('_', '-')}: no file {value!r}")
@@ -271,6 +271,7 @@ def _train(args) -> int:
         method=args.method, att_weight=args.att_weight, hours=args.hours, weathers=weathers,
         noisy_masks=args.noisy_masks, epochs=args.epochs, seed=args.seed, batch_size=args.batch_size,
         backbone_weights=Path(args.backbone_weights) if args.backbone_weights else None,
+        init_from=Path(args.init_from) if args.init_from else None,
         mask_predictor=Path(args.mask_predictor) if args.mask_predictor else None,
         allow_appearance_mismatch=args.allow_appearance_mismatch, loader_workers=args.loader_workers,
         threads=args.threads, progress=not args.no_progress, device=args.device,
@@ -545,6 +546,8 @@ def build_parser() -> argparse.ArgumentParser:
     tr.add_argument("--out", type=T.out_path, help="run folder (default: results/runs/train/<method>)")
     tr.add_argument("--backbone-weights", help="backbone weights to start from: a sumodrive pretrain folder (its "
                     "backbone.pt), or a torchvision ResNet .pth of the preset's depth and width")  # fmt: skip
+    tr.add_argument("--init-from", type=T.file_path, help="a policy checkpoint of the same preset and method "
+                    "whose weights the network starts from (a DAgger round warm-started from the last)")
     tr.add_argument("--mask-predictor", help="train-masks checkpoint stored in a soft/hard-mask policy")
     tr.add_argument("--allow-appearance-mismatch", action="store_true", help="train on data of another renderer")
     tr.add_argument("--loader-workers", type=T.LOADER_WORKERS, default=0, help="DataLoader worker processes")

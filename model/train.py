@@ -89,7 +89,7 @@ METRIC_COLUMNS = (
 )
 #: Meta keys of the training configuration that a resumed run must share with the stored one.
 RESUME_KEYS = ("preset", "method", "att_weight", "hours", "weathers", "noisy_masks", "seed", "dataset_sha256",
-               "val_fraction", "backbone_weights_sha256", "mask_predictor_sha256")  # fmt: skip
+               "val_fraction", "backbone_weights_sha256", "mask_predictor_sha256", "init_from_sha256")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -110,6 +110,8 @@ class TrainConfig:
     batch_size: overrides the preset's (None = the preset's).
     val_fraction: share of episodes held out for validation (at least one when there are two).
     backbone_weights: torchvision ResNet weights to start the backbone from.
+    init_from: a policy checkpoint (``best.pt`` of an earlier run, of the same architecture) whose
+      weights the whole network starts from: a DAgger round warm-started from the round before.
     mask_predictor: a ``train-masks`` checkpoint stored in the policy's checkpoint (soft/hard-mask).
     allow_appearance_mismatch: train on data of another renderer appearance version.
     allow_test_weather: train on episodes of a validation or test weather (refused by default;
@@ -135,6 +137,7 @@ class TrainConfig:
     batch_size: int | None = None
     val_fraction: float = 0.1
     backbone_weights: Path | None = None
+    init_from: Path | None = None
     mask_predictor: Path | None = None
     allow_appearance_mismatch: bool = False
     loader_workers: int = 0
@@ -161,6 +164,8 @@ class TrainConfig:
             raise SumodriveError(f"--att-weight must be >= 0; got {self.att_weight}")
         if self.batch_size is not None and self.batch_size < 1:
             raise SumodriveError(f"batch size must be >= 1; got {self.batch_size}")
+        if self.init_from is not None and self.backbone_weights is not None:
+            raise SumodriveError("--init-from and --backbone-weights both set the starting weights; give one")
         if self.mask_predictor is not None and self.method not in ("soft-mask", "hard-mask"):
             raise SumodriveError("--mask-predictor is only for --method soft-mask or hard-mask")
 
@@ -409,6 +414,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         "backbone_weights_sha256": file_sha256(cfg.backbone_weights) if cfg.backbone_weights else None,
         "mask_predictor_sha256": file_sha256(cfg.mask_predictor) if cfg.mask_predictor else None,
         "mask_predictor": mask_meta,
+        "init_from_sha256": file_sha256(cfg.init_from) if cfg.init_from else None,
         "batch_size": cfg.batch_size or preset.batch_size,
         "device": str(device),  # information only: not a resume key
         "allow_test_weather": cfg.allow_test_weather,
@@ -428,6 +434,17 @@ def train(cfg: TrainConfig) -> TrainResult:
             load_torchvision_state_dict(model.backbone, cfg.backbone_weights)
         except (ResNetWeightsError, OSError) as exc:
             raise SumodriveError(f"--backbone-weights {cfg.backbone_weights}: {exc}") from None
+    if cfg.init_from is not None:
+        try:
+            start = read_checkpoint(cfg.init_from)
+        except CheckpointError as exc:
+            raise SumodriveError(f"--init-from {cfg.init_from}: {exc}") from None
+        if start.config != model_cfg:
+            diff = sorted(k for k, v in model_cfg.to_dict().items() if start.config.to_dict().get(k) != v)
+            raise SumodriveError(f"--init-from {cfg.init_from} is another architecture (differs in {', '.join(diff)}); "
+                                 "start from a checkpoint of the same preset and method")  # fmt: skip
+        model.load_state_dict(start.state_dict)
+        run_meta["init_from"] = {"path": str(cfg.init_from), "epoch": start.meta.get("epoch")}
     heads = None
     if preset.aux_weight > 0:  # auxiliary segmentation + depth heads on the backbone's feature map
         from model.dense import DenseHeads

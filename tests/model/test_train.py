@@ -207,3 +207,21 @@ def test_speed_head_and_balanced_bins_train_record_and_drive(data, tmp_path, cfg
     rows = _rows(res.metrics)
     assert float(rows[-1]["train_action_loss"]) < float(rows[0]["train_action_loss"])
     assert load_policy_agent(res.best).config.speed_head
+
+
+def test_init_from_warm_starts_the_whole_network_and_is_recorded(run3, data, tmp_path, cfg, tiny_preset):
+    from model.train import file_sha256
+
+    warm = train(cfg(data, tmp_path / "warm", epochs=1, init_from=run3.best))
+    cold = train(cfg(data, tmp_path / "cold", epochs=1))
+    meta = read_checkpoint(warm.last).meta
+    assert meta["init_from_sha256"] == file_sha256(run3.best) and meta["init_from"]["epoch"] >= 0
+    # it starts where run3's best.pt ended, so its first epoch's training loss is that of a trained net
+    w, c = _rows(warm.metrics)[0], _rows(cold.metrics)[0]
+    assert float(w["train_attention_loss"]) < 0.8 * float(c["train_attention_loss"])
+    with pytest.raises(SumodriveError, match="another architecture.*backbone_width"):
+        wide = replace(tiny_preset, model=replace(tiny_preset.model, backbone_width=16))
+        train(cfg(data, tmp_path / "wide", epochs=1, preset=wide, init_from=run3.best))
+    with pytest.raises(SumodriveError, match="--init-from and --backbone-weights"):
+        cfg(data, tmp_path / "both", init_from=run3.best, backbone_weights=run3.best)
+    assert not (tmp_path / "wide" / "last.pt").exists()
