@@ -36,11 +36,11 @@ def _rss_mb() -> float:
 
 
 def _worker(index: int, episodes: list[int], steps: int, agent_spec: str, out) -> None:
+    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
     from harness.core.config import load_suite
     from harness.core.threads import single_thread
     from harness.eval.episode import run_episode
     from harness.runs.agents import resolve_agent
-    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
     from render.renderer import renderer_for
 
     single_thread()
