@@ -158,11 +158,6 @@ def _split_names(cfg: PretrainConfig, chosen) -> tuple[list[str], list[str]]:
     return tr_all, va_all
 
 
-def _check_out(out: Path) -> None:
-    """``out`` must be missing, empty, or a pretraining folder (resume)."""
-    check_out(out, PRETRAINING)
-
-
 def _write_metrics(path: Path, rows: list[dict]) -> None:
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=list(METRIC_COLUMNS), lineterminator="\n")
@@ -185,7 +180,7 @@ def pretrain(cfg: PretrainConfig) -> dict:
     from model.train import EpochSampler, file_sha256, forward_precision
 
     out = Path(cfg.out)
-    _check_out(out)
+    check_out(out, PRETRAINING)  # missing, empty or a pretraining (resume)
     if cfg.threads is not None:
         torch.set_num_threads(cfg.threads)
     chosen, data_sha = _episodes(cfg)
@@ -256,9 +251,6 @@ def pretrain(cfg: PretrainConfig) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     atomic_write_text(meta_path, json.dumps(meta, indent=1, sort_keys=True) + "\n")
 
-    class _P:  # the forward precision of the preset
-        precision = preset.precision
-
     for epoch in range(start, cfg.epochs):
         lr = cfg.lr * (0.05 + 0.95 * 0.5 * (1 + math.cos(math.pi * epoch / cfg.epochs)))
         for g in optimizer.param_groups:
@@ -283,7 +275,7 @@ def pretrain(cfg: PretrainConfig) -> dict:
             x = b["images"].flatten(0, 1)  # (B*K, 3, H, W)
             if preset.channels_last:
                 x = x.contiguous(memory_format=torch.channels_last)
-            with forward_precision(_P, x.device):
+            with forward_precision(preset, x.device):
                 ho = heads(backbone(x))
             ce, l1 = dense_losses(ho, b["seg"], b["depth"])
             loss = ce + l1
