@@ -37,9 +37,8 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 import shapely  # noqa: E402
-
-from harness.eval.criteria import collisions, geometry, lanes, red_lights, stop_signs  # noqa: E402
-from harness.eval.criteria.geometry import PolygonSet, box_corners  # noqa: E402
+from sumodrive.harness.eval.criteria import collisions, geometry, lanes, red_lights, stop_signs  # noqa: E402
+from sumodrive.harness.eval.criteria.geometry import PolygonSet, box_corners  # noqa: E402
 
 #: (module, name) of every predicate a rule calls per step
 HOT_PATH = (
@@ -144,9 +143,9 @@ IN_USE = {"segments_intersect": "shapely", "points_in_polygons": "shapely", "box
 def record(episodes: list[tuple[str, int]], max_steps: int) -> tuple[dict[str, list], int]:
     """Run the expert on each (suite, route) (first weather, seed 0) with every hot-path call's
     arguments and answer kept: {name: [(args, answer), ...]}, and the steps run."""
-    from harness.agents.expert import ExpertAgent
-    from harness.core.config import load_suite
-    from harness.eval.episode import run_episode
+    from sumodrive.harness.agents.expert import ExpertAgent
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.eval.episode import run_episode
 
     calls: dict[str, list] = {name: [] for _m, name in HOT_PATH}
     originals = {name: getattr(m, name) for m, name in HOT_PATH}

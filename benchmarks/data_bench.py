@@ -54,11 +54,10 @@ def _augment_and_step_ms(ds, batches: int) -> tuple[float, float]:
     the same cached samples, one thread, interleaved."""
     import numpy as np
     import torch
-
-    from model.augment import PhotometricAugment
-    from model.cilpp import CILpp
-    from model.presets import CPU
-    from model.train import prepare_for_training, train_step
+    from sumodrive.model.augment import PhotometricAugment
+    from sumodrive.model.cilpp import CILpp
+    from sumodrive.model.presets import CPU
+    from sumodrive.model.train import prepare_for_training, train_step
 
     torch.set_num_threads(1)
     aug = PhotometricAugment(0)
@@ -90,9 +89,9 @@ def main() -> None:
     ap.add_argument("--data", help="keep the collection here (default: a temporary folder)")
     args = ap.parse_args()
 
-    from harness.data.collect import CollectConfig, collect
-    from model.dataset import DrivingDataset
-    from model.presets import CPU
+    from sumodrive.harness.data.collect import CollectConfig, collect
+    from sumodrive.model.dataset import DrivingDataset
+    from sumodrive.model.presets import CPU
 
     size = CPU.image_size[0]
     tmp = Path(tempfile.mkdtemp(prefix="data_bench_"))
@@ -113,7 +112,7 @@ def main() -> None:
         cached = DrivingDataset(data, image_size=CPU.image_size, grid=CPU.token_grid, progress=False)
         cache_build_s = time.perf_counter() - t0
         png = DrivingDataset(data, image_size=CPU.image_size, grid=CPU.token_grid, source="png")
-        from model.augment import PhotometricAugment
+        from sumodrive.model.augment import PhotometricAugment
 
         augmented = DrivingDataset(data, image_size=CPU.image_size, grid=CPU.token_grid, progress=False,
                                    augment=PhotometricAugment(0))  # fmt: skip

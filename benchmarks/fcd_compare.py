@@ -45,8 +45,7 @@ def replay_both(run_dir: Path, key, ours: Path, sumos: Path) -> bool:
     """Replay ``key`` writing our FCD to ``ours`` while SUMO writes its own to ``sumos``; whether the
     replay still matches the record (SUMO's output must not change the episode)."""
     import libsumo
-
-    from harness.runs.replay import replay
+    from sumodrive.harness.runs.replay import replay
 
     start = libsumo.start
 
@@ -70,8 +69,8 @@ def main() -> None:
     ap.add_argument("--keep", help="folder to keep the run and both FCD files in (default: a temporary one)")
     args = ap.parse_args()
 
-    from harness.runs.results import EpisodeKey
-    from harness.runs.runner import RunConfig, evaluate
+    from sumodrive.harness.runs.results import EpisodeKey
+    from sumodrive.harness.runs.runner import RunConfig, evaluate
 
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(args.keep or tmp)

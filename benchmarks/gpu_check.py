@@ -27,15 +27,14 @@ from pathlib import Path
 
 import numpy as np
 import torch
-
-from harness.core.types import Observation, default_rig
-from harness.runs.agents import SHIPPED_POLICY as SHIPPED
-from model.agent import load_policy_agent
-from model.checkpoint import read_checkpoint, save_checkpoint
-from model.cilpp import CILpp
-from model.device import resolve_device
-from model.losses import action_loss
-from model.presets import PAPER
+from sumodrive.harness.core.types import Observation, default_rig
+from sumodrive.harness.runs.agents import SHIPPED_POLICY as SHIPPED
+from sumodrive.model.agent import load_policy_agent
+from sumodrive.model.checkpoint import read_checkpoint, save_checkpoint
+from sumodrive.model.cilpp import CILpp
+from sumodrive.model.device import resolve_device
+from sumodrive.model.losses import action_loss
+from sumodrive.model.presets import PAPER
 
 FP32_TOL = 1e-3  # the fp32 tolerance of the fast forward against the plain one (tests/model/test_inference.py)
 
@@ -105,7 +104,7 @@ def train_samples_per_s(device: str, steps: int, batch: int) -> float:
 
 
 def evaluate_s(path: Path, device: str, workers: int, out: Path) -> tuple[float, dict]:
-    from harness.runs.runner import RunConfig, evaluate
+    from sumodrive.harness.runs.runner import RunConfig, evaluate
 
     t = time.perf_counter()
     report = evaluate(RunConfig(suite="quickstart", agent=str(path), workers=workers, device=device, out=out))

@@ -40,11 +40,10 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
     """Wall seconds and steps of ``steps`` closed-loop steps of the expert (with or without the
     three RGB cameras rendered and handed to it), and the seconds spent inside SUMO's step."""
     import libsumo
-
-    from harness.agents.expert import ExpertAgent
-    from harness.core.types import Sensors, default_rig
-    from harness.eval.episode import run_episode
-    from render.renderer import renderer_for
+    from sumodrive.harness.agents.expert import ExpertAgent
+    from sumodrive.harness.core.types import Sensors, default_rig
+    from sumodrive.harness.eval.episode import run_episode
+    from sumodrive.render.renderer import renderer_for
 
     class CameraExpert(ExpertAgent):
         def sensors(self) -> Sensors:
@@ -74,10 +73,10 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
 def sumo_only(suite, route_id: int, steps: int) -> float:
     """Wall seconds of ``steps`` bare SUMO steps (``simulationStep`` alone: no snapshot, no traffic
     upkeep) with the same traffic and the ego parked at its start."""
-    from harness.core.config import STEP_S
-    from harness.eval.loop import KEEP_CLEAR_RADIUS_M
-    from harness.maps.mapinfo import plan_route
-    from harness.sim.world import World
+    from sumodrive.harness.core.config import STEP_S
+    from sumodrive.harness.eval.loop import KEEP_CLEAR_RADIUS_M
+    from sumodrive.harness.maps.mapinfo import plan_route
+    from sumodrive.harness.sim.world import World
 
     spec = suite.routes[route_id]
     route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
@@ -95,7 +94,7 @@ def sumo_only(suite, route_id: int, steps: int) -> float:
 
 def pool_speedup(seeds: list[int]) -> tuple[float, float]:
     """Wall seconds of the quickstart episodes x ``seeds`` with 1 and with 2 workers."""
-    from harness.runs.runner import RunConfig, evaluate
+    from sumodrive.harness.runs.runner import RunConfig, evaluate
 
     times = []
     for workers in (1, 2):
@@ -119,7 +118,7 @@ def main() -> None:
     ap.add_argument("--skip-workers", action="store_true", help="no 1 vs 2 workers comparison")
     args = ap.parse_args()
 
-    from harness.core.config import load_suite
+    from sumodrive.harness.core.config import load_suite
 
     suite = load_suite(args.suite)
     closed_loop(suite, args.route, 5, cameras=not args.skip_cameras)  # warm up: numba kernels, scene, caches

@@ -43,11 +43,10 @@ import statistics
 import time
 
 import torch
-
-from harness.runs.agents import SHIPPED_POLICY
-from model.cilpp import CILpp, CILppConfig, token_grid
-from model.losses import action_loss, attention_loss
-from model.presets import PRESETS
+from sumodrive.harness.runs.agents import SHIPPED_POLICY
+from sumodrive.model.cilpp import CILpp, CILppConfig, token_grid
+from sumodrive.model.losses import action_loss, attention_loss
+from sumodrive.model.presets import PRESETS
 
 CANDIDATES = {
     "r18-w64-l4-96px-d512": CILppConfig(
@@ -167,10 +166,10 @@ FP32_TOLERANCE = 1e-3
 def record_observations(path: str, steps: int) -> list:
     """The first ``steps`` observations of quickstart route 0, seed 0, driven by the policy at
     ``path`` (eager engine): real renders at the checkpoint's resolution, speeds and commands."""
-    from harness.core.config import load_suite
-    from harness.eval.episode import run_episode
-    from model.agent import load_policy_agent
-    from render.renderer import renderer_for
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.eval.episode import run_episode
+    from sumodrive.model.agent import load_policy_agent
+    from sumodrive.render.renderer import renderer_for
 
     agent = load_policy_agent(path, engine="eager")
     seen: list = []
@@ -195,7 +194,7 @@ def record_observations(path: str, steps: int) -> list:
 
 def policy_ms_per_step(path: str, steps: int, reps: int, threads: int = 1) -> dict:
     """{engine: {"ms": [...], "max_d_steer", "max_d_acc", "repeatable"}} (see the module docstring)."""
-    from model.agent import load_policy_agent
+    from sumodrive.model.agent import load_policy_agent
 
     observations = record_observations(path, steps)
     torch.set_num_threads(threads)  # after the episode (its agent's reset pins 1 thread)
@@ -238,11 +237,11 @@ def closed_loop_ms_per_step(path: str, steps: int, reps: int, first_obs) -> dict
     steps: observe, render, act, step SUMO, check), eager and fast fp32 episodes alternating. Each
     agent takes one step on ``first_obs`` before its episode, so that the fast engine's one-time
     freeze (the "1st step" column) is not spread over this short episode."""
-    from harness.core.config import load_suite
-    from harness.core.threads import single_thread
-    from harness.eval.episode import run_episode
-    from model.agent import load_policy_agent
-    from render.renderer import renderer_for
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.core.threads import single_thread
+    from sumodrive.harness.eval.episode import run_episode
+    from sumodrive.model.agent import load_policy_agent
+    from sumodrive.render.renderer import renderer_for
 
     single_thread()
     suite = load_suite("quickstart")
@@ -296,7 +295,7 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     after 2 untimed steps each."""
     from dataclasses import replace
 
-    from model.train import prepare_for_training, train_step
+    from sumodrive.model.train import prepare_for_training, train_step
 
     torch.set_num_threads(threads)
     base = PRESETS["cpu"]

@@ -16,10 +16,9 @@ import json
 import time
 
 import numpy as np
-
-from harness.core.types import Pose, default_rig
-from render.camera import intrinsics, world_to_camera
-from render.raster import rasterize, transform_points
+from sumodrive.harness.core.types import Pose, default_rig
+from sumodrive.render.camera import intrinsics, world_to_camera
+from sumodrive.render.raster import rasterize, transform_points
 
 
 def _boxes_mesh(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

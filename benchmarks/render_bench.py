@@ -65,15 +65,14 @@ import json  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
-
-from harness.core.config import get_weather  # noqa: E402
-from harness.core.types import CameraSpec, Pose, default_rig  # noqa: E402
-from harness.runs.render_tool import choose_ego_pose  # noqa: E402
-from harness.sim.world import World  # noqa: E402
-from render import labels as L  # noqa: E402
-from render.camera import aabb_in_frustum, intrinsics, world_to_camera  # noqa: E402
-from render.renderer import BACKFACE_CULLING, FAR_M, NEAR_M  # noqa: E402
-from render.shading import SKY_DEPTH_M  # noqa: E402
+from sumodrive.harness.core.config import get_weather  # noqa: E402
+from sumodrive.harness.core.types import CameraSpec, Pose, default_rig  # noqa: E402
+from sumodrive.harness.runs.render_tool import choose_ego_pose  # noqa: E402
+from sumodrive.harness.sim.world import World  # noqa: E402
+from sumodrive.render import labels as L  # noqa: E402
+from sumodrive.render.camera import aabb_in_frustum, intrinsics, world_to_camera  # noqa: E402
+from sumodrive.render.renderer import BACKFACE_CULLING, FAR_M, NEAR_M  # noqa: E402
+from sumodrive.render.shading import SKY_DEPTH_M  # noqa: E402
 
 DEPTH_TOL_M, DEPTH_TOL_REL = 0.01, 1e-3
 
@@ -310,7 +309,7 @@ class GLAnchor:
 
 # ------------------------------------------------------------------ the run
 def _collect_frames(n_frames: int):
-    from harness.maps.mapinfo import plan_route
+    from sumodrive.harness.maps.mapinfo import plan_route
 
     frames = []
     with World("town01", "busy", seed=0) as w:
@@ -340,9 +339,9 @@ def main() -> None:
     ap.add_argument("--lp-threads", type=int, default=1, help="LP_NUM_THREADS for llvmpipe (0: no rasterizer thread)")
     args = ap.parse_args()
 
-    from render.actors import build_actors, lamp_colors
-    from render.renderer import Renderer, seg_depth
-    from render.shading import add_rain, lighting_from_weather, shade
+    from sumodrive.render.actors import build_actors, lamp_colors
+    from sumodrive.render.renderer import Renderer, seg_depth
+    from sumodrive.render.shading import add_rain, lighting_from_weather, shade
 
     rig = default_rig()
     weather = get_weather("ClearNoon")

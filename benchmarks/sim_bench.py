@@ -20,8 +20,7 @@ def main() -> None:
     args = ap.parse_args()
 
     import libsumo
-
-    from harness.sim.world import World
+    from sumodrive.harness.sim.world import World
 
     timings = {}
     for mode in ("bare", "world"):

@@ -27,7 +27,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from harness.runs.agents import SHIPPED_POLICY as SHIPPED  # noqa: E402
+from sumodrive.harness.runs.agents import SHIPPED_POLICY as SHIPPED  # noqa: E402
 
 
 def _rss_mb() -> float:
@@ -36,12 +36,12 @@ def _rss_mb() -> float:
 
 
 def _worker(index: int, episodes: list[int], steps: int, agent_spec: str, out) -> None:
-    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
-    from harness.core.config import load_suite
-    from harness.core.threads import single_thread
-    from harness.eval.episode import run_episode
-    from harness.runs.agents import resolve_agent
-    from render.renderer import renderer_for
+    from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.core.threads import single_thread
+    from sumodrive.harness.eval.episode import run_episode
+    from sumodrive.harness.runs.agents import resolve_agent
+    from sumodrive.render.renderer import renderer_for
 
     single_thread()
     suite = load_suite("quickstart")

@@ -18,12 +18,12 @@ from __future__ import annotations
 import argparse
 import json
 
-from harness.cli import int_list
-from harness.core.config import STEP_S, load_suite
-from harness.eval.criteria import route_timeout_s
-from harness.eval.loop import KEEP_CLEAR_RADIUS_M
-from harness.maps.mapinfo import plan_route
-from harness.sim.world import EGO_ID, World
+from sumodrive.harness.cli import int_list
+from sumodrive.harness.core.config import STEP_S, load_suite
+from sumodrive.harness.eval.criteria import route_timeout_s
+from sumodrive.harness.eval.loop import KEEP_CLEAR_RADIUS_M
+from sumodrive.harness.maps.mapinfo import plan_route
+from sumodrive.harness.sim.world import EGO_ID, World
 
 
 def drive(suite, route_id: int, seed: int) -> tuple[float | None, float, float]:

@@ -15,13 +15,13 @@ import dataclasses
 import sys
 from pathlib import Path
 
-from harness.core import argtypes as T
-from harness.core.argtypes import nonnegative_int
-from harness.core.errors import SumodriveError
+from sumodrive.harness.core import argtypes as T
+from sumodrive.harness.core.argtypes import nonnegative_int
+from sumodrive.harness.core.errors import SumodriveError
 
 
 def _towns(args) -> int:
-    from harness.maps.towns import TOWN_NAMES, build_town
+    from sumodrive.harness.maps.towns import TOWN_NAMES, build_town
 
     if args.action == "build":
         names = [args.name] if args.name is not None else list(TOWN_NAMES)  # '' is no town, not all
@@ -32,14 +32,14 @@ def _towns(args) -> int:
             path = build_town(n)
             print(f"built {n}: {path}")
         return 0
-    from harness.maps.towninfo import town_table
+    from sumodrive.harness.maps.towninfo import town_table
 
     print(town_table())
     return 0
 
 
 def _suites(args) -> int:
-    from harness.core.config import load_suite, suite_names
+    from sumodrive.harness.core.config import load_suite, suite_names
 
     rows = [("suite", "town", "protocol", "routes", "density", "weathers")]
     for name in suite_names():
@@ -50,15 +50,15 @@ def _suites(args) -> int:
 
 
 def _render(args) -> int:
-    from harness.core.config import density_counts, get_weather, load_weathers
-    from harness.maps.towns import TOWN_NAMES
+    from sumodrive.harness.core.config import density_counts, get_weather, load_weathers
+    from sumodrive.harness.maps.towns import TOWN_NAMES
 
     if args.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {args.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
     density_counts(args.town, args.density)  # an unknown density is refused before --out is made
     if args.weather not in load_weathers():
         get_weather(args.weather)  # raises with the list of valid names
-    from harness.runs.render_tool import render_to_folder
+    from sumodrive.harness.runs.render_tool import render_to_folder
 
     paths = render_to_folder(
         args.town,
@@ -88,8 +88,8 @@ def name_list(text: str | None, flag: str) -> tuple[str, ...] | None:
 
 
 def _evaluate(args) -> int:
-    from harness.runs.agents import DEFAULT_AGENT
-    from harness.runs.runner import RunConfig, evaluate
+    from sumodrive.harness.runs.agents import DEFAULT_AGENT
+    from sumodrive.harness.runs.runner import RunConfig, evaluate
 
     cfg = RunConfig(
         suite=args.suite,
@@ -143,10 +143,10 @@ def _pm(mean: float, std: float, digits: int = 1) -> str:
 
 
 def _replay(args) -> int:
-    from harness.runs.replay import replay
+    from sumodrive.harness.runs.replay import replay
 
     try:
-        from harness.runs.results import EpisodeKey
+        from sumodrive.harness.runs.results import EpisodeKey
 
         key = EpisodeKey.parse(args.episode)
     except ValueError:
@@ -157,7 +157,7 @@ def _replay(args) -> int:
         raise SumodriveError(f"--video writes MP4: give a .mp4 file name, got {args.video}")
     if args.fcd and Path(args.fcd).suffix.lower() != ".xml":
         raise SumodriveError(f"--fcd writes SUMO FCD XML: give a .xml file name, got {args.fcd}")
-    from harness.core.folders import check_file_out
+    from sumodrive.harness.core.folders import check_file_out
 
     for flag, path in (("--video", args.video), ("--fcd", args.fcd)):
         if path:
@@ -189,10 +189,10 @@ def _replay(args) -> int:
 
 
 def _rescore(args) -> int:
-    from harness.core.lock import folder_lock
-    from harness.runs.replay import read_manifest
-    from harness.runs.results import rescore
-    from harness.runs.schemas import TablesManifest
+    from sumodrive.harness.core.lock import folder_lock
+    from sumodrive.harness.runs.replay import read_manifest
+    from sumodrive.harness.runs.results import rescore
+    from sumodrive.harness.runs.schemas import TablesManifest
 
     manifest = read_manifest(args.run_dir, TablesManifest)
     with folder_lock(args.run_dir, fix="wait for it, then rescore"):  # rescore writes tables into the folder
@@ -207,7 +207,7 @@ def _rescore(args) -> int:
 def _collect(args) -> int:
     from pathlib import Path
 
-    from harness.data.collect import CollectConfig, collect
+    from sumodrive.harness.data.collect import CollectConfig, collect
 
     weathers = name_list(args.weathers, "--weathers")
     config = CollectConfig(
@@ -224,8 +224,8 @@ def _collect(args) -> int:
 
 
 def _masks(args) -> int:
-    from harness.core.folders import check_file_out
-    from model.maskfig import mask_figure
+    from sumodrive.harness.core.folders import check_file_out
+    from sumodrive.model.maskfig import mask_figure
 
     check_file_out(args.out, "--out")
     path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step,
@@ -239,8 +239,8 @@ def _train(args) -> int:
     import os
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.train import TrainConfig, train
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.train import TrainConfig, train
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     weathers = name_list(args.weathers, "--weathers") if args.weathers else None
@@ -289,8 +289,8 @@ def _pretrain(args) -> int:
     import logging
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.pretrain import PretrainConfig, pretrain
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.pretrain import PretrainConfig, pretrain
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     data = tuple(Path(d) for d in name_list(args.data, "--data"))
@@ -310,9 +310,9 @@ def _train_masks(args) -> int:
     import logging
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.train_masks import MaskTrainConfig, train_masks
-    from model.u2net import U2NetConfig
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.train_masks import MaskTrainConfig, train_masks
+    from sumodrive.model.u2net import U2NetConfig
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     cfg = MaskTrainConfig(data=Path(args.data), out=Path(args.out), preset=get_preset(args.preset), epochs=args.epochs,
@@ -325,8 +325,8 @@ def _train_masks(args) -> int:
 
 
 def _attention(args) -> int:
-    from harness.core.folders import check_file_out
-    from model.attention_fig import attention_figure
+    from sumodrive.harness.core.folders import check_file_out
+    from sumodrive.model.attention_fig import attention_figure
 
     check_file_out(args.out, "--out")
     if Path(args.out).suffix.lower() != ".png":  # not after the cache is built, and no user's other file
@@ -338,7 +338,7 @@ def _attention(args) -> int:
 def _report(args) -> int:
     import shlex
 
-    from harness.runs.report import read_runs, write_report
+    from sumodrive.harness.runs.report import read_runs, write_report
 
     labels = [x.strip() for x in args.labels.split(",")] if args.labels is not None else None
     runs = read_runs(args.run_dirs, labels)
@@ -395,14 +395,25 @@ class Parser(argparse.ArgumentParser):
 DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or auto (cuda if available)"
 
 
+def installed_version() -> str:
+    """The installed distribution's version (pyproject.toml's), or ``0+unknown`` from a bare source tree."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("sumodrive")
+    except PackageNotFoundError:
+        return "0+unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
-    from harness.eval.profiles import SCORING_VERSIONS
+    from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
+    from sumodrive.harness.eval.profiles import SCORING_VERSIONS
 
     p = Parser(
         prog="sumodrive",
         description="Closed-loop evaluation of vision-based driving policies on SUMO.",
     )
+    p.add_argument("--version", action="version", version=f"sumodrive {installed_version()}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     t = sub.add_parser("towns", help="list the towns, or rebuild their networks and scenery")
@@ -619,7 +630,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
-    from harness.core.workers import Terminated, terminate_on_sigterm
+    from sumodrive.harness.core.workers import Terminated, terminate_on_sigterm
 
     try:
         with terminate_on_sigterm():
@@ -652,7 +663,7 @@ def _refuse(message: str) -> int:
 
 def os_error_line(exc: OSError) -> str:
     """The one-line message of an ``OSError``: the path(s), what went wrong, what to do."""
-    from harness.core.folders import fix_for
+    from sumodrive.harness.core.folders import fix_for
 
     paths = " -> ".join(str(p) for p in (exc.filename, exc.filename2) if p is not None)
     what = exc.strerror or type(exc).__name__

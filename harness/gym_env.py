@@ -2,7 +2,7 @@
 choosing each control. Importing this module registers it as ``sumodrive/Drive-v0``::
 
     import gymnasium as gym
-    import harness.gym_env  # registers sumodrive/Drive-v0 (or: gym.make("harness.gym_env:sumodrive/Drive-v0"))
+    import sumodrive.harness.gym_env  # registers sumodrive/Drive-v0
 
     env = gym.make("sumodrive/Drive-v0", suite="quickstart")
     obs, info = env.reset(seed=0, options={"route": 1})
@@ -60,20 +60,20 @@ try:
     from gymnasium import spaces
 except ModuleNotFoundError as exc:  # an optional extra
     raise ModuleNotFoundError(
-        "harness.gym_env needs Gymnasium: pip install 'sumodrive[gym]' (or pip install gymnasium)"
+        "sumodrive.harness.gym_env needs Gymnasium: pip install 'sumodrive[gym]' (or pip install gymnasium)"
     ) from exc
 
-from harness.core.config import STEP_S, Suite, get_weather, load_suite
-from harness.core.errors import SumodriveError
-from harness.core.types import MODALITIES, CameraSpec, Control, Sensors, default_rig
-from harness.eval.episode import EpisodeResult, PreparedEpisode, Recorder, episode_result, prepare_episode
-from harness.eval.loop import ClosedLoop
-from harness.eval.profiles import get_profile
-from harness.eval.scoring import STATUS_TIMEOUT, driving_score, infraction_score
-from harness.maps.towns import layout
-from harness.sim.dynamics import VehicleParams
-from render.labels import NUM_LABELS
-from render.shading import SKY_DEPTH_M
+from sumodrive.harness.core.config import STEP_S, Suite, get_weather, load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import MODALITIES, CameraSpec, Control, Sensors, default_rig
+from sumodrive.harness.eval.episode import EpisodeResult, PreparedEpisode, Recorder, episode_result, prepare_episode
+from sumodrive.harness.eval.loop import ClosedLoop
+from sumodrive.harness.eval.profiles import get_profile
+from sumodrive.harness.eval.scoring import STATUS_TIMEOUT, driving_score, infraction_score
+from sumodrive.harness.maps.towns import layout
+from sumodrive.harness.sim.dynamics import VehicleParams
+from sumodrive.render.labels import NUM_LABELS
+from sumodrive.render.shading import SKY_DEPTH_M
 
 log = logging.getLogger(__name__)
 
@@ -342,4 +342,4 @@ def _observation_spaces(cameras: tuple[CameraSpec, ...], modalities: tuple[str, 
 
 
 if ENV_ID not in gym.registry:
-    gym.register(id=ENV_ID, entry_point="harness.gym_env:DriveEnv")
+    gym.register(id=ENV_ID, entry_point="sumodrive.harness.gym_env:DriveEnv")

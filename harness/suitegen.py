@@ -1,4 +1,4 @@
-"""``python -m harness.suitegen``: regenerate every suite file (the name each suite file's header
+"""``python -m sumodrive.harness.suitegen``: regenerate every suite file (the name each suite file's header
 gives). The routes come from ``harness.maps.suitegen``; the scenario suites add to the routes of
 ``leaderboard-town05`` and of the town02 NoCrash suites the scenarios that fit each route
 (``harness.eval.scenarios.place_scenarios``)."""
@@ -8,11 +8,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import yaml
-
-from harness.eval.scenarios import place_scenarios
-from harness.maps.mapinfo import plan_route
-from harness.maps.suitegen import NEW_WEATHERS, generate_all, write_suite
-from sumo_scenarios import SUITES_DIR
+from sumodrive.harness.eval.scenarios import place_scenarios
+from sumodrive.harness.maps.mapinfo import plan_route
+from sumodrive.harness.maps.suitegen import NEW_WEATHERS, generate_all, write_suite
+from sumodrive.sumo_scenarios import SUITES_DIR
 
 SCENARIO_SUITES = {
     # name: (routes of, what changes)

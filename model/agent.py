@@ -35,15 +35,14 @@ from pathlib import Path
 import cv2
 import numpy as np
 import torch
-
-from harness.core.dataformat import CAMERAS
-from harness.core.errors import SumodriveError
-from harness.core.types import Control, EpisodeInfo, Observation, Sensors, default_rig
-from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
-from model.cilpp import CILpp, command_onehot, normalise_speed
-from model.dataset import normalise_images_np
-from model.device import exact_cuda_math, resolve_device
-from model.inference import PRECISIONS, InferenceNet, freeze
+from sumodrive.harness.core.dataformat import CAMERAS
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control, EpisodeInfo, Observation, Sensors, default_rig
+from sumodrive.model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
+from sumodrive.model.cilpp import CILpp, command_onehot, normalise_speed
+from sumodrive.model.dataset import normalise_images_np
+from sumodrive.model.device import exact_cuda_math, resolve_device
+from sumodrive.model.inference import PRECISIONS, InferenceNet, freeze
 
 #: Commands a 4-command network does not know (lane changes) are given as "follow lane".
 CMD_FOLLOW = 4
@@ -149,7 +148,7 @@ class PolicyAgent:
         if not self.noisy_masks:
             return pred[None]
         pred = pred.cpu()
-        from model.masks import frame_seed, noisy_mask
+        from sumodrive.model.masks import frame_seed, noisy_mask
 
         h, w = self.image_size
         out = []
@@ -208,8 +207,8 @@ def load_policy_agent(
     module docstring); any problem with the file or the device is a one-line :class:`SumodriveError`
     (wrong format, other renderer appearance version, weights that do not fit the stored
     architecture, a CUDA device this machine lacks)."""
-    from model.u2net import build_mask_predictor
-    from render.version import APPEARANCE_VERSION
+    from sumodrive.model.u2net import build_mask_predictor
+    from sumodrive.render.version import APPEARANCE_VERSION
 
     path = Path(path)
     dev = resolve_device(device)  # before reading the file: an unusable device is the first error

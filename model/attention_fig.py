@@ -19,14 +19,13 @@ from pathlib import Path
 import cv2
 import numpy as np
 import torch
-
-from harness.core.atomic import atomic_write_bytes
-from harness.core.dataformat import CAMERAS
-from harness.core.errors import SumodriveError
-from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
-from model.cilpp import token_grid
-from model.dataset import DrivingDataset
-from model.maskfig import find_episode, parse_frame
+from sumodrive.harness.core.atomic import atomic_write_bytes
+from sumodrive.harness.core.dataformat import CAMERAS
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint
+from sumodrive.model.cilpp import token_grid
+from sumodrive.model.dataset import DrivingDataset
+from sumodrive.model.maskfig import find_episode, parse_frame
 
 CELL_PX = 256  # [px]
 HEADER_PX = 40  # [px]
@@ -108,7 +107,7 @@ def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike,
     if cfg.mask_mode != "none":
         extra = read_checkpoint(checkpoint).extra_state
         if "mask_predictor" in extra and (meta.get("mask_predictor") or {}).get("config"):
-            from model.u2net import build_mask_predictor
+            from sumodrive.model.u2net import build_mask_predictor
 
             predictor = build_mask_predictor(meta["mask_predictor"]["config"], extra["mask_predictor"], str(checkpoint))
             masks = predictor.predict(sample["images"])[None]  # (1, K, H, W)

@@ -26,10 +26,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
-
-from harness.core.atomic import atomic_file
-from harness.core.versions import head_commit
-from model.cilpp import CILpp, CILppConfig
+from sumodrive.harness.core.atomic import atomic_file
+from sumodrive.harness.core.versions import head_commit
+from sumodrive.model.cilpp import CILpp, CILppConfig
 
 FORMAT_NAME = "sumodrive-cilpp"
 FORMAT_VERSION = 1
@@ -122,7 +121,7 @@ def read_checkpoint(path: str | os.PathLike, device: str | torch.device = "cpu")
         raise CheckpointError(
             f"{str(path)!r} is not a sumodrive checkpoint: expected keys {list(_TOP_LEVEL_KEYS)}, "
             f"found {have}. A bare state dict (e.g. torchvision weights) goes through "
-            "model.resnet.load_torchvision_state_dict"
+            "sumodrive.model.resnet.load_torchvision_state_dict"
         )
     if payload["format"] != FORMAT_NAME or payload["format_version"] != FORMAT_VERSION:
         raise CheckpointError(

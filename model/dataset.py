@@ -51,9 +51,7 @@ import cv2
 import numpy as np
 import pandas as pd
 import torch
-from torch.utils.data import Dataset
-
-from harness.core.dataformat import (
+from sumodrive.harness.core.dataformat import (
     CAMERAS,
     EPISODES_DIR,
     FPS,
@@ -61,9 +59,10 @@ from harness.core.dataformat import (
     read_episode_meta,
     read_frame_images,
 )
-from harness.core.errors import SumodriveError
-from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
-from model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
+from sumodrive.model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
+from torch.utils.data import Dataset
 
 CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
 CLEAN_FILES = ("images", "target", "masks")
@@ -517,7 +516,7 @@ class DrivingDataset(Dataset):
             self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
                                          cache_workers, noisy=noisy)  # fmt: skip
         if self.with_labels:
-            from model.dense import build_label_cache
+            from sumodrive.model.dense import build_label_cache
 
             self.label_dir = build_label_cache(self.data_dir, self.episodes, self.label_size, progress)
         self._maps: dict[int, dict[str, np.ndarray]] = {}

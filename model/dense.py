@@ -20,11 +20,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from sumodrive.harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, frame_file
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.render.labels import NUM_LABELS
 from torch import nn
-
-from harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, frame_file
-from harness.core.errors import SumodriveError
-from render.labels import NUM_LABELS
 
 SEG_CLASSES = NUM_LABELS
 DEPTH_MIN_M, DEPTH_MAX_M = 1.0, 200.0
@@ -74,7 +73,7 @@ def _label_valid(folder: Path, key: dict) -> bool:
 
 def build_label_cache(data_dir, episodes, size: tuple[int, int], progress: bool = True) -> Path:
     """Build the label caches of ``episodes`` that are missing or stale; returns the root folder."""
-    from harness.core.progress import progress_bar
+    from sumodrive.harness.core.progress import progress_bar
 
     root = label_root(data_dir, size)
     todo = [e for e in episodes if not _label_valid(root / e.name, _label_key(e, size))]

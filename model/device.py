@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-from harness.core.errors import SumodriveError
+from sumodrive.harness.core.errors import SumodriveError
 
 DEVICE_FORMS = "cpu, cuda, cuda:N or auto"
 _SPEC = re.compile(r"^(cpu|auto|cuda(:\d+)?)$")

@@ -54,7 +54,7 @@ def attention_loss(
         if not bool(ok.all()):
             raise ValueError(
                 "each target row must be non-negative and sum to 1 (or be all zero); build it with "
-                "model.masks.attention_target"
+                "sumodrive.model.masks.attention_target"
             )
     a = attention.mean(dim=1)  # (B, N): mean over query rows
     return F.kl_div(torch.log(a + eps), target, reduction="batchmean")

@@ -14,10 +14,9 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-
-from harness.core.dataformat import CAMERAS, FPS
-from harness.core.errors import SumodriveError
-from model.dataset import EpisodeRef, frame_masks, list_episodes
+from sumodrive.harness.core.dataformat import CAMERAS, FPS
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.model.dataset import EpisodeRef, frame_masks, list_episodes
 
 CELL_PX = 256  # [px] side of one figure cell
 HEADER_PX = 56  # [px] title and column titles
@@ -83,8 +82,8 @@ def mask_figure(data_dir: str | os.PathLike, frame: str, out: str | os.PathLike,
                 step: int = 10, progress: bool = False) -> Path:  # fmt: skip
     """Write the figure for ``frame`` (``EPISODE:FRAME``) of the collection ``data_dir`` to ``out``;
     ``progress``: a bar of the rows' frames (read, masks computed) on stderr."""
-    from harness.core.progress import progress_bar
-    from render.io import save_rgb_png
+    from sumodrive.harness.core.progress import progress_bar
+    from sumodrive.render.io import save_rgb_png
 
     if n_frames < 1 or step < 1:
         raise SumodriveError(f"--n-frames and --step must be >= 1, got {n_frames} and {step}")

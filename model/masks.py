@@ -17,8 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-
-from render.labels import (
+from sumodrive.render.labels import (
     PEDESTRIAN,
     ROAD,
     ROAD_LINE,

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from model.cilpp import CILppConfig, token_grid
+from sumodrive.model.cilpp import CILppConfig, token_grid
 
 PRECISIONS = ("fp32", "bf16")
 

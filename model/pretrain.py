@@ -40,11 +40,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import torch
-
-from harness.core.atomic import atomic_file, atomic_write_text
-from harness.core.errors import SumodriveError
-from harness.core.folders import PRETRAINING, check_out
-from model.dense import DEPTH_MAX_M, DEPTH_MIN_M, SEG_CLASSES, DenseHeads, dense_losses
+from sumodrive.harness.core.atomic import atomic_file, atomic_write_text
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import PRETRAINING, check_out
+from sumodrive.model.dense import DEPTH_MAX_M, DEPTH_MIN_M, SEG_CLASSES, DenseHeads, dense_losses
 
 log = logging.getLogger(__name__)
 METRIC_COLUMNS = ("epoch", "lr", "train_seg_ce", "train_depth_l1", "val_seg_ce", "val_depth_l1", "val_pixel_acc",
@@ -104,8 +103,8 @@ class PretrainConfig:
 
 
 def _episodes(cfg: PretrainConfig):
-    from model.dataset import list_episodes
-    from model.train import read_manifest
+    from sumodrive.model.dataset import list_episodes
+    from sumodrive.model.train import read_manifest
 
     chosen, shas = [], []
     for d in cfg.data:
@@ -119,17 +118,16 @@ def _episodes(cfg: PretrainConfig):
                                  "first, or pass --towns")  # fmt: skip
         chosen.append((d, eps))
         shas.append(sha)
-    from harness.core.config import check_learning_weathers
+    from sumodrive.harness.core.config import check_learning_weathers
 
     check_learning_weathers(sorted({e.weather for _, eps in chosen for e in eps}), "pretrain", cfg.allow_test_weather)
     return chosen, hashlib.sha256("".join(shas).encode()).hexdigest()
 
 
 def _datasets(cfg: PretrainConfig, chosen, train: bool):
+    from sumodrive.model.augment import PhotometricAugment
+    from sumodrive.model.dataset import DrivingDataset, split_episodes
     from torch.utils.data import ConcatDataset
-
-    from model.augment import PhotometricAugment
-    from model.dataset import DrivingDataset, split_episodes
 
     parts = []
     for d, eps in chosen:
@@ -148,7 +146,7 @@ def _datasets(cfg: PretrainConfig, chosen, train: bool):
 
 
 def _split_names(cfg: PretrainConfig, chosen) -> tuple[list[str], list[str]]:
-    from model.dataset import split_episodes
+    from sumodrive.model.dataset import split_episodes
 
     tr_all, va_all = [], []
     for d, eps in chosen:
@@ -174,10 +172,9 @@ def _save(path: Path, obj: dict) -> None:
 
 def pretrain(cfg: PretrainConfig) -> dict:
     """Run (or resume) a pretraining; returns the metadata written to ``pretrain.json``."""
+    from sumodrive.model.cilpp import CILpp, CILppConfig
+    from sumodrive.model.train import EpochSampler, file_sha256, forward_precision
     from torch.utils.data import DataLoader
-
-    from model.cilpp import CILpp, CILppConfig
-    from model.train import EpochSampler, file_sha256, forward_precision
 
     out = Path(cfg.out)
     check_out(out, PRETRAINING)  # missing, empty or a pretraining (resume)
@@ -186,7 +183,7 @@ def pretrain(cfg: PretrainConfig) -> dict:
     chosen, data_sha = _episodes(cfg)
     train_names, val_names = _split_names(cfg, chosen)
     preset = cfg.preset
-    from model.augment import AUGMENT_VERSION
+    from sumodrive.model.augment import AUGMENT_VERSION
 
     meta = {
         "format": "sumodrive-pretrain",
@@ -268,7 +265,7 @@ def pretrain(cfg: PretrainConfig) -> dict:
         heads.train()
         t0 = time.perf_counter()
         sums, n = [0.0, 0.0], 0
-        from harness.core.progress import progress_bar
+        from sumodrive.harness.core.progress import progress_bar
 
         bar = progress_bar(len(loader), f"pretrain epoch {epoch + 1}/{cfg.epochs}", "batch", cfg.progress)
         for b in loader:

@@ -50,15 +50,13 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from torch.utils.data import DataLoader, Sampler
-
-from harness.core.atomic import atomic_write_text
-from harness.core.dataformat import CAMERAS, MANIFEST
-from harness.core.errors import SumodriveError
-from harness.core.folders import RUN, TRAINING, check_out, folder_kind
-from harness.core.versions import head_commit
-from model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
-from model.cilpp import (
+from sumodrive.harness.core.atomic import atomic_write_text
+from sumodrive.harness.core.dataformat import CAMERAS, MANIFEST
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import RUN, TRAINING, check_out, folder_kind
+from sumodrive.harness.core.versions import head_commit
+from sumodrive.model.checkpoint import CheckpointError, read_checkpoint, save_checkpoint
+from sumodrive.model.cilpp import (
     IMAGENET_MEAN,
     IMAGENET_STD,
     SPEED_OFFSET_MPS,
@@ -66,9 +64,10 @@ from model.cilpp import (
     CILpp,
     CILppConfig,
 )
-from model.dataset import DrivingDataset, list_episodes, select_episodes, split_episodes
-from model.losses import action_loss, attention_loss
-from model.presets import TrainPreset
+from sumodrive.model.dataset import DrivingDataset, list_episodes, select_episodes, split_episodes
+from sumodrive.model.losses import action_loss, attention_loss
+from sumodrive.model.presets import TrainPreset
+from torch.utils.data import DataLoader, Sampler
 
 log = logging.getLogger(__name__)
 
@@ -147,7 +146,7 @@ class TrainConfig:
     allow_test_weather: bool = False
 
     def __post_init__(self) -> None:
-        from model.device import check_device_spec
+        from sumodrive.model.device import check_device_spec
 
         object.__setattr__(self, "device", check_device_spec(self.device))
         if self.threads is not None and self.threads < 1:
@@ -218,7 +217,7 @@ def read_manifest(data: Path) -> tuple[dict, str]:
 
 def check_appearance(manifest: dict, data: Path, allow_mismatch: bool) -> int | str:
     """The dataset's renderer appearance version; refuses one that differs from the renderer's."""
-    from render.version import APPEARANCE_VERSION
+    from sumodrive.render.version import APPEARANCE_VERSION
 
     found = manifest.get("appearance_version")
     if found != APPEARANCE_VERSION and not allow_mismatch:
@@ -310,7 +309,7 @@ class _Dist:
 
 
 def _init_distributed(device_spec: str = "cpu") -> tuple[_Dist, torch.device]:
-    from model.device import resolve_device
+    from sumodrive.model.device import resolve_device
 
     world = int(os.environ.get("WORLD_SIZE", "1"))
     if world <= 1:
@@ -367,7 +366,7 @@ def train(cfg: TrainConfig) -> TrainResult:
     if not chosen:
         raise SumodriveError(f"no episode of {data} matches --weathers {cfg.weathers} / --hours {cfg.hours}; "
                              "widen the selection")  # fmt: skip
-    from harness.core.config import check_learning_weathers
+    from sumodrive.harness.core.config import check_learning_weathers
 
     check_learning_weathers(sorted({e.weather for e in chosen}), "train", cfg.allow_test_weather)
     n_commands = max(e.n_commands for e in chosen)
@@ -381,7 +380,7 @@ def train(cfg: TrainConfig) -> TrainResult:
 
     mask_meta, mask_state = None, None
     if cfg.mask_predictor is not None:
-        from model.u2net import load_mask_predictor
+        from sumodrive.model.u2net import load_mask_predictor
 
         predictor, mask_meta = load_mask_predictor(cfg.mask_predictor)
         mask_state = predictor.state_dict()
@@ -420,7 +419,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         "allow_test_weather": cfg.allow_test_weather,
     }
     if preset.augment:
-        from model.augment import PhotometricAugment
+        from sumodrive.model.augment import PhotometricAugment
 
         run_meta["augment"] = PhotometricAugment(cfg.seed).meta()
 
@@ -428,7 +427,7 @@ def train(cfg: TrainConfig) -> TrainResult:
     np.random.seed(cfg.seed % 2**32)
     model = CILpp(model_cfg)
     if cfg.backbone_weights is not None:
-        from model.resnet import ResNetWeightsError, load_torchvision_state_dict
+        from sumodrive.model.resnet import ResNetWeightsError, load_torchvision_state_dict
 
         try:
             load_torchvision_state_dict(model.backbone, cfg.backbone_weights)
@@ -447,7 +446,7 @@ def train(cfg: TrainConfig) -> TrainResult:
         run_meta["init_from"] = {"path": str(cfg.init_from), "epoch": start.meta.get("epoch")}
     heads = None
     if preset.aux_weight > 0:  # auxiliary segmentation + depth heads on the backbone's feature map
-        from model.dense import DenseHeads
+        from sumodrive.model.dense import DenseHeads
 
         heads = DenseHeads(model.backbone.out_channels)
         model.backbone.register_forward_hook(_keep_features)
@@ -482,7 +481,7 @@ def train(cfg: TrainConfig) -> TrainResult:
                  balance_bins=preset.balance_bins, with_labels=heads is not None)  # fmt: skip
     augment = None
     if preset.augment:
-        from model.augment import PhotometricAugment
+        from sumodrive.model.augment import PhotometricAugment
 
         augment = PhotometricAugment(cfg.seed)
     train_ds = DrivingDataset(data, train_eps, augment=augment, **ds_kw)
@@ -670,7 +669,7 @@ def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, d
     if with_speed:  # CILRS: the speed from the images alone, L1 on the normalised speed
         loss = loss + preset.speed_loss_weight * (out[2].float() - speed).abs().mean()
     if aux is not None:
-        from model.dense import dense_losses
+        from sumodrive.model.dense import dense_losses
 
         ce, l1 = dense_losses(aux, batch["seg"].to(device), batch["depth"].to(device))
         loss = loss + preset.aux_weight * (ce + l1)

@@ -28,10 +28,9 @@ from pathlib import Path
 
 import torch
 import torch.nn.functional as F
+from sumodrive.harness.core.atomic import atomic_file
+from sumodrive.harness.core.errors import SumodriveError
 from torch import nn
-
-from harness.core.atomic import atomic_file
-from harness.core.errors import SumodriveError
 
 FORMAT_NAME = "sumodrive-u2net"
 FORMAT_VERSION = 1

@@ -1,5 +1,5 @@
 """The software renderer (layer 2): static scene, actors, rasterizer, shading, cameras, image IO."""
 
-from render.jit import configure
+from sumodrive.render.jit import configure
 
 configure()

@@ -17,10 +17,9 @@ from functools import cache, lru_cache
 import numpy as np
 import trimesh
 from numba import njit
-
-from harness.core.types import Snapshot
-from render import labels as L
-from render.scene import (
+from sumodrive.harness.core.types import Snapshot
+from sumodrive.render import labels as L
+from sumodrive.render.scene import (
     LAMP_GREEN,
     LAMP_RED,
     LAMP_YELLOW,

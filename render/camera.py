@@ -15,8 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-from harness.core.types import CameraSpec, Pose
+from sumodrive.harness.core.types import CameraSpec, Pose
 
 
 def camera_yaw_world_rad(pose: Pose, spec: CameraSpec) -> float:

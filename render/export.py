@@ -11,10 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 import trimesh
-
-from render.actors import ActorMesh
-from render.labels import CARLA_PALETTE
-from render.scene import StaticScene
+from sumodrive.render.actors import ActorMesh
+from sumodrive.render.labels import CARLA_PALETTE
+from sumodrive.render.scene import StaticScene
 
 #: world (z up) -> glTF (y up): x stays, y = z, z = -y
 Z_UP_TO_Y_UP = np.array([[1.0, 0, 0, 0], [0, 0, 1.0, 0], [0, -1.0, 0, 0], [0, 0, 0, 1.0]])

@@ -13,9 +13,8 @@ import os
 
 import cv2
 import numpy as np
-
-from harness.core.atomic import atomic_write_bytes
-from render.labels import CARLA_PALETTE, NUM_LABELS
+from sumodrive.harness.core.atomic import atomic_write_bytes
+from sumodrive.render.labels import CARLA_PALETTE, NUM_LABELS
 
 #: CARLA's depth encoding: far plane and the largest 24-bit value.
 CARLA_DEPTH_FAR_M = 1000.0

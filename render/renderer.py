@@ -18,14 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-
-from harness.core.config import Weather
-from harness.core.types import CameraSpec, Pose, Snapshot
-from harness.maps.mapinfo import MapInfo, load_map
-from render import labels as L
-from render.actors import ActorMesh, build_actors, lamp_colors
-from render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
-from render.raster import (
+from sumodrive.harness.core.config import Weather
+from sumodrive.harness.core.types import CameraSpec, Pose, Snapshot
+from sumodrive.harness.maps.mapinfo import MapInfo, load_map
+from sumodrive.render import labels as L
+from sumodrive.render.actors import ActorMesh, build_actors, lamp_colors
+from sumodrive.render.camera import aabb_in_frustum, frustum_planes, intrinsics, world_to_camera
+from sumodrive.render.raster import (
     EMPTY_DEPTH,
     EMPTY_FACE,
     TILE_PX,
@@ -34,8 +33,8 @@ from render.raster import (
     raster_faces,
     tile_max,
 )
-from render.scene import StaticScene, build_scene, load_scene
-from render.shading import (
+from sumodrive.render.scene import StaticScene, build_scene, load_scene
+from sumodrive.render.shading import (
     N_REC,
     SKY_DEPTH_M,
     Lighting,

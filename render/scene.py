@@ -33,10 +33,9 @@ import numpy as np
 import shapely
 import trimesh
 from shapely.geometry.polygon import orient
-
-from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
-from render import labels as L
-from render.jit import user_cache_dir
+from sumodrive.harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
+from sumodrive.render import labels as L
+from sumodrive.render.jit import user_cache_dir
 
 log = logging.getLogger(__name__)
 
@@ -635,7 +634,7 @@ SCENE_CODE = (Path(__file__), Path(L.__file__), Path(__file__).resolve().parents
 
 def _source_digest(town: str) -> str:
     """Digest of what the town's scene is built from: its network, its scenery and ``SCENE_CODE``."""
-    from harness.maps.towns import net_file, scenery_file
+    from sumodrive.harness.maps.towns import net_file, scenery_file
 
     h = hashlib.sha256()
     for p in (net_file(town), scenery_file(town), *SCENE_CODE):

@@ -29,9 +29,8 @@ from functools import lru_cache
 import cv2
 import numpy as np
 from numba import njit, prange
-
-from harness.core.config import Weather
-from render.jit import cached_first
+from sumodrive.harness.core.config import Weather
+from sumodrive.render.jit import cached_first
 
 SKY_DEPTH_M = 1000.0
 
@@ -522,7 +521,7 @@ _CACHED_FIRST = False
 
 def warm_up() -> None:
     """Compile (and cache) the shading kernel for the argument types ``shade`` passes it."""
-    from harness.core.config import get_weather
+    from sumodrive.harness.core.config import get_weather
 
     fidx = np.zeros((2, 2), np.int32)
     records = np.zeros((1, N_REC), np.uint32)

@@ -4,11 +4,11 @@ import re
 import subprocess
 import sys
 
-from harness.core.config import load_suite, suite_names
+from sumodrive.harness.core.config import load_suite, suite_names
 
 
 def run(*args):
-    return subprocess.run([sys.executable, "-m", "harness.cli", *args], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "sumodrive", *args], capture_output=True, text=True)
 
 
 def columns(table: str) -> list[dict[str, str]]:
@@ -73,7 +73,7 @@ def test_device_cuda_without_cuda_is_one_line_naming_the_fix():
 
 
 def test_seed_and_route_lists_are_parsed_strictly():
-    from harness.cli import MAX_LIST, int_list
+    from sumodrive.harness.cli import MAX_LIST, int_list
 
     assert int_list("0-2,5", "--seeds") == [0, 1, 2, 5] and int_list(" 7 ", "--seeds") == [7]
     for text, words in (("0,,1", "must be non-negative integers"), ("-1", "must be non-negative"),

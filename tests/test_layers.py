@@ -4,6 +4,7 @@ module takes another module's ``_private`` names.
 
 Layers, from the bottom (``docs/architecture.md``)::
 
+    0 sumo_scenarios               where the towns, weathers and suites lie
     0 harness.core                 types, errors, atomic writes, config, dataset format, versions
     1 harness.maps                 towns, MapInfo, routes, suite generation
     2 harness.sim, render          the SUMO world; the rasterizer
@@ -13,6 +14,11 @@ Layers, from the bottom (``docs/architecture.md``)::
     6 harness.runs, harness.data   runner, results, replay, video, agent specs; collection
     6 harness.gym_env              the Gymnasium environment
     7 harness.cli, harness.suitegen  the entry points
+    8 sumodrive                    the installed package's own modules (version, Python API, ``python -m``)
+
+Everything is imported under the one installed name: ``harness/`` is ``sumodrive.harness``, ``model/``
+is ``sumodrive.model``, ``render/`` is ``sumodrive.render`` (``pyproject.toml``); an import of the bare
+folder names is refused too, since the wheel puts nothing but ``sumodrive`` on the import path.
 """
 
 from __future__ import annotations
@@ -23,8 +29,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ("harness", "render", "model")
+PACKAGES = ("harness", "render", "model", "sumo_scenarios")
+OWN = "sumodrive"  # the installed import name; its own folder holds the top-level modules
 LAYERS = {
+    "sumo_scenarios": 0,  # the scenario data's paths
     "harness.core": 0,
     "harness.maps": 1,
     "harness.sim": 2,
@@ -38,7 +46,17 @@ LAYERS = {
     "harness.cli": 7,
     "harness.suitegen": 7,
     "harness": 7,  # the package's own __init__
+    OWN: 8,
 }
+
+
+def canonical(module: str) -> str | None:
+    """A project module's name in the layer table: ``sumodrive.harness.core.x`` is ``harness.core.x``;
+    ``sumodrive`` and its own modules stay as they are; None for what is not ours."""
+    parts = module.split(".")
+    if parts[0] != OWN:
+        return None
+    return ".".join(parts[1:]) if len(parts) > 1 and parts[1] in PACKAGES else module
 
 
 def layer_of(module: str) -> int:
@@ -56,24 +74,37 @@ def module_name(path: Path, root: Path = ROOT) -> str:
 
 
 def project_modules(root: Path = ROOT) -> dict[str, Path]:
-    return {module_name(p, root): p for pkg in PACKAGES for p in sorted((root / pkg).rglob("*.py"))}
+    return {module_name(p, root): p for pkg in (*PACKAGES, OWN) for p in sorted((root / pkg).rglob("*.py"))}
+
+
+def bare_imports(path: Path) -> list[str]:
+    """Imports of a file that name a project folder without ``sumodrive.`` (``from harness.x import y``)."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+            [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else []  # fmt: skip
+        out += [f"{path}:{node.lineno}: {n}" for n in names if n.split(".")[0] in PACKAGES]
+    return out
 
 
 def imports_of(path: Path, modules: dict[str, Path], root: Path = ROOT) -> list[tuple[int, str, tuple[str, ...]]]:
     """(line, imported project module, names taken) for every import statement of a file, at any
-    depth; ``from pkg import mod`` counts as importing ``pkg.mod``."""
+    depth, in the layer table's names (``sumodrive.`` dropped); ``from pkg import mod`` counts as
+    importing ``pkg.mod``."""
     out = []
     me = module_name(path, root)
     for node in ast.walk(ast.parse(path.read_text(), str(path))):
         if isinstance(node, ast.Import):
-            out += [(node.lineno, a.name, ()) for a in node.names if a.name.split(".")[0] in PACKAGES]
+            out += [(node.lineno, canonical(a.name), ()) for a in node.names if canonical(a.name)]
         elif isinstance(node, ast.ImportFrom):
             base = node.module or ""
             if node.level:  # relative import
                 pkg = me.split(".")[: len(me.split(".")) - node.level + (path.name == "__init__.py")]
                 base = ".".join([*pkg, base] if base else pkg)
-            if base.split(".")[0] not in PACKAGES:
+            elif canonical(base) is None:
                 continue
+            else:
+                base = canonical(base)
             names = tuple(a.name for a in node.names)
             subs = [f"{base}.{n}" for n in names if f"{base}.{n}" in modules]
             out += [(node.lineno, s, ()) for s in subs]
@@ -139,6 +170,11 @@ def test_every_module_has_a_layer():
         layer_of(mod)
 
 
+def test_every_import_names_the_installed_package():
+    bare = [line for path in project_modules().values() for line in bare_imports(path)]
+    assert not bare, "imports without the sumodrive. prefix:\n" + "\n".join(bare)
+
+
 def test_no_import_points_up_a_layer():
     upward, _private, _cycles = violations()
     assert not upward, "imports against the layer rule:\n" + "\n".join(upward)
@@ -157,18 +193,18 @@ def test_no_import_cycles_between_modules():
 @pytest.mark.parametrize(
     "module,source,expect",
     [
-        ("render/extra.py", "def f():\n    from harness.eval.loop import run_loop\n", "upward"),
-        ("harness/core/extra.py", "import harness.maps.mapinfo\n", "upward"),
-        ("harness/maps/extra.py", "from harness.maps.towns import _private_thing\n", "private"),
-        ("harness/sim/extra.py", "from harness.sim import extra2\n", "cycle"),
+        ("render/extra.py", "def f():\n    from sumodrive.harness.eval.loop import run_loop\n", "upward"),
+        ("harness/core/extra.py", "import sumodrive.harness.maps.mapinfo\n", "upward"),
+        ("harness/maps/extra.py", "from sumodrive.harness.maps.towns import _private_thing\n", "private"),
+        ("harness/sim/extra.py", "from sumodrive.harness.sim import extra2\n", "cycle"),
     ],
 )
 def test_the_rule_catches_what_it_forbids(tmp_path, module, source, expect):
-    for pkg in PACKAGES:
+    for pkg in (*PACKAGES, OWN):
         (tmp_path / pkg).mkdir()
     for rel in ("harness/maps/towns.py", "harness/sim/extra2.py", "harness/eval/loop.py", "harness/maps/mapinfo.py"):
         (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
-        (tmp_path / rel).write_text("from harness.sim import extra\n" if rel.endswith("extra2.py") else "")
+        (tmp_path / rel).write_text("from sumodrive.harness.sim import extra\n" if rel.endswith("extra2.py") else "")
     (tmp_path / module).parent.mkdir(parents=True, exist_ok=True)
     (tmp_path / module).write_text(source)
     upward, private, cycles = violations(tmp_path)

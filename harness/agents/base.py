@@ -12,8 +12,8 @@ from __future__ import annotations
 import logging
 from typing import Protocol, runtime_checkable
 
-from harness.core.types import Control, EpisodeInfo, Observation, Sensors
-from harness.core.workers import Terminated
+from sumodrive.harness.core.types import Control, EpisodeInfo, Observation, Sensors
+from sumodrive.harness.core.workers import Terminated
 
 log = logging.getLogger(__name__)
 

@@ -26,8 +26,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-
-from harness.core.types import CameraSpec
+from sumodrive.harness.core.types import CameraSpec
 
 RGB, SEG, DEPTH = "sensor.camera.rgb", "sensor.camera.semantic_segmentation", "sensor.camera.depth"
 SPEEDOMETER, GNSS, IMU = "sensor.speedometer", "sensor.other.gnss", "sensor.other.imu"
@@ -192,7 +191,7 @@ def bgra_depth(depth: np.ndarray) -> np.ndarray:
     """Depth along the optical axis ``depth (H, W)`` [m] as CARLA's raw depth: BGRA of the 24-bit
     value ``round(d / 1000 m * (2^24 - 1))`` (R low byte, G middle, B high); 1000 m and beyond
     (the sky) encode as 1000 m."""
-    from render.io import encode_depth_carla  # (cv2) only once a depth camera is read
+    from sumodrive.render.io import encode_depth_carla  # (cv2) only once a depth camera is read
 
     return bgra_rgb(encode_depth_carla(depth))
 

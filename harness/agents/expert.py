@@ -22,11 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-
-from harness.core.rules import REAR_SEGMENT_TAIL_M
-from harness.core.types import Control, EgoFacts, EpisodeInfo, LightStates, Observation, Sensors
-from harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map
-from harness.sim.dynamics import GRAVITY_MPS2, VehicleParams
+from sumodrive.harness.core.rules import REAR_SEGMENT_TAIL_M
+from sumodrive.harness.core.types import Control, EgoFacts, EpisodeInfo, LightStates, Observation, Sensors
+from sumodrive.harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map
+from sumodrive.harness.sim.dynamics import GRAVITY_MPS2, VehicleParams
 
 
 @dataclass(frozen=True)

@@ -50,11 +50,10 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
-
-from harness.agents import carla_sensors as cs
-from harness.agents.base import INTERRUPTS, exc_text
-from harness.core.errors import SumodriveError
-from harness.core.types import Control, EpisodeInfo, Observation, Sensors
+from sumodrive.harness.agents import carla_sensors as cs
+from sumodrive.harness.agents.base import INTERRUPTS, exc_text
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control, EpisodeInfo, Observation, Sensors
 
 log = logging.getLogger(__name__)
 

@@ -3,9 +3,9 @@
 simulation step (``config``), the dataset format (``dataformat``), code versions (``versions``)
 and the rule constants the checks and the expert agree on (``rules``)."""
 
-from harness.core.config import STEP_S, Suite, Weather, get_weather, load_suite
-from harness.core.errors import SumodriveError
-from harness.core.types import (
+from sumodrive.harness.core.config import STEP_S, Suite, Weather, get_weather, load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import (
     CameraSpec,
     Control,
     EgoFacts,

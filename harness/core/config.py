@@ -26,9 +26,8 @@ from pydantic import (
     field_validator,
     model_validator,
 )
-
-from harness.core.errors import SumodriveError
-from sumo_scenarios import SUITES_DIR, WEATHERS_FILE
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.sumo_scenarios import SUITES_DIR, WEATHERS_FILE
 
 STEP_S = 0.1  # [s] the simulation step of every closed loop (10 Hz); datasets record one frame per step
 TRAINING_WEATHERS = ("ClearNoon", "WetNoon", "HardRainNoon", "ClearSunset")

@@ -30,12 +30,11 @@ import json
 from pathlib import Path
 
 import numpy as np
-
-from harness.core.atomic import named
-from harness.core.config import STEP_S
-from harness.core.errors import SumodriveError
-from harness.core.types import MODALITIES as RENDERED
-from harness.core.types import default_rig
+from sumodrive.harness.core.atomic import named
+from sumodrive.harness.core.config import STEP_S
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import MODALITIES as RENDERED
+from sumodrive.harness.core.types import default_rig
 
 FORMAT_NAME = "sumodrive-expert-data"
 FORMAT_VERSION = 1

@@ -19,8 +19,8 @@ import os
 import re
 from pathlib import Path
 
-from harness.core.errors import SumodriveError
-from harness.core.lock import LOCK_NAME
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.lock import LOCK_NAME
 
 RUN, DATASET = "run", "dataset"
 TRAINING, PRETRAINING, REPORT, RENDER = "training", "pretraining", "report", "renders"

@@ -18,7 +18,7 @@ import os
 from collections.abc import Iterator
 from pathlib import Path
 
-from harness.core.errors import SumodriveError
+from sumodrive.harness.core.errors import SumodriveError
 
 LOCK_NAME = ".sumodrive.lock"
 

@@ -1,6 +1,6 @@
 """Layer 6: training data — ``sumodrive collect`` (``collect``); the format it writes is
 ``harness.core.dataformat``."""
 
-from harness.data.collect import CollectConfig, collect, record_episode
+from sumodrive.harness.data.collect import CollectConfig, collect, record_episode
 
 __all__ = ["CollectConfig", "collect", "record_episode"]

@@ -54,10 +54,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-
-from harness.core.atomic import atomic_write_text
-from harness.core.config import STEP_S, TRAINING_WEATHERS
-from harness.core.dataformat import (
+from sumodrive.harness.core.atomic import atomic_write_text
+from sumodrive.harness.core.config import STEP_S, TRAINING_WEATHERS
+from sumodrive.harness.core.dataformat import (
     CAMERAS,
     DEPTH_ENCODING,
     DRIVER_EXPERT,
@@ -75,19 +74,19 @@ from harness.core.dataformat import (
     read_episode_meta,
     write_frame_images,
 )
-from harness.core.errors import SumodriveError
-from harness.core.folders import DATASET, prepare_out
-from harness.core.lock import folder_lock
-from harness.core.threads import single_thread
-from harness.core.types import Control, EpisodeInfo, default_rig
-from harness.core.versions import git_commit_label, sumodrive_version
-from harness.core.workers import worker_guard
-from harness.eval.criteria import RouteProgress
-from harness.eval.criteria.events import StepState
-from harness.eval.criteria.route import RouteDeviationRule
-from harness.eval.loop import Episode, LoopStep, Rig, render_seed, run_loop
-from harness.eval.profiles import LEADERBOARD_GOAL_RADIUS_M
-from harness.maps.mapinfo import draw_route_between, load_map
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import DATASET, prepare_out
+from sumodrive.harness.core.lock import folder_lock
+from sumodrive.harness.core.threads import single_thread
+from sumodrive.harness.core.types import Control, EpisodeInfo, default_rig
+from sumodrive.harness.core.versions import git_commit_label, sumodrive_version
+from sumodrive.harness.core.workers import worker_guard
+from sumodrive.harness.eval.criteria import RouteProgress
+from sumodrive.harness.eval.criteria.events import StepState
+from sumodrive.harness.eval.criteria.route import RouteDeviationRule
+from sumodrive.harness.eval.loop import Episode, LoopStep, Rig, render_seed, run_loop
+from sumodrive.harness.eval.profiles import LEADERBOARD_GOAL_RADIUS_M
+from sumodrive.harness.maps.mapinfo import draw_route_between, load_map
 
 log = logging.getLogger(__name__)
 
@@ -178,8 +177,8 @@ def episode_stream(town: str, weather: str, density: str, index: int, round_: in
 
 def validate_config(config: CollectConfig) -> None:
     """Raise ``SumodriveError`` naming the bad option and its fix."""
-    from harness.core.config import DENSITY_NAMES, get_weather
-    from harness.maps.towns import TOWN_NAMES
+    from sumodrive.harness.core.config import DENSITY_NAMES, get_weather
+    from sumodrive.harness.maps.towns import TOWN_NAMES
 
     if config.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {config.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
@@ -191,7 +190,7 @@ def validate_config(config: CollectConfig) -> None:
         raise SumodriveError(f"--weathers repeats a name: {','.join(config.weathers)}")
     for w in config.weathers:
         get_weather(w)  # raises with the list of valid names
-    from harness.core.config import check_learning_weathers
+    from sumodrive.harness.core.config import check_learning_weathers
 
     check_learning_weathers(config.weathers, "collect", config.allow_test_weather)
     if not (config.hours > 0 and math.isfinite(config.hours)):
@@ -372,7 +371,7 @@ _POLICIES: dict[str, object] = {}
 def _policy(path: str):
     """The checkpoint's policy agent, loaded once per process (a collection worker drives many episodes)."""
     if path not in _POLICIES:
-        from harness.runs.agents import resolve_agent
+        from sumodrive.harness.runs.agents import resolve_agent
 
         _POLICIES[path] = resolve_agent(path, device="cpu")
     return _POLICIES[path]
@@ -479,9 +478,9 @@ def record_episode(plan: EpisodePlan, data_dir: Path, on_frame: Callable[[int], 
 
 
 def _record_into(plan: EpisodePlan, tmp: Path, final: Path, on_frame, versions) -> dict:
-    from harness.agents.expert import ExpertAgent
-    from model.masks import max_depth_for_town
-    from render.version import APPEARANCE_VERSION
+    from sumodrive.harness.agents.expert import ExpertAgent
+    from sumodrive.model.masks import max_depth_for_town
+    from sumodrive.render.version import APPEARANCE_VERSION
 
     mapinfo = load_map(plan.town)
     choice, route = draw_route(plan.town, np.random.default_rng([plan.seed, plan.stream, 1]))
@@ -617,7 +616,7 @@ def write_manifest(data_dir: Path) -> dict:
 
 def check_appendable(data_dir: Path, image_size_px: int) -> None:
     """Refuse to add data of another appearance version or image size to ``data_dir``."""
-    from render.version import APPEARANCE_VERSION
+    from sumodrive.render.version import APPEARANCE_VERSION
 
     eps = scan_episodes(data_dir)
     for e in eps:
@@ -691,7 +690,7 @@ def collect(config: CollectConfig, on_episode: Callable[[dict], None] | None = N
         versions = {"git_commit": git_commit_label(), "sumodrive_version": sumodrive_version()}
         planners = [ConditionPlanner(config, w) for w in config.weathers]
 
-        from harness.core.progress import progress_bar
+        from sumodrive.harness.core.progress import progress_bar
 
         bar = progress_bar(config.target_frames() * len(planners), "collect", "frame", config.progress, smoothing=0.1)
         try:

@@ -13,18 +13,17 @@ their events and decides when the episode ends (``metrics.md`` in ``docs/``):
 from __future__ import annotations
 
 import numpy as np
-
-from harness.core.types import Snapshot
-from harness.eval.criteria import COLLISION_TYPES, Event, RouteProgress
-from harness.eval.criteria.collisions import CollisionRule
-from harness.eval.criteria.events import StepState
-from harness.eval.criteria.lanes import OutsideLanesRule
-from harness.eval.criteria.red_lights import RedLightRule
-from harness.eval.criteria.route import RouteDeviationRule
-from harness.eval.criteria.stop_signs import StopSignRule
-from harness.eval.criteria.termination import AgentBlockedRule, TimeoutRule
-from harness.eval.profiles import ScoringProfile
-from harness.maps.mapinfo import Route
+from sumodrive.harness.core.types import Snapshot
+from sumodrive.harness.eval.criteria import COLLISION_TYPES, Event, RouteProgress
+from sumodrive.harness.eval.criteria.collisions import CollisionRule
+from sumodrive.harness.eval.criteria.events import StepState
+from sumodrive.harness.eval.criteria.lanes import OutsideLanesRule
+from sumodrive.harness.eval.criteria.red_lights import RedLightRule
+from sumodrive.harness.eval.criteria.route import RouteDeviationRule
+from sumodrive.harness.eval.criteria.stop_signs import StopSignRule
+from sumodrive.harness.eval.criteria.termination import AgentBlockedRule, TimeoutRule
+from sumodrive.harness.eval.profiles import ScoringProfile
+from sumodrive.harness.maps.mapinfo import Route
 
 TERMINAL_EVENTS = frozenset({"timeout", "agent_blocked", "route_deviation"})
 

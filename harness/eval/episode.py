@@ -14,18 +14,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-
-from harness.agents.base import Agent, agent_name
-from harness.core.config import STEP_S, Suite
-from harness.core.types import EpisodeInfo
-from harness.eval import criteria as C
-from harness.eval.checks import EpisodeChecks
-from harness.eval.loop import Episode, LoopEnd, LoopStep, render_seed, run_loop
-from harness.eval.profiles import get_profile
-from harness.eval.scenarios import ScenarioDirector
-from harness.eval.scoring import score_episode
-from harness.maps.mapinfo import load_map, plan_route
-from harness.sim.world import World
+from sumodrive.harness.agents.base import Agent, agent_name
+from sumodrive.harness.core.config import STEP_S, Suite
+from sumodrive.harness.core.types import EpisodeInfo
+from sumodrive.harness.eval import criteria as C
+from sumodrive.harness.eval.checks import EpisodeChecks
+from sumodrive.harness.eval.loop import Episode, LoopEnd, LoopStep, render_seed, run_loop
+from sumodrive.harness.eval.profiles import get_profile
+from sumodrive.harness.eval.scenarios import ScenarioDirector
+from sumodrive.harness.eval.scoring import score_episode
+from sumodrive.harness.maps.mapinfo import load_map, plan_route
+from sumodrive.harness.sim.world import World
 
 log = logging.getLogger(__name__)
 

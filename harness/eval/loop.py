@@ -35,13 +35,22 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from harness.agents.base import INTERRUPTS, Agent, AgentError, AgentTimeout, exc_text
-from harness.core.config import STEP_S, get_weather
-from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
-from harness.eval.scenarios import ScenarioDirector
-from harness.maps.mapinfo import Route
-from harness.sim import dynamics
-from harness.sim.world import World
+from sumodrive.harness.agents.base import INTERRUPTS, Agent, AgentError, AgentTimeout, exc_text
+from sumodrive.harness.core.config import STEP_S, get_weather
+from sumodrive.harness.core.types import (
+    CameraSpec,
+    Control,
+    EgoFacts,
+    EpisodeInfo,
+    NextLink,
+    Observation,
+    Sensors,
+    Snapshot,
+)
+from sumodrive.harness.eval.scenarios import ScenarioDirector
+from sumodrive.harness.maps.mapinfo import Route
+from sumodrive.harness.sim import dynamics
+from sumodrive.harness.sim.world import World
 
 KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
 
@@ -191,7 +200,7 @@ class ClosedLoop:
         """Load the renderer (when something is rendered), open the world, place the ego, run ``setup``."""
         episode, route = self.episode, self.episode.route
         if self.requests and self.renderer is None:
-            from render.renderer import renderer_for  # heavy: only when something is rendered
+            from sumodrive.render.renderer import renderer_for  # heavy: only when something is rendered
 
             self.renderer = renderer_for(episode.town)
         self.weather = get_weather(episode.weather)

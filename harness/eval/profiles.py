@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-from harness.core.config import STEP_S
-from harness.core.errors import SumodriveError
-from harness.eval.criteria.collisions import CollisionSettings
+from sumodrive.harness.core.config import STEP_S
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.eval.criteria.collisions import CollisionSettings
 
 LEADERBOARD_GOAL_RADIUS_M = 10.0  # [m] Leaderboard: RC 100 needs > 99 % of the route and the centre this close
 NOCRASH_GOAL_RADIUS_M = 2.0  # [m] NoCrash's goal radius

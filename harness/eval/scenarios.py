@@ -50,13 +50,12 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-
-from harness.agents.expert import JunctionCrossing, route_crossings
-from harness.core.config import SCENARIO_TYPES, ScenarioSpec
-from harness.core.types import Control
-from harness.eval.criteria.events import Event
-from harness.maps.mapinfo import Route, light_link_table, load_map, read_net
-from harness.sim.actors import ACTOR_SIZE, BICYCLE, PERSON, VAN, ScriptedActor
+from sumodrive.harness.agents.expert import JunctionCrossing, route_crossings
+from sumodrive.harness.core.config import SCENARIO_TYPES, ScenarioSpec
+from sumodrive.harness.core.types import Control
+from sumodrive.harness.eval.criteria.events import Event
+from sumodrive.harness.maps.mapinfo import Route, light_link_table, load_map, read_net
+from sumodrive.harness.sim.actors import ACTOR_SIZE, BICYCLE, PERSON, VAN, ScriptedActor
 
 SCENARIO_TIMEOUT_S = 240.0  # [s] Leaderboard 2.0's scenario timeout
 LOSS_POINTS_M = (12.0, 46.0, 72.0)  # [m] past the trigger: control-loss bursts

@@ -23,10 +23,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-
-from harness.core.config import PROTOCOLS
-from harness.eval.criteria import COLLISION_TYPES, EVENT_TYPES, Event
-from harness.eval.profiles import SCORING_VERSIONS
+from sumodrive.harness.core.config import PROTOCOLS
+from sumodrive.harness.eval.criteria import COLLISION_TYPES, EVENT_TYPES, Event
+from sumodrive.harness.eval.profiles import SCORING_VERSIONS
 
 #: Multiplicative coefficients (LB1.0 and LB2.0). The two scenario terms exist only in lb2.
 PENALTY_COEFFICIENTS = {

@@ -15,10 +15,16 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-
-from harness.core.errors import SumodriveError
-from harness.core.types import CMD_CHANGE_LEFT, CMD_CHANGE_RIGHT, CMD_FOLLOW, CMD_LEFT, CMD_RIGHT, CMD_STRAIGHT
-from harness.maps.towns import layout, net_file, scenery_file
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import (
+    CMD_CHANGE_LEFT,
+    CMD_CHANGE_RIGHT,
+    CMD_FOLLOW,
+    CMD_LEFT,
+    CMD_RIGHT,
+    CMD_STRAIGHT,
+)
+from sumodrive.harness.maps.towns import layout, net_file, scenery_file
 
 COMMAND_LEAD_M = 6.0  # [m] a turn command is announced this far before the junction
 LANE_CHANGE_LENGTH_M = 18.0  # [m] length of one lane change along the road

@@ -5,10 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.harness.maps.towns import TOWN_NAMES, layout
 from tabulate import tabulate
-
-from harness.maps.mapinfo import load_map
-from harness.maps.towns import TOWN_NAMES, layout
 
 
 @dataclass(frozen=True)

@@ -22,11 +22,10 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
-
-from harness.core.atomic import atomic_write_text
-from harness.core.config import TOWN_NAMES
-from harness.core.errors import SumodriveError
-from sumo_scenarios import TOWNS_DIR
+from sumodrive.harness.core.atomic import atomic_write_text
+from sumodrive.harness.core.config import TOWN_NAMES
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.sumo_scenarios import TOWNS_DIR
 
 LANE_WIDTH_M = 3.5
 SIDEWALK_WIDTH_M = 2.5

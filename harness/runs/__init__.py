@@ -3,9 +3,9 @@
 video (``replay``, ``video``), the ``sumodrive render`` tool (``render_tool``) and the HTML report of
 run folders (``report``, drawn by ``report_figures``; matplotlib is imported only there)."""
 
-from harness.runs.agents import DEFAULT_AGENT, resolve_agent
-from harness.runs.replay import replay
-from harness.runs.results import EpisodeKey, rescore
-from harness.runs.runner import RunConfig, RunReport, evaluate
+from sumodrive.harness.runs.agents import DEFAULT_AGENT, resolve_agent
+from sumodrive.harness.runs.replay import replay
+from sumodrive.harness.runs.results import EpisodeKey, rescore
+from sumodrive.harness.runs.runner import RunConfig, RunReport, evaluate
 
 __all__ = ["DEFAULT_AGENT", "EpisodeKey", "RunConfig", "RunReport", "evaluate", "replay", "rescore", "resolve_agent"]

@@ -16,13 +16,12 @@ import zlib
 from pathlib import Path
 
 import numpy as np
-
-from harness.core.atomic import atomic_write_bytes
-from harness.core.config import get_weather
-from harness.core.errors import SumodriveError
-from harness.core.folders import RENDER, prepare_out
-from harness.core.types import Pose, Snapshot, default_rig
-from harness.maps.mapinfo import MapInfo
+from sumodrive.harness.core.atomic import atomic_write_bytes
+from sumodrive.harness.core.config import get_weather
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import RENDER, prepare_out
+from sumodrive.harness.core.types import Pose, Snapshot, default_rig
+from sumodrive.harness.maps.mapinfo import MapInfo
 
 EGO_LANE_FRACTION = 0.4
 MIN_CLEARANCE_M = 7.0  # [m] no vehicle centre this close to the ego camera's spot
@@ -72,7 +71,7 @@ def depth_preview(depth: np.ndarray) -> np.ndarray:
 
 def contact_sheet(frames: dict[str, dict[str, np.ndarray]], order=("left", "central", "right")) -> np.ndarray:
     """(3H, 3W, 3) uint8: cameras side by side; rows RGB / segmentation colours / depth."""
-    from render.io import colorize_seg
+    from sumodrive.render.io import colorize_seg
 
     rows = []
     for key in ("rgb", "seg", "depth"):
@@ -104,11 +103,11 @@ def render_to_folder(
     write the frames into ``out_dir``; returns the paths written. ``export_scene``: also write the
     static town and the frame's actors as binary glTF there (``render.export``). ``progress``: a
     bar of the warm-up steps on stderr."""
-    from harness.core.progress import progress_bar
-    from harness.sim.world import World
-    from render import io as rio
-    from render.camera import intrinsics
-    from render.renderer import BACKFACE_CULLING, Renderer
+    from sumodrive.harness.core.progress import progress_bar
+    from sumodrive.harness.sim.world import World
+    from sumodrive.render import io as rio
+    from sumodrive.render.camera import intrinsics
+    from sumodrive.render.renderer import BACKFACE_CULLING, Renderer
 
     w = get_weather(weather)
     if export_scene is not None and Path(export_scene).suffix.lower() != ".glb":
@@ -142,7 +141,7 @@ def render_to_folder(
     rio.save_rgb_png(out / "sheet.png", contact_sheet(frames, tuple(c.name for c in rig)))
     written.append(out / "sheet.png")
     if dump_scene:
-        from render.camera import world_to_camera
+        from sumodrive.render.camera import world_to_camera
 
         verts, faces, labels = renderer.scene_triangles(snap, pose, rig)
         arrays = {"vertices": verts, "faces": faces, "labels": labels,
@@ -155,8 +154,8 @@ def render_to_folder(
         atomic_write_bytes(out / "scene.npz", buf.getvalue())
         written.append(out / "scene.npz")
     if export_scene is not None:
-        from render.actors import build_actors
-        from render.export import scene_glb
+        from sumodrive.render.actors import build_actors
+        from sumodrive.render.export import scene_glb
 
         path = Path(export_scene)
         path.parent.mkdir(parents=True, exist_ok=True)

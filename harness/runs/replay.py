@@ -19,11 +19,10 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
-
-from harness.core.errors import SumodriveError
-from harness.core.types import Control, Observation, Sensors
-from harness.runs import results as R
-from harness.runs.results import EpisodeKey
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control, Observation, Sensors
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
 
@@ -48,7 +47,7 @@ class CaptureAgent:
     """Wraps an agent, records every step (see the module docstring)."""
 
     def __init__(self, agent) -> None:
-        from harness.agents.base import agent_name
+        from sumodrive.harness.agents.base import agent_name
 
         self.agent = agent
         self.name = agent_name(agent)
@@ -101,7 +100,7 @@ class ReplayResult:
 def read_manifest(run_dir: Path, schema=None) -> dict:
     """The run's ``manifest.json``, checked against ``schema`` (default: the whole
     ``harness.runs.schemas.RunManifest``); one line naming the field when it is damaged."""
-    from harness.runs import schemas
+    from sumodrive.harness.runs import schemas
 
     path = Path(run_dir) / "manifest.json"
     if not path.exists():
@@ -147,14 +146,14 @@ def replay(
     None = the run's own (its manifest's ``device``; ``cpu`` for runs that predate the field),
     the one that can give a bit-identical trajectory. ``progress``: bars of the episode's steps
     and of the video's frames on stderr."""
-    from harness.agents.base import close_agent
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.progress import progress_bar
-    from harness.core.threads import single_thread
-    from harness.eval.episode import run_episode, trajectory_sha256
-    from harness.eval.loop import agent_sensors
-    from harness.runs.agents import check_device, resolve_agent
-    from render.renderer import renderer_for
+    from sumodrive.harness.agents.base import close_agent
+    from sumodrive.harness.core.config import STEP_S, load_suite
+    from sumodrive.harness.core.progress import progress_bar
+    from sumodrive.harness.core.threads import single_thread
+    from sumodrive.harness.eval.episode import run_episode, trajectory_sha256
+    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.runs.agents import check_device, resolve_agent
+    from sumodrive.render.renderer import renderer_for
 
     run_dir = Path(run_dir)
     if device is not None:
@@ -199,7 +198,7 @@ def replay(
         else recorded_device  # fmt: skip
     capture = CaptureAgent(agent) if (video or fcd) else None
     driver = capture or agent
-    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S, AgentError, AgentTimeout
+    from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S, AgentError, AgentTimeout
 
     limit = manifest.get("agent_timeout_s", DEFAULT_AGENT_TIMEOUT_S) or None  # the run's; 0: none
     try:
@@ -222,7 +221,7 @@ def replay(
         log_sha, mismatch = _compare_log(steps_path, result.log, trajectory_sha256)
         log_missing = None if steps_path.exists() or R.is_error_status(str(row.iloc[0]["status"])) else steps_path
     if video and capture.steps:
-        from harness.runs.video import write_replay_video
+        from sumodrive.harness.runs.video import write_replay_video
 
         with progress_bar(len(capture.steps), "video", "step", progress) as bar:
             write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
@@ -245,7 +244,7 @@ def _device_note(manifest: dict, device: str) -> str:
 
 
 def _code_note(manifest: dict) -> str:
-    from harness.core.versions import git_state
+    from sumodrive.harness.core.versions import git_state
 
     then, now = manifest.get("git", {}), git_state()
     if not then.get("commit") or not now.get("commit"):
@@ -287,7 +286,7 @@ def write_fcd(path: str | Path, steps: list[StepCapture]) -> None:
     does not know the scripted actors of a route's scenarios, and its persons are its own, where
     the snapshots keep people on their walking areas and give a jammed walker the speed it really
     moves at: this file holds what was rendered and collided with."""
-    from harness.sim.world import EGO_LENGTH_M
+    from sumodrive.harness.sim.world import EGO_LENGTH_M
 
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<fcd-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '

@@ -34,22 +34,21 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from pandas.api.types import is_numeric_dtype
-
-from harness.core.atomic import atomic_write_bytes, atomic_write_text
-from harness.core.config import Suite, parse_suite
-from harness.core.errors import SumodriveError
-from harness.core.folders import DATASET, REPORT, RUN, folder_kind, prepare_out
-from harness.eval.criteria import EVENT_TYPES
-from harness.eval.scoring import infractions_per_km
-from harness.runs.leaderboard import LB_KEY
-from harness.runs.results import (
+from sumodrive.harness.core.atomic import atomic_write_bytes, atomic_write_text
+from sumodrive.harness.core.config import Suite, parse_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import DATASET, REPORT, RUN, folder_kind, prepare_out
+from sumodrive.harness.eval.criteria import EVENT_TYPES
+from sumodrive.harness.eval.scoring import infractions_per_km
+from sumodrive.harness.runs.leaderboard import LB_KEY
+from sumodrive.harness.runs.results import (
     SUMMARY_COLUMNS,
     per_seed_frame,
     read_episodes,
     read_infractions,
     summary_frame,
 )
-from sumo_scenarios import SUITES_DIR
+from sumodrive.sumo_scenarios import SUITES_DIR
 
 REPORT_VERSION = 1
 REPORT_KIND = "report"
@@ -231,7 +230,7 @@ def run_facts(folder: Path, manifest: dict | None, episodes: pd.DataFrame) -> Ru
 def failed_routes(suite: Suite, episodes: pd.DataFrame) -> tuple[tuple[tuple[int, np.ndarray, int], ...], list[int]]:
     """((route id, (N, 2) planned waypoints [m], failed episodes) of every route of ``suite`` with
     a failed episode, planned as the episode planned it; route ids that ``suite`` lacks)."""
-    from harness.maps.mapinfo import plan_route
+    from sumodrive.harness.maps.mapinfo import plan_route
 
     routes, missing = [], []
     for route_id, n in episodes[episodes["success"] == 0].groupby("route_id").size().items():
@@ -361,7 +360,7 @@ def runs_table(runs: Sequence[RunTables]) -> str:
 
 def summary_table(runs: Sequence[RunTables]) -> str:
     """Per weather (``all`` first), a row per run: seeds, episodes, SR, DS, RC, IS (mean ± std over seeds)."""
-    from harness.runs.report_figures import RunScores, weather_groups
+    from sumodrive.harness.runs.report_figures import RunScores, weather_groups
 
     rows = []
     for w in weather_groups([RunScores(r.label, r.per_seed, r.summary) for r in runs]):
@@ -376,7 +375,7 @@ def summary_table(runs: Sequence[RunTables]) -> str:
 
 
 def per_km_table(runs: Sequence[RunTables], classes: Sequence[str]) -> str:
-    from harness.runs.report_figures import CLASS_STYLE
+    from sumodrive.harness.runs.report_figures import CLASS_STYLE
 
     rows = [(CLASS_STYLE[c][0], *(f"{r.per_km[c]:.3f}" for r in runs)) for c in classes]
     return _table(("infractions per km", *(r.label for r in runs)), rows)
@@ -428,8 +427,14 @@ MAP_CAPTION = ("the planned route of every route with a failed episode (r<id>×<
 
 def figure_jobs(runs: Sequence[RunTables]) -> list[tuple[str, object]]:
     """(name, function drawing PNG bytes) of every figure of the page, in page order."""
-    from harness.maps.mapinfo import load_map
-    from harness.runs.report_figures import FailedRoute, RunScores, infractions_figure, map_figure, scores_figure
+    from sumodrive.harness.maps.mapinfo import load_map
+    from sumodrive.harness.runs.report_figures import (
+        FailedRoute,
+        RunScores,
+        infractions_figure,
+        map_figure,
+        scores_figure,
+    )
 
     classes = active_classes(runs)
     jobs: list[tuple[str, object]] = [
@@ -457,7 +462,7 @@ def render_page(runs: Sequence[RunTables], figures: dict[str, bytes], title: str
     """The HTML page (a string): tables, the figures in ``figures`` (name -> PNG) and notes."""
     classes = active_classes(runs)
     absent = [c for c in INFRACTION_CLASSES if c not in classes]
-    from harness.runs.report_figures import CLASS_STYLE
+    from sumodrive.harness.runs.report_figures import CLASS_STYLE
 
     parts = [
         "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">', f"<title>{_e(title)}</title>",

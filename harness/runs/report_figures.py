@@ -26,8 +26,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 from PIL import Image
-
-from harness.maps.mapinfo import LANE_DRIVE, MapInfo
+from sumodrive.harness.maps.mapinfo import LANE_DRIVE, MapInfo
 
 DPI = 100  # [px per inch]
 RUN_COLOURS = ("#4878d0", "#ee854a", "#6acc64", "#d65f5f", "#956cb4", "#8c613c", "#dc7ec0", "#797979")

@@ -30,12 +30,11 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-
-from harness.core.atomic import atomic_write_bytes, atomic_write_text
-from harness.core.errors import SumodriveError
-from harness.eval.criteria import Event
-from harness.eval.scoring import aggregate_per_seed, infraction_score
-from harness.runs.leaderboard import leaderboard_results
+from sumodrive.harness.core.atomic import atomic_write_bytes, atomic_write_text
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.eval.criteria import Event
+from sumodrive.harness.eval.scoring import aggregate_per_seed, infraction_score
+from sumodrive.harness.runs.leaderboard import leaderboard_results
 
 log = logging.getLogger(__name__)
 
@@ -238,7 +237,7 @@ class Journal:
 
 def read_record(path: Path) -> tuple[dict | None, str | None]:
     """(the journal record at ``path``, None) or (None, what is wrong with it)."""
-    from harness.runs.schemas import record_problem
+    from sumodrive.harness.runs.schemas import record_problem
 
     try:
         rec = json.loads(Path(path).read_text())
@@ -454,7 +453,7 @@ def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame
     """A run folder's table checked against its schema (``harness.runs.schemas.TABLES``), or a
     one-line ``SumodriveError`` naming it, the line and the field (the tables are written from
     the journal, so running the same evaluate again rewrites them)."""
-    from harness.runs.schemas import check_table
+    from sumodrive.harness.runs.schemas import check_table
 
     fix = "run the same evaluate again (it rewrites the tables from episodes/*.json)"
     if not path.is_file():
@@ -483,7 +482,7 @@ def rescore(
     ``summary_<version>.csv`` and ``simulation_results_<version>.json`` (the Leaderboard file of
     that version; the originals are never overwritten); ``progress``: a bar of the episodes on
     stderr."""
-    from harness.core.progress import progress_bar
+    from sumodrive.harness.core.progress import progress_bar
 
     folder = Path(folder)
     episodes = read_episodes(folder)

@@ -46,18 +46,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-
-from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
-from harness.core.config import Suite, load_suite, load_weathers
-from harness.core.errors import SumodriveError
-from harness.core.folders import RUN, prepare_out
-from harness.core.threads import THREAD_ENV, single_thread, thread_vars
-from harness.core.versions import git_state, package_version
-from harness.core.workers import worker_guard
-from harness.eval.profiles import get_profile
-from harness.runs import results as R
-from harness.runs.leaderboard import sensor_icons
-from harness.runs.results import EpisodeKey
+from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
+from sumodrive.harness.core.config import Suite, load_suite, load_weathers
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import RUN, prepare_out
+from sumodrive.harness.core.threads import THREAD_ENV, single_thread, thread_vars
+from sumodrive.harness.core.versions import git_state, package_version
+from sumodrive.harness.core.workers import worker_guard
+from sumodrive.harness.eval.profiles import get_profile
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs.leaderboard import sensor_icons
+from sumodrive.harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
 
@@ -125,7 +124,7 @@ def agent_identity(spec: str) -> dict:
     spec = str(spec).strip()
     if spec in ("expert", "brake"):
         return {"kind": "builtin", "spec": spec, "name": spec}
-    from harness.agents.leaderboard import file_sha256, is_leaderboard_spec, parse_spec
+    from sumodrive.harness.agents.leaderboard import file_sha256, is_leaderboard_spec, parse_spec
 
     if is_leaderboard_spec(spec):
         lb = parse_spec(spec)
@@ -176,11 +175,11 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     Never raises for an agent or simulation error: the error becomes the episode's status; an
     agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
     agent is then not closed: its hung call may still hold it)."""
-    from harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
-    from harness.eval.episode import run_episode
-    from harness.eval.loop import agent_sensors
-    from harness.runs.agents import resolve_agent
-    from render.renderer import renderer_for
+    from sumodrive.harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
+    from sumodrive.harness.eval.episode import run_episode
+    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.runs.agents import resolve_agent
+    from sumodrive.render.renderer import renderer_for
 
     single_thread()
     wall = time.perf_counter()
@@ -228,7 +227,7 @@ def _failed(suite: Suite, task: EpisodeTask, agent: str, kind: str, exc: BaseExc
 def _route_length(suite: Suite, route_id: int) -> float:
     """Planned length of a route [m] (NaN if it cannot be planned)."""
     try:
-        from harness.maps.mapinfo import plan_route
+        from sumodrive.harness.maps.mapinfo import plan_route
 
         spec = suite.routes[route_id]
         return plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
@@ -446,7 +445,7 @@ def _check_manifest(folder: Path, new: dict) -> dict:
     (the selection is the union of both runs)."""
     if not (folder / "manifest.json").exists():
         return new
-    from harness.runs.schemas import read_manifest
+    from sumodrive.harness.runs.schemas import read_manifest
 
     old = read_manifest(folder)
     if old["suite"]["sha256"] != new["suite"]["sha256"]:
@@ -503,18 +502,18 @@ def evaluate(cfg: RunConfig) -> RunReport:
         raise SumodriveError(f"--agent-timeout must be a number of seconds > 0 (0: no limit); got {limit!r}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
     suite = load_suite(cfg.suite)
-    from harness.maps.mapinfo import check_suite_routes
+    from sumodrive.harness.maps.mapinfo import check_suite_routes
 
     check_suite_routes(suite)
     agent = agent_identity(cfg.agent)
-    from harness.runs.agents import check_device, resolve_agent
+    from sumodrive.harness.runs.agents import check_device, resolve_agent
 
     check_device(cfg.device)
     # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
     probe = resolve_agent(cfg.agent, device=cfg.device)
     device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
-    from harness.agents.base import AgentError, close_agent
-    from harness.eval.loop import agent_sensors
+    from sumodrive.harness.agents.base import AgentError, close_agent
+    from sumodrive.harness.eval.loop import agent_sensors
 
     try:
         probe_sensors = agent_sensors(probe)
@@ -532,7 +531,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
     del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
     out = prepare_out(cfg.out if cfg.out is not None else default_out(suite, agent), RUN)
-    from harness.core.lock import folder_lock
+    from sumodrive.harness.core.lock import folder_lock
 
     with folder_lock(out):  # one writer per run folder
         return _evaluate_in(out, cfg, suite, agent, keys, device, icons, weather_blind)
@@ -645,7 +644,7 @@ def _rebuild_log(journal: R.Journal, key: EpisodeKey, old: dict, new: dict, step
 def _progress(total: int, initial: int, enabled: bool):
     if not enabled:
         return None
-    from harness.core.progress import progress_bar
+    from sumodrive.harness.core.progress import progress_bar
 
     return progress_bar(total, "episodes", "ep", initial=initial)
 

@@ -17,9 +17,8 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-
-from harness.core.types import COMMAND_NAMES
-from harness.eval.criteria.geometry import box_corners
+from sumodrive.harness.core.types import COMMAND_NAMES
+from sumodrive.harness.eval.criteria.geometry import box_corners
 
 log = logging.getLogger(__name__)
 
@@ -52,7 +51,7 @@ def _pts(layer: BevLayer, xy) -> np.ndarray:
 
 @lru_cache(maxsize=4)
 def _static_layer_cached(town: str, ppm: float, route_key: bytes) -> BevLayer:
-    from harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, load_map
+    from sumodrive.harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, load_map
 
     m = load_map(town)
     route_xy = np.frombuffer(route_key, dtype=np.float64).reshape(-1, 2)
@@ -88,7 +87,7 @@ def static_layer(town: str, ppm: float, route_xy: np.ndarray) -> BevLayer:
 def draw_bev(layer: BevLayer, snapshot, ego, trail_xy: np.ndarray, size_px: int) -> np.ndarray:
     """(size_px, size_px, 3) BGR bird's-eye view around ``ego`` (x_m, y_m, heading_rad) for one
     ``snapshot``; ``trail_xy`` (K, 2) the ego's past positions."""
-    from harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M
+    from sumodrive.harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M
 
     half = int(round(BEV_RANGE_M * layer.ppm / 2))
     cx, cy = np.round(layer.px([ego.x_m, ego.y_m])[0]).astype(int)
@@ -167,10 +166,10 @@ def write_replay_video(
     ``scale`` resizes the 300 x 300 cameras (0.5 -> 150 px each; the BEV is as wide as the three);
     one frame every ``round(1 / (fps * step_s))`` steps, so the video plays in real time.
     ``on_step()`` is called once per captured step (a progress bar)."""
-    from harness.core.config import get_weather
-    from harness.core.types import Pose, default_rig
-    from harness.eval.loop import render_seed
-    from render.renderer import renderer_for
+    from sumodrive.harness.core.config import get_weather
+    from sumodrive.harness.core.types import Pose, default_rig
+    from sumodrive.harness.eval.loop import render_seed
+    from sumodrive.render.renderer import renderer_for
 
     renderer = renderer_for(suite.town)
     weather = get_weather(key.weather)

@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from harness.core.types import Control, Pose
+from sumodrive.harness.core.types import Control, Pose
 
 GRAVITY_MPS2 = 9.81  # [m/s^2]
 

@@ -15,9 +15,8 @@ from operator import itemgetter
 
 import numpy as np
 import shapely
-
-from harness.core.errors import SumodriveError
-from harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
 
 log = logging.getLogger(__name__)
 

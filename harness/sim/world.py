@@ -13,15 +13,14 @@ import logging
 import math
 
 import numpy as np
-
-from harness.core.config import density_counts
-from harness.core.errors import SumodriveError
-from harness.core.types import Snapshot
-from harness.maps.mapinfo import MapInfo, Route, load_map
-from harness.maps.towns import net_file
-from harness.sim.actors import BICYCLE, CAR, PERSON, VAN, ScriptedActor, actor_arrays
-from harness.sim.traffic import EGO_ID, Traffic
-from sumo_scenarios import ROOT as SCENARIO_ROOT
+from sumodrive.harness.core.config import density_counts
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Snapshot
+from sumodrive.harness.maps.mapinfo import MapInfo, Route, load_map
+from sumodrive.harness.maps.towns import net_file
+from sumodrive.harness.sim.actors import BICYCLE, CAR, PERSON, VAN, ScriptedActor, actor_arrays
+from sumodrive.harness.sim.traffic import EGO_ID, Traffic
+from sumodrive.sumo_scenarios import ROOT as SCENARIO_ROOT
 
 log = logging.getLogger(__name__)
 

@@ -22,8 +22,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-
-from harness.runs.agents import SHIPPED_POLICY as SHIPPED
+from sumodrive.harness.runs.agents import SHIPPED_POLICY as SHIPPED
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -171,7 +170,7 @@ CASES: list[tuple[str, str, list[str], str]] = [
 
 def _cli(*argv: str, cwd: Path) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONDONTWRITEBYTECODE": "1"}  # an agent module: no __pycache__
-    return subprocess.run([sys.executable, "-m", "harness.cli", *argv], cwd=cwd, env=env, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "sumodrive", *argv], cwd=cwd, env=env, capture_output=True,
                           text=True, timeout=300)  # fmt: skip
 
 
@@ -263,8 +262,8 @@ def workspace(tmp_path_factory) -> Path:
 
 def _appearance_checkpoint(path: Path) -> None:
     """The shipped checkpoint re-written as if trained on another renderer version."""
-    from model.checkpoint import read_checkpoint, save_checkpoint
-    from model.cilpp import CILpp
+    from sumodrive.model.checkpoint import read_checkpoint, save_checkpoint
+    from sumodrive.model.cilpp import CILpp
 
     contents = read_checkpoint(SHIPPED)
     model = CILpp(contents.config)

@@ -37,10 +37,10 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.runs.agents import SHIPPED_POLICY
 
-from harness.cli import main
-from harness.core.errors import SumodriveError
-from harness.runs.agents import SHIPPED_POLICY
 from tests.faults.workspace import REPO, build_tiny_workspace, tree
 
 LONG = "n" * 300
@@ -358,7 +358,7 @@ def test_found_flag_cases(argv, in_ws, capfd):
 
 def test_every_subcommand_is_fuzzed():
     """The fuzzed subcommands are exactly those of ``sumodrive --help``."""
-    from harness.cli import build_parser
+    from sumodrive.harness.cli import build_parser
 
     parser = build_parser()
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
@@ -474,8 +474,8 @@ WEATHER_VALUES = VALUES + [255, 256, [0, 0, 0], [0, 0], [0, 0, 0, 0], [1.5, 0, 0
 def test_generated_weather_files(preset, edits, rename, top, text, at, tmp_path):
     """``load_weathers(path)`` of a mutated ``weathers.yaml``: it loads, every name a string and
     every preset a ``Weather``, or it raises one line of ``SumodriveError`` naming the file."""
-    from harness.core.config import Weather, load_weathers
-    from sumo_scenarios import WEATHERS_FILE
+    from sumodrive.harness.core.config import Weather, load_weathers
+    from sumodrive.sumo_scenarios import WEATHERS_FILE
 
     COUNTS["weather files"] += 1
     doc = yaml.safe_load(WEATHERS_FILE.read_text())
@@ -579,8 +579,8 @@ AGENT = '''\
 import sys
 import time
 
-from harness.core.errors import SumodriveError
-from harness.core.types import Control, Sensors
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control, Sensors
 
 
 class BadStr(Exception):
@@ -684,7 +684,7 @@ SUBPROCESS_COMMANDS = ("towns", "suites", "evaluate", "replay", "rescore", "repo
 
 def _cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONDONTWRITEBYTECODE": "1"}
-    return subprocess.run([sys.executable, "-m", "harness.cli", *argv], cwd=cwd, env=env, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "sumodrive", *argv], cwd=cwd, env=env, capture_output=True,
                           encoding="utf-8", errors="backslashreplace", timeout=300)  # fmt: skip
 
 

@@ -24,10 +24,10 @@ from pathlib import Path
 
 import pytest
 import yaml
+from sumodrive.harness.cli import main
+from sumodrive.harness.core import atomic
+from sumodrive.harness.core.errors import SumodriveError
 
-from harness.cli import main
-from harness.core import atomic
-from harness.core.errors import SumodriveError
 from tests.faults.workspace import build_tiny_workspace
 from tests.faults.workspace import tree as _tree
 
@@ -128,7 +128,7 @@ def _full_disk_png(path, image):
 
 @pytest.mark.parametrize(("name", "argv"), FULL_DISK, ids=[c[0] for c in FULL_DISK])
 def test_a_full_disk_is_one_line_and_keeps_what_was_written(name, argv, workspace, capsys, monkeypatch):
-    from harness.core import dataformat
+    from sumodrive.harness.core import dataformat
 
     disk = workspace / "disk"
     shutil.rmtree(disk, ignore_errors=True)
@@ -176,7 +176,7 @@ def test_out_must_be_new_empty_or_ours(name, argv, words, workspace, capsys):
 def test_folders_sumodrive_wrote_stay_usable(workspace, tmp_path, capsys):
     """Every kind of output folder, those of earlier versions and of killed runs included, is
     recognised, and ``prepare_out`` takes it for its own kind; a run resumes as before."""
-    from harness.core import folders as F
+    from sumodrive.harness.core import folders as F
 
     shutil.copytree(workspace / "run", tmp_path / "old_run")
     (tmp_path / "old_run" / "manifest.json").unlink()  # runs before manifest.json
@@ -252,7 +252,7 @@ def test_numbers_are_bounded(name, argv, words, workspace, capsys):
 
 
 def test_plans_are_lazy_so_a_huge_request_allocates_nothing_up_front(tmp_path):
-    from harness.data.collect import CollectConfig, ConditionPlanner, split_frames, validate_config
+    from sumodrive.harness.data.collect import CollectConfig, ConditionPlanner, split_frames, validate_config
 
     config = CollectConfig(town="town01", density="empty", weathers=("ClearNoon",), hours=1e9, out=tmp_path)
     t0 = time.perf_counter()
@@ -316,8 +316,8 @@ WEATHER_VALUES = [
 
 @pytest.mark.parametrize(("field", "value", "words"), WEATHER_VALUES, ids=[f"{f}={v}" for f, v, _ in WEATHER_VALUES])
 def test_weather_values_are_checked_against_their_documented_ranges(field, value, words, tmp_path):
-    from harness.core.config import load_weathers
-    from sumo_scenarios import WEATHERS_FILE
+    from sumodrive.harness.core.config import load_weathers
+    from sumodrive.sumo_scenarios import WEATHERS_FILE
 
     raw = yaml.safe_load(WEATHERS_FILE.read_text())
     raw["ClearNoon"][field] = value
@@ -330,8 +330,8 @@ def test_weather_values_are_checked_against_their_documented_ranges(field, value
 
 
 def test_a_weather_given_twice_is_refused(tmp_path):
-    from harness.core.config import load_weathers
-    from sumo_scenarios import WEATHERS_FILE
+    from sumodrive.harness.core.config import load_weathers
+    from sumodrive.sumo_scenarios import WEATHERS_FILE
 
     path = tmp_path / "weathers.yaml"
     text = WEATHERS_FILE.read_text()

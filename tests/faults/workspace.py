@@ -21,7 +21,7 @@ def build_tiny_workspace(w: Path) -> dict:
     """Write into ``w``: ``suite.yaml`` (quickstart's first route, ClearNoon, seed 0), ``run/`` (its
     brake run, one episode), ``data/`` (an 18-frame town01 dataset of 32 px images), ``file.txt``
     and ``kept/`` (a user's file and folder); returns the suite as the dict written."""
-    from harness.cli import main
+    from sumodrive.harness.cli import main
 
     raw = yaml.safe_load((REPO / "sumo_scenarios" / "suites" / "quickstart.yaml").read_text())
     raw["routes"] = raw["routes"][:1]

@@ -7,10 +7,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from harness.core.config import RouteSpec, Suite
-from harness.core.types import Control, Sensors
-from harness.eval.episode import EpisodeResult
+from sumodrive.harness.core.config import RouteSpec, Suite
+from sumodrive.harness.core.types import Control, Sensors
+from sumodrive.harness.eval.episode import EpisodeResult
 
 
 def _make_suite(town, routes, density="empty", protocol="nocrash", timeout="nocrash") -> Suite:

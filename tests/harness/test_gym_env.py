@@ -10,14 +10,13 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
-
-from harness.agents.base import BrakeAgent
-from harness.agents.expert import ExpertAgent
-from harness.core.config import load_suite
-from harness.core.errors import SumodriveError
-from harness.core.types import CameraSpec, Control, Sensors
-from harness.eval.episode import run_episode
-from harness.gym_env import ENV_ID, DriveEnv
+from sumodrive.harness.agents.base import BrakeAgent
+from sumodrive.harness.agents.expert import ExpertAgent
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import CameraSpec, Control, Sensors
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.gym_env import ENV_ID, DriveEnv
 
 SHORT = ("j00_j10_1", 5.0, "j00_j10_1", 45.0)  # town02, 40 m: NoCrash timeout 48.8 s
 

@@ -6,10 +6,9 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
-
-from harness.data.collect import CollectConfig, collect
-from model.cilpp import CILppConfig
-from model.presets import CPU
+from sumodrive.harness.data.collect import CollectConfig, collect
+from sumodrive.model.cilpp import CILppConfig
+from sumodrive.model.presets import CPU
 
 #: A tiny architecture on 48 px images: 3x3 tokens per camera, N = 27; in fp32 (the cpu preset's
 #: bf16 path is tested on its own, against this one, in ``test_train``).

@@ -12,22 +12,21 @@ import cv2
 import numpy as np
 import pytest
 import torch
-
-from harness.cli import main
-from harness.core.config import load_suite
-from harness.core.dataformat import CAMERAS
-from harness.core.errors import SumodriveError
-from harness.core.types import Observation
-from harness.eval.episode import run_episode
-from harness.runs.agents import resolve_agent
-from harness.runs.results import is_error_status, read_episodes
-from model.agent import PolicyAgent, controls_from_actions, load_policy_agent
-from model.attention_fig import figure_size
-from model.checkpoint import read_checkpoint, save_checkpoint
-from model.cilpp import CILpp
-from model.dataset import DrivingDataset, list_episodes, read_frame_pngs
-from model.train import TrainConfig, train
-from render.version import APPEARANCE_VERSION
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.dataformat import CAMERAS
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Observation
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.runs.agents import resolve_agent
+from sumodrive.harness.runs.results import is_error_status, read_episodes
+from sumodrive.model.agent import PolicyAgent, controls_from_actions, load_policy_agent
+from sumodrive.model.attention_fig import figure_size
+from sumodrive.model.checkpoint import read_checkpoint, save_checkpoint
+from sumodrive.model.cilpp import CILpp
+from sumodrive.model.dataset import DrivingDataset, list_episodes, read_frame_pngs
+from sumodrive.model.train import TrainConfig, train
+from sumodrive.render.version import APPEARANCE_VERSION
 
 torch.set_num_threads(1)
 
@@ -136,7 +135,7 @@ def _suite_one_route(path: Path) -> Path:
 def test_evaluate_a_checkpoint_on_device_cpu_end_to_end(checkpoint, tmp_path, capsys, monkeypatch):
     """``--device cpu``: the runner hands the device to the worker's agent, the manifest records
     it, and the episode replays bit for bit on the recorded device."""
-    import harness.runs.agents as agents
+    import sumodrive.harness.runs.agents as agents
 
     seen, real = [], agents.resolve_agent
 

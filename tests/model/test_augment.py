@@ -9,9 +9,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-
-from model.augment import PhotometricAugment, draw_seed
-from model.dataset import DrivingDataset, list_episodes, read_frame_pngs
+from sumodrive.model.augment import PhotometricAugment, draw_seed
+from sumodrive.model.dataset import DrivingDataset, list_episodes, read_frame_pngs
 
 
 @pytest.fixture(scope="module")

@@ -6,9 +6,8 @@ from dataclasses import replace
 
 import pytest
 import torch
-
-from model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint, save_checkpoint
-from model.cilpp import CILpp, CILppConfig
+from sumodrive.model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint, save_checkpoint
+from sumodrive.model.cilpp import CILpp, CILppConfig
 
 torch.set_num_threads(1)
 

@@ -7,8 +7,7 @@ from dataclasses import replace
 
 import pytest
 import torch
-
-from model.cilpp import (
+from sumodrive.model.cilpp import (
     CILpp,
     CILppConfig,
     command_onehot,
@@ -17,7 +16,7 @@ from model.cilpp import (
     normalise_speed,
     token_grid,
 )
-from model.presets import PRESETS, get_preset
+from sumodrive.model.presets import PRESETS, get_preset
 
 torch.set_num_threads(1)
 

@@ -9,11 +9,10 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
-
-from harness.core.errors import SumodriveError
-from harness.data.collect import CollectConfig, collect
-from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
-from model.dataset import (
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.data.collect import CollectConfig, collect
+from sumodrive.model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
+from sumodrive.model.dataset import (
     N_BALANCE_BINS,
     STANDSTILL_MPS,
     DrivingDataset,
@@ -25,7 +24,7 @@ from model.dataset import (
     split_episodes,
     total_hours,
 )
-from model.masks import attention_target
+from sumodrive.model.masks import attention_target
 
 # 180 frames, 90 per weather in episodes of 18 frames (5 per weather), 32 px cameras
 IMAGE, GRID = (32, 32), (2, 2)
@@ -226,12 +225,11 @@ def test_masks_figure_command(data, tmp_path):
     import sys
 
     import cv2
-
-    from model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
+    from sumodrive.model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
 
     ep = list_episodes(data)[0]
     out = tmp_path / "fig.png"
-    cli = [sys.executable, "-m", "harness.cli", "masks", str(data)]
+    cli = [sys.executable, "-m", "sumodrive", "masks", str(data)]
     r = subprocess.run(
         [*cli, "--frame", f"{ep.name}:2", "--out", str(out), "--step", "5"], capture_output=True, text=True
     )
@@ -293,7 +291,7 @@ def test_a_damaged_frames_table_is_refused_naming_the_file_and_line(data, tmp_pa
     (and ``train``, in one error line, writing nothing) refuses, naming the file and line."""
     import shutil
 
-    from harness.cli import main
+    from sumodrive.harness.cli import main
 
     copy = tmp_path / "data"
     shutil.copytree(data, copy)

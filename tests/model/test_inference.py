@@ -9,11 +9,10 @@ from dataclasses import replace
 
 import pytest
 import torch
-
-from harness.core.errors import SumodriveError
-from model.cilpp import CILpp, command_onehot, normalise_speed
-from model.device import check_device_spec, resolve_device
-from model.inference import InferenceNet, freeze
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.model.cilpp import CILpp, command_onehot, normalise_speed
+from sumodrive.model.device import check_device_spec, resolve_device
+from sumodrive.model.inference import InferenceNet, freeze
 
 torch.set_num_threads(1)
 

@@ -8,10 +8,9 @@ from dataclasses import replace
 import pytest
 import torch
 import torch.nn.functional as F
-
-from model.cilpp import CILpp, flatten_camera_major, token_grid
-from model.losses import action_loss, attention_loss
-from model.masks import area_resize, attention_target
+from sumodrive.model.cilpp import CILpp, flatten_camera_major, token_grid
+from sumodrive.model.losses import action_loss, attention_loss
+from sumodrive.model.masks import area_resize, attention_target
 
 torch.set_num_threads(1)
 

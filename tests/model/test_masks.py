@@ -5,9 +5,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 import pytest
-
-from model import masks as mm
-from render import labels as lb
+from sumodrive.model import masks as mm
+from sumodrive.render import labels as lb
 
 SALIENT = (lb.VEHICLE, lb.PEDESTRIAN, lb.TRAFFIC_LIGHT, lb.TRAFFIC_SIGN, lb.ROAD_LINE)
 NOT_SALIENT = (lb.BUILDING, lb.SKY, lb.ROAD, lb.VEGETATION, lb.TERRAIN, lb.POLE)

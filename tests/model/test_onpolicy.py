@@ -12,16 +12,15 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
-
-from harness.cli import main
-from harness.core.dataformat import CAMERAS, EPISODES_DIR, FRAMES_TABLE, frame_drivers
-from harness.core.errors import SumodriveError
-from harness.core.types import EpisodeInfo, Observation
-from harness.data.collect import CollectConfig, collect, frames_table_sha256
-from model.agent import load_policy_agent
-from model.checkpoint import read_checkpoint
-from model.dataset import list_episodes, read_frame_pngs, select_episodes
-from model.train import TrainConfig, train
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.dataformat import CAMERAS, EPISODES_DIR, FRAMES_TABLE, frame_drivers
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import EpisodeInfo, Observation
+from sumodrive.harness.data.collect import CollectConfig, collect, frames_table_sha256
+from sumodrive.model.agent import load_policy_agent
+from sumodrive.model.checkpoint import read_checkpoint
+from sumodrive.model.dataset import list_episodes, read_frame_pngs, select_episodes
+from sumodrive.model.train import TrainConfig, train
 
 torch.set_num_threads(1)
 

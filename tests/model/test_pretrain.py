@@ -11,18 +11,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-
-from harness.cli import main
-from harness.core.dataformat import read_frame_images
-from harness.core.errors import SumodriveError
-from harness.data.collect import CollectConfig, collect
-from model.checkpoint import read_checkpoint
-from model.cilpp import CILpp
-from model.dataset import DrivingDataset, list_episodes
-from model.dense import DEPTH_MAX_M, frame_labels
-from model.pretrain import PretrainConfig, pretrain
-from model.resnet import load_torchvision_state_dict
-from model.train import TrainConfig, train
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.dataformat import read_frame_images
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.data.collect import CollectConfig, collect
+from sumodrive.model.checkpoint import read_checkpoint
+from sumodrive.model.cilpp import CILpp
+from sumodrive.model.dataset import DrivingDataset, list_episodes
+from sumodrive.model.dense import DEPTH_MAX_M, frame_labels
+from sumodrive.model.pretrain import PretrainConfig, pretrain
+from sumodrive.model.resnet import load_torchvision_state_dict
+from sumodrive.model.train import TrainConfig, train
 
 torch.set_num_threads(1)
 
@@ -83,7 +82,7 @@ def test_resume_gives_the_same_backbone_as_one_run(run, data, tmp_path, tiny_pre
     part = tmp_path / "part"
     # two epochs, then the third on resume: the cosine schedule is the same (it depends on --epochs)
     cfg = _cfg(data, part, tiny_preset)
-    import model.pretrain as mp
+    import sumodrive.model.pretrain as mp
 
     real = mp.pretrain
 

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import pytest
 import torch
-
-from model.resnet import (
+from sumodrive.model.resnet import (
     ResNetWeightsError,
     expand_input_filters,
     feature_size,

@@ -5,12 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import torch
-
-from harness.core.config import load_suite
-from harness.eval.episode import run_episode
-from harness.runs.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent
-from model.agent import PolicyAgent
-from render.version import APPEARANCE_VERSION
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.runs.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent
+from sumodrive.model.agent import PolicyAgent
+from sumodrive.render.version import APPEARANCE_VERSION
 
 torch.set_num_threads(1)
 

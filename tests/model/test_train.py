@@ -10,11 +10,10 @@ from pathlib import Path
 
 import pytest
 import torch
-
-from harness.core.errors import SumodriveError
-from model.checkpoint import read_checkpoint
-from model.train import METRIC_COLUMNS, TrainConfig, train
-from render.version import APPEARANCE_VERSION
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.model.checkpoint import read_checkpoint
+from sumodrive.model.train import METRIC_COLUMNS, TrainConfig, train
+from sumodrive.render.version import APPEARANCE_VERSION
 
 torch.set_num_threads(1)
 
@@ -139,7 +138,7 @@ def test_data_of_another_appearance_version_is_refused_unless_allowed(data, tmp_
 
 
 def test_bad_options_are_one_line_errors(data, tmp_path, capsys):
-    from harness.cli import main
+    from sumodrive.harness.cli import main
 
     assert main(["train", "--data", str(tmp_path / "missing"), "--out", str(tmp_path / "o")]) == 2
     assert main(["train", "--data", str(data), "--out", str(tmp_path / "o"), "--weathers", "Nowhere"]) == 2
@@ -175,7 +174,7 @@ def test_bf16_channels_last_path_trains_like_fp32_and_is_recorded(data, tmp_path
     """The bf16 autocast + channels-last path: a 3-epoch run lowers its losses about as fp32 does,
     is deterministic, records its precision (an fp32 run's record has no such keys, so fp32 runs
     stored before the option resume), and its checkpoint drives in fp32."""
-    from model.agent import load_policy_agent
+    from sumodrive.model.agent import load_policy_agent
 
     preset = replace(tiny_preset, precision="bf16", channels_last=True)
     a = train(cfg(data, tmp_path / "bf16", preset=preset))
@@ -197,7 +196,7 @@ def test_speed_head_and_balanced_bins_train_record_and_drive(data, tmp_path, cfg
     """The inertia remedies as training options: a run with the CILRS speed loss and balanced bins
     records both, stores the speed head, lowers its losses, and its checkpoint drives (the head
     is not used at inference)."""
-    from model.agent import load_policy_agent
+    from sumodrive.model.agent import load_policy_agent
 
     preset = replace(tiny_preset, speed_loss_weight=0.1, balance_bins=True)
     res = train(cfg(data, tmp_path / "speed", preset=preset, epochs=2))
@@ -210,7 +209,7 @@ def test_speed_head_and_balanced_bins_train_record_and_drive(data, tmp_path, cfg
 
 
 def test_init_from_warm_starts_the_whole_network_and_is_recorded(run3, data, tmp_path, cfg, tiny_preset):
-    from model.train import file_sha256
+    from sumodrive.model.train import file_sha256
 
     warm = train(cfg(data, tmp_path / "warm", epochs=1, init_from=run3.best))
     cold = train(cfg(data, tmp_path / "cold", epochs=1))

@@ -8,20 +8,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-
-from harness.cli import main
-from harness.core.config import load_suite
-from harness.core.dataformat import CAMERAS
-from harness.core.errors import SumodriveError
-from harness.core.types import Observation
-from harness.eval.episode import run_episode
-from harness.runs.agents import resolve_agent
-from model.agent import PolicyAgent, load_policy_agent
-from model.checkpoint import read_checkpoint
-from model.dataset import list_episodes, read_frame_pngs
-from model.train import TrainConfig, train
-from model.train_masks import MaskTrainConfig, train_masks
-from model.u2net import RSU, U2Net, U2NetConfig, load_mask_predictor, mask_loss
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.dataformat import CAMERAS
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Observation
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.runs.agents import resolve_agent
+from sumodrive.model.agent import PolicyAgent, load_policy_agent
+from sumodrive.model.checkpoint import read_checkpoint
+from sumodrive.model.dataset import list_episodes, read_frame_pngs
+from sumodrive.model.train import TrainConfig, train
+from sumodrive.model.train_masks import MaskTrainConfig, train_masks
+from sumodrive.model.u2net import RSU, U2Net, U2NetConfig, load_mask_predictor, mask_loss
 
 torch.set_num_threads(1)
 

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from harness.core.types import Snapshot
-from harness.runs.render_tool import choose_ego_pose
-from harness.sim.world import World
-from render.renderer import Renderer
+from sumodrive.harness.core.types import Snapshot
+from sumodrive.harness.runs.render_tool import choose_ego_pose
+from sumodrive.harness.sim.world import World
+from sumodrive.render.renderer import Renderer
 
 
 def _snapshot(vehicles=(), pedestrians=(), lights=()) -> Snapshot:

@@ -2,9 +2,8 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.core.types import CameraSpec, Pose, default_rig
-from render.camera import (
+from sumodrive.harness.core.types import CameraSpec, Pose, default_rig
+from sumodrive.render.camera import (
     aabb_in_frustum,
     camera_position_world,
     frustum_planes,

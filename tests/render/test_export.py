@@ -8,14 +8,13 @@ import io
 import numpy as np
 import pytest
 import trimesh
-
-from harness.core.errors import SumodriveError
-from harness.maps.mapinfo import load_map
-from harness.runs.render_tool import render_to_folder
-from render.actors import build_actors
-from render.export import Z_UP_TO_Y_UP, scene_glb
-from render.labels import CARLA_PALETTE
-from render.renderer import renderer_for
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.harness.runs.render_tool import render_to_folder
+from sumodrive.render.actors import build_actors
+from sumodrive.render.export import Z_UP_TO_Y_UP, scene_glb
+from sumodrive.render.labels import CARLA_PALETTE
+from sumodrive.render.renderer import renderer_for
 
 
 def _load(data: bytes) -> trimesh.Scene:

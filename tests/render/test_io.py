@@ -1,9 +1,8 @@
 import cv2
 import numpy as np
 import pytest
-
-from render import labels
-from render.io import (
+from sumodrive.render import labels
+from sumodrive.render.io import (
     CARLA_DEPTH_MAX,
     colorize_seg,
     decode_depth_carla,

@@ -10,9 +10,8 @@ from pathlib import Path
 
 import llvmlite.binding as llvm
 import numba
-
-import render
-from render import jit
+import sumodrive.render as render
+from sumodrive.render import jit
 
 RENDER_DIR = Path(render.__file__).parent
 
@@ -62,8 +61,8 @@ def test_avx512_hosts_lift_the_256_bit_preference():
 _SHADE_ROW = """
 import sys
 import numpy as np
-from harness.core.config import get_weather
-from render.shading import lighting_from_weather, shade
+from sumodrive.harness.core.config import get_weather
+from sumodrive.render.shading import lighting_from_weather, shade
 z = np.load(sys.argv[1])
 light = lighting_from_weather(get_weather("ClearNoon"))
 rgb = shade(z["fidx"], z["depth"], z["records"], z["camera_to_world"], z["K"], light)

@@ -2,10 +2,9 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.core.types import CameraSpec, Pose, default_rig
-from render.camera import intrinsics, world_to_camera
-from render.raster import (
+from sumodrive.harness.core.types import CameraSpec, Pose, default_rig
+from sumodrive.render.camera import intrinsics, world_to_camera
+from sumodrive.render.raster import (
     RasterError,
     empty_buffers,
     rasterize,

@@ -7,13 +7,12 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS, get_weather
-from harness.core.types import CameraSpec, Pose, default_rig
-from harness.maps.mapinfo import load_map
-from render import labels as L
-from render.renderer import Renderer
-from render.version import APPEARANCE_VERSION
+from sumodrive.harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS, get_weather
+from sumodrive.harness.core.types import CameraSpec, Pose, default_rig
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.render import labels as L
+from sumodrive.render.renderer import Renderer
+from sumodrive.render.version import APPEARANCE_VERSION
 
 CENTRAL = CameraSpec("central", 300, 300, 60.0, 0.0, 0.0, 0.0, 2.0)
 FOCAL_PX = 150.0 / math.tan(math.radians(30.0))
@@ -201,9 +200,9 @@ def test_modalities_and_version(town02, street, snapshot):
 def test_camera_kernel_matches_rasterizing_the_culled_triangles(real_frame):
     """The per-camera kernel (cull, move, z-buffer) against the plain path: the chunks and actors that
     ``frame_geometry`` keeps, moved with numpy and drawn by ``rasterize`` in the same order."""
-    from render.actors import build_actors
-    from render.raster import rasterize
-    from render.renderer import BACKFACE_CULLING, NEAR_M
+    from sumodrive.render.actors import build_actors
+    from sumodrive.render.raster import rasterize
+    from sumodrive.render.renderer import BACKFACE_CULLING, NEAR_M
 
     r, snap, pose = real_frame
     sc = r.scene
@@ -239,10 +238,10 @@ def test_skipping_what_near_chunks_hide_changes_no_pixel():
     """Chunks drawn nearest first, the far ones, actors and faces wholly behind the depth drawn so far
     skipped: on real busy frames of two towns, the same face and depth in every pixel as drawing
     everything in the frustum (and as drawing every chunk), and something was skipped."""
-    from harness.maps.mapinfo import plan_route
-    from harness.sim.world import World
-    from render.actors import build_actors
-    from render.camera import intrinsics, world_to_camera
+    from sumodrive.harness.maps.mapinfo import plan_route
+    from sumodrive.harness.sim.world import World
+    from sumodrive.render.actors import build_actors
+    from sumodrive.render.camera import intrinsics, world_to_camera
 
     skipped = 0
     for town, (lane_a, lane_b) in (("town01", (0, -1)), ("town02", (3, -4))):

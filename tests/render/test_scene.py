@@ -5,11 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
-
-from harness.maps.mapinfo import load_map
-from render import labels as L
-from render import scene as S
-from render.actors import LAMP_OFF_RGB, LAMP_ON_RGB, build_actors, lamp_colors, lamp_states
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.render import labels as L
+from sumodrive.render import scene as S
+from sumodrive.render.actors import LAMP_OFF_RGB, LAMP_ON_RGB, build_actors, lamp_colors, lamp_states
 
 # ----------------------------------------------------------------------------------- helpers
 
@@ -279,8 +278,8 @@ def test_lamp_colours_are_kept_while_the_worlds_lights_do_not_change():
     """The World hands out the same read-only light arrays while no light changes; the colours of the
     last call are reused for them, and computed again (equal to a fresh computation) once one
     changes."""
-    from harness.sim.world import World
-    from render.scene import load_scene
+    from sumodrive.harness.sim.world import World
+    from sumodrive.render.scene import load_scene
 
     sc = load_scene("town02")
     with World("town02", "empty", seed=0) as w:
@@ -318,7 +317,7 @@ def test_faces_are_wound_to_be_seen_from_outside(town02):
         assert all(c.is_winding_consistent for c in comps)
         closed = [c for c in comps if c.is_watertight]
         assert closed and all(c.volume > 0.0 for c in closed)
-    from render.actors import template
+    from sumodrive.render.actors import template
 
     for kind in ("car", "van", "truck", "bus", "motorcycle", "bicycle", "pedestrian"):
         t = template(kind)
@@ -343,7 +342,7 @@ def test_curbs_and_lamps_face_outwards():
 
 
 def test_car_cabin_is_a_narrowed_trimesh_box():
-    from render.actors import GLASS_RGB, template
+    from sumodrive.render.actors import GLASS_RGB, template
 
     t = template("car")
     glass = np.all(t.color == GLASS_RGB, axis=1) & (t.material == S.MAT_GLASS)
@@ -358,7 +357,7 @@ def test_car_cabin_is_a_narrowed_trimesh_box():
 
 
 def test_build_actors_kernel_matches_numpy_reference(snapshot):
-    from render.actors import build_actors_reference
+    from sumodrive.render.actors import build_actors_reference
 
     rng = np.random.default_rng(4)
     kinds = ["car", "van", "truck", "bus", "motorcycle", "bicycle", "tram", "car"]
@@ -378,7 +377,7 @@ def test_build_actors_kernel_matches_numpy_reference(snapshot):
 
 
 def test_scene_cache_key_follows_the_code_that_builds_the_scene(tmp_path, monkeypatch):
-    import render.scene as S
+    import sumodrive.render.scene as S
 
     extra = tmp_path / "builder.py"
     extra.write_text("a = 1\n")

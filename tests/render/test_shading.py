@@ -5,12 +5,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from harness.core.config import get_weather
-from harness.core.types import default_rig
-from render import shading as S
-from render.actors import build_actors, lamp_colors
-from render.camera import intrinsics, world_to_camera
+from sumodrive.harness.core.config import get_weather
+from sumodrive.harness.core.types import default_rig
+from sumodrive.render import shading as S
+from sumodrive.render.actors import build_actors, lamp_colors
+from sumodrive.render.camera import intrinsics, world_to_camera
 
 
 def _sky(d, p):

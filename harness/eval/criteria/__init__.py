@@ -19,9 +19,9 @@ is two end points; headings are mathematical radians (0 = east, counter-clockwis
 * ``termination`` agent blocked and the route timeout
 """
 
-from harness.core.config import TIMEOUT_RULES
-from harness.core.rules import REAR_SEGMENT_TAIL_M, STOPPED_SPEED_MPS
-from harness.eval.criteria.collisions import (
+from sumodrive.harness.core.config import TIMEOUT_RULES
+from sumodrive.harness.core.rules import REAR_SEGMENT_TAIL_M, STOPPED_SPEED_MPS
+from sumodrive.harness.eval.criteria.collisions import (
     VEHICLE_KINDS,
     CollisionSettings,
     CollisionTracker,
@@ -32,8 +32,8 @@ from harness.eval.criteria.collisions import (
     snapshot_contacts,
     static_layout,
 )
-from harness.eval.criteria.events import COLLISION_TYPES, EVENT_TYPES, SCENARIO_MARKS, Event
-from harness.eval.criteria.geometry import (
+from sumodrive.harness.eval.criteria.events import COLLISION_TYPES, EVENT_TYPES, SCENARIO_MARKS, Event
+from sumodrive.harness.eval.criteria.geometry import (
     PolygonSet,
     box_corners,
     box_hits_circles,
@@ -46,9 +46,14 @@ from harness.eval.criteria.geometry import (
     segments_intersect,
     wrap_angle,
 )
-from harness.eval.criteria.lanes import LaneSegments, NearSegments, OutsideLanesTracker, outside_lanes
-from harness.eval.criteria.red_lights import RedLightTracker, crossed_stop_line, rear_segment, red_light_violations
-from harness.eval.criteria.route import (
+from sumodrive.harness.eval.criteria.lanes import LaneSegments, NearSegments, OutsideLanesTracker, outside_lanes
+from sumodrive.harness.eval.criteria.red_lights import (
+    RedLightTracker,
+    crossed_stop_line,
+    rear_segment,
+    red_light_violations,
+)
+from sumodrive.harness.eval.criteria.route import (
     RouteDeviationTracker,
     RouteProgress,
     advance_route_index,
@@ -56,8 +61,8 @@ from harness.eval.criteria.route import (
     route_cumulative_m,
     route_forward,
 )
-from harness.eval.criteria.stop_signs import StopSignTracker, stop_zone
-from harness.eval.criteria.termination import AgentBlockedTracker, route_timeout_s
+from sumodrive.harness.eval.criteria.stop_signs import StopSignTracker, stop_zone
+from sumodrive.harness.eval.criteria.termination import AgentBlockedTracker, route_timeout_s
 
 __all__ = [
     "COLLISION_TYPES", "EVENT_TYPES", "SCENARIO_MARKS", "REAR_SEGMENT_TAIL_M", "STOPPED_SPEED_MPS", "TIMEOUT_RULES",

@@ -8,12 +8,16 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-
-from harness.core.rules import STOPPED_SPEED_MPS
-from harness.eval.criteria.events import Event, StepState
-from harness.eval.criteria.geometry import PolygonSet, box_hits_circles, box_hits_polygons, oriented_boxes_overlap
-from harness.maps.mapinfo import load_map
-from harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M
+from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
+from sumodrive.harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.geometry import (
+    PolygonSet,
+    box_hits_circles,
+    box_hits_polygons,
+    oriented_boxes_overlap,
+)
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M
 
 #: sumodrive vehicle type names (``Snapshot.vehicle_types``); bicycles count as vehicles.
 VEHICLE_KINDS = frozenset({"vehicle", "car", "van", "truck", "bus", "motorcycle", "bicycle"})

@@ -7,10 +7,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-
-from harness.eval.criteria.events import Event, StepState
-from harness.eval.criteria.geometry import nearest_segment, wrap_angle
-from harness.maps.mapinfo import load_map
+from sumodrive.harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.geometry import nearest_segment, wrap_angle
+from sumodrive.harness.maps.mapinfo import load_map
 
 
 @dataclass(frozen=True)

@@ -6,13 +6,12 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-
-from harness.core.rules import REAR_SEGMENT_TAIL_M
-from harness.core.types import LightStates
-from harness.eval.criteria.events import Event, StepState
-from harness.eval.criteria.geometry import in_convex_quad, segments_intersect, wrap_angle
-from harness.maps.mapinfo import Route, light_link_table, load_map
-from harness.sim.world import EGO_LENGTH_M
+from sumodrive.harness.core.rules import REAR_SEGMENT_TAIL_M
+from sumodrive.harness.core.types import LightStates
+from sumodrive.harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.geometry import in_convex_quad, segments_intersect, wrap_angle
+from sumodrive.harness.maps.mapinfo import Route, light_link_table, load_map
+from sumodrive.harness.sim.world import EGO_LENGTH_M
 
 
 def rear_segment(x_m: float, y_m: float, heading_rad: float, length_m: float, near_offset_m: float = 0.1) -> np.ndarray:

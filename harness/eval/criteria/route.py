@@ -5,8 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-from harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.events import Event, StepState
 
 
 def route_forward(waypoints: np.ndarray) -> np.ndarray:

@@ -6,11 +6,10 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-
-from harness.core.rules import STOPPED_SPEED_MPS
-from harness.eval.criteria.events import Event, StepState
-from harness.eval.criteria.geometry import PolygonSet, points_in_polygons
-from harness.maps.mapinfo import Route, load_map
+from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
+from sumodrive.harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.geometry import PolygonSet, points_in_polygons
+from sumodrive.harness.maps.mapinfo import Route, load_map
 
 
 def stop_zone(stop_line: np.ndarray, lane_heading_rad: float, depth_m: float = 4.0) -> np.ndarray:

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-
-from harness.core.config import TIMEOUT_RULES
-from harness.core.rules import STOPPED_SPEED_MPS
-from harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.core.config import TIMEOUT_RULES
+from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
+from sumodrive.harness.eval.criteria.events import Event, StepState
 
 
 class AgentBlockedTracker:

@@ -7,10 +7,9 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.agents import carla_sensors as cs
-from harness.core.config import TOWN_NAMES
-from render.io import CARLA_DEPTH_FAR_M, CARLA_DEPTH_MAX
+from sumodrive.harness.agents import carla_sensors as cs
+from sumodrive.harness.core.config import TOWN_NAMES
+from sumodrive.render.io import CARLA_DEPTH_FAR_M, CARLA_DEPTH_MAX
 
 MOUNT = {"x": 1.3, "y": 0.4, "z": 2.3, "roll": 2.0, "pitch": -10.0, "yaw": -60.0}
 

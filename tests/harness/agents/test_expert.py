@@ -4,24 +4,23 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from harness.agents.base import BrakeAgent
-from harness.agents.expert import ExpertAgent, route_crossings
-from harness.core.errors import SumodriveError
-from harness.core.types import Control
-from harness.eval.criteria import REAR_SEGMENT_TAIL_M
-from harness.eval.episode import run_episode
-from harness.maps.mapinfo import plan_route
-from harness.runs.agents import resolve_agent
+from sumodrive.harness.agents.base import BrakeAgent
+from sumodrive.harness.agents.expert import ExpertAgent, route_crossings
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control
+from sumodrive.harness.eval.criteria import REAR_SEGMENT_TAIL_M
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.maps.mapinfo import plan_route
+from sumodrive.harness.runs.agents import resolve_agent
 
 
 def test_resolve_agent_forms():
     assert isinstance(resolve_agent("expert"), ExpertAgent)
     assert isinstance(resolve_agent("brake"), BrakeAgent)
-    user = resolve_agent("harness.agents:BrakeAgent")
+    user = resolve_agent("sumodrive.harness.agents:BrakeAgent")
     assert isinstance(user, BrakeAgent)
     assert resolve_agent("brake").act(None) == Control(0.0, 0.0, 1.0)
-    for bad in ("nonsense", "no_such_module_xyz:Agent", "harness.agents:NoSuchClass"):
+    for bad in ("nonsense", "no_such_module_xyz:Agent", "sumodrive.harness.agents:NoSuchClass"):
         with pytest.raises(SumodriveError):
             resolve_agent(bad)
     with pytest.raises(SumodriveError, match="valid forms"):
@@ -123,7 +122,7 @@ def test_expert_stops_behind_a_vehicle_that_halts_ahead(make_suite):
 def test_the_time_to_the_line_counts_the_slowing_for_a_turn_beyond_it():
     # j02 -> j01 -> j00 -> left at j10: at 8 m/s the stretch up to the turn at j00 is driven at speed,
     # the stretch through the turn only at the curve limit (the yellow-light decision uses this)
-    from harness.core.types import EpisodeInfo
+    from sumodrive.harness.core.types import EpisodeInfo
 
     route = plan_route("town02", "j02_j01_1", 40.0, "j10_j11_1", 30.0)
     expert = ExpertAgent()
@@ -179,9 +178,9 @@ def test_the_pre_filters_never_drop_what_could_change_a_limit(monkeypatch):
     # on random scenes around random points of real routes
     import math
 
-    import harness.agents.expert as X
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EgoFacts, EpisodeInfo
+    import sumodrive.harness.agents.expert as X
+    from sumodrive.harness.core.config import STEP_S, load_suite
+    from sumodrive.harness.core.types import EgoFacts, EpisodeInfo
 
     rng = np.random.default_rng(11)
     seen = {"vehicle": 0, "pedestrian": 0, "conflict": 0, "exit": 0}
@@ -217,8 +216,8 @@ def test_the_pre_filters_never_drop_what_could_change_a_limit(monkeypatch):
 def _expert_on_town02_busy(route_id: int, seed: int, xy: tuple[float, float], params=None):
     """An expert prepared for route ``route_id`` of nocrash-town02-busy-newweather, its waypoint the
     one nearest ``xy``; (agent, route, front bumper's route distance there)."""
-    from harness.core.config import STEP_S, load_suite
-    from harness.core.types import EpisodeInfo
+    from sumodrive.harness.core.config import STEP_S, load_suite
+    from sumodrive.harness.core.types import EpisodeInfo
 
     suite = load_suite("nocrash-town02-busy-newweather")
     spec = suite.routes[route_id]
@@ -237,8 +236,8 @@ def test_a_car_standing_in_front_of_the_bumper_beside_the_corridor_stops_the_ego
     import math
     from types import SimpleNamespace
 
-    from harness.agents.expert import ExpertParams
-    from harness.core.types import EgoFacts
+    from sumodrive.harness.agents.expert import ExpertParams
+    from sumodrive.harness.core.types import EgoFacts
 
     snap = SimpleNamespace(
         vehicle_ids=np.array(["v050"], object), vehicle_xyz=np.array([[140.0, 98.4, 0.0]]),
@@ -259,8 +258,8 @@ def test_a_person_standing_on_the_inside_corner_of_a_turn_stops_the_ego():
     import math
     from types import SimpleNamespace
 
-    from harness.agents.expert import ExpertParams
-    from harness.core.types import EgoFacts
+    from sumodrive.harness.agents.expert import ExpertParams
+    from sumodrive.harness.core.types import EgoFacts
 
     ego = EgoFacts(82.53, 1.75, math.radians(-179.99), 0.0, "", ())
     limits = []
@@ -310,7 +309,7 @@ def test_a_car_that_drove_into_the_egos_side_from_behind_does_not_hold_it():
     import math
     from types import SimpleNamespace
 
-    from harness.core.types import EgoFacts
+    from sumodrive.harness.core.types import EgoFacts
 
     suite_route = 0
     agent, route, _s = _expert_on_town02_busy(suite_route, 0, (0.0, 0.0))

@@ -14,13 +14,18 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from harness.agents import carla_sensors as cs
-from harness.agents.leaderboard import LeaderboardAgent, leaderboard_style, load_agent_class, parse_spec, shim_scope
-from harness.core.config import load_suite
-from harness.core.errors import SumodriveError
-from harness.eval.episode import run_episode
-from harness.maps.mapinfo import plan_route
+from sumodrive.harness.agents import carla_sensors as cs
+from sumodrive.harness.agents.leaderboard import (
+    LeaderboardAgent,
+    leaderboard_style,
+    load_agent_class,
+    parse_spec,
+    shim_scope,
+)
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.maps.mapinfo import plan_route
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "runs" / "lb_agent_example.py"
 

@@ -2,8 +2,7 @@
 
 import pytest
 import yaml
-
-from harness.core.config import (
+from sumodrive.harness.core.config import (
     NEW_WEATHERS,
     TRAINING_WEATHERS,
     VALIDATION_WEATHERS,
@@ -11,9 +10,9 @@ from harness.core.config import (
     load_suite,
     load_weathers,
 )
-from harness.core.errors import SumodriveError
-from harness.maps.weathergen import CARLA_PRESETS, derive, validation_presets
-from sumo_scenarios import WEATHERS_FILE
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.maps.weathergen import CARLA_PRESETS, derive, validation_presets
+from sumodrive.sumo_scenarios import WEATHERS_FILE
 
 
 def test_weathers_split_into_training_validation_and_test():
@@ -162,8 +161,8 @@ def test_unknown_suite_lists_valid_names():
 def test_a_killed_writers_lock_and_temporaries_are_no_content(tmp_path):
     """``kill -9`` can leave a writer's lock and an atomic write's temporary file: the folder still
     counts as what it was (a dataset killed in its first episode), or as empty."""
-    from harness.core.folders import DATASET, RUN, check_out, folder_kind
-    from harness.core.lock import LOCK_NAME
+    from sumodrive.harness.core.folders import DATASET, RUN, check_out, folder_kind
+    from sumodrive.harness.core.lock import LOCK_NAME
 
     data = tmp_path / "data"
     (data / "episodes" / "town01_ClearNoon_busy_s0_e0").mkdir(parents=True)

@@ -7,7 +7,7 @@ import os
 import subprocess
 import sys
 
-from harness.core.threads import THREAD_ENV
+from sumodrive.harness.core.threads import THREAD_ENV
 
 _PROBE = "import numba, torch; {pre}print(numba.get_num_threads(), torch.get_num_threads())"
 

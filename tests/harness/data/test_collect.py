@@ -14,11 +14,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from harness.core.dataformat import CAMERAS, FRAME_COLUMNS, decode_depth_cm, encode_depth_cm
-from harness.core.errors import SumodriveError
-from harness.core.types import Control
-from harness.data.collect import (
+from sumodrive.harness.core.dataformat import CAMERAS, FRAME_COLUMNS, decode_depth_cm, encode_depth_cm
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control
+from sumodrive.harness.data.collect import (
     DEFAULT_IMAGE_SIZE_PX,
     CollectConfig,
     NoiseInjector,
@@ -26,6 +25,7 @@ from harness.data.collect import (
     collect,
     split_frames,
 )
+
 from tests.harness.procs import kill_group, left_behind, process_group
 
 # 144 frames = 72 per weather, episodes capped at 24 frames -> 3 episodes per weather
@@ -68,7 +68,7 @@ def _rows(folder: Path) -> list[dict]:
 
 
 def test_default_image_size_is_the_cpu_presets():
-    from model.presets import CPU
+    from sumodrive.model.presets import CPU
 
     assert CPU.image_size == (DEFAULT_IMAGE_SIZE_PX, DEFAULT_IMAGE_SIZE_PX)
 
@@ -126,7 +126,7 @@ def test_labels_are_the_clean_control_and_noise_is_flagged(data):
 def test_interrupted_collection_resumes_to_identical_data(data, tmp_path):
     out = tmp_path / "DATA"
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
-    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--out", str(out)], env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "sumodrive", *CLI_ARGS, "--out", str(out)], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)  # fmt: skip
     deadline = time.monotonic() + 120
     complete = []
@@ -187,7 +187,7 @@ def test_bad_options_are_one_line_errors(tmp_path):
         (["--density", "x"], "valid densities"),
     )
     for args, words in cases:
-        r = subprocess.run([sys.executable, "-m", "harness.cli", "collect", "--hours", "0.01",
+        r = subprocess.run([sys.executable, "-m", "sumodrive", "collect", "--hours", "0.01",
                             "--out", str(tmp_path / "x"), *args], capture_output=True, text=True)  # fmt: skip
         err = r.stderr.strip().splitlines()
         assert r.returncode == 2 and len(err) == 1 and words in err[0], r.stderr
@@ -224,14 +224,14 @@ def test_depth_encoding_round_trip():
 
 
 def test_config_replace_keeps_validation(tmp_path):
-    from harness.data.collect import validate_config
+    from sumodrive.harness.data.collect import validate_config
 
     with pytest.raises(SumodriveError, match="repeats"):
         validate_config(replace(_config(tmp_path), weathers=("ClearNoon", "ClearNoon")))
 
 
 def test_stall_rule():
-    from harness.data.collect import stalled as _stalled
+    from sumodrive.harness.data.collect import stalled as _stalled
 
     h: list[float] = []
     assert not any(_stalled(h, 0.04 * i, 100) for i in range(100))  # 4 m in the first 100 steps: too early
@@ -259,7 +259,7 @@ def test_kill_9_of_a_two_worker_collection_leaves_no_process_and_resumes_identic
     the uninterrupted collection's files byte for byte."""
     out = tmp_path / "DATA"
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
-    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--workers", "2", "--out", str(out)],
+    proc = subprocess.Popen([sys.executable, "-m", "sumodrive", *CLI_ARGS, "--workers", "2", "--out", str(out)],
                             env=env, start_new_session=True, stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE)  # fmt: skip
     deadline = time.monotonic() + 120
@@ -282,7 +282,7 @@ def test_kill_9_of_a_collection_worker_is_one_line_and_resumes_identically(data,
     line (no traceback) saying the same command resumes, and it does, to the same files."""
     out = tmp_path / "DATA"
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
-    proc = subprocess.Popen([sys.executable, "-m", "harness.cli", *CLI_ARGS, "--workers", "2", "--out", str(out)],
+    proc = subprocess.Popen([sys.executable, "-m", "sumodrive", *CLI_ARGS, "--workers", "2", "--out", str(out)],
                             env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                             text=True)  # fmt: skip
     deadline = time.monotonic() + 120

@@ -2,8 +2,7 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.eval.criteria import (
+from sumodrive.harness.eval.criteria import (
     AgentBlockedTracker,
     CollisionSettings,
     CollisionTracker,
@@ -428,7 +427,7 @@ def test_route_timeouts():
 
 
 def test_ego_contacts_lists_everything_touched():
-    from harness.eval.criteria import ego_contacts
+    from sumodrive.harness.eval.criteria import ego_contacts
 
     ego = np.array([0.0, 0.0, 0.0, 4.9, 2.1])
     vehicles = np.array([[4.5, 0.0, 0.0, 4.5, 1.8], [5.0, 0.0, 0.0, 4.5, 1.8]])  # 4.5 < 4.7 <= 5.0
@@ -459,7 +458,7 @@ def test_near_contacts_are_the_contacts_with_everything(town):
     # the ego (LocalLayout): the same pairs, in the same order, as testing everything
     from types import SimpleNamespace
 
-    from harness.eval.criteria import LocalLayout, near_contacts, snapshot_contacts, static_layout
+    from sumodrive.harness.eval.criteria import LocalLayout, near_contacts, snapshot_contacts, static_layout
 
     layout = static_layout(town)
     buildings, centres, _radii, _ids = layout
@@ -494,8 +493,8 @@ def test_near_contacts_are_the_contacts_with_everything(town):
 @pytest.mark.parametrize("town", ["town01", "town05"])
 def test_near_segments_find_the_nearest_of_all_segments(town):
     # the same segment (the first of equally near ones) at the same distance, bit for bit
-    from harness.eval.criteria import NearSegments, nearest_segment
-    from harness.maps.mapinfo import load_map
+    from sumodrive.harness.eval.criteria import NearSegments, nearest_segment
+    from sumodrive.harness.maps.mapinfo import load_map
 
     m = load_map(town)
     near = NearSegments(m.seg_a, m.seg_b)
@@ -517,9 +516,9 @@ def test_the_red_light_rule_charges_what_testing_every_light_charges():
     # some weave) through lights that are all red, and the events are those of testing every light
     from types import SimpleNamespace
 
-    from harness.core.config import load_suite
-    from harness.eval.criteria.red_lights import RedLightRule
-    from harness.maps.mapinfo import plan_route
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.eval.criteria.red_lights import RedLightRule
+    from sumodrive.harness.maps.mapinfo import plan_route
 
     suite = load_suite("nocrash-town01-busy")
     rng = np.random.default_rng(4)

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from harness.agents.base import AgentError, BrakeAgent
-from harness.agents.expert import ExpertAgent
-from harness.core.types import Sensors
-from harness.eval.episode import run_episode, trajectory_sha256
-from harness.maps.mapinfo import plan_route
+from sumodrive.harness.agents.base import AgentError, BrakeAgent
+from sumodrive.harness.agents.expert import ExpertAgent
+from sumodrive.harness.core.types import Sensors
+from sumodrive.harness.eval.episode import run_episode, trajectory_sha256
+from sumodrive.harness.maps.mapinfo import plan_route
 
 SHORT = ("j00_j10_1", 5.0, "j00_j10_1", 45.0)  # 40 m: NoCrash timeout 40 / (5 / 3.6) + 20 = 48.8 s
 LONG = ("j00_j10_1", 5.0, "j21_j22_1", 30.0)  # 250 m: timeout 200 s, so blocked (180 s) fires first

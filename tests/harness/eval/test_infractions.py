@@ -10,11 +10,10 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.agents.expert import ExpertAgent, route_crossings
-from harness.core.types import Control
-from harness.eval.episode import run_episode
-from harness.maps.mapinfo import plan_route
+from sumodrive.harness.agents.expert import ExpertAgent, route_crossings
+from sumodrive.harness.core.types import Control
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.maps.mapinfo import plan_route
 
 OTHER_COUNTS = ("collision_pedestrian", "collision_vehicle", "collision_layout", "red_light", "stop_sign")
 
@@ -177,7 +176,7 @@ def test_ramming_a_building_is_one_layout_collision(make_suite, check_scores, pa
     spec = ("j00_j10_1", 5.0, "j00_j10_1", 60.0)
     suite = make_suite("town02", [spec])
     route = plan_route("town02", *spec)
-    from harness.maps.mapinfo import load_map
+    from sumodrive.harness.maps.mapinfo import load_map
 
     buildings = load_map("town02").scenery.buildings
     centres = np.array([b[0].mean(axis=0) for b in buildings])

@@ -10,11 +10,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
-from harness.agents.expert import ExpertAgent
-from harness.core.config import RouteSpec, Suite, load_suite
-from harness.data.collect import EpisodePlan, record_episode
-from harness.eval.episode import run_episode
+from sumodrive.harness.agents.expert import ExpertAgent
+from sumodrive.harness.core.config import RouteSpec, Suite, load_suite
+from sumodrive.harness.data.collect import EpisodePlan, record_episode
+from sumodrive.harness.eval.episode import run_episode
 
 RESULTS = Path(__file__).resolve().parents[3] / "results" / "expert"
 

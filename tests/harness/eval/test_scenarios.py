@@ -8,13 +8,12 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.agents.base import BrakeAgent
-from harness.core.config import RouteSpec, ScenarioSpec, Suite, load_suite
-from harness.eval import scenarios as S
-from harness.eval.episode import run_episode
-from harness.eval.scoring import infraction_score
-from harness.maps.mapinfo import load_map, plan_route
+from sumodrive.harness.agents.base import BrakeAgent
+from sumodrive.harness.core.config import RouteSpec, ScenarioSpec, Suite, load_suite
+from sumodrive.harness.eval import scenarios as S
+from sumodrive.harness.eval.episode import run_episode
+from sumodrive.harness.eval.scoring import infraction_score
+from sumodrive.harness.maps.mapinfo import load_map, plan_route
 
 # leaderboard-town05-scenarios route 0 (generated): one of six types at each of its junctions and stretches
 BASE = load_suite("leaderboard-town05-scenarios")
@@ -192,13 +191,13 @@ def test_a_scenario_outlasting_its_time_is_charged_under_lb2_only(monkeypatch):
 def test_scripted_actors_are_rendered_like_any_other_actor():
     # a person 12 m ahead, 1 m right of the ego's lane centre, and a van parked farther on the kerb:
     # the front camera's segmentation shows them, as pedestrian and vehicle pixels, and nothing without
-    from harness.core.config import get_weather
-    from harness.core.types import CameraSpec
-    from harness.sim.actors import PERSON, VAN, ScriptedActor
-    from harness.sim.dynamics import EgoState
-    from harness.sim.world import World
-    from render.labels import PEDESTRIAN, VEHICLE
-    from render.renderer import renderer_for
+    from sumodrive.harness.core.config import get_weather
+    from sumodrive.harness.core.types import CameraSpec
+    from sumodrive.harness.sim.actors import PERSON, VAN, ScriptedActor
+    from sumodrive.harness.sim.dynamics import EgoState
+    from sumodrive.harness.sim.world import World
+    from sumodrive.render.labels import PEDESTRIAN, VEHICLE
+    from sumodrive.render.renderer import renderer_for
 
     suite = load_suite("nocrash-town02-regular")
     r = suite.routes[0]

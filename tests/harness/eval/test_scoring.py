@@ -3,9 +3,8 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-
-from harness.eval.criteria import EVENT_TYPES, Event
-from harness.eval.scoring import (
+from sumodrive.harness.eval.criteria import EVENT_TYPES, Event
+from sumodrive.harness.eval.scoring import (
     SCORING_VERSIONS,
     aggregate_per_seed,
     driving_score,

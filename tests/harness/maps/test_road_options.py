@@ -4,9 +4,8 @@ changes on their first and last waypoint, LANEFOLLOW elsewhere, as the Leaderboa
 from __future__ import annotations
 
 import numpy as np
-
-from harness.core.config import load_suite
-from harness.maps.mapinfo import COMMAND_LEAD_M, plan_route, road_options
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.maps.mapinfo import COMMAND_LEAD_M, plan_route, road_options
 
 LEFT, RIGHT, STRAIGHT, FOLLOW, CHANGE_LEFT, CHANGE_RIGHT = 1, 2, 3, 4, 5, 6
 

@@ -2,10 +2,9 @@
 resume of every run folder made from them)."""
 
 import yaml
-
-from harness.maps.suitegen import generate_all
-from harness.suitegen import scenario_suites
-from sumo_scenarios import SUITES_DIR
+from sumodrive.harness.maps.suitegen import generate_all
+from sumodrive.harness.suitegen import scenario_suites
+from sumodrive.sumo_scenarios import SUITES_DIR
 
 
 def test_regenerated_suites_equal_the_committed_files(tmp_path):
@@ -17,7 +16,7 @@ def test_regenerated_suites_equal_the_committed_files(tmp_path):
 
 
 def test_validation_suite_shares_no_route_end_with_the_tests():
-    from harness.maps.mapinfo import load_map
+    from sumodrive.harness.maps.mapinfo import load_map
 
     edge = {ln.id: ln.edge for ln in load_map("town01").drivable_lanes()}
 
@@ -33,9 +32,9 @@ def test_validation_suite_shares_no_route_end_with_the_tests():
 
 
 def test_the_scenario_suites_place_every_type_and_only_where_it_fits():
-    from harness.agents.expert import route_crossings
-    from harness.core.config import SCENARIO_TYPES, load_suite
-    from harness.maps.mapinfo import plan_route
+    from sumodrive.harness.agents.expert import route_crossings
+    from sumodrive.harness.core.config import SCENARIO_TYPES, load_suite
+    from sumodrive.harness.maps.mapinfo import plan_route
 
     suite = load_suite("leaderboard-town05-scenarios")
     assert {s.type for r in suite.routes for s in r.scenarios} == set(SCENARIO_TYPES)

@@ -4,11 +4,10 @@ import json
 
 import numpy as np
 import pytest
-
-from harness.core.config import load_suite, suite_names
-from harness.maps.mapinfo import LANE_DRIVE, load_map, plan_route
-from harness.maps.towninfo import town_facts
-from harness.maps.towns import TOWN_NAMES, build_town, layout, net_file, scenery_file, strip_header
+from sumodrive.harness.core.config import load_suite, suite_names
+from sumodrive.harness.maps.mapinfo import LANE_DRIVE, load_map, plan_route
+from sumodrive.harness.maps.towninfo import town_facts
+from sumodrive.harness.maps.towns import TOWN_NAMES, build_town, layout, net_file, scenery_file, strip_header
 
 
 def test_town01_is_the_training_town():

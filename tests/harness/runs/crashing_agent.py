@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harness.agents.expert import ExpertAgent
+from sumodrive.harness.agents.expert import ExpertAgent
 
 CRASH_STEP = 5
 
@@ -51,7 +51,7 @@ class BadOutputOnRoute1(CrashOnRoute1):
 
 
 class NaNSteerOnRoute1(BadOutputOnRoute1):
-    from harness.core.types import Control
+    from sumodrive.harness.core.types import Control
 
     OUTPUT = Control(steer=float("nan"), throttle=0.5)
 

@@ -11,11 +11,10 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-
-from harness.eval.criteria import Event
-from harness.eval.scoring import infraction_score
-from harness.runs import leaderboard as LB
-from harness.runs.runner import RunConfig, evaluate
+from sumodrive.harness.eval.criteria import Event
+from sumodrive.harness.eval.scoring import infraction_score
+from sumodrive.harness.runs import leaderboard as LB
+from sumodrive.harness.runs.runner import RunConfig, evaluate
 
 DATA = Path(__file__).resolve().parent / "data" / "leaderboard"
 SPEC = json.loads((DATA / "episodes.json").read_text())
@@ -142,7 +141,7 @@ def test_a_real_run_writes_its_versions_file(runs):
 
 
 def test_rescore_writes_the_file_of_the_new_version(runs):
-    from harness.cli import main
+    from sumodrive.harness.cli import main
 
     run = runs["lb1"]
     before = (run / "simulation_results.json").read_bytes()

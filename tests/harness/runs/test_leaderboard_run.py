@@ -16,7 +16,7 @@ EXAMPLE = Path(__file__).with_name("lb_agent_example.py")
 
 
 def _cli(*args: str, timeout: float = 300.0) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "harness.cli", *args], cwd=REPO, capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "sumodrive", *args], cwd=REPO, capture_output=True, text=True,
                           timeout=timeout)  # fmt: skip
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harness.cli import main
+from sumodrive.harness.cli import main
 
 
 def test_render_shows_its_warm_up_unless_no_progress_and_renders_the_same_frame(tmp_path, capsys):

@@ -9,12 +9,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from harness.cli import main
-from harness.eval.criteria.geometry import box_corners
-from harness.runs.results import EpisodeKey, read_episodes
-from harness.runs.runner import RunConfig, evaluate
-from harness.runs.video import BevLayer, draw_bev
+from sumodrive.harness.cli import main
+from sumodrive.harness.eval.criteria.geometry import box_corners
+from sumodrive.harness.runs.results import EpisodeKey, read_episodes
+from sumodrive.harness.runs.runner import RunConfig, evaluate
+from sumodrive.harness.runs.video import BevLayer, draw_bev
 
 
 @pytest.fixture(scope="module")
@@ -127,7 +126,7 @@ def test_replay_shows_its_steps_on_stderr_unless_no_progress(run, capsys):
 
 
 def test_replay_video(run, tmp_path, capsys):
-    pytest.importorskip("render.renderer")
+    pytest.importorskip("sumodrive.render.renderer")
     video = tmp_path / "ep.mp4"
     capsys.readouterr()
     assert main(["replay", str(run), "--episode", "1:ClearNoon:0", "--video", str(video), "--fps", "1",

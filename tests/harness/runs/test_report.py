@@ -15,16 +15,15 @@ import cv2
 import numpy as np
 import pandas as pd
 import pytest
-
-from harness.cli import main
-from harness.core.config import load_suite
-from harness.core.errors import SumodriveError
-from harness.maps.mapinfo import load_map, plan_route
-from harness.runs.leaderboard import LB_KEY, leaderboard_results
-from harness.runs.report import INFRACTION_CLASSES, fmt_pm, read_run, read_runs
-from harness.runs.report_figures import CLASS_STYLE, FailedRoute, map_figure
-from harness.runs.results import read_episodes, read_infractions
-from harness.runs.runner import RunConfig, evaluate
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.maps.mapinfo import load_map, plan_route
+from sumodrive.harness.runs.leaderboard import LB_KEY, leaderboard_results
+from sumodrive.harness.runs.report import INFRACTION_CLASSES, fmt_pm, read_run, read_runs
+from sumodrive.harness.runs.report_figures import CLASS_STYLE, FailedRoute, map_figure
+from sumodrive.harness.runs.results import read_episodes, read_infractions
+from sumodrive.harness.runs.runner import RunConfig, evaluate
 
 ROOT = Path(__file__).resolve().parents[3]
 STUDY = ROOT / "results" / "policy-study" / "nocrash-town02-busy-newweather"
@@ -79,7 +78,7 @@ def loaded_figures(page: Path, profile: Path) -> tuple[int, int]:
 def test_report_of_two_real_runs_renders_in_chromium_with_every_figure(browser, runs, tmp_path):
     expert, brake = runs
     out = tmp_path / "report"
-    r = subprocess.run([sys.executable, "-m", "harness.cli", "report", str(expert), str(brake), "--out", str(out),
+    r = subprocess.run([sys.executable, "-m", "sumodrive", "report", str(expert), str(brake), "--out", str(out),
                         "--no-progress"], capture_output=True, text=True, cwd=ROOT)  # fmt: skip
     assert r.returncode == 0, r.stderr
     page = out / "index.html"

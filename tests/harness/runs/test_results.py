@@ -12,10 +12,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-
-from harness.cli import main
-from harness.runs import results as R
-from harness.runs.runner import RunConfig, evaluate
+from sumodrive.harness.cli import main
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs.runner import RunConfig, evaluate
 
 DOC = Path(__file__).resolve().parents[3] / "docs" / "results.md"
 

@@ -13,12 +13,12 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
+from sumodrive.harness.runs.runner import RunConfig, evaluate, plan
 
-from harness.cli import main
-from harness.core.config import load_suite
-from harness.core.errors import SumodriveError
-from harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
-from harness.runs.runner import RunConfig, evaluate, plan
 from tests.harness.procs import kill_group, left_behind, process_group
 
 REPO = Path(__file__).resolve().parents[3]
@@ -103,7 +103,7 @@ def test_ray_backend_matches_local(reference, suite_file, tmp_path):
 
 
 def test_kill_9_then_resume_gives_the_uninterrupted_rows(reference, suite_file, tmp_path):
-    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", "expert",
+    cmd = [sys.executable, "-m", "sumodrive", "evaluate", "--suite", str(suite_file), "--agent", "expert",
            "--out", str(tmp_path), "--workers", "1", "--no-progress"]  # fmt: skip
     proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     journal = tmp_path / "episodes"
@@ -217,7 +217,7 @@ def test_a_dying_worker_fails_its_episodes_only(reference, suite_file, tmp_path)
 
 
 def test_a_weather_blind_agent_runs_each_route_and_seed_once(tmp_path, monkeypatch):
-    import harness.runs.runner as runner
+    import sumodrive.harness.runs.runner as runner
 
     calls = []
     real = runner.run_task
@@ -241,7 +241,7 @@ def test_device_is_recorded_and_checked(tmp_path):
     device is refused before the run folder is made; the worker's task carries the device."""
     import json
 
-    from harness.runs.runner import EpisodeTask
+    from sumodrive.harness.runs.runner import EpisodeTask
 
     suite = write_suite(tmp_path / "s.yaml", seeds=(0,))
     out = tmp_path / "run"
@@ -357,7 +357,7 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
     evaluate: exit 130 / 143 with one line and no traceback from any process, no worker or
     resource tracker left behind, and the same command again gives the uninterrupted run's rows."""
     agent = "tests.harness.runs.crashing_agent:SlowExpert"  # the expert's trajectory, slower: the signal lands mid-run
-    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent", agent,
+    cmd = [sys.executable, "-m", "sumodrive", "evaluate", "--suite", str(suite_file), "--agent", agent,
            "--out", str(tmp_path), "--workers", "2", "--no-progress"]  # fmt: skip
     # as from a terminal: a shell that starts a job in the background (as CI may run the tests) makes it
     # ignore SIGINT, and Python keeps an ignored SIGINT ignored
@@ -434,7 +434,7 @@ def test_a_hung_agent_ends_its_episode_under_the_agent_timeout_and_the_run_goes_
 def test_an_agent_looping_for_ever_in_the_cli_process_is_ended_too(reference, suite_file, tmp_path):
     """``--workers 0``: a pure-Python endless loop in ``act()`` (route 0) is ended by the limit; its
     thread stays in the process (it cannot be killed) but the run goes on to route 1 and exits."""
-    cmd = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent",
+    cmd = [sys.executable, "-m", "sumodrive", "evaluate", "--suite", str(suite_file), "--agent",
            "tests.harness.runs.crashing_agent:LoopOnRoute0", "--out", str(tmp_path), "--workers", "0", "--seeds", "0",
            "--agent-timeout", "2", "--no-progress"]  # fmt: skip
     r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=300)
@@ -449,10 +449,10 @@ def test_one_writer_per_folder(suite_file, tmp_path):
     """A second ``evaluate`` (another seed) or a ``rescore`` of a folder that an ``evaluate`` is
     writing is refused in one line naming that process; so is a ``collect`` into a locked
     dataset. The lock goes with its process (``kill -9``): the same command then runs."""
-    from harness.core.lock import LOCK_NAME, folder_lock, holder_pid
+    from sumodrive.harness.core.lock import LOCK_NAME, folder_lock, holder_pid
 
     run = tmp_path / "run"
-    base = [sys.executable, "-m", "harness.cli", "evaluate", "--suite", str(suite_file), "--agent",
+    base = [sys.executable, "-m", "sumodrive", "evaluate", "--suite", str(suite_file), "--agent",
             "tests.harness.runs.crashing_agent:SlowExpert", "--out", str(run), "--workers", "0", "--no-progress"]
     # the first writer holds the folder while the hold file exists, whatever the machine's load
     base = [a.replace("SlowExpert", "Holds") for a in base] + ["--agent-timeout", "0"]
@@ -468,7 +468,7 @@ def test_one_writer_per_folder(suite_file, tmp_path):
             assert time.monotonic() < deadline
             time.sleep(0.05)
         words = f"{run} is being written by another sumodrive process (pid {first.pid}); wait for it"
-        for argv in ([*base, "--seeds", "1"], [sys.executable, "-m", "harness.cli", "rescore", str(run), "--scoring",
+        for argv in ([*base, "--seeds", "1"], [sys.executable, "-m", "sumodrive", "rescore", str(run), "--scoring",
                                                "lb2"]):  # fmt: skip
             r = subprocess.run(argv, cwd=REPO, capture_output=True, text=True, timeout=120)
             lines = [ln for ln in r.stderr.splitlines() if "error:" in ln]
@@ -488,7 +488,7 @@ def test_one_writer_per_folder(suite_file, tmp_path):
     data = tmp_path / "data"
     data.mkdir()
     with folder_lock(data):
-        r = subprocess.run([sys.executable, "-m", "harness.cli", "collect", "--out", str(data), "--hours", "0.001",
+        r = subprocess.run([sys.executable, "-m", "sumodrive", "collect", "--out", str(data), "--hours", "0.001",
                             "--no-progress"], cwd=REPO, capture_output=True, text=True, timeout=120)  # fmt: skip
     assert r.returncode == 2 and f"(pid {os.getpid()})" in r.stderr and "Traceback" not in r.stderr, r.stderr
     assert list(data.iterdir()) == []

@@ -9,10 +9,9 @@ import shutil
 from pathlib import Path
 
 import pytest
-
-from harness.core.errors import SumodriveError
-from harness.runs import results as R
-from harness.runs import schemas
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs import schemas
 
 REPO = Path(__file__).resolve().parents[3]
 FOLDERS = sorted(p.parent for p in (REPO / "results").rglob("manifest.json"))
@@ -55,7 +54,7 @@ def test_a_committed_run_folder_with_step_logs_replays(folder):
     """Its shortest episode replays from the committed files (the suite and checkpoint found by
     their sha256 in this checkout) and is compared step by step with its log. (Whether it is
     bit-identical depends on the code changes since the run, which the replay names.)"""
-    from harness.runs.replay import replay
+    from sumodrive.harness.runs.replay import replay
 
     episodes = R.read_episodes(folder)
     row = episodes.sort_values("steps", kind="stable").iloc[0]
@@ -91,8 +90,8 @@ def test_the_schemas_name_the_file_and_the_field(tmp_path):
 
 
 def test_a_run_file_that_moved_with_the_checkout_is_found_by_its_sha256():
-    from harness.core.config import load_suite
-    from harness.runs.replay import run_file
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.runs.replay import run_file
 
     suite = load_suite("quickstart")
     moved = f"/elsewhere/checkout/sumo_scenarios/suites/{suite.path.name}"

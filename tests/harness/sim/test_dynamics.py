@@ -3,9 +3,8 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
-from harness.core.types import Control, Pose
-from harness.sim.dynamics import (
+from sumodrive.harness.core.types import Control, Pose
+from sumodrive.harness.sim.dynamics import (
     GRAVITY_MPS2,
     EgoState,
     VehicleParams,

@@ -6,10 +6,9 @@ import math
 
 import numpy as np
 import pytest
-
-from harness.maps.mapinfo import plan_route
-from harness.sim import traffic as T
-from harness.sim.world import World
+from sumodrive.harness.maps.mapinfo import plan_route
+from sumodrive.harness.sim import traffic as T
+from sumodrive.harness.sim.world import World
 
 
 def _left_turn_wait(monkeypatch, merge_wait_s: float) -> tuple[list[str], int]:

@@ -5,10 +5,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
-from harness.agents.expert import swept_overhang_m
-from harness.sim import traffic as T
-from harness.sim.dynamics import VehicleParams
+from sumodrive.harness.agents.expert import swept_overhang_m
+from sumodrive.harness.sim import traffic as T
+from sumodrive.harness.sim.dynamics import VehicleParams
 
 POS, ANGLE, SPEED = T._POSITION, T._ANGLE, T._SPEED
 

@@ -2,10 +2,9 @@
 
 import numpy as np
 import pytest
-
-from harness.core.config import DENSITIES
-from harness.maps.mapinfo import LANE_CROSSING, load_map, plan_route
-from harness.sim.world import World
+from sumodrive.harness.core.config import DENSITIES
+from sumodrive.harness.maps.mapinfo import LANE_CROSSING, load_map, plan_route
+from sumodrive.harness.sim.world import World
 
 
 @pytest.mark.parametrize("town", ["town01", "town02", "town05"])
@@ -69,8 +68,7 @@ def test_people_on_a_walking_area_stand_on_it():
     where a corner is rounded; the World puts each on its walking area (inset by the person's half
     width), and everyone else where SUMO has them."""
     import shapely
-
-    from harness.sim.traffic import PED_WALKINGAREA_INSET_M
+    from sumodrive.harness.sim.traffic import PED_WALKINGAREA_INSET_M
 
     m = load_map("town02")
     areas = {ln.id: shapely.Polygon(ln.shape).buffer(0) for ln in m.lanes if ln.kind == "walkingarea"}
@@ -158,8 +156,7 @@ def _reference_arrays(w: World):
     import math
 
     import shapely
-
-    from harness.sim import traffic as T
+    from sumodrive.harness.sim import traffic as T
 
     tr, sumo = w._traffic, w.sumo
     vres, pres = sumo.vehicle.getAllSubscriptionResults(), sumo.person.getAllSubscriptionResults()
@@ -199,7 +196,7 @@ def test_snapshots_hold_what_sumo_reports_now_while_the_actors_change():
     # the World fetches libsumo's results once per step and keeps per-vehicle tables between steps:
     # every snapshot must still be exactly what SUMO reports, also right after actors are added
     # (and, in town02 busy around a standing ego, held, released or replaced)
-    from harness.core.config import load_suite
+    from sumodrive.harness.core.config import load_suite
 
     spec = load_suite("nocrash-town02-busy").routes[9]
     route = plan_route("town02", spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)

@@ -3,11 +3,10 @@
 import math
 
 import numpy as np
-
-from harness.core.config import load_suite
-from harness.maps.mapinfo import plan_route
-from harness.sim.traffic import Traffic
-from harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M, World
+from sumodrive.harness.core.config import load_suite
+from sumodrive.harness.maps.mapinfo import plan_route
+from sumodrive.harness.sim.traffic import Traffic
+from sumodrive.harness.sim.world import EGO_LENGTH_M, EGO_WIDTH_M, World
 
 
 def _drive_route(route, world, metres_per_step=1.0):
@@ -79,7 +78,7 @@ def test_a_pedestrian_does_not_walk_into_the_standing_ego(monkeypatch):
 def test_background_vehicles_that_collide_or_stand_for_ever_are_replaced():
     # with --collision.action warn and no teleporting, two background vehicles that collided stayed
     # overlapped and blocked a junction for the rest of the episode (town02 busy route 8)
-    from harness.sim.traffic import STUCK_AFTER_S
+    from sumodrive.harness.sim.traffic import STUCK_AFTER_S
 
     with World("town02", (6, 0), seed=1) as w:
         w.step()
@@ -107,7 +106,7 @@ def test_background_vehicles_that_collide_or_stand_for_ever_are_replaced():
 def test_background_vehicles_roam_with_a_uniform_turn_at_each_junction():
     # j10_j11 ends at the 4-way crossing j11: left, straight and right are drawn alike, each walk is
     # a chain of direct turns, and the draws are the seeded generator's
-    from harness.sim.traffic import RANDOM_WALK_EDGES
+    from sumodrive.harness.sim.traffic import RANDOM_WALK_EDGES
 
     with World("town02", (4, 0), seed=5) as w:
         w.step()
