@@ -99,7 +99,9 @@ def cached_first(dispatcher, args: tuple, warm: str) -> None:
         return
     if cache.load_overload(sig, dispatcher.targetctx) is not None:
         return
-    root = str(Path(__file__).resolve().parents[1])  # the package this process imported
+    # the folder holding the sumodrive package this process imported (a checkout, or site-packages),
+    # first on the child's path, so that it compiles the same source under the same module names
+    root = str(Path(sys.modules[__name__.partition(".")[0]].__file__).resolve().parents[1])
     env = os.environ | {
         CHILD_ENV: "1",
         "PYTHONPATH": os.pathsep.join(filter(None, [root, os.environ.get("PYTHONPATH")])),

@@ -510,7 +510,7 @@ def shade(fidx: np.ndarray, depth: np.ndarray, records: np.ndarray, camera_to_wo
     args = (fidx, depth, records, texture_atlas(), cloud_tile(), rot, pos, np.float32(K[0, 0]), np.float32(K[1, 1]),
             np.float32(K[0, 2]), np.float32(K[1, 2]), lighting.params, planes)  # fmt: skip
     if not _CACHED_FIRST:  # run the cached build, as every other process does (``render.jit``)
-        cached_first(_shade_kernel, args, "from render.shading import warm_up; warm_up()")
+        cached_first(_shade_kernel, args, "from sumodrive.render.shading import warm_up; warm_up()")
         _CACHED_FIRST = True
     _shade_kernel(*args)
     return cv2.merge((planes[0], planes[1], planes[2]), dst=out)

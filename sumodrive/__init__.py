@@ -8,6 +8,21 @@ The installed package holds the project's folders under one import name: ``sumod
 
 from __future__ import annotations
 
-from sumodrive.harness.cli import installed_version
+from importlib.metadata import PackageNotFoundError as _NotInstalled
+from importlib.metadata import version as _version
+from pathlib import Path as _Path
 
-__version__ = installed_version()
+# In a source tree (a checkout, editable or on PYTHONPATH) the folders are this folder's siblings:
+# the sub-packages are looked for there first, so that ``sumodrive.harness`` is always the
+# ``harness/`` of the checkout whose ``sumodrive/`` was imported (a worktree on PYTHONPATH runs its
+# own code, not the editable install's). An installed wheel holds them inside this folder.
+_HERE = _Path(__file__).resolve().parent
+if not any((_HERE / f).is_dir() for f in ("harness", "model", "render")) and any(
+    (_HERE.parent / f / "__init__.py").is_file() for f in ("harness", "model", "render")
+):
+    __path__.append(str(_HERE.parent))
+
+try:
+    __version__ = _version("sumodrive")
+except _NotInstalled:  # a source tree that was never installed
+    __version__ = "0+unknown"

@@ -29,7 +29,7 @@ def test_the_kernel_cache_is_keyed_by_the_renderers_source():
 
 def test_a_changed_render_source_gets_another_cache(tmp_path):
     """A copy of the package with one file edited is cached elsewhere: its kernels compile afresh."""
-    code = "import numba, render; print(numba.config.CACHE_DIR)"
+    code = "import numba, sumodrive.render; print(numba.config.CACHE_DIR)"
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"} | {"SUMODRIVE_CACHE": str(tmp_path / "c")}
 
     def cache_of(root: Path) -> str:
@@ -37,8 +37,10 @@ def test_a_changed_render_source_gets_another_cache(tmp_path):
                              capture_output=True, text=True, check=True)  # fmt: skip
         return out.stdout.strip()
 
-    copy = tmp_path / "pkg"
+    copy = tmp_path / "pkg"  # a source tree: sumodrive/ and render/ side by side
     (copy / "render").mkdir(parents=True)
+    (copy / "sumodrive").mkdir()
+    (copy / "sumodrive" / "__init__.py").write_bytes((RENDER_DIR.parent / "sumodrive" / "__init__.py").read_bytes())
     for p in RENDER_DIR.glob("*.py"):
         (copy / "render" / p.name).write_bytes(p.read_bytes())
     before = cache_of(copy)
