@@ -37,6 +37,7 @@ from collections.abc import Callable  # noqa: E402
 
 import numpy as np  # noqa: E402
 import shapely  # noqa: E402
+
 from sumodrive.harness.eval.criteria import collisions, geometry, lanes, red_lights, stop_signs  # noqa: E402
 from sumodrive.harness.eval.criteria.geometry import PolygonSet, box_corners  # noqa: E402
 

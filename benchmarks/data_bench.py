@@ -54,6 +54,7 @@ def _augment_and_step_ms(ds, batches: int) -> tuple[float, float]:
     the same cached samples, one thread, interleaved."""
     import numpy as np
     import torch
+
     from sumodrive.model.augment import PhotometricAugment
     from sumodrive.model.cilpp import CILpp
     from sumodrive.model.presets import CPU

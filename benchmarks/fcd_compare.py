@@ -45,6 +45,7 @@ def replay_both(run_dir: Path, key, ours: Path, sumos: Path) -> bool:
     """Replay ``key`` writing our FCD to ``ours`` while SUMO writes its own to ``sumos``; whether the
     replay still matches the record (SUMO's output must not change the episode)."""
     import libsumo
+
     from sumodrive.harness.runs.replay import replay
 
     start = libsumo.start

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+
 from sumodrive.harness.core.types import Observation, default_rig
 from sumodrive.harness.runs.agents import SHIPPED_POLICY as SHIPPED
 from sumodrive.model.agent import load_policy_agent

@@ -40,6 +40,7 @@ def closed_loop(suite, route_id: int, steps: int, cameras: bool) -> tuple[float,
     """Wall seconds and steps of ``steps`` closed-loop steps of the expert (with or without the
     three RGB cameras rendered and handed to it), and the seconds spent inside SUMO's step."""
     import libsumo
+
     from sumodrive.harness.agents.expert import ExpertAgent
     from sumodrive.harness.core.types import Sensors, default_rig
     from sumodrive.harness.eval.episode import run_episode

@@ -43,6 +43,7 @@ import statistics
 import time
 
 import torch
+
 from sumodrive.harness.runs.agents import SHIPPED_POLICY
 from sumodrive.model.cilpp import CILpp, CILppConfig, token_grid
 from sumodrive.model.losses import action_loss, attention_loss

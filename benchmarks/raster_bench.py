@@ -16,6 +16,7 @@ import json
 import time
 
 import numpy as np
+
 from sumodrive.harness.core.types import Pose, default_rig
 from sumodrive.render.camera import intrinsics, world_to_camera
 from sumodrive.render.raster import rasterize, transform_points

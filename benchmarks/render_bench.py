@@ -65,6 +65,7 @@ import json  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
+
 from sumodrive.harness.core.config import get_weather  # noqa: E402
 from sumodrive.harness.core.types import CameraSpec, Pose, default_rig  # noqa: E402
 from sumodrive.harness.runs.render_tool import choose_ego_pose  # noqa: E402

@@ -20,6 +20,7 @@ def main() -> None:
     args = ap.parse_args()
 
     import libsumo
+
     from sumodrive.harness.sim.world import World
 
     timings = {}

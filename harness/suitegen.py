@@ -8,6 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import yaml
+
 from sumodrive.harness.eval.scenarios import place_scenarios
 from sumodrive.harness.maps.mapinfo import plan_route
 from sumodrive.harness.maps.suitegen import NEW_WEATHERS, generate_all, write_suite

@@ -35,6 +35,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import torch
+
 from sumodrive.harness.core.dataformat import CAMERAS
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.types import Control, EpisodeInfo, Observation, Sensors, default_rig

@@ -19,6 +19,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import torch
+
 from sumodrive.harness.core.atomic import atomic_write_bytes
 from sumodrive.harness.core.dataformat import CAMERAS
 from sumodrive.harness.core.errors import SumodriveError

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import torch
+
 from sumodrive.harness.core.atomic import atomic_file
 from sumodrive.harness.core.versions import head_commit
 from sumodrive.model.cilpp import CILpp, CILppConfig

@@ -18,8 +18,9 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields
 
 import torch
-from sumodrive.model.resnet import CUTS, ResNet, feature_size, output_channels, resnet
 from torch import nn
+
+from sumodrive.model.resnet import CUTS, ResNet, feature_size, output_channels, resnet
 
 MASK_MODES = ("none", "soft", "hard")
 #: ImageNet channel statistics (RGB) applied after scaling pixels to [0, 1].

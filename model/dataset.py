@@ -51,6 +51,8 @@ import cv2
 import numpy as np
 import pandas as pd
 import torch
+from torch.utils.data import Dataset
+
 from sumodrive.harness.core.dataformat import (
     CAMERAS,
     EPISODES_DIR,
@@ -62,7 +64,6 @@ from sumodrive.harness.core.dataformat import (
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_speed
 from sumodrive.model.masks import NoiseConfig, area_resize, attention_target, frame_seed, noisy_masks, saliency_masks
-from torch.utils.data import Dataset
 
 CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
 CLEAN_FILES = ("images", "target", "masks")

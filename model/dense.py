@@ -20,10 +20,11 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from torch import nn
+
 from sumodrive.harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, frame_file
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.render.labels import NUM_LABELS
-from torch import nn
 
 SEG_CLASSES = NUM_LABELS
 DEPTH_MIN_M, DEPTH_MAX_M = 1.0, 200.0

@@ -39,8 +39,9 @@ from collections.abc import Callable
 
 import torch
 import torch.nn.functional as F
-from sumodrive.model.cilpp import CILpp
 from torch import nn
+
+from sumodrive.model.cilpp import CILpp
 
 log = logging.getLogger(__name__)
 

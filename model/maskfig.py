@@ -14,6 +14,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+
 from sumodrive.harness.core.dataformat import CAMERAS, FPS
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.model.dataset import EpisodeRef, frame_masks, list_episodes

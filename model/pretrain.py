@@ -40,6 +40,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import torch
+
 from sumodrive.harness.core.atomic import atomic_file, atomic_write_text
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.folders import PRETRAINING, check_out
@@ -125,9 +126,10 @@ def _episodes(cfg: PretrainConfig):
 
 
 def _datasets(cfg: PretrainConfig, chosen, train: bool):
+    from torch.utils.data import ConcatDataset
+
     from sumodrive.model.augment import PhotometricAugment
     from sumodrive.model.dataset import DrivingDataset, split_episodes
-    from torch.utils.data import ConcatDataset
 
     parts = []
     for d, eps in chosen:
@@ -172,9 +174,10 @@ def _save(path: Path, obj: dict) -> None:
 
 def pretrain(cfg: PretrainConfig) -> dict:
     """Run (or resume) a pretraining; returns the metadata written to ``pretrain.json``."""
+    from torch.utils.data import DataLoader
+
     from sumodrive.model.cilpp import CILpp, CILppConfig
     from sumodrive.model.train import EpochSampler, file_sha256, forward_precision
-    from torch.utils.data import DataLoader
 
     out = Path(cfg.out)
     check_out(out, PRETRAINING)  # missing, empty or a pretraining (resume)

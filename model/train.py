@@ -50,6 +50,8 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from torch.utils.data import DataLoader, Sampler
+
 from sumodrive.harness.core.atomic import atomic_write_text
 from sumodrive.harness.core.dataformat import CAMERAS, MANIFEST
 from sumodrive.harness.core.errors import SumodriveError
@@ -67,7 +69,6 @@ from sumodrive.model.cilpp import (
 from sumodrive.model.dataset import DrivingDataset, list_episodes, select_episodes, split_episodes
 from sumodrive.model.losses import action_loss, attention_loss
 from sumodrive.model.presets import TrainPreset
-from torch.utils.data import DataLoader, Sampler
 
 log = logging.getLogger(__name__)
 

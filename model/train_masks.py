@@ -20,13 +20,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import torch
+from torch.utils.data import DataLoader
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.folders import TRAINING, check_out
 from sumodrive.model.dataset import DrivingDataset, list_episodes, split_episodes
 from sumodrive.model.presets import TrainPreset
 from sumodrive.model.train import EpochSampler, atomic_write_text, check_appearance, read_manifest
 from sumodrive.model.u2net import U2Net, U2NetConfig, mask_loss, save_mask_predictor
-from torch.utils.data import DataLoader
 
 log = logging.getLogger(__name__)
 

@@ -28,9 +28,10 @@ from pathlib import Path
 
 import torch
 import torch.nn.functional as F
+from torch import nn
+
 from sumodrive.harness.core.atomic import atomic_file
 from sumodrive.harness.core.errors import SumodriveError
-from torch import nn
 
 FORMAT_NAME = "sumodrive-u2net"
 FORMAT_VERSION = 1

@@ -17,6 +17,7 @@ from functools import cache, lru_cache
 import numpy as np
 import trimesh
 from numba import njit
+
 from sumodrive.harness.core.types import Snapshot
 from sumodrive.render import labels as L
 from sumodrive.render.scene import (

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from sumodrive.harness.core.types import CameraSpec, Pose
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import trimesh
+
 from sumodrive.render.actors import ActorMesh
 from sumodrive.render.labels import CARLA_PALETTE
 from sumodrive.render.scene import StaticScene

@@ -13,6 +13,7 @@ import os
 
 import cv2
 import numpy as np
+
 from sumodrive.harness.core.atomic import atomic_write_bytes
 from sumodrive.render.labels import CARLA_PALETTE, NUM_LABELS
 

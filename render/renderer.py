@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+
 from sumodrive.harness.core.config import Weather
 from sumodrive.harness.core.types import CameraSpec, Pose, Snapshot
 from sumodrive.harness.maps.mapinfo import MapInfo, load_map

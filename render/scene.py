@@ -33,6 +33,7 @@ import numpy as np
 import shapely
 import trimesh
 from shapely.geometry.polygon import orient
+
 from sumodrive.harness.maps.mapinfo import LANE_CROSSING, LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo, load_map
 from sumodrive.render import labels as L
 from sumodrive.render.jit import user_cache_dir

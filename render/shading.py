@@ -29,6 +29,7 @@ from functools import lru_cache
 import cv2
 import numpy as np
 from numba import njit, prange
+
 from sumodrive.harness.core.config import Weather
 from sumodrive.render.jit import cached_first
 

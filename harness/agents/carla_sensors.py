@@ -26,6 +26,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+
 from sumodrive.harness.core.types import CameraSpec
 
 RGB, SEG, DEPTH = "sensor.camera.rgb", "sensor.camera.semantic_segmentation", "sensor.camera.depth"

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
+
 from sumodrive.harness.core.rules import REAR_SEGMENT_TAIL_M
 from sumodrive.harness.core.types import Control, EgoFacts, EpisodeInfo, LightStates, Observation, Sensors
 from sumodrive.harness.maps.mapinfo import MapInfo, Route, light_link_table, load_map

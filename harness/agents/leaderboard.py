@@ -50,6 +50,7 @@ from pathlib import Path
 from types import ModuleType
 
 import numpy as np
+
 from sumodrive.harness.agents import carla_sensors as cs
 from sumodrive.harness.agents.base import INTERRUPTS, exc_text
 from sumodrive.harness.core.errors import SumodriveError

@@ -26,6 +26,7 @@ from pydantic import (
     field_validator,
     model_validator,
 )
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.sumo_scenarios import SUITES_DIR, WEATHERS_FILE
 

@@ -30,6 +30,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+
 from sumodrive.harness.core.atomic import named
 from sumodrive.harness.core.config import STEP_S
 from sumodrive.harness.core.errors import SumodriveError

@@ -54,6 +54,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+
 from sumodrive.harness.core.atomic import atomic_write_text
 from sumodrive.harness.core.config import STEP_S, TRAINING_WEATHERS
 from sumodrive.harness.core.dataformat import (

@@ -13,6 +13,7 @@ their events and decides when the episode ends (``metrics.md`` in ``docs/``):
 from __future__ import annotations
 
 import numpy as np
+
 from sumodrive.harness.core.types import Snapshot
 from sumodrive.harness.eval.criteria import COLLISION_TYPES, Event, RouteProgress
 from sumodrive.harness.eval.criteria.collisions import CollisionRule

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from sumodrive.harness.agents.base import Agent, agent_name
 from sumodrive.harness.core.config import STEP_S, Suite
 from sumodrive.harness.core.types import EpisodeInfo

@@ -50,6 +50,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from sumodrive.harness.agents.expert import JunctionCrossing, route_crossings
 from sumodrive.harness.core.config import SCENARIO_TYPES, ScenarioSpec
 from sumodrive.harness.core.types import Control

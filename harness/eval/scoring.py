@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
+
 from sumodrive.harness.core.config import PROTOCOLS
 from sumodrive.harness.eval.criteria import COLLISION_TYPES, EVENT_TYPES, Event
 from sumodrive.harness.eval.profiles import SCORING_VERSIONS

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.types import (
     CMD_CHANGE_LEFT,

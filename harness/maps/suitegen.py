@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+
 from sumodrive.harness.core.atomic import atomic_write_text
 from sumodrive.harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS
 from sumodrive.harness.core.errors import SumodriveError

@@ -5,9 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from tabulate import tabulate
+
 from sumodrive.harness.maps.mapinfo import load_map
 from sumodrive.harness.maps.towns import TOWN_NAMES, layout
-from tabulate import tabulate
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+
 from sumodrive.harness.core.atomic import atomic_write_text
 from sumodrive.harness.core.config import TOWN_NAMES
 from sumodrive.harness.core.errors import SumodriveError

@@ -16,6 +16,7 @@ import zlib
 from pathlib import Path
 
 import numpy as np
+
 from sumodrive.harness.core.atomic import atomic_write_bytes
 from sumodrive.harness.core.config import get_weather
 from sumodrive.harness.core.errors import SumodriveError

@@ -19,6 +19,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.types import Control, Observation, Sensors
 from sumodrive.harness.runs import results as R

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from pandas.api.types import is_numeric_dtype
+
 from sumodrive.harness.core.atomic import atomic_write_bytes, atomic_write_text
 from sumodrive.harness.core.config import Suite, parse_suite
 from sumodrive.harness.core.errors import SumodriveError

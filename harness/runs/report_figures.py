@@ -26,6 +26,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 from PIL import Image
+
 from sumodrive.harness.maps.mapinfo import LANE_DRIVE, MapInfo
 
 DPI = 100  # [px per inch]

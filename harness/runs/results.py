@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
 from sumodrive.harness.core.atomic import atomic_write_bytes, atomic_write_text
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.eval.criteria import Event

@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
 from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
 from sumodrive.harness.core.config import Suite, load_suite, load_weathers
 from sumodrive.harness.core.errors import SumodriveError

@@ -33,6 +33,7 @@ from pydantic import (
     TypeAdapter,
     ValidationError,
 )
+
 from sumodrive.harness.core.errors import SumodriveError
 
 _Number = StrictFloat  # a JSON int or float (NaN allowed: a route that could not be planned has length NaN)

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+
 from sumodrive.harness.core.types import COMMAND_NAMES
 from sumodrive.harness.eval.criteria.geometry import box_corners
 

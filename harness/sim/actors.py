@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from sumodrive.harness.sim.traffic import PEDESTRIAN_SIZE, TYPE_SIZE
 
 #: kinds a scripted actor can be, and the ``Snapshot`` list it appears in

@@ -15,6 +15,7 @@ from operator import itemgetter
 
 import numpy as np
 import shapely
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.maps.mapinfo import LANE_DRIVE, LANE_SIDEWALK, LANE_WALKINGAREA, MapInfo
 

@@ -13,6 +13,7 @@ import logging
 import math
 
 import numpy as np
+
 from sumodrive.harness.core.config import density_counts
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.types import Snapshot

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from sumodrive.harness.runs.agents import SHIPPED_POLICY as SHIPPED
 
 REPO = Path(__file__).resolve().parents[2]

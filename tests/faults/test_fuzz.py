@@ -37,10 +37,10 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.runs.agents import SHIPPED_POLICY
-
 from tests.faults.workspace import REPO, build_tiny_workspace, tree
 
 LONG = "n" * 300

@@ -24,10 +24,10 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core import atomic
 from sumodrive.harness.core.errors import SumodriveError
-
 from tests.faults.workspace import build_tiny_workspace
 from tests.faults.workspace import tree as _tree
 

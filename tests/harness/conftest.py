@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.config import RouteSpec, Suite
 from sumodrive.harness.core.types import Control, Sensors
 from sumodrive.harness.eval.episode import EpisodeResult

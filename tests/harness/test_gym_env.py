@@ -10,6 +10,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+
 from sumodrive.harness.agents.base import BrakeAgent
 from sumodrive.harness.agents.expert import ExpertAgent
 from sumodrive.harness.core.config import load_suite

@@ -6,6 +6,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+
 from sumodrive.harness.data.collect import CollectConfig, collect
 from sumodrive.model.cilpp import CILppConfig
 from sumodrive.model.presets import CPU

@@ -12,6 +12,7 @@ import cv2
 import numpy as np
 import pytest
 import torch
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.core.dataformat import CAMERAS

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+
 from sumodrive.model.augment import PhotometricAugment, draw_seed
 from sumodrive.model.dataset import DrivingDataset, list_episodes, read_frame_pngs
 

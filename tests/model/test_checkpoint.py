@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import pytest
 import torch
+
 from sumodrive.model.checkpoint import CheckpointError, load_checkpoint, read_checkpoint, save_checkpoint
 from sumodrive.model.cilpp import CILpp, CILppConfig
 

@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import pytest
 import torch
+
 from sumodrive.model.cilpp import (
     CILpp,
     CILppConfig,

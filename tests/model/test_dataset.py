@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.data.collect import CollectConfig, collect
 from sumodrive.model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
@@ -225,6 +226,7 @@ def test_masks_figure_command(data, tmp_path):
     import sys
 
     import cv2
+
     from sumodrive.model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
 
     ep = list_episodes(data)[0]

@@ -9,6 +9,7 @@ from dataclasses import replace
 
 import pytest
 import torch
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.model.cilpp import CILpp, command_onehot, normalise_speed
 from sumodrive.model.device import check_device_spec, resolve_device

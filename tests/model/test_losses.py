@@ -8,6 +8,7 @@ from dataclasses import replace
 import pytest
 import torch
 import torch.nn.functional as F
+
 from sumodrive.model.cilpp import CILpp, flatten_camera_major, token_grid
 from sumodrive.model.losses import action_loss, attention_loss
 from sumodrive.model.masks import area_resize, attention_target

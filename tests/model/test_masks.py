@@ -5,6 +5,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 import pytest
+
 from sumodrive.model import masks as mm
 from sumodrive.render import labels as lb
 

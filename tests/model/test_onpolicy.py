@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import torch
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.dataformat import CAMERAS, EPISODES_DIR, FRAMES_TABLE, frame_drivers
 from sumodrive.harness.core.errors import SumodriveError

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.dataformat import read_frame_images
 from sumodrive.harness.core.errors import SumodriveError

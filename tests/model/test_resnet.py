@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 import torch
+
 from sumodrive.model.resnet import (
     ResNetWeightsError,
     expand_input_filters,

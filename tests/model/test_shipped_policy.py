@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import torch
+
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.eval.episode import run_episode
 from sumodrive.harness.runs.agents import DEFAULT_AGENT, SHIPPED_POLICY, resolve_agent

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 import torch
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.model.checkpoint import read_checkpoint
 from sumodrive.model.train import METRIC_COLUMNS, TrainConfig, train

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.core.dataformat import CAMERAS

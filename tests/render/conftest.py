@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.types import Snapshot
 from sumodrive.harness.runs.render_tool import choose_ego_pose
 from sumodrive.harness.sim.world import World

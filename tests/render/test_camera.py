@@ -2,6 +2,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.types import CameraSpec, Pose, default_rig
 from sumodrive.render.camera import (
     aabb_in_frustum,

@@ -8,6 +8,7 @@ import io
 import numpy as np
 import pytest
 import trimesh
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.maps.mapinfo import load_map
 from sumodrive.harness.runs.render_tool import render_to_folder

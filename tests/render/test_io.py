@@ -1,6 +1,7 @@
 import cv2
 import numpy as np
 import pytest
+
 from sumodrive.render import labels
 from sumodrive.render.io import (
     CARLA_DEPTH_MAX,

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import llvmlite.binding as llvm
 import numba
+
 import sumodrive.render as render
 from sumodrive.render import jit
 

@@ -15,12 +15,13 @@ import pytest
 
 pytest.importorskip("embreex")
 import trimesh  # noqa: E402
+from trimesh.ray.ray_pyembree import RayMeshIntersector  # noqa: E402
+
 from sumodrive.harness.core.types import default_rig  # noqa: E402
 from sumodrive.harness.runs.render_tool import render_to_folder  # noqa: E402
 from sumodrive.render import io as rio  # noqa: E402
 from sumodrive.render.labels import SKY  # noqa: E402
 from sumodrive.render.renderer import BACKFACE_CULLING  # noqa: E402
-from trimesh.ray.ray_pyembree import RayMeshIntersector  # noqa: E402
 
 SKY_DEPTH_M = 1000.0
 

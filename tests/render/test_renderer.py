@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.config import NEW_WEATHERS, TRAINING_WEATHERS, VALIDATION_WEATHERS, get_weather
 from sumodrive.harness.core.types import CameraSpec, Pose, default_rig
 from sumodrive.harness.maps.mapinfo import load_map

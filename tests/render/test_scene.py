@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import trimesh
+
 from sumodrive.harness.maps.mapinfo import load_map
 from sumodrive.render import labels as L
 from sumodrive.render import scene as S

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.config import get_weather
 from sumodrive.harness.core.types import default_rig
 from sumodrive.render import shading as S

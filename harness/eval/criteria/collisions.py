@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+
 from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
 from sumodrive.harness.eval.criteria.events import Event, StepState
 from sumodrive.harness.eval.criteria.geometry import (

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
 from sumodrive.harness.eval.criteria.events import Event, StepState
 from sumodrive.harness.eval.criteria.geometry import nearest_segment, wrap_angle
 from sumodrive.harness.maps.mapinfo import load_map

@@ -6,6 +6,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+
 from sumodrive.harness.core.rules import REAR_SEGMENT_TAIL_M
 from sumodrive.harness.core.types import LightStates
 from sumodrive.harness.eval.criteria.events import Event, StepState

@@ -6,6 +6,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
+
 from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
 from sumodrive.harness.eval.criteria.events import Event, StepState
 from sumodrive.harness.eval.criteria.geometry import PolygonSet, points_in_polygons

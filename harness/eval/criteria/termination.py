@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from sumodrive.harness.core.config import TIMEOUT_RULES
 from sumodrive.harness.core.rules import STOPPED_SPEED_MPS
 from sumodrive.harness.eval.criteria.events import Event, StepState

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents import carla_sensors as cs
 from sumodrive.harness.core.config import TOWN_NAMES
 from sumodrive.render.io import CARLA_DEPTH_FAR_M, CARLA_DEPTH_MAX

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents.base import BrakeAgent
 from sumodrive.harness.agents.expert import ExpertAgent, route_crossings
 from sumodrive.harness.core.errors import SumodriveError

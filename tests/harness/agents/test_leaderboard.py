@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents import carla_sensors as cs
 from sumodrive.harness.agents.leaderboard import (
     LeaderboardAgent,

@@ -2,6 +2,7 @@
 
 import pytest
 import yaml
+
 from sumodrive.harness.core.config import (
     NEW_WEATHERS,
     TRAINING_WEATHERS,

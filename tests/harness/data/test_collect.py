@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.dataformat import CAMERAS, FRAME_COLUMNS, decode_depth_cm, encode_depth_cm
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.types import Control
@@ -25,7 +26,6 @@ from sumodrive.harness.data.collect import (
     collect,
     split_frames,
 )
-
 from tests.harness.procs import kill_group, left_behind, process_group
 
 # 144 frames = 72 per weather, episodes capped at 24 frames -> 3 episodes per weather

@@ -2,6 +2,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.eval.criteria import (
     AgentBlockedTracker,
     CollisionSettings,

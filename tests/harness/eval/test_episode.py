@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents.base import AgentError, BrakeAgent
 from sumodrive.harness.agents.expert import ExpertAgent
 from sumodrive.harness.core.types import Sensors

@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents.expert import ExpertAgent, route_crossings
 from sumodrive.harness.core.types import Control
 from sumodrive.harness.eval.episode import run_episode

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
 from sumodrive.harness.agents.expert import ExpertAgent
 from sumodrive.harness.core.config import RouteSpec, Suite, load_suite
 from sumodrive.harness.data.collect import EpisodePlan, record_episode

@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.agents.base import BrakeAgent
 from sumodrive.harness.core.config import RouteSpec, ScenarioSpec, Suite, load_suite
 from sumodrive.harness.eval import scenarios as S

@@ -3,6 +3,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+
 from sumodrive.harness.eval.criteria import EVENT_TYPES, Event
 from sumodrive.harness.eval.scoring import (
     SCORING_VERSIONS,

@@ -4,6 +4,7 @@ changes on their first and last waypoint, LANEFOLLOW elsewhere, as the Leaderboa
 from __future__ import annotations
 
 import numpy as np
+
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.maps.mapinfo import COMMAND_LEAD_M, plan_route, road_options
 

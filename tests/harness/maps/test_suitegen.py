@@ -2,6 +2,7 @@
 resume of every run folder made from them)."""
 
 import yaml
+
 from sumodrive.harness.maps.suitegen import generate_all
 from sumodrive.harness.suitegen import scenario_suites
 from sumodrive.sumo_scenarios import SUITES_DIR

@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.config import load_suite, suite_names
 from sumodrive.harness.maps.mapinfo import LANE_DRIVE, load_map, plan_route
 from sumodrive.harness.maps.towninfo import town_facts

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+
 from sumodrive.harness.eval.criteria import Event
 from sumodrive.harness.eval.scoring import infraction_score
 from sumodrive.harness.runs import leaderboard as LB

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.eval.criteria.geometry import box_corners
 from sumodrive.harness.runs.results import EpisodeKey, read_episodes

@@ -15,6 +15,7 @@ import cv2
 import numpy as np
 import pandas as pd
 import pytest
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.core.errors import SumodriveError

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.runs import results as R
 from sumodrive.harness.runs.runner import RunConfig, evaluate

@@ -13,12 +13,12 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
+
 from sumodrive.harness.cli import main
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.runs.results import EPISODE_COLUMNS, WALL_CLOCK_COLUMNS
 from sumodrive.harness.runs.runner import RunConfig, evaluate, plan
-
 from tests.harness.procs import kill_group, left_behind, process_group
 
 REPO = Path(__file__).resolve().parents[3]

@@ -9,6 +9,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.runs import results as R
 from sumodrive.harness.runs import schemas

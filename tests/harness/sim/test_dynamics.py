@@ -3,6 +3,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.types import Control, Pose
 from sumodrive.harness.sim.dynamics import (
     GRAVITY_MPS2,

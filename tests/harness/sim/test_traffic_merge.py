@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.maps.mapinfo import plan_route
 from sumodrive.harness.sim import traffic as T
 from sumodrive.harness.sim.world import World

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from sumodrive.harness.agents.expert import swept_overhang_m
 from sumodrive.harness.sim import traffic as T
 from sumodrive.harness.sim.dynamics import VehicleParams

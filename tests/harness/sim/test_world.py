@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from sumodrive.harness.core.config import DENSITIES
 from sumodrive.harness.maps.mapinfo import LANE_CROSSING, load_map, plan_route
 from sumodrive.harness.sim.world import World
@@ -68,6 +69,7 @@ def test_people_on_a_walking_area_stand_on_it():
     where a corner is rounded; the World puts each on its walking area (inset by the person's half
     width), and everyone else where SUMO has them."""
     import shapely
+
     from sumodrive.harness.sim.traffic import PED_WALKINGAREA_INSET_M
 
     m = load_map("town02")
@@ -156,6 +158,7 @@ def _reference_arrays(w: World):
     import math
 
     import shapely
+
     from sumodrive.harness.sim import traffic as T
 
     tr, sumo = w._traffic, w.sumo

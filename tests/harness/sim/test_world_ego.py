@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+
 from sumodrive.harness.core.config import load_suite
 from sumodrive.harness.maps.mapinfo import plan_route
 from sumodrive.harness.sim.traffic import Traffic

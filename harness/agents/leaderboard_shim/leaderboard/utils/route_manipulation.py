@@ -4,6 +4,7 @@ keeps) and ``location_route_to_gps`` (a route of transforms to latitude / longit
 from __future__ import annotations
 
 from agents.navigation.local_planner import RoadOption
+
 from sumodrive.harness.agents.carla_sensors import location_to_gps
 
 _LANE_CHANGES = (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT)
