@@ -26,3 +26,29 @@ try:
     __version__ = _version("sumodrive")
 except _NotInstalled:  # a source tree that was never installed
     __version__ = "0+unknown"
+
+#: The Python API (``sumodrive/api.py``) and the types an agent of your own works with, imported
+#: on first use so that ``import sumodrive`` stays light.
+_API = {
+    "evaluate": "sumodrive.api",
+    "run_episode": "sumodrive.api",
+    "make_env": "sumodrive.api",
+    "RunReport": "sumodrive.harness.runs.runner",
+    "load_suite": "sumodrive.harness.core.config",
+    "SumodriveError": "sumodrive.harness.core.errors",
+    "Agent": "sumodrive.harness.agents.base",
+    "Sensors": "sumodrive.harness.core.types",
+    "CameraSpec": "sumodrive.harness.core.types",
+    "EpisodeInfo": "sumodrive.harness.core.types",
+    "Observation": "sumodrive.harness.core.types",
+    "Control": "sumodrive.harness.core.types",
+}
+__all__ = ["__version__", *_API]
+
+
+def __getattr__(name: str):
+    if name in _API:
+        from importlib import import_module
+
+        return getattr(import_module(_API[name]), name)
+    raise AttributeError(f"module 'sumodrive' has no attribute {name!r}")

@@ -72,6 +72,21 @@ class BrakeAgent:
         return Control(steer=0.0, throttle=0.0, brake=1.0)
 
 
+def missing_methods(agent: object) -> list[str]:
+    """The ``Agent`` protocol's methods that ``agent`` lacks (not callable)."""
+    return [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]
+
+
+def check_agent(agent: object) -> None:
+    """A one-line ``SumodriveError`` unless ``agent`` has the ``Agent`` protocol's methods."""
+    from sumodrive.harness.core.errors import SumodriveError
+
+    missing = missing_methods(agent)
+    if missing:
+        raise SumodriveError(f"{type(agent).__name__} is no agent: it lacks {', '.join(m + '()' for m in missing)}; an "
+                             "agent has sensors(), reset(info) and act(obs) (sumodrive.Agent)")  # fmt: skip
+
+
 def agent_name(agent: object) -> str:
     """A short name for result rows: the agent's ``name`` attribute or its class name."""
     return str(getattr(agent, "name", type(agent).__name__))

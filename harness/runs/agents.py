@@ -20,7 +20,7 @@ import importlib
 import importlib.util
 from pathlib import Path
 
-from sumodrive.harness.agents.base import INTERRUPTS, Agent, BrakeAgent, exc_text
+from sumodrive.harness.agents.base import INTERRUPTS, Agent, BrakeAgent, exc_text, missing_methods
 from sumodrive.harness.core.errors import SumodriveError
 
 #: The learned policy shipped with sumodrive: CIL++ trained with the Attention Loss (cpu preset) on
@@ -127,7 +127,7 @@ def _load_user_agent(module_name: str, class_name: str) -> Agent:
     except BaseException as exc:  # a user constructor can raise anything, or exit
         raise SumodriveError(f"could not build {module_name}:{class_name}() with no arguments: it {raised(exc)}") \
             from None  # fmt: skip
-    missing = [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]
+    missing = missing_methods(agent)
     if missing:
         raise SumodriveError(f"{module_name}:{class_name} lacks agent method(s) {', '.join(missing)}")
     return agent

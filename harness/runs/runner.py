@@ -20,6 +20,10 @@ rebuilds the result tables (``harness.runs.results``) after every finished episo
   weather (same trajectory_sha256; duration_system_s is that one run's).
 * **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
   version; anything else under the same folder is refused.
+* **Agent objects.** ``RunConfig.agent`` may also be an agent object (the Python API,
+  ``sumodrive.evaluate``): it drives every episode in this process (``workers=0``), ``reset``
+  before each; it is the caller's, so it is never closed here. Its identity is its class
+  (``kind`` ``object``).
 * **Device.** A checkpoint agent's network runs on ``RunConfig.device`` (``cpu`` by default,
   ``cuda``, ``cuda:N`` or ``auto``), resolved once in this process (``auto`` becomes ``cuda:0``
   or ``cpu``) and handed to every worker, which keeps its policy there. The manifest records it
@@ -72,7 +76,7 @@ class RunConfig:
     process (local backend only)."""
 
     suite: str = "quickstart"
-    agent: str = "expert"
+    agent: object = "expert"  # a spec (see harness.runs.agents) or an agent object (workers=0)
     seeds: tuple[int, ...] | None = None
     routes: tuple[int, ...] | None = None
     weathers: tuple[str, ...] | None = None
@@ -118,10 +122,20 @@ class RunReport:
 # ------------------------------------------------------------------ planning
 
 
-def agent_identity(spec: str) -> dict:
-    """Who drives: ``kind`` (builtin | checkpoint | class | leaderboard), ``name`` (used in the
-    default folder) and, for a checkpoint or a Leaderboard agent, the ``sha256`` of its file (a
-    Leaderboard agent's ``file`` too)."""
+def is_agent_object(agent: object) -> bool:
+    """An agent given as an object (the Python API) rather than as a spec string or path."""
+    return not isinstance(agent, (str, os.PathLike))
+
+
+def agent_identity(spec: object) -> dict:
+    """Who drives: ``kind`` (builtin | checkpoint | class | leaderboard | object), ``name`` (used in
+    the default folder) and, for a checkpoint or a Leaderboard agent, the ``sha256`` of its file (a
+    Leaderboard agent's ``file`` too); an agent object is named by its class."""
+    if is_agent_object(spec):
+        from sumodrive.harness.agents.base import agent_name
+
+        cls = type(spec)
+        return {"kind": "object", "spec": f"{cls.__module__}:{cls.__qualname__}", "name": agent_name(spec)}
     spec = str(spec).strip()
     if spec in ("expert", "brake"):
         return {"kind": "builtin", "spec": spec, "name": spec}
@@ -170,12 +184,13 @@ def default_out(suite: Suite, agent: dict) -> Path:
 # ------------------------------------------------------------------ the worker side
 
 
-def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
+def run_task(task: EpisodeTask, agent_object: object | None = None) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
     Never raises for an agent or simulation error: the error becomes the episode's status; an
     agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
-    agent is then not closed: its hung call may still hold it)."""
+    agent is then not closed: its hung call may still hold it). ``agent_object``: the caller's
+    agent, which drives instead of one built from ``task.agent`` and is not closed."""
     from sumodrive.harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
     from sumodrive.harness.eval.episode import run_episode
     from sumodrive.harness.eval.loop import agent_sensors
@@ -186,10 +201,11 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     wall = time.perf_counter()
     suite = load_suite(task.suite_path)
     key = task.key
-    agent_label = agent_identity(task.agent)["name"]
+    agent_label = agent_identity(task.agent if agent_object is None else agent_object)["name"]
+    own = agent_object is None  # built here, so closed here
     try:
         try:
-            agent = resolve_agent(task.agent, device=task.device)
+            agent = resolve_agent(task.agent, device=task.device) if own else agent_object
         except INTERRUPTS:
             raise
         except BaseException as exc:  # a user constructor or checkpoint loader can raise anything
@@ -203,9 +219,11 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
         except AgentTimeout:
             raise
         except BaseException:
-            close_agent(agent, quiet=True)
+            if own:
+                close_agent(agent, quiet=True)
             raise
-        close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
+        if own:
+            close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
     except AgentTimeout as exc:
         return _failed(suite, task, agent_label, R.AGENT_TIMEOUT, exc, wall), None
     except AgentError as exc:
@@ -269,9 +287,9 @@ def _thread_env() -> Iterator[None]:
 Done = Callable[[dict, "np.ndarray | None"], None]
 
 
-def _run_inline(tasks: Sequence[EpisodeTask], done: Done) -> None:
+def _run_inline(tasks: Sequence[EpisodeTask], done: Done, agent_object: object | None = None) -> None:
     for t in tasks:
-        done(*run_task(t))
+        done(*run_task(t, agent_object))
 
 
 def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
@@ -502,6 +520,14 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not (math.isfinite(limit) and limit >= 0):
         raise SumodriveError(f"--agent-timeout must be a number of seconds > 0 (0: no limit); got {limit!r}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
+    obj = cfg.agent if is_agent_object(cfg.agent) else None
+    if obj is not None and (cfg.workers != 0 or cfg.backend != "local"):
+        raise SumodriveError(f"an agent object ({type(obj).__name__}) drives in this process: use workers=0, "
+                             "or give a checkpoint path or a 'pkg.module:Class' spec for worker processes")  # fmt: skip
+    if obj is not None:
+        from sumodrive.harness.agents.base import check_agent
+
+        check_agent(obj)
     suite = load_suite(cfg.suite)
     from sumodrive.harness.maps.mapinfo import check_suite_routes
 
@@ -511,7 +537,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
 
     check_device(cfg.device)
     # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
-    probe = resolve_agent(cfg.agent, device=cfg.device)
+    probe = obj if obj is not None else resolve_agent(cfg.agent, device=cfg.device)
     device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
     from sumodrive.harness.agents.base import AgentError, close_agent
     from sumodrive.harness.eval.loop import agent_sensors
@@ -524,9 +550,10 @@ def evaluate(cfg: RunConfig) -> RunReport:
         else:
             icons = sensor_icons(len(probe_sensors.cameras), probe_sensors.privileged)
     except AgentError as exc:
-        raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
+        raise SumodriveError(f"--agent {agent['spec']}: {exc}; fix the agent's sensors()") from None
     finally:
-        close_agent(probe, quiet=True)
+        if obj is None:
+            close_agent(probe, quiet=True)
     probe_cameras = probe_sensors.cameras
     weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
     del probe  # (a CUDA policy's memory)
@@ -576,7 +603,8 @@ def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Seq
     for k in keys:
         if k in todo or k in lacking:
             copies.setdefault(drive(k), []).append(k)
-    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s))
+    spec = agent["spec"] if is_agent_object(cfg.agent) else cfg.agent
+    tasks = [EpisodeTask(str(suite.path), ks[0], spec, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s))
              for ks in copies.values()]  # fmt: skip
     ran: list[EpisodeKey] = []
     rebuilt: list[EpisodeKey] = []
@@ -607,7 +635,7 @@ def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Seq
                 tasks = [dataclasses.replace(t, device="cuda") for t in tasks]
             _run_ray(tasks, cfg.workers, cfg.ray_address, done, gpus=1.0 / max(cfg.workers, 1) if cuda else 0.0)
         elif cfg.workers == 0:
-            _run_inline(tasks, done)
+            _run_inline(tasks, done, cfg.agent if is_agent_object(cfg.agent) else None)
         else:
             _run_local(tasks, min(cfg.workers, len(tasks)), done)
     finally:

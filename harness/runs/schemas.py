@@ -59,7 +59,7 @@ class _SuiteRef(_Written):
 
 
 class _AgentRef(_Written):
-    kind: Literal["builtin", "checkpoint", "class", "leaderboard"]
+    kind: Literal["builtin", "checkpoint", "class", "leaderboard", "object"]
     spec: StrictStr
     name: StrictStr
     sha256: StrictStr | None = None
