@@ -2,6 +2,9 @@
 
 Pure functions and small state, no simulation:
 
+* ``check_sensor_rules``: the Leaderboard's own rules for a ``sensors()`` list, per version and
+  track (the types allowed, how many of each, mounts within 3 m of the car's origin), as its agent
+  wrapper's ``validate_sensor_configuration`` applies them to the first route's list;
 * ``parse_sensors``: a Leaderboard agent's ``sensors()`` list -> ``SensorSpec`` tuples, checked
   (the keys the Leaderboard's agent wrapper reads, unique ids, supported types);
 * ``camera_rig``: the camera sensors as sumodrive ``CameraSpec``s -- sensors with the same pose,
@@ -49,6 +52,92 @@ _REQUIRED = {
     GNSS: ("x", "y", "z"),
     IMU: ("x", "y", "z", "roll", "pitch", "yaw"),
 }
+
+# ------------------------------------------------------------------ the Leaderboard's sensor rules
+# Facts of leaderboard/autoagents/agent_wrapper.py (validate_sensor_configuration,
+# MAX_ALLOWED_RADIUS_SENSOR, SENSORS_LIMITS, QUALIFIER_SENSORS_LIMITS, the allowed types) on the
+# leaderboard-1.0, leaderboard-2.0, leaderboard-2.1 and master branches of carla-simulator/leaderboard
+# (2.0, 2.1 and master agree); the evaluator applies them to the sensors() of the first route.
+
+MAP_SENSOR = "sensor.opendrive_map"
+#: Leaderboard versions by the style an agent is built in (``harness.agents.leaderboard``): 2.0 and 2.1 share the rules.
+RULE_VERSIONS = {"1.0": "Leaderboard 1.0", "2.0": "Leaderboard 2.x"}
+#: The tracks each version has (``Track`` of its ``autonomous_agent.py``).
+TRACKS = {"1.0": ("SENSORS", "MAP"), "2.0": ("SENSORS", "MAP", "SENSORS_QUALIFIER", "MAP_QUALIFIER")}
+#: [m] no mount farther than this from the vehicle's origin, |(x, y, z)| (a sensor that gives all three).
+MAX_MOUNT_RADIUS_M = 3.0
+#: The sensor types each version accepts at all (an exact match of ``type``); 1.0's list has a bare
+#: ``sensor.camera``, which no CARLA blueprint is. Neither accepts segmentation or depth cameras.
+ALLOWED_TYPES = {
+    "1.0": (MAP_SENSOR, SPEEDOMETER, RGB, "sensor.camera", "sensor.lidar.ray_cast", "sensor.other.radar", GNSS, IMU),
+    "2.0": (RGB, "sensor.lidar.ray_cast", "sensor.other.radar", GNSS, IMU, MAP_SENSOR, SPEEDOMETER),
+}
+_LIMITS_1 = {RGB: 4, "sensor.lidar.ray_cast": 1, "sensor.other.radar": 2, GNSS: 1, IMU: 1, MAP_SENSOR: 1,
+             SPEEDOMETER: 1}  # fmt: skip
+#: The most sensors of a type, per (version, track); a type not listed has no limit of its own.
+TYPE_LIMITS = {
+    ("1.0", "SENSORS"): _LIMITS_1,
+    ("1.0", "MAP"): _LIMITS_1,
+    ("2.0", "SENSORS"): {RGB: 8, "sensor.lidar.ray_cast": 2, "sensor.other.radar": 4, GNSS: 1, IMU: 1, MAP_SENSOR: 1,
+                         SPEEDOMETER: 1},
+    ("2.0", "SENSORS_QUALIFIER"): _LIMITS_1,
+    ("2.0", "MAP_QUALIFIER"): _LIMITS_1,
+}  # fmt: skip
+TYPE_LIMITS[("2.0", "MAP")] = TYPE_LIMITS[("2.0", "SENSORS")]
+
+
+class SensorRuleError(ValueError):
+    """A ``sensors()`` list the Leaderboard would refuse; the one-line message names the rule."""
+
+
+def _kind_and_id(n: int, entry: object) -> tuple[str, str]:
+    if not isinstance(entry, dict) or "type" not in entry or "id" not in entry:
+        raise ValueError(f"sensors()[{n}] is not a dict with 'type' and 'id': {str(entry)[:80]}")
+    return str(entry["type"]), str(entry["id"])
+
+
+def check_sensor_rules(entries: object, version: str, track: str) -> None:
+    """Refuse, with a ``SensorRuleError`` naming the rule, a ``sensors()`` list that the Leaderboard
+    of ``version`` (an agent's style: ``1.0`` or ``2.0`` for 2.x) refuses on ``track``: the
+    checks and their order are the Leaderboard's -- per sensor a duplicated id, the map sensor on
+    the SENSORS track, a type the version does not accept, a mount farther than 3 m from the car's
+    origin; then the count of each type against the track's limit."""
+    if version not in RULE_VERSIONS:
+        raise ValueError(f"no Leaderboard sensor rules for version {version!r}; expected one of {tuple(RULE_VERSIONS)}")
+    lb = RULE_VERSIONS[version]
+    if track not in TRACKS[version]:
+        raise SensorRuleError(f"{lb} has no track {track!r} (its tracks: {', '.join(TRACKS[version])}); set the "
+                              "agent's self.track to one of them")  # fmt: skip
+    if not isinstance(entries, list | tuple):
+        raise ValueError(f"sensors() returned {type(entries).__name__}, not a list of sensor dicts")
+    where = f"{lb}, {track} track"
+    seen: set[str] = set()
+    count: dict[str, int] = {}
+    for n, entry in enumerate(entries):
+        kind, sid = _kind_and_id(n, entry)
+        if sid in seen:
+            raise SensorRuleError(f"sensor rule 'unique ids' ({where}): the id {sid!r} is used twice")
+        seen.add(sid)
+        if track == "SENSORS" and kind.startswith(MAP_SENSOR):
+            raise SensorRuleError(f"sensor rule 'no map sensor on the SENSORS track' ({where}): sensor {sid!r} is a "
+                                  f"{kind}")  # fmt: skip
+        if kind not in ALLOWED_TYPES[version]:
+            raise SensorRuleError(f"sensor rule 'allowed types' ({where}): sensor {sid!r} is a {kind}, which {lb} "
+                                  f"does not accept (it accepts {', '.join(ALLOWED_TYPES[version])})")  # fmt: skip
+        if all(k in entry for k in ("x", "y", "z")):
+            try:
+                radius = math.sqrt(float(entry["x"]) ** 2 + float(entry["y"]) ** 2 + float(entry["z"]) ** 2)
+            except (TypeError, ValueError):
+                radius = 0.0  # not numbers: parse_sensors names that
+            if radius > MAX_MOUNT_RADIUS_M:
+                raise SensorRuleError(f"sensor rule 'mounts within {MAX_MOUNT_RADIUS_M:g} m of the car' ({where}): "
+                                      f"sensor {sid!r} is mounted {radius:.2f} m from the vehicle's origin "
+                                      f"(x, y, z = {entry['x']}, {entry['y']}, {entry['z']})")  # fmt: skip
+        count[kind] = count.get(kind, 0) + 1
+    for kind, most in TYPE_LIMITS[(version, track)].items():
+        if count.get(kind, 0) > most:
+            raise SensorRuleError(f"sensor rule 'at most {most} {kind}' ({where}): sensors() has {count[kind]}")
+
 
 #: Geo-reference of every town: (latitude, longitude, altitude) of its origin [deg, deg, m]. The
 #: same as CARLA's own towns since 0.9.10 (OpenDRIVE ``+lat_0=0 +lon_0=0``), the reference that
@@ -98,9 +187,7 @@ def parse_sensors(entries: object) -> tuple[SensorSpec, ...]:
     out: list[SensorSpec] = []
     seen: set[str] = set()
     for n, entry in enumerate(entries):
-        if not isinstance(entry, dict) or "type" not in entry or "id" not in entry:
-            raise ValueError(f"sensors()[{n}] is not a dict with 'type' and 'id': {str(entry)[:80]}")
-        kind, sid = str(entry["type"]), str(entry["id"])
+        kind, sid = _kind_and_id(n, entry)
         if sid in seen:
             raise ValueError(f"sensors() has the id {sid!r} twice (a duplicated sensor tag); give each its own id")
         seen.add(sid)

@@ -144,3 +144,57 @@ def test_the_imu_reads_gravity_acceleration_yaw_rate_and_compass():
     imu = _imu()
     z = [imu.reading(0.0, 0.0, 0.0, rng)[2] for _ in range(400)]
     assert np.std(z[2:]) == pytest.approx(0.015, rel=0.2)
+
+
+# ------------------------------------------------------------------ the Leaderboard's sensor rules
+
+LEGAL = [_camera(), {"type": "sensor.speedometer", "id": "speed", "reading_frequency": 20},
+         {"type": "sensor.other.gnss", "id": "gps", "x": 0.0, "y": 0.0, "z": 0.0},
+         {"type": "sensor.other.imu", "id": "imu", **MOUNT}]  # fmt: skip
+
+
+def _rgbs(n):
+    return [_camera(sid=f"cam{i}") for i in range(n)]
+
+
+@pytest.mark.parametrize(
+    "entries, version, track, rule",
+    [
+        ([_camera(z=50.0)], "2.0", "SENSORS", "sensor rule 'mounts within 3 m of the car' (Leaderboard 2.x, SENSORS "
+         "track): sensor 'front' is mounted 50.02 m from the vehicle's origin"),
+        ([_camera(x=2.9, y=0.0, z=0.8)], "1.0", "SENSORS", "'mounts within 3 m of the car' (Leaderboard 1.0"),
+        (_rgbs(9), "2.0", "SENSORS", "sensor rule 'at most 8 sensor.camera.rgb' (Leaderboard 2.x, SENSORS track): "
+         "sensors() has 9"),
+        (_rgbs(5), "2.0", "SENSORS_QUALIFIER", "'at most 4 sensor.camera.rgb' (Leaderboard 2.x, SENSORS_QUALIFIER"),
+        (_rgbs(5), "1.0", "SENSORS", "'at most 4 sensor.camera.rgb' (Leaderboard 1.0, SENSORS track)"),
+        ([*LEGAL, {"type": "sensor.other.gnss", "id": "gps2", "x": 0, "y": 0, "z": 0}], "2.0", "SENSORS",
+         "'at most 1 sensor.other.gnss'"),
+        ([_camera("sensor.camera.semantic_segmentation", "seg")], "2.0", "SENSORS", "sensor rule 'allowed types' "
+         "(Leaderboard 2.x, SENSORS track): sensor 'seg' is a sensor.camera.semantic_segmentation, which "
+         "Leaderboard 2.x does not accept"),
+        ([_camera("sensor.camera.depth", "depth")], "1.0", "SENSORS", "sensor 'depth' is a sensor.camera.depth, "
+         "which Leaderboard 1.0 does not accept"),
+        ([{"type": "sensor.opendrive_map", "id": "hd", "reading_frequency": 1}], "2.0", "SENSORS",
+         "'no map sensor on the SENSORS track'"),
+        ([_camera(), _camera()], "2.0", "SENSORS", "'unique ids'"),
+        (LEGAL, "1.0", "SENSORS_QUALIFIER", "Leaderboard 1.0 has no track 'SENSORS_QUALIFIER'"),
+    ],
+)
+def test_the_leaderboards_sensor_rules_refuse_with_the_rule_named(entries, version, track, rule):
+    with pytest.raises(cs.SensorRuleError) as err:
+        cs.check_sensor_rules(entries, version, track)
+    assert rule in str(err.value) and "\n" not in str(err.value)
+
+
+def test_what_the_leaderboard_accepts_passes_its_rules():
+    for version in ("1.0", "2.0"):
+        cs.check_sensor_rules(LEGAL + _rgbs(3), version, "SENSORS")
+    cs.check_sensor_rules(_rgbs(8), "2.0", "SENSORS")
+    # the map sensor and LiDAR are the Leaderboard's (MAP track): allowed by its rules, refused by sumodrive's
+    entries = [*LEGAL, {"type": "sensor.opendrive_map", "id": "hd", "reading_frequency": 1},
+               {"type": "sensor.lidar.ray_cast", "id": "lidar", **MOUNT}]  # fmt: skip
+    cs.check_sensor_rules(entries, "2.0", "MAP")
+    with pytest.raises(ValueError, match="OpenDRIVE"):
+        cs.parse_sensors(entries)
+    # the radius is |(x, y, z)| of a sensor that gives all three: exactly 3 m passes
+    cs.check_sensor_rules([_camera(x=3.0, y=0.0, z=0.0)], "2.0", "SENSORS")
