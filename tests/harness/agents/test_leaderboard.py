@@ -226,3 +226,41 @@ def test_1_0_agents_are_set_up_by_their_constructor_and_keep_a_point_per_50_m(tm
     dense = [(carla.Transform(carla.Location(x, -y, 0.0)), option(int(o))) for (x, y), o in
              zip(route.xy.tolist(), route.road_option, strict=True)]  # fmt: skip
     assert log[1]["kept"] == len(down(dense, 50.0)) > len(down(dense, 200.0))  # 189 m: 2.x keeps the changes only
+
+
+def test_the_carla_stand_in_has_the_value_types_agents_compute_with():
+    """Facts of CARLA's Python API (docs and bindings): operators, types of results, the
+    transforms and their matrices, the names of ColorConverter."""
+    with shim_scope():
+        carla = importlib.import_module("carla")
+    v = carla.Vector2D(3.0, 4.0)
+    assert v.length() == 5.0 and v.squared_length() == 25.0 and (v * 2).x == 6.0 and (2 * v).y == 8.0
+    assert v + carla.Vector2D(1, 1) == carla.Vector2D(4, 5) and (v / 2).x == 1.5 and v != carla.Vector2D()
+    assert v.make_unit_vector().x == pytest.approx(0.6) and str(v) == "Vector2D(x=3.000000, y=4.000000)"
+    a, b = carla.Location(1.0, -2.0, 3.0), carla.Location(4.0, 2.0, 3.0)
+    assert abs(a) == carla.Location(1.0, 2.0, 3.0) and type(abs(a)) is carla.Location
+    assert type(a + b) is carla.Vector3D and type(a - b) is carla.Vector3D  # as CARLA's bindings give it
+    assert a.distance(b) == 5.0 and a.distance_2d(b) == 5.0 and a.distance_squared_2d(b) == 25.0
+    assert a.dot_2d(b) == 0.0 and a.get_vector_angle(b) == pytest.approx(math.acos(9.0 / math.sqrt(14.0 * 29.0)))
+    assert carla.Vector3D(a) == a and (6.0 / carla.Vector3D(1.0, 2.0, 3.0)) == carla.Vector3D(6.0, 3.0, 2.0)
+    # a car at (10, 5) heading 90 deg (CARLA: yaw clockwise, so towards +y, "south")
+    t = carla.Transform(carla.Location(10.0, 5.0, 0.0), carla.Rotation(yaw=90.0))
+    assert t.get_forward_vector().y == pytest.approx(1.0) and t.get_right_vector().x == pytest.approx(-1.0)
+    p = carla.Location(2.0, 1.0, 0.5)  # 2 m ahead, 1 m to the right, 0.5 m up
+    out = t.transform(p)
+    assert (out.x, out.y, out.z) == pytest.approx((9.0, 7.0, 0.5)) and (p.x, p.y) == pytest.approx((9.0, 7.0))
+    back = t.inverse_transform(carla.Location(9.0, 7.0, 0.5))
+    assert (back.x, back.y, back.z) == pytest.approx((2.0, 1.0, 0.5))
+    vel = t.transform_vector(carla.Vector3D(1.0, 0.0, 0.0))  # rotation only
+    assert (vel.x, vel.y) == pytest.approx((0.0, 1.0))
+    pts = [carla.Location(1.0, 0.0, 0.0), carla.Location(0.0, 0.0, 0.0)]
+    assert t.transform(pts) is None and (pts[0].x, pts[0].y, pts[1].x) == pytest.approx((10.0, 6.0, 10.0))
+    t2 = carla.Transform(carla.Location(1.0, 2.0, 3.0), carla.Rotation(pitch=10.0, yaw=-35.0, roll=5.0))
+    m, inv = np.array(t2.get_matrix()), np.array(t2.get_inverse_matrix())
+    np.testing.assert_allclose(m @ inv, np.eye(4), atol=1e-12)
+    q = carla.Location(-1.0, 0.5, 2.0)
+    np.testing.assert_allclose(m @ [q.x, q.y, q.z, 1.0], [*vars(t2.transform(carla.Location(q))).values(), 1.0])
+    assert t2 == carla.Transform(carla.Location(1.0, 2.0, 3.0), carla.Rotation(10.0, -35.0, 5.0)) and t2 != t
+    assert [c.name for c in carla.ColorConverter] == ["Raw", "Depth", "LogarithmicDepth", "CityScapesPalette"]
+    assert carla.VehicleControl(throttle=0.5) == carla.VehicleControl(throttle=0.5) != carla.VehicleControl()
+    assert carla.GeoLocation(1.0, 2.0, 3.0) == carla.GeoLocation(1.0, 2.0, 3.0) and carla.Color(1, 2, 3).a == 255
