@@ -27,6 +27,10 @@ carla-simulator/leaderboard and the matching scenario_runner branches):
   in both ``Started`` while planned episodes are missing (the file is rewritten after every
   episode, as the Leaderboard rewrites its checkpoint).
 
+Locations in the messages (``at (x=.., y=.., z=..)``, each rounded to 3 digits, as the criteria of
+ScenarioRunner's leaderboard branches format them) are in CARLA's frame, the frame of the agent's
+global plan: CARLA's (x, y) is SUMO's (x, -y); ``infractions.csv`` keeps SUMO's.
+
 Route ids are ``RouteScenario_<route>_rep<k>`` in every version, unique per (route, weather, seed):
 ``k`` numbers the run's (weather, seed) pairs in the suite's weather order, then by seed, so that
 records sorted by (route, rep) — the 2.x sort — are in ``episodes.csv`` order. ``meta`` also holds
@@ -127,8 +131,17 @@ def leaderboard_status(status: str, num_infractions: int, version: str) -> str:
     return f"Failed - {reason}" if reason else status
 
 
+def carla_xy(x: float, y: float) -> tuple[float, float]:
+    """A point of SUMO's network frame (x east, y north: ``infractions.csv``) in CARLA's (x east,
+    y south: the agent's plan, the Leaderboard's messages)."""
+    return float(x), 0.0 - float(y)  # (0.0 - 0.0 is 0.0, not -0.0)
+
+
 def _at(e: Mapping) -> str:
-    return f"at (x={round(float(e['x']), 3)}, y={round(float(e['y']), 3)}, z=0.0)"
+    """`` at (x=.., y=.., z=..)`` as the Leaderboard's criteria write a location: CARLA's frame, each
+    coordinate rounded to 3 digits (z: the ground, 0)."""
+    x, y = carla_xy(e["x"], e["y"])
+    return f"at (x={round(x, 3)}, y={round(y, 3)}, z=0.0)"
 
 
 def infraction_message(e: Mapping, completed_m: float) -> str:

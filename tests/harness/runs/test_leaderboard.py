@@ -112,6 +112,19 @@ def test_messages_ids_and_keys_follow_the_version(version):
         assert float(msg.split(" ")[8]) == pytest.approx(0.025 * 812.4, abs=1e-3)
 
 
+@pytest.mark.parametrize("version", VERSIONS)
+def test_locations_in_the_messages_are_in_carlas_frame(version):
+    """infractions.csv holds SUMO's frame (y north); the Leaderboard's messages CARLA's, the frame of
+    the agent's plan (y south): y mirrored, x as it is, each rounded to 3 digits."""
+    records = ours(version)["_checkpoint"]["records"]
+    collision = records[0]["infractions"]["collisions_vehicle"][0]
+    event = next(e for e in SPEC["episodes"][0]["events"] if e["type"] == "collision_vehicle")
+    assert (event["x"], event["y"]) == (10.5, -3.25)
+    assert collision.endswith("at (x=10.5, y=3.25, z=0.0)")
+    assert records[0]["infractions"]["red_light"][0].endswith("at (x=100.125, y=-20.0, z=0.0)")
+    assert LB.carla_xy(1.0, 0.0) == (1.0, 0.0) and str(LB.carla_xy(0.0, 0.0)[1]) == "0.0"  # no -0.0
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory) -> dict[str, Path]:
     """The brake agent on quickstart route 0, seeds 0 and 1 (two timeouts), under lb1 and lb2."""

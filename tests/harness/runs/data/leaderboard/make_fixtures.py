@@ -41,7 +41,8 @@ class Loc:
 
 
 def message(e: dict, completed_m: float) -> str:
-    at = f"at (x={round(e['x'], 3)}, y={round(e['y'], 3)}, z=0.0)"
+    # the events' x, y are sumodrive's (SUMO's frame); the Leaderboard's criteria write CARLA's: y mirrored
+    at = f"at (x={round(e['x'], 3)}, y={round(0.0 - e['y'], 3)}, z=0.0)"
     t = e["type"]
     if t.startswith("collision_"):
         what = {"collision_pedestrian": "walker.pedestrian", "collision_vehicle": "vehicle",
