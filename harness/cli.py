@@ -106,6 +106,7 @@ def _evaluate(args) -> int:
         progress=not args.no_progress,
         device=args.device,
         agent_timeout_s=args.agent_timeout,
+        sensor_rules=not args.no_sensor_rules,
     )
     report = evaluate(cfg)
     ep = report.episodes
@@ -458,6 +459,9 @@ def build_parser() -> argparse.ArgumentParser:
                    default=DEFAULT_AGENT_TIMEOUT_S, metavar="SECONDS",
                    help="wall-clock limit of one agent call: an agent that overruns it ends its episode as 'Failed - "
                         f"Agent call timed out' and the run goes on (default {DEFAULT_AGENT_TIMEOUT_S:g}; 0: none)")
+    e.add_argument("--no-sensor-rules", action="store_true",
+                   help="run a Leaderboard agent whose sensors() break the Leaderboard's sensor rules (types per "
+                        "track, count per type, mounts within 3 m); manifest.json records it")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
 

@@ -1,7 +1,9 @@
 """The agent interface and the simplest built-in agent.
 
 An agent declares what it wants to see (``sensors``), is told about each new episode (``reset``)
-and turns each ``Observation`` into a ``Control`` (``act``). An agent may also have ``close()``,
+and turns each ``Observation`` into a ``Control`` (``act``). An agent built per episode, whose
+sensors are known only once it is built (a Leaderboard agent), may have ``prepare(info)``: the
+loop hands it the episode before it reads ``sensors()``. An agent may also have ``close()``,
 its clean-up once it has driven (a Leaderboard agent's ``destroy``): whoever builds an agent calls
 ``close_agent`` when done with it. What ``--agent`` accepts is resolved by
 ``harness.runs.agents.resolve_agent``.

@@ -5,13 +5,19 @@ protocol, calling the agent as the Leaderboard's evaluator does:
 
 * the file is imported as the Leaderboard imports it (its folder first on ``sys.path``), its class
   named by ``get_entry_point()``, then per episode (a Leaderboard route) an instance is built
-  **1.0 style** -- ``Agent(CONFIG)``, whose base ``__init__`` calls ``setup(CONFIG)``, then
-  ``sensors()``, then ``set_global_plan`` -- or **2.x style** -- ``Agent(host, port, debug)``,
-  ``set_global_plan``, ``setup(CONFIG)``, ``sensors()``; ``run_step(input_data, timestamp)``
-  (through the base class's ``__call__``) every 0.1 s step; ``destroy()`` when the episode is over
-  (``close``). The style is the one the class's own ``__init__`` takes (a ``path_to_conf_file``
-  parameter or one argument: 1.0), 2.x for a class that keeps the base's; ``leaderboard-1.0:`` and
-  ``leaderboard-2.0:`` force one.
+  (``prepare(info)``, which ``run_loop`` calls before it reads ``sensors()``) **1.0 style** --
+  ``Agent(CONFIG)``, whose base ``__init__`` calls ``setup(CONFIG)``, then ``sensors()``, then
+  ``set_global_plan`` -- or **2.x style** -- ``Agent(host, port, debug)``, ``set_global_plan``,
+  ``setup(CONFIG)``, ``sensors()``: ``setup`` never runs without the route's plan under 2.x, as in
+  the Leaderboard's evaluator; ``run_step(input_data, timestamp)`` (through the base class's
+  ``__call__``) every 0.1 s step; ``destroy()`` when the episode is over (``close``). The style is
+  the one the class's own ``__init__`` takes (a ``path_to_conf_file`` parameter or one argument:
+  1.0), 2.x for a class that keeps the base's; ``leaderboard-1.0:`` and ``leaderboard-2.0:`` force one.
+* ``sensors()`` is read once per episode (the Leaderboard's agent wrapper reads it for every route
+  it spawns sensors on); the first list an adapter reads is checked against the Leaderboard's sensor
+  rules of its version and the agent's ``track`` (``carla_sensors.check_sensor_rules``; off with
+  ``sensor_rules=False``, ``evaluate --no-sensor-rules``), as the Leaderboard validates the first
+  route's; a later list that differs is an error.
 * ``sensors()`` is mapped by ``harness.agents.carla_sensors``: cameras (RGB as BGRA, semantic
   segmentation and depth in CARLA's encodings, CARLA's mount axes; sensors with one pose share a
   rendered camera), ``sensor.speedometer`` (``{'speed': m/s}``), ``sensor.other.gnss`` (latitude,
@@ -161,7 +167,6 @@ def _shim(name: str) -> ModuleType:
 # ------------------------------------------------------------------ loading the agent file
 
 _MODULES: dict[Path, ModuleType] = {}  # agent files imported by this process
-_SENSOR_LISTS: dict[tuple, tuple[cs.SensorSpec, ...]] = {}  # (file, class, config, style) -> its sensors()
 
 
 def load_agent_class(path: Path) -> type:
@@ -239,14 +244,16 @@ class LeaderboardAgent:
 
     weather_independent = False
 
-    def __init__(self, spec: LeaderboardSpec) -> None:
+    def __init__(self, spec: LeaderboardSpec, sensor_rules: bool = True) -> None:
         self.spec = spec
         self.cls = load_agent_class(spec.path)
         self.style = leaderboard_style(self.cls) if spec.style == "auto" else spec.style
         self.name = spec.name
+        self.sensor_rules = bool(sensor_rules)
+        self.track: str | None = None  # the agent's track, read with its first sensors()
         self.instance = None
-        self._key = (spec.path, self.cls.__qualname__, spec.config, self.style)
-        self._planned = False  # the live instance has its route
+        self._episode: tuple | None = None  # the episode the live instance was built for
+        self._planned = False  # the live instance has driven (reset) its episode
         self._sensors: tuple[cs.SensorSpec, ...] | None = None
         self._owner: dict[str, str] = {}
         self._cameras: tuple = ()
@@ -260,38 +267,55 @@ class LeaderboardAgent:
     def sensor_icons(self) -> list[str]:
         """The Leaderboard's icons of the declared sensors (its ``sensors_to_icons`` names; a
         camera of any kind is ``carla_camera``), as its results file lists them."""
-        if self._sensors is None:
-            self._adopt(self._declared())
         icons = {"sensor.other.gnss": "carla_gnss", "sensor.other.imu": "carla_imu",
                  "sensor.speedometer": "carla_speedometer"}  # fmt: skip
-        return [icons.get(s.kind, "carla_camera") for s in self._sensors]
+        return [icons.get(s.kind, "carla_camera") for s in self._known()]
+
+    @property
+    def declared(self) -> tuple[cs.SensorSpec, ...]:
+        """The sensors of the first list read (``prepare`` reads it)."""
+        return self._known()
 
     # -- Agent protocol
-    def sensors(self) -> Sensors:
-        if self._sensors is None:
-            self._adopt(self._declared())
-        return Sensors(self._cameras, self._modalities, privileged=True)
-
-    def reset(self, info: EpisodeInfo) -> None:
+    def prepare(self, info: EpisodeInfo) -> None:
+        """Build the agent for episode ``info`` as the Leaderboard builds it for a route and read its
+        ``sensors()`` (see the module docstring); nothing when it is built for ``info`` already and
+        has not driven it. What the agent raises becomes a ``LeaderboardAgentError``; a sensor list
+        that cannot be simulated, or breaks the Leaderboard's rules, a ``ValueError``
+        (``carla_sensors.SensorRuleError``) -- the instance is then destroyed."""
+        key = (info.suite, info.town, info.route_id, info.weather, info.seed)
+        if self.instance is not None and self._episode == key and not self._planned:
+            return
         if info.road_option is None:
             raise ValueError("a Leaderboard agent needs the route's road options (EpisodeInfo.road_option): it "
                              "drives in evaluation and replay only")  # fmt: skip
-        if self._planned:  # the adapter drives another episode: the Leaderboard builds an agent per route
-            self.close()
-        if self.style == "1.0":
-            if self.instance is None:
+        self.close()
+        try:
+            if self.style == "1.0":
                 self.instance = self._construct(self.spec.config)  # its __init__ calls setup
-            declared = self._sensor_list(self.instance)
-            self._call("set_global_plan", *self._global_plan(info))
-        else:
-            self.instance = self._construct(CARLA_HOST, CARLA_PORT, False)
-            self._call("set_global_plan", *self._global_plan(info))
-            self._call("setup", self.spec.config)
-            declared = self._sensor_list(self.instance)
-        if self._sensors is not None and declared != self._sensors:
-            raise ValueError("the agent's sensors() changed between calls; sumodrive renders what it declared first")
-        self._adopt(declared)
+                self._read_sensors()
+                self._call("set_global_plan", *self._global_plan(info))
+            else:
+                self.instance = self._construct(CARLA_HOST, CARLA_PORT, False)
+                self._call("set_global_plan", *self._global_plan(info))
+                self._call("setup", self.spec.config)
+                self._read_sensors()
+        except BaseException:
+            if self.instance is not None:  # as the Leaderboard's clean-up after a failed set-up
+                with contextlib.suppress(Exception):
+                    self.close()
+            self.instance = None
+            raise
+        self._episode = key
+
+    def sensors(self) -> Sensors:
+        self._known()
+        return Sensors(self._cameras, self._modalities, privileged=True)
+
+    def reset(self, info: EpisodeInfo) -> None:
+        self.prepare(info)  # nothing when run_loop prepared it for this episode
         self._planned = True
+        declared = self._sensors
         interface = getattr(self.instance, "sensor_interface", None)
         for s in declared:
             if interface is not None:
@@ -330,7 +354,7 @@ class LeaderboardAgent:
 
     def close(self) -> None:
         """``destroy()`` the live agent (once); nothing when there is none."""
-        instance, self.instance, self._planned = self.instance, None, False
+        instance, self.instance, self._planned, self._episode = self.instance, None, False, None
         if instance is not None:
             self._run("destroy()", instance.destroy)
 
@@ -353,25 +377,35 @@ class LeaderboardAgent:
     def _call(self, method: str, *args):
         return self._run(f"{method}()", getattr(self.instance, method), *args)
 
-    def _sensor_list(self, instance) -> tuple[cs.SensorSpec, ...]:
-        return cs.parse_sensors(self._run("sensors()", instance.sensors))
+    def _read_sensors(self) -> None:
+        """The live instance's ``sensors()``: the first list read is checked against the
+        Leaderboard's rules (unless ``sensor_rules`` is off) and adopted; a later one must equal it."""
+        raw = self._run("sensors()", self.instance.sensors)
+        if self._sensors is None:
+            track = self._track()
+            if self.sensor_rules:
+                if not isinstance(track, str):
+                    raise cs.SensorRuleError(f"the agent's track is {track!r}, not a leaderboard.autoagents."
+                                             "autonomous_agent.Track (the Leaderboard compares it with the track "
+                                             "run)")  # fmt: skip
+                cs.check_sensor_rules(raw, self.style, track)
+            self._adopt(cs.parse_sensors(raw))
+            self.track = str(track)
+        elif cs.parse_sensors(raw) != self._sensors:
+            raise ValueError("the agent's sensors() changed between routes; sumodrive renders the list it read "
+                             "first (the one the Leaderboard validates)")  # fmt: skip
 
-    def _declared(self) -> tuple[cs.SensorSpec, ...]:
-        """The agent's sensors, read once per process and (file, class, config, style): from the
-        instance that drives next under 1.0 (built as the Leaderboard builds it, sensors() before
-        the plan), from a probe that is set up without a plan and destroyed under 2.x."""
-        if self._key not in _SENSOR_LISTS:
-            if self.style == "1.0":
-                self.instance = self._construct(self.spec.config)
-                _SENSOR_LISTS[self._key] = self._sensor_list(self.instance)
-            else:
-                probe = self._construct(CARLA_HOST, CARLA_PORT, False)
-                try:
-                    self._run("setup()", probe.setup, self.spec.config)
-                    _SENSOR_LISTS[self._key] = self._sensor_list(probe)
-                finally:
-                    self._run("destroy()", probe.destroy)
-        return _SENSOR_LISTS[self._key]
+    def _track(self) -> object:
+        """The agent's ``self.track``: the value of a ``Track`` (the Leaderboard's enum, or its value
+        string), or what else the agent set."""
+        track = getattr(self.instance, "track", "SENSORS")
+        return getattr(track, "value", track)
+
+    def _known(self) -> tuple[cs.SensorSpec, ...]:
+        if self._sensors is None:
+            raise ValueError("a Leaderboard agent's sensors() are read once it is built for a route, as the "
+                             "Leaderboard reads them; call prepare(info) first (run_loop does)")  # fmt: skip
+        return self._sensors
 
     def _adopt(self, sensors: tuple[cs.SensorSpec, ...]) -> None:
         self._sensors = sensors

@@ -304,7 +304,11 @@ def run_loop(
     calls run on this thread, unlimited. ``setup(world)`` runs once the ego is in the world,
     before the first observation (scripted scenes). ``scenarios`` (a route's
     ``ScenarioDirector``) may perturb the executed control and, after each step, starts, scripts
-    and ends the route's scenarios; their events go to the checks (``checks.add``)."""
+    and ends the route's scenarios; their events go to the checks (``checks.add``). An agent that
+    has ``prepare(info)`` is handed the episode before its ``sensors()`` are read (``agent_prepare``)."""
+    for agent in (driver, labeller):
+        if agent is not None:
+            agent_prepare(agent, episode.info)
     roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
         roles.append((labeller, agent_sensors(labeller)))
@@ -399,6 +403,15 @@ def _call(fn, *args, limit: CallLimit | None = None, when: str = ""):
     except BaseException as exc:  # any exception, or a BaseException of the agent's own
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc_text(exc)}") \
             from exc  # fmt: skip
+
+
+def agent_prepare(agent: Agent, info: EpisodeInfo) -> None:
+    """``agent.prepare(info)`` for an agent that has it -- one that is built per episode and knows
+    its sensors only then (a Leaderboard agent, built for its route as the Leaderboard builds it);
+    an ``AgentError`` when it raises. Not under the agent-call limit (building an agent is not)."""
+    prepare = getattr(agent, "prepare", None)
+    if callable(prepare):
+        _call(prepare, info)
 
 
 def agent_sensors(agent: Agent) -> Sensors:

@@ -12,12 +12,21 @@
   force how it is built and called; ``leaderboard:`` reads it off the agent class).
 
 This is the one place of the harness that imports ``model/`` (the runs layer sits above it).
+
+``probe_leaderboard_agent`` reads a Leaderboard agent's ``sensors()`` for a run, in a throw-away
+process: the agent is built there as the Leaderboard builds it for the run's first route (plan
+before ``setup`` under 2.x), its list checked against the Leaderboard's sensor rules, and the
+process ended (the agent is neither stepped nor destroyed); the calling process never runs the
+agent's ``setup`` (nor loads the network it may load there).
 """
 
 from __future__ import annotations
 
 import importlib
 import importlib.util
+import os
+import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from sumodrive.harness.agents.base import INTERRUPTS, Agent, BrakeAgent, exc_text
@@ -39,9 +48,10 @@ def check_device(device: str) -> str:
     return check_device_spec(device)
 
 
-def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu") -> Agent:
+def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu", sensor_rules: bool = True) -> Agent:
     """Build the agent named by ``spec`` (see the module docstring for the accepted forms); a
-    checkpoint's network goes to ``device``."""
+    checkpoint's network goes to ``device``; a Leaderboard agent's sensors are held to the
+    Leaderboard's rules unless ``sensor_rules`` is False (``evaluate --no-sensor-rules``)."""
     device = check_device(device)
     spec = str(spec).strip()
     if spec == "expert":
@@ -57,7 +67,7 @@ def resolve_agent(spec: str = DEFAULT_AGENT, device: str = "cpu") -> Agent:
     if is_leaderboard_spec(spec):
         from sumodrive.harness.agents.leaderboard import LeaderboardAgent, parse_spec
 
-        return LeaderboardAgent(parse_spec(spec))
+        return LeaderboardAgent(parse_spec(spec), sensor_rules=sensor_rules)
     if ":" in spec:
         module_name, _, class_name = spec.partition(":")
         if module_name and class_name.isidentifier():
@@ -131,3 +141,110 @@ def _load_user_agent(module_name: str, class_name: str) -> Agent:
     if missing:
         raise SumodriveError(f"{module_name}:{class_name} lacks agent method(s) {', '.join(missing)}")
     return agent
+
+
+# ------------------------------------------------------------------ a Leaderboard agent's sensors, for a run
+
+#: What --no-sensor-rules says in a refusal (the one-line error's fix).
+NO_RULES_FIX = "fix the agent's sensors(), or pass --no-sensor-rules to run it anyway (manifest.json records it)"
+
+
+@dataclass(frozen=True)
+class LeaderboardProbe:
+    """A Leaderboard agent as its run's first route saw it: the sensors it declared, their
+    Leaderboard icons, its style (``1.0`` / ``2.0``) and track."""
+
+    sensors: tuple
+    icons: tuple[str, ...]
+    style: str
+    track: str
+
+    @property
+    def cameras(self) -> int:
+        return sum(1 for s in self.sensors if s.is_camera)
+
+
+def probe_leaderboard_agent(spec: str, suite_path: str, route_id: int, weather: str, seed: int, scoring: str,
+                            sensor_rules: bool = True) -> LeaderboardProbe:  # fmt: skip
+    """Build the Leaderboard agent ``spec`` for episode (``route_id``, ``weather``, ``seed``) of the
+    suite file in a throw-away (spawned) process, as the Leaderboard builds it for a route, and
+    read its ``sensors()`` there, checked against the Leaderboard's rules unless ``sensor_rules`` is
+    False; the process is ended once it answered. A one-line ``SumodriveError`` names what went
+    wrong (the rule broken, what the agent raised)."""
+    import multiprocessing
+
+    from sumodrive.harness.core.errors import SumodriveError
+
+    ctx = multiprocessing.get_context("spawn")
+    recv, send = ctx.Pipe(duplex=False)
+    proc = ctx.Process(target=_probe_main, args=(send, spec, suite_path, route_id, weather, seed, scoring,
+                                                 sensor_rules), name="sumodrive-sensors-probe")  # fmt: skip
+    proc.start()
+    send.close()
+    reply = None
+    try:
+        while reply is None and (proc.is_alive() or recv.poll(0)):
+            if recv.poll(0.2):
+                try:
+                    reply = recv.recv()
+                except EOFError:
+                    break
+    finally:
+        proc.join(timeout=10.0)
+        if proc.is_alive():  # a thread the agent started keeps it up: it has answered, it goes
+            proc.kill()
+            proc.join()
+        recv.close()
+    if reply is None:
+        raise SumodriveError(f"--agent {spec}: the process that builds the agent to read its sensors() ended "
+                             f"(exit code {proc.exitcode}) before answering; run the agent's setup by hand to see "
+                             "why")  # fmt: skip
+    kind, value = reply
+    if kind == "ok":
+        return LeaderboardProbe(**value)
+    if kind == "rule":
+        raise SumodriveError(f"--agent {spec}: {value}; {NO_RULES_FIX}")
+    if kind == "sensors":
+        raise SumodriveError(f"--agent {spec}: {value}; fix the agent's sensors()")
+    if kind == "agent":
+        raise SumodriveError(f"--agent {spec}: {value} (built for route {route_id} as the Leaderboard builds it); "
+                             "fix the agent")  # fmt: skip
+    raise SumodriveError(value)
+
+
+def _probe_main(conn, spec: str, suite_path: str, route_id: int, weather: str, seed: int, scoring: str,
+                sensor_rules: bool) -> None:  # fmt: skip
+    """The throw-away process of ``probe_leaderboard_agent``: sends ``(kind, value)`` and exits at
+    once (no clean-up of the agent: it is never stepped, so the Leaderboard would not destroy it)."""
+    from sumodrive.harness.agents.base import INTERRUPTS
+    from sumodrive.harness.agents.carla_sensors import SensorRuleError
+    from sumodrive.harness.agents.leaderboard import LeaderboardAgent, LeaderboardAgentError, parse_spec
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.core.errors import SumodriveError
+    from sumodrive.harness.core.threads import single_thread
+    from sumodrive.harness.eval.episode import prepare_episode
+
+    single_thread()
+    try:
+        agent = LeaderboardAgent(parse_spec(spec), sensor_rules=sensor_rules)
+        info = prepare_episode(load_suite(suite_path), route_id, weather, seed, scoring).episode.info
+        agent.prepare(info)
+        reply = ("ok", {"sensors": agent.declared, "icons": tuple(agent.sensor_icons()), "style": agent.style,
+                        "track": agent.track})  # fmt: skip
+    except SensorRuleError as exc:
+        reply = ("rule", exc_text(exc))
+    except ValueError as exc:
+        reply = ("sensors", exc_text(exc))
+    except LeaderboardAgentError as exc:
+        reply = ("agent", exc_text(exc))
+    except SumodriveError as exc:
+        reply = ("error", exc_text(exc))
+    except INTERRUPTS:
+        raise
+    except BaseException as exc:  # an agent's code can raise anything, or exit
+        reply = ("agent", f"building it {raised(exc)}")
+    conn.send(reply)
+    conn.close()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)

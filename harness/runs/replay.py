@@ -150,8 +150,8 @@ def replay(
     from sumodrive.harness.core.config import STEP_S, load_suite
     from sumodrive.harness.core.progress import progress_bar
     from sumodrive.harness.core.threads import single_thread
-    from sumodrive.harness.eval.episode import run_episode, trajectory_sha256
-    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.eval.episode import prepare_episode, run_episode, trajectory_sha256
+    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors
     from sumodrive.harness.runs.agents import check_device, resolve_agent
     from sumodrive.render.renderer import renderer_for
 
@@ -186,7 +186,9 @@ def replay(
     single_thread()
     recorded_device = manifest.get("device") or "cpu"
     try:
-        agent = resolve_agent(agent_spec, device=recorded_device if device is None else device)
+        # a Leaderboard agent's sensors held to the rules as in the run (runs before the option had none)
+        agent = resolve_agent(agent_spec, device=recorded_device if device is None else device,
+                              sensor_rules=bool(manifest["agent"].get("sensor_rules", False)))  # fmt: skip
     except SumodriveError as exc:
         if device is not None or recorded_device == "cpu" or "CUDA" not in str(exc):
             raise
@@ -196,12 +198,16 @@ def replay(
         ) from None
     replay_device = str(getattr(agent, "device", recorded_device)) if manifest["agent"].get("kind") == "checkpoint" \
         else recorded_device  # fmt: skip
-    capture = CaptureAgent(agent) if (video or fcd) else None
-    driver = capture or agent
     from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S, AgentError, AgentTimeout
 
     limit = manifest.get("agent_timeout_s", DEFAULT_AGENT_TIMEOUT_S) or None  # the run's; 0: none
+    capture = None
     try:
+        # an agent built per episode (a Leaderboard agent) is built for this route before its sensors are read
+        agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, manifest["scoring"])
+                      .episode.info)  # fmt: skip
+        capture = CaptureAgent(agent) if (video or fcd) else None
+        driver = capture or agent
         renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
         with progress_bar(int(row.iloc[0]["steps"]) or None, f"replay {key}", "step", progress) as bar:
             result = run_episode(suite, key.route_id, key.weather, key.seed, driver, scoring=manifest["scoring"],
@@ -220,14 +226,14 @@ def replay(
         steps_path = R.Journal(run_dir).steps_path(key)
         log_sha, mismatch = _compare_log(steps_path, result.log, trajectory_sha256)
         log_missing = None if steps_path.exists() or R.is_error_status(str(row.iloc[0]["status"])) else steps_path
-    if video and capture.steps:
+    if video and capture is not None and capture.steps:
         from sumodrive.harness.runs.video import write_replay_video
 
         with progress_bar(len(capture.steps), "video", "step", progress) as bar:
             write_replay_video(video, suite, key, capture.steps, events, capture.info.route_xy, fps=fps, scale=scale,
                                step_s=STEP_S, on_step=bar.update)  # fmt: skip
     if fcd:
-        write_fcd(fcd, capture.steps)
+        write_fcd(fcd, capture.steps if capture is not None else [])
     note = "; ".join(n for n in (_code_note(manifest), _device_note(manifest, replay_device)) if n)
     return ReplayResult(key, status, n_steps, recorded, replayed, log_sha, mismatch, note, replay_device, log_missing,
                         timed_out)  # fmt: skip

@@ -19,7 +19,12 @@ rebuilds the result tables (``harness.runs.results``) after every finished episo
   enters the renderer: each (route, seed) is run once and its record is written for every
   weather (same trajectory_sha256; duration_system_s is that one run's).
 * **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
-  version; anything else under the same folder is refused.
+  version; anything else under the same folder is refused (and, for a Leaderboard agent, a run
+  with the Leaderboard's sensor rules on or off: ``--no-sensor-rules``).
+* **Leaderboard agents.** Their ``sensors()`` are read before the run in a throw-away process
+  (``harness.runs.agents.probe_leaderboard_agent``: built for the first planned episode's route as
+  the Leaderboard builds it, checked against its sensor rules); each episode's worker then builds
+  the agent for its own route (``LeaderboardAgent.prepare``) and reads them again.
 * **Device.** A checkpoint agent's network runs on ``RunConfig.device`` (``cpu`` by default,
   ``cuda``, ``cuda:N`` or ``auto``), resolved once in this process (``auto`` becomes ``cuda:0``
   or ``cpu``) and handed to every worker, which keeps its policy there. The manifest records it
@@ -84,13 +89,15 @@ class RunConfig:
     progress: bool = False
     device: str = "cpu"
     agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S  # 0: no limit
+    sensor_rules: bool = True  # a Leaderboard agent's sensors() held to the Leaderboard's rules
 
 
 @dataclass(frozen=True)
 class EpisodeTask:
     """What a worker needs to run one episode (picklable, no handles). ``device``: where a
     checkpoint agent's network runs (resolved: ``cpu`` or ``cuda:N``); ``agent_timeout_s``: the
-    limit of each agent call (0: none)."""
+    limit of each agent call (0: none); ``sensor_rules``: a Leaderboard agent's sensors checked
+    against the Leaderboard's rules."""
 
     suite_path: str
     key: EpisodeKey
@@ -98,6 +105,7 @@ class EpisodeTask:
     scoring: str
     device: str = "cpu"
     agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S
+    sensor_rules: bool = True
 
 
 @dataclass(frozen=True)
@@ -176,8 +184,8 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
     agent is then not closed: its hung call may still hold it)."""
     from sumodrive.harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
-    from sumodrive.harness.eval.episode import run_episode
-    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.eval.episode import prepare_episode, run_episode
+    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors
     from sumodrive.harness.runs.agents import resolve_agent
     from sumodrive.render.renderer import renderer_for
 
@@ -188,7 +196,7 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
     agent_label = agent_identity(task.agent)["name"]
     try:
         try:
-            agent = resolve_agent(task.agent, device=task.device)
+            agent = resolve_agent(task.agent, device=task.device, sensor_rules=task.sensor_rules)
         except INTERRUPTS:
             raise
         except BaseException as exc:  # a user constructor or checkpoint loader can raise anything
@@ -196,6 +204,8 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
         agent_label = agent_name(agent)
         try:
             single_thread()  # the agent may have imported torch or numba
+            # an agent built per episode (a Leaderboard agent) is built for this route before its sensors are read
+            agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, task.scoring).episode.info)
             renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
             result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
                                  renderer=renderer, agent_timeout_s=task.agent_timeout_s or None)  # fmt: skip
@@ -460,6 +470,11 @@ def _check_manifest(folder: Path, new: dict) -> dict:
             f"{folder} holds a run of agent {old['agent']['spec']!r}{_sha(old['agent'])}, not "
             f"{new['agent']['spec']!r}{_sha(new['agent'])}; use another --out or delete that folder"
         )
+    rules_old, rules_new = old["agent"].get("sensor_rules"), new["agent"].get("sensor_rules")
+    if rules_old is not None and rules_new is not None and rules_old != rules_new:
+        said, fix = ("with", "without") if rules_old else ("without", "with")
+        raise SumodriveError(f"{folder} holds a run made {said} the Leaderboard's sensor rules; run {fix} "
+                             "--no-sensor-rules, or use another --out")  # fmt: skip
     if old["scoring"] != new["scoring"]:
         raise SumodriveError(
             f"{folder} was scored with {old['scoring']}, not {new['scoring']}; use `sumodrive rescore {folder} "
@@ -506,35 +521,48 @@ def evaluate(cfg: RunConfig) -> RunReport:
 
     check_suite_routes(suite)
     agent = agent_identity(cfg.agent)
-    from sumodrive.harness.runs.agents import check_device, resolve_agent
+    from sumodrive.harness.runs.agents import check_device
 
     check_device(cfg.device)
-    # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
-    probe = resolve_agent(cfg.agent, device=cfg.device)
-    device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
-    from sumodrive.harness.agents.base import AgentError, close_agent
-    from sumodrive.harness.eval.loop import agent_sensors
-
-    try:
-        probe_sensors = agent_sensors(probe)
-        own_icons = getattr(probe, "sensor_icons", None)  # a Leaderboard agent's own sensor list
-        if callable(own_icons):
-            icons = own_icons()
-        else:
-            icons = sensor_icons(len(probe_sensors.cameras), probe_sensors.privileged)
-    except AgentError as exc:
-        raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
-    finally:
-        close_agent(probe, quiet=True)
-    probe_cameras = probe_sensors.cameras
-    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
-    del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
+    if agent["kind"] == "leaderboard":
+        # its sensors() as the Leaderboard reads them: built for the first route (plan before setup
+        # under 2.x), in a throw-away process; fails early, one line, on a bad file or sensors
+        from sumodrive.harness.runs.agents import probe_leaderboard_agent
+
+        first = keys[0]
+        lb = probe_leaderboard_agent(cfg.agent, str(suite.path), first.route_id, first.weather, first.seed,
+                                     cfg.scoring, cfg.sensor_rules)  # fmt: skip
+        agent = {**agent, "leaderboard": lb.style, "track": lb.track, "sensor_rules": bool(cfg.sensor_rules)}
+        device, icons, weather_blind = None, list(lb.icons), False
+    else:
+        device, icons, weather_blind = _probe_agent(cfg)
     out = prepare_out(cfg.out if cfg.out is not None else default_out(suite, agent), RUN)
     from sumodrive.harness.core.lock import folder_lock
 
     with folder_lock(out):  # one writer per run folder
         return _evaluate_in(out, cfg, suite, agent, keys, device, icons, weather_blind)
+
+
+def _probe_agent(cfg: RunConfig) -> tuple[str | None, list[str], bool]:
+    """(the device a checkpoint agent's network runs on, resolved once here, or None; the agent's
+    Leaderboard sensor icons; whether it is weather-blind), from an agent built in this process;
+    fails early, with the CLI's message, on a bad --agent or a --device this machine lacks."""
+    from sumodrive.harness.agents.base import AgentError, close_agent
+    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.runs.agents import resolve_agent
+
+    probe = resolve_agent(cfg.agent, device=cfg.device)
+    device = str(getattr(probe, "device", "cpu")) if agent_identity(cfg.agent)["kind"] == "checkpoint" else None
+    try:
+        probe_sensors = agent_sensors(probe)
+    except AgentError as exc:
+        raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
+    finally:
+        close_agent(probe, quiet=True)
+    icons = sensor_icons(len(probe_sensors.cameras), probe_sensors.privileged)
+    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_sensors.cameras
+    return device, icons, weather_blind
 
 
 def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey], device: str | None,
@@ -575,8 +603,8 @@ def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Seq
     for k in keys:
         if k in todo or k in lacking:
             copies.setdefault(drive(k), []).append(k)
-    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s))
-             for ks in copies.values()]  # fmt: skip
+    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s),
+                         bool(cfg.sensor_rules)) for ks in copies.values()]  # fmt: skip
     ran: list[EpisodeKey] = []
     rebuilt: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)

@@ -63,6 +63,10 @@ class _AgentRef(_Written):
     name: StrictStr
     sha256: StrictStr | None = None
     file: StrictStr | None = None
+    # a Leaderboard agent's, since the sensor rules: its style, track, and whether the rules held
+    leaderboard: StrictStr | None = None
+    track: StrictStr | None = None
+    sensor_rules: StrictBool | None = None
 
 
 class _Git(_Written):

@@ -139,9 +139,9 @@ def test_evaluate_a_checkpoint_on_device_cpu_end_to_end(checkpoint, tmp_path, ca
 
     seen, real = [], agents.resolve_agent
 
-    def spy(spec, device="cpu"):
+    def spy(spec, device="cpu", **kwargs):
         seen.append(device)
-        return real(spec, device)
+        return real(spec, device, **kwargs)
 
     monkeypatch.setattr(agents, "resolve_agent", spy)
     suite, out = _suite_one_route(tmp_path / "one.yaml"), tmp_path / "run"

@@ -136,6 +136,9 @@ class _Capture:
     def __init__(self, agent: LeaderboardAgent) -> None:
         self.agent, self.obs = agent, []
 
+    def prepare(self, info):
+        self.agent.prepare(info)
+
     def sensors(self):
         return self.agent.sensors()
 
@@ -150,7 +153,8 @@ class _Capture:
 
 def _episode(tmp_path: Path, prefix: str, steps: int, route_id: int = 1):
     log = tmp_path / f"{prefix}.jsonl"
-    agent = LeaderboardAgent(parse_spec(f"{prefix}:{EXAMPLE}:{log}"))
+    # its segmentation and depth cameras break the Leaderboard's sensor rules
+    agent = LeaderboardAgent(parse_spec(f"{prefix}:{EXAMPLE}:{log}"), sensor_rules=False)
     cap = _Capture(agent)
     result = run_episode(load_suite("quickstart"), route_id, "ClearNoon", 0, cap, max_steps=steps)
     last = agent.instance.last_input
@@ -197,10 +201,11 @@ def test_speedometer_gnss_and_imu_read_the_egos_state(episode):
 def test_2x_agents_get_the_plan_before_setup_and_destroy_at_the_end(episode):
     cap, _data, _result, log = episode
     calls = [r["call"] for r in log]
-    # a probe reads sensors() (set up without a plan, destroyed), then the Leaderboard 2.x order
-    assert calls[:4] == ["setup", "destroy", "set_global_plan", "setup"] and calls[-1] == "destroy"
-    assert log[0]["has_plan"] is False and log[3]["has_plan"] is True
-    plan = log[2]
+    # the Leaderboard 2.x order, and no other agent built: no set-up without a plan, one destroy
+    assert calls[:3] == ["set_global_plan", "setup", "run_step"] and calls[-1] == "destroy"
+    assert calls.count("setup") == calls.count("destroy") == 1
+    assert log[1]["has_plan"] is True
+    plan = log[0]
     route = plan_route("town02", *_route_ends(1))
     assert plan["dense"] == len(route.xy) == len(cap.info.route_xy)
     assert plan["options"] == [1, 3, 4]  # the route goes straight, then left ('sl'), LANEFOLLOW between
@@ -216,7 +221,7 @@ def _route_ends(route_id: int):
 def test_1_0_agents_are_set_up_by_their_constructor_and_keep_a_point_per_50_m(tmp_path):
     _cap, _data, _result, log = _episode(tmp_path, "leaderboard-1.0", 3, route_id=0)
     calls = [r["call"] for r in log]
-    assert calls[:2] == ["setup", "set_global_plan"] and calls[-1] == "destroy" and calls.count("run_step") == 3
+    assert calls == ["setup", "set_global_plan", "run_step", "run_step", "run_step", "destroy"]
     assert log[0]["has_plan"] is False
     route = plan_route("town02", *_route_ends(0))
     with shim_scope():
@@ -226,6 +231,73 @@ def test_1_0_agents_are_set_up_by_their_constructor_and_keep_a_point_per_50_m(tm
     dense = [(carla.Transform(carla.Location(x, -y, 0.0)), option(int(o))) for (x, y), o in
              zip(route.xy.tolist(), route.road_option, strict=True)]  # fmt: skip
     assert log[1]["kept"] == len(down(dense, 50.0)) > len(down(dense, 200.0))  # 189 m: 2.x keeps the changes only
+
+
+# ------------------------------------------------------------------ built as the Leaderboard builds it
+
+PLAN_AGENT = Path(__file__).resolve().parents[1] / "runs" / "lb_plan_agent.py"
+
+
+def test_a_2x_agent_that_reads_its_plan_in_setup_runs(tmp_path):
+    """Its setup() reads the plan (and would raise without one): built once, for the route, plan
+    first; it drives with the Leaderboard's sensor rules on."""
+    log = tmp_path / "plan.jsonl"
+    agent = LeaderboardAgent(parse_spec(f"leaderboard:{PLAN_AGENT}:{log}"))
+    result = run_episode(load_suite("quickstart"), 0, "ClearNoon", 0, agent, max_steps=20)
+    agent.close()
+    records = [json.loads(x) for x in log.read_text().splitlines()]
+    assert [r["call"] for r in records] == ["setup", *["run_step"] * 20, "destroy"] and result.steps == 20
+    assert (agent.style, agent.track, agent.sensor_rules) == ("2.0", "SENSORS", True)
+    route = plan_route("town02", *_route_ends(0))
+    setup = records[0]
+    assert setup["dense"] == len(route.xy) and 2 <= setup["kept"] < len(route.xy)
+    assert setup["end"] == pytest.approx([route.xy[-1, 0], -route.xy[-1, 1]])  # CARLA's y: SUMO's mirrored
+    assert records[1]["shape"] == [48, 64, 4] and records[-2]["near"] > 0
+    assert agent.sensor_icons() == ["carla_camera", "carla_speedometer", "carla_gnss", "carla_imu"]
+
+
+def _info(route_id: int = 0):
+    from sumodrive.harness.eval.episode import prepare_episode
+
+    return prepare_episode(load_suite("quickstart"), route_id, "ClearNoon", 0).episode.info
+
+
+SENSOR_AGENT = HEADER + """
+import json
+class A(AutonomousAgent):
+    def setup(self, conf):
+        self.conf = conf
+    def sensors(self):
+        return json.loads(open(self.conf).read())
+    def destroy(self):
+        open(self.conf + ".destroyed", "w").write("yes")
+"""
+
+
+def test_a_sensor_list_that_breaks_a_rule_is_refused_with_the_rule_named(tmp_path):
+    path = _agent_file(tmp_path, SENSOR_AGENT)
+    conf = tmp_path / "sensors.json"
+    top = {"type": "sensor.camera.rgb", "id": "top", "x": 0.0, "y": 0.0, "z": 50.0, "roll": 0.0, "pitch": -90.0,
+           "yaw": 0.0, "width": 64, "height": 64, "fov": 90}  # fmt: skip
+    conf.write_text(json.dumps([top]))
+    agent = LeaderboardAgent(parse_spec(f"leaderboard:{path}:{conf}"))
+    with pytest.raises(cs.SensorRuleError, match=r"sensor rule 'mounts within 3 m of the car' \(Leaderboard 2.x, "
+                       r"SENSORS track\): sensor 'top' is mounted 50.00 m") as err:  # fmt: skip
+        agent.prepare(_info())
+    assert "\n" not in str(err.value)
+    assert agent.instance is None and (tmp_path / "sensors.json.destroyed").exists()  # cleaned up, as the LB does
+    # the same list with the rules off is read (and renders one camera)
+    agent = LeaderboardAgent(parse_spec(f"leaderboard:{path}:{conf}"), sensor_rules=False)
+    agent.prepare(_info())
+    assert [c.name for c in agent.sensors().cameras] == ["top"]
+    agent.close()
+
+
+def test_sensors_are_known_only_once_the_agent_is_built_for_a_route():
+    agent = LeaderboardAgent(parse_spec(f"leaderboard:{PLAN_AGENT}:/dev/null"))
+    with pytest.raises(ValueError, match=r"call prepare\(info\) first"):
+        agent.sensors()
+    assert agent.instance is None  # nothing was built, nothing set up
 
 
 def test_the_carla_stand_in_has_the_value_types_agents_compute_with():

@@ -10,6 +10,11 @@ ahead.
 The configuration (``leaderboard:THIS_FILE:LOG``) is the path of a JSON-lines log: one line per
 call (``setup``, ``set_global_plan``, ``run_step``, ``destroy``), a ``run_step`` line with what the
 step's data looked like and any check that failed.
+
+Its segmentation and depth cameras break the Leaderboard's sensor rules (neither version accepts
+them): it runs with the rules off (``evaluate --no-sensor-rules``, ``sensor_rules=False``).
+``pursuit`` is its route following, which ``lb_plan_agent.py`` imports (an agent file's folder is
+on ``sys.path``, as the Leaderboard puts it).
 """
 
 import json
@@ -28,6 +33,28 @@ MAX_STEER_DEG = 35.0  # sumodrive's sedan (a CARLA agent would use its car's)
 
 def get_entry_point():
     return "ExampleAgent"
+
+
+def pursuit(dense, pos, compass, speed):
+    """(VehicleControl, index of the plan point nearest) that follows the dense plan ``dense``
+    (``(N, 2)`` metres north / east) from ``pos`` with heading ``compass`` at about CRUISE_MPS."""
+    # progress along the dense plan, then a point LOOKAHEAD_M ahead
+    near = int(np.argmin(np.linalg.norm(dense - pos, axis=1)))
+    ahead = near
+    while ahead + 1 < len(dense) and np.linalg.norm(dense[ahead] - pos) < LOOKAHEAD_M:
+        ahead += 1
+    north, east = dense[ahead] - pos
+    bearing = math.atan2(east, north)  # clockwise from north, as the compass
+    alpha = (bearing - compass + math.pi) % (2 * math.pi) - math.pi  # > 0: the target is to the right
+    dist = max(math.hypot(north, east), 1.0)
+    steer_rad = math.atan2(2.0 * WHEELBASE_M * math.sin(alpha), dist)
+    control = carla.VehicleControl()
+    control.steer = float(np.clip(steer_rad / math.radians(MAX_STEER_DEG), -1.0, 1.0))  # > 0 steers right
+    if speed > CRUISE_MPS:
+        control.throttle, control.brake = 0.0, 0.3
+    else:
+        control.throttle, control.brake = 0.6, 0.0
+    return control, near
 
 
 class ExampleAgent(autonomous_agent.AutonomousAgent):
@@ -67,26 +94,13 @@ class ExampleAgent(autonomous_agent.AutonomousAgent):
         speed = input_data["speed"][1]["speed"]
         pos = input_data["gps"][1][:2] * SCALE  # (north, east) [m]
         compass = input_data["imu"][1][6]
-        # progress along the dense plan, then a point LOOKAHEAD_M ahead
-        near = int(np.argmin(np.linalg.norm(self.dense - pos, axis=1)))
-        ahead = near
-        while ahead + 1 < len(self.dense) and np.linalg.norm(self.dense[ahead] - pos) < LOOKAHEAD_M:
-            ahead += 1
-        north, east = self.dense[ahead] - pos
-        bearing = math.atan2(east, north)  # clockwise from north, as the compass
-        alpha = (bearing - compass + math.pi) % (2 * math.pi) - math.pi  # > 0: the target is to the right
-        dist = max(math.hypot(north, east), 1.0)
-        steer_rad = math.atan2(2.0 * WHEELBASE_M * math.sin(alpha), dist)
+        control, near = pursuit(self.dense, pos, compass, speed)
         seg = input_data["front_seg"][1][:, :, 2]
         h, w = seg.shape
         box = seg[h // 2 :, w // 3 : 2 * w // 3]
         blocked = np.mean((box == 10) | (box == 4)) > 0.08  # vehicles / pedestrians close ahead
-        control = carla.VehicleControl()
-        control.steer = float(np.clip(steer_rad / math.radians(MAX_STEER_DEG), -1.0, 1.0))  # > 0 steers right
-        if blocked or speed > CRUISE_MPS:
-            control.throttle, control.brake = 0.0, 1.0 if blocked else 0.3
-        else:
-            control.throttle, control.brake = 0.6, 0.0
+        if blocked:
+            control.throttle, control.brake = 0.0, 1.0
         self._log({"call": "run_step", "step": self.step, "t": timestamp, "frame": input_data["speed"][0],
                    "speed": speed, "compass": compass, "near": near, "blocked": bool(blocked),
                    "problems": problems})  # fmt: skip
