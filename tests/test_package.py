@@ -73,8 +73,8 @@ def test_a_leaderboard_agent_with_its_own_model_and_utils_modules_drives(tmp_pat
     out = tmp_path / "run"
     r = subprocess.run([sys.executable, "-m", "sumodrive", "evaluate", "--suite", "quickstart", "--routes", "0",
                         "--seeds", "0", "--agent", f"leaderboard:{folder / 'agent.py'}:{tmp_path / 'calls.jsonl'}",
-                        "--out", str(out), "--workers", "1", "--no-progress"], cwd=tmp_path, capture_output=True,
-                       text=True, timeout=600)  # fmt: skip
+                        "--out", str(out), "--workers", "1", "--no-progress", "--no-sensor-rules"],  # (its seg camera)
+                       cwd=tmp_path, capture_output=True, text=True, timeout=600)  # fmt: skip
     assert r.returncode == 0, r.stderr
     row = pd.read_csv(out / "episodes.csv").iloc[0]
     assert row.status == "Completed" and row.route_completion == 100.0, row.to_dict()
