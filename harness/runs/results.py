@@ -71,6 +71,20 @@ STEP_COLUMNS = (
 )  # fmt: skip
 #: the step log's columns before route scenarios (read as ``scenario`` 0 throughout)
 LEGACY_STEP_COLUMNS = STEP_COLUMNS[:-1]
+#: The pandas dtype of each column of ``episodes.csv`` and ``infractions.csv`` as ``read_episodes``
+#: and ``read_infractions`` give it: the type column of ``docs/results.md`` (int ``int64``, float
+#: ``float64`` with NaN for an empty cell, str text with ``""`` for an empty one).
+EPISODE_DTYPES = {
+    **dict.fromkeys(("suite", "weather", "agent", "status", "trajectory_sha256", "scoring", "error"), "str"),
+    **dict.fromkeys(("route_id", "seed", "success", *COUNT_COLUMNS.values(), "steps"), "int64"),
+    **dict.fromkeys(("route_completion", "infraction_score", "driving_score", "outside_route_lanes", "route_length_m",
+                     "duration_game_s", "duration_system_s"), "float64"),
+}  # fmt: skip
+EPISODE_DTYPES = {c: EPISODE_DTYPES[c] for c in (*EPISODE_COLUMNS, *EPISODE_EXTRA_COLUMNS)}  # in column order
+INFRACTION_DTYPES = {
+    "route_id": "int64", "weather": "str", "seed": "int64", "time_s": "float64", "type": "str", "x": "float64",
+    "y": "float64", "other": "str", "value": "float64",
+}  # fmt: skip
 #: Columns that measure the machine, not the driving: left out when runs are compared.
 WALL_CLOCK_COLUMNS = ("duration_system_s",)
 ALL_WEATHERS = "all"
@@ -440,19 +454,26 @@ def run_pairs(weather_order: Sequence[str], seeds: Sequence[int] | None, episode
     return [(str(w), s) for w in weathers for s in seeds]
 
 
-def read_episodes(folder: Path) -> pd.DataFrame:
-    return _read_table(Path(folder) / "episodes.csv", {"trajectory_sha256": str, "error": str, "weather": str},
-                       ("route_id", "seed", "route_completion", "infraction_score", "driving_score"))  # fmt: skip
+def read_episodes(folder: str | os.PathLike) -> pd.DataFrame:
+    """``folder/episodes.csv`` checked against its schema, every documented column in its
+    documented dtype (``EPISODE_DTYPES``: ``error`` and ``trajectory_sha256`` text, ``""`` where
+    empty, even when every cell is; a float NaN where its cell is empty; counts int64). Columns an
+    older version did not write are absent; one the schema does not know (a newer version's) is
+    text. A damaged file is a one-line ``SumodriveError``."""
+    return _read_table(Path(folder) / "episodes.csv", EPISODE_DTYPES)
 
 
-def read_infractions(folder: Path) -> pd.DataFrame:
-    return _read_table(Path(folder) / "infractions.csv", {"other": str, "weather": str}, ("route_id", "seed"))
+def read_infractions(folder: str | os.PathLike) -> pd.DataFrame:
+    """``folder/infractions.csv`` as ``read_episodes`` reads ``episodes.csv`` (``INFRACTION_DTYPES``:
+    ``other`` text, ``""`` where empty)."""
+    return _read_table(Path(folder) / "infractions.csv", INFRACTION_DTYPES)
 
 
-def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame:
-    """A run folder's table checked against its schema (``harness.runs.schemas.TABLES``), or a
-    one-line ``SumodriveError`` naming it, the line and the field (the tables are written from
-    the journal, so running the same evaluate again rewrites them)."""
+def _read_table(path: Path, dtypes: Mapping[str, str]) -> pd.DataFrame:
+    """A run folder's table checked against its schema (``harness.runs.schemas.TABLES``), in
+    ``dtypes`` (the values as the schema parsed them), or a one-line ``SumodriveError`` naming it,
+    the line and the field (the tables are written from the journal, so running the same evaluate
+    again rewrites them)."""
     from sumodrive.harness.runs.schemas import check_table
 
     fix = "run the same evaluate again (it rewrites the tables from episodes/*.json)"
@@ -462,16 +483,12 @@ def _read_table(path: Path, dtype: dict, numeric: Sequence[str]) -> pd.DataFrame
         text = path.read_text()
     except (OSError, UnicodeDecodeError) as exc:
         raise SumodriveError(f"{path} is damaged ({type(exc).__name__}); {fix}") from None
-    check_table(path, text, fix)
-    try:
-        frame = pd.read_csv(io.StringIO(text), dtype=dtype, keep_default_na=False)
-        for c in numeric:  # an empty table's columns, and the schema's numbers, as numbers
-            if c in frame.columns and not pd.api.types.is_numeric_dtype(frame[c]):
-                frame[c] = pd.to_numeric(frame[c], errors="coerce")  # '' (NaN) only: checked
-    except (ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
-        reason = " ".join(str(exc).split())[:120] or type(exc).__name__
-        raise SumodriveError(f"{path} is damaged ({reason}); {fix}") from None
-    return frame
+    header, rows = check_table(path, text, fix)
+    if len(set(header)) != len(header):
+        twice = next(c for c in header if header.count(c) > 1)
+        raise SumodriveError(f"{path} is damaged (column {twice} twice in the header); {fix}")
+    frame = pd.DataFrame(rows, columns=header)
+    return frame.astype({c: dtypes.get(c, "str") for c in header})
 
 
 def rescore(

@@ -271,11 +271,12 @@ TABLES = {"episodes.csv": _EpisodeCsvRow, "infractions.csv": _InfractionCsvRow}
 _ADAPTERS = {name: TypeAdapter(list[schema]) for name, schema in TABLES.items()}
 
 
-def check_table(path: Path, text: str, fix: str) -> None:
+def check_table(path: Path, text: str, fix: str) -> tuple[list[str], list[dict[str, Any]]]:
     """``text`` (the file ``path``: ``episodes[_<v>].csv`` or ``infractions.csv``) as a table of
     its schema: a header with the schema's required columns, every line with the header's number
     of fields (a file cut short ends in a short line), every cell of its type; else a one-line
-    ``SumodriveError``."""
+    ``SumodriveError``. Returns (the header, the rows as the schema parsed them: int, float — an
+    empty cell NaN — and str; a column the schema does not know as its text)."""
     name = "infractions.csv" if Path(path).name.startswith("infractions") else "episodes.csv"  # episodes_<v>.csv too
     schema = TABLES[name]
     try:
@@ -296,6 +297,7 @@ def check_table(path: Path, text: str, fix: str) -> None:
                                  f"{cut}); {fix}")  # fmt: skip
     rows = [dict(zip(header, fields, strict=True)) for fields in lines[1:]]
     try:
-        _ADAPTERS[name].validate_python(rows)
+        parsed = _ADAPTERS[name].validate_python(rows)
     except ValidationError as exc:
         raise SumodriveError(f"{path} is damaged ({problem(exc, line_of=lambda i: i + 2)}); {fix}") from None
+    return header, [m.model_dump() for m in parsed]

@@ -86,6 +86,48 @@ def test_value_ranges_and_types(run):
     assert summary.sr_std.notna().all()
 
 
+def documented_types(name: str) -> dict[str, str]:
+    """{column: its type cell (int, float, str)} of the table of ``name`` in docs/results.md."""
+    lines = DOC.read_text().split(f"### `{name}`", 1)[1].split("\n### ", 1)[0].splitlines()
+    rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in lines if ln.startswith("|")]
+    return {r[0]: r[1] for r in rows[2:]}
+
+
+PANDAS_KIND = {"int": pd.api.types.is_integer_dtype, "float": pd.api.types.is_float_dtype,
+               "str": pd.api.types.is_string_dtype}  # fmt: skip
+
+
+def test_tables_read_back_in_their_documented_dtypes(run, tmp_path):
+    """``read_episodes`` / ``read_infractions`` give every column the type docs/results.md names —
+    the text columns as text even where every cell is empty (``error`` of a run without errors,
+    which plain ``pd.read_csv`` reads as float64 NaN), an empty float cell as NaN, and a table with
+    no rows its dtypes too."""
+    for name, read, dtypes in (("episodes.csv", R.read_episodes, R.EPISODE_DTYPES),
+                               ("infractions.csv", R.read_infractions, R.INFRACTION_DTYPES)):  # fmt: skip
+        doc = documented_types(name)
+        assert set(doc.values()) == {"int", "float", "str"} and list(dtypes) == list(doc), name
+        frame = read(run)
+        assert list(frame.columns) == list(doc)
+        for col, kind in doc.items():
+            assert PANDAS_KIND[kind](frame[col]), (name, col, frame[col].dtype)
+            assert str(frame[col].dtype) == {"int": "int64", "float": "float64"}.get(kind, str(frame[col].dtype))
+    ep = R.read_episodes(run)
+    assert ep.error.tolist() == ["", ""] and ep.trajectory_sha256.str.len().tolist() == [64, 64]
+    assert pd.read_csv(run / "episodes.csv").error.dtype == np.float64  # the trap the reader avoids
+    # an episode whose route could not be planned (length NaN, empty cell) and one that errored (no hash)
+    rows = [dict(r) for r in ep.to_dict("records")]
+    rows[0].update(route_length_m=math.nan, status="Failed - Agent error: boom", error="boom", trajectory_sha256="")
+    R.write_csv(tmp_path / "episodes.csv", pd.DataFrame(rows))
+    back = R.read_episodes(tmp_path)
+    assert back.route_length_m.dtype == np.float64 and math.isnan(back.route_length_m[0])
+    assert back.route_length_m[1] == ep.route_length_m[1] and back.error.tolist() == ["boom", ""]
+    assert back.trajectory_sha256[0] == "" and back.driving_score.tolist() == ep.driving_score.tolist()
+    R.write_csv(tmp_path / "episodes.csv", pd.DataFrame(columns=list(R.EPISODE_DTYPES)))  # a header alone
+    empty = R.read_episodes(tmp_path)
+    assert len(empty) == 0 and empty.route_id.dtype == np.int64 and empty.driving_score.dtype == np.float64
+    assert pd.api.types.is_string_dtype(empty.error)
+
+
 def test_leaderboard_json_agrees_with_episodes_csv(run):
     ep = pd.read_csv(run / "episodes.csv", keep_default_na=False)
     inf = pd.read_csv(run / "infractions.csv", keep_default_na=False)

@@ -40,9 +40,9 @@ def test_a_committed_run_folder_loads_through_the_schemas_and_rescores(folder, t
         shutil.copy(folder / name, copy / name)
     for version in ("lb1", "lb2", "lb21"):
         ep_path, _sum, _lb = R.rescore(copy, version, manifest["weathers"])
-        assert len(R._read_table(ep_path, {"weather": str}, ())) == len(episodes)
+        assert len(R._read_table(ep_path, R.EPISODE_DTYPES)) == len(episodes)
     if manifest["scoring"] in ("lb1", "lb2", "lb21"):  # its own version reproduces the recorded figures
-        again = R._read_table(copy / f"episodes_{manifest['scoring']}.csv", {"weather": str}, ())
+        again = R._read_table(copy / f"episodes_{manifest['scoring']}.csv", R.EPISODE_DTYPES)
         assert again.driving_score.tolist() == pytest.approx(episodes.driving_score.tolist(), abs=1e-9)
 
 
