@@ -338,12 +338,14 @@ def _attention(args) -> int:
 def _report(args) -> int:
     import shlex
 
-    from sumodrive.harness.runs.report import read_runs, write_report
+    from sumodrive.harness.runs.report import read_runs, scoring_warning, write_report
 
     labels = [x.strip() for x in args.labels.split(",")] if args.labels is not None else None
     runs = read_runs(args.run_dirs, labels)
     res = write_report(runs, args.out, title=args.title, command=shlex.join(["sumodrive", *args.argv]),
                        force=args.force, progress=not args.no_progress)  # fmt: skip
+    if scoring_warning(runs):
+        print(f"warning: {scoring_warning(runs)}")
     for r in runs:
         for note in r.notes:
             print(f"note: {r.label}: {note}")

@@ -1,21 +1,26 @@
 """``sumodrive report``: one self-contained HTML page of figures over one or more run folders.
 
 ``read_run(folder)`` reads what ``sumodrive evaluate`` wrote (``episodes.csv``, ``infractions.csv``,
-``manifest.json`` where there is one) into a ``RunTables``: the per-seed and summary figures come
-from the episode table through the same functions that wrote ``per_seed.csv`` and ``summary.csv``
-(``harness.runs.results``) and are checked against ``summary.csv``; infractions per km are the
-Leaderboard 2.x's definition (``harness.eval.scoring.infractions_per_km``: the total count over the
-total driven km, whatever the run's scoring version); the
-planned route of every route with a failed episode comes from the run's suite file through
-``harness.maps.mapinfo.plan_route``, as the episode planned it (only when the suite file is the
-run's: same sha256).
+``manifest.json`` where there is one, the step logs ``steps/<tag>.csv.gz``) into a ``RunTables``:
+the per-seed and summary figures come from the episode table through the same functions that wrote
+``per_seed.csv`` and ``summary.csv`` (``harness.runs.results``) and are checked against
+``summary.csv``; infractions per km are the Leaderboard 2.x's definition
+(``harness.eval.scoring.infractions_per_km``: the total count over the total driven km, whatever
+the run's scoring version) for every class its statistics manager counts that sumodrive records
+(``INFRACTION_CLASSES``; outside route lanes as the km driven outside them); the planned route of
+every route of the run comes from the run's suite file through ``harness.maps.mapinfo.plan_route``,
+as the episode planned it (only when the suite file is the run's: same sha256); the trajectory each
+episode drove comes from its step log, read as ``replay`` reads it (``results.read_steps``).
 
 ``write_report(runs, out)`` draws the figures (``harness.runs.report_figures``) and writes
 ``index.html`` with every figure embedded as a base64 PNG, so the one file is the whole report, and
 ``report.json`` (what went into it), both atomically. Several runs are drawn side by side: a bar
-per run in the score and infraction figures, a map per run. A small script in the page sets
-``data-figures-loaded`` / ``data-figures-total`` on ``<body>`` once every image has decoded (a
-headless browser reads them back in the tests).
+per run in the score and infraction figures, a row per run in the route table, a map per run; runs
+scored by different Leaderboard versions get a warning at the top. Figures are shown at their own
+size (no scaling), so their text is as large on the page as ``report_figures.MIN_FONT_PX``. A small
+script in the page sets ``data-figures-loaded`` / ``data-figures-total`` on ``<body>`` once every
+image has decoded, and ``data-min-font-px`` / ``data-min-image-scale`` (the smallest text and the
+smallest image scale on the page; a headless browser reads them back in the tests).
 """
 
 from __future__ import annotations
@@ -27,9 +32,11 @@ import math
 import os
 import re
 import sys
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -40,26 +47,59 @@ from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.folders import DATASET, REPORT, RUN, folder_kind, prepare_out
 from sumodrive.harness.eval.criteria import EVENT_TYPES
 from sumodrive.harness.eval.scoring import infractions_per_km
-from sumodrive.harness.runs.leaderboard import LB_KEY
+from sumodrive.harness.runs.leaderboard import LB_KEY, VALUE_KEYS
 from sumodrive.harness.runs.results import (
     SUMMARY_COLUMNS,
+    EpisodeKey,
+    Journal,
+    is_error_status,
     per_seed_frame,
     read_episodes,
     read_infractions,
+    read_steps,
     summary_frame,
 )
 from sumodrive.sumo_scenarios import SUITES_DIR
 
-REPORT_VERSION = 1
+REPORT_VERSION = 2  # 2: the route table, trajectories on the maps, every Leaderboard class per km
 REPORT_KIND = "report"
 PAGE, MARKER = "index.html", "report.json"
-#: The infraction classes counted per km: the event types the Leaderboard counts that this harness
-#: records, less outside route lanes (a distance, shown as a % in the tables).
-INFRACTION_CLASSES = tuple(k for k in LB_KEY if k in EVENT_TYPES and k != "outside_route_lanes")
+#: Every infraction class the Leaderboard's statistics manager counts per driven km, in the order of
+#: its 2.x labels (1.0's nine, then 2.x's yield to an emergency vehicle, scenario timeouts, min speed).
+LB_CLASSES = tuple({v: k for k, v in LB_KEY.items()}[key] for key in VALUE_KEYS["lb21"])
+#: Those an episode of sumodrive can record (its event types): every one but yield to an emergency
+#: vehicle. Outside route lanes is counted as the Leaderboard 2.x counts it: km driven outside them.
+INFRACTION_CLASSES = tuple(k for k in LB_CLASSES if k in EVENT_TYPES)
+#: Leaderboard classes sumodrive does not detect (the page says so rather than print zeros).
+NOT_MEASURED = {
+    "yield_emergency_vehicle": "sumodrive's traffic has no emergency vehicles",
+    "min_speed": "sumodrive has no minimum-speed checkpoints yet",
+}
+#: The Leaderboard versions of the scoring names (``manifest.json``'s ``scoring``).
+LEADERBOARD_VERSION = {"lb1": "Leaderboard 1.0", "lb2": "Leaderboard 2.0", "lb21": "Leaderboard 2.1"}
 #: Columns of ``episodes.csv`` the report reads.
 NEEDED_COLUMNS = ("route_id", "weather", "seed", "status", "success", "route_completion", "infraction_score",
                   "driving_score", "route_length_m")  # fmt: skip
 SUMMARY_TOLERANCE = 1e-9  # relative: summary.csv against the figures recomputed from episodes.csv
+
+
+class MapRoute(NamedTuple):
+    """A route of a run: ``route_id``, ``xy`` (N, 2) its planned waypoints [m], ``n_failed`` of its
+    ``n_episodes`` episodes failed."""
+
+    route_id: int
+    xy: np.ndarray
+    n_failed: int
+    n_episodes: int
+
+
+class Drive(NamedTuple):
+    """The trajectory an episode drove: its ``route_id``, ``xy`` (T, 2) the ego's centre after each
+    step [m] (its step log's ``x_m``, ``y_m``), whether the episode ``failed``."""
+
+    route_id: int
+    xy: np.ndarray
+    failed: bool
 
 
 @dataclass(frozen=True)
@@ -68,9 +108,12 @@ class RunTables:
 
     ``episodes`` / ``infractions`` the folder's tables; ``per_seed`` / ``summary`` computed from
     ``episodes`` as ``evaluate`` computes them; ``per_km`` infractions per driven km by class of
-    ``INFRACTION_CLASSES``; ``routes`` (route id, (N, 2) planned waypoints [m], failed episodes) of
-    every route with a failed episode (empty when the suite file is not the run's); ``town`` None
-    when unknown; ``notes`` what the page should say about the folder (missing manifest, ...)."""
+    ``INFRACTION_CLASSES`` (outside route lanes: km outside them per km); ``routes`` every route of
+    the run with its planned waypoints and failures (empty when the suite file is not the run's);
+    ``drives`` the trajectory of every driven episode with a step log (identical ones, a weather-blind
+    agent's, once); ``map_note`` what the map cannot show (episodes without a step log), "" when
+    nothing; ``town`` None when unknown; ``notes`` what the page should say about the folder
+    (missing manifest, step logs, ...)."""
 
     folder: Path
     label: str
@@ -86,7 +129,9 @@ class RunTables:
     per_seed: pd.DataFrame
     summary: pd.DataFrame
     per_km: dict[str, float]
-    routes: tuple[tuple[int, np.ndarray, int], ...]
+    routes: tuple[MapRoute, ...]
+    drives: tuple[Drive, ...]
+    map_note: str
     notes: tuple[str, ...]
 
     @property
@@ -165,21 +210,33 @@ def read_run(folder: str | os.PathLike, label: str | None = None) -> RunTables:
     per_seed = per_seed_frame(episodes, facts.weathers)
     summary = summary_frame(per_seed)
     check_summary(folder, summary)
-    counts = infractions["type"].value_counts() if len(infractions) else pd.Series(dtype=int)
-    per_km = infractions_per_km({c: int(counts.get(c, 0)) for c in INFRACTION_CLASSES},
-                                episodes["route_length_m"].tolist(), episodes["route_completion"].tolist())  # fmt: skip
+    per_km = per_km_of(episodes, infractions)
     notes = [] if manifest else ["no manifest.json: suite, agent and scoring read from episodes.csv"]
     suite, note = resolve_suite(facts.suite, manifest)
     notes += [note] if note else []
     town = facts.town or (suite.town if suite else None)
     notes += [] if town else ["town unknown: no map"]
-    routes, missing = failed_routes(suite, episodes) if suite else ((), [])
+    routes, missing = run_routes(suite, episodes) if suite else ((), [])
     notes += [f"route {i} is not in suite {facts.suite}: not drawn" for i in missing]
+    drives, map_note = run_drives(folder, episodes)
+    notes += [map_note] if map_note else []
     if facts.n_planned is not None and len(episodes) < facts.n_planned:
         notes.append(f"partial run: {len(episodes)} of {facts.n_planned} episodes recorded")
     return RunTables(folder, label or folder.name, facts.suite, town, facts.agent, facts.scoring,
                      facts.weathers, facts.n_planned, facts.commit, episodes, infractions, per_seed, summary,
-                     per_km, routes, tuple(notes))  # fmt: skip
+                     per_km, routes, drives, map_note, tuple(notes))  # fmt: skip
+
+
+def per_km_of(episodes: pd.DataFrame, infractions: pd.DataFrame) -> dict[str, float]:
+    """Per class of ``INFRACTION_CLASSES``: its events over the km driven, as the Leaderboard 2.x
+    counts them (``infractions_per_km``); outside route lanes as the km driven outside them (each
+    episode's % of its completed distance, ``episodes.csv``) over the km driven."""
+    counts = infractions["type"].value_counts() if len(infractions) else pd.Series(dtype=int)
+    values: dict[str, float] = {c: int(counts.get(c, 0)) for c in INFRACTION_CLASSES}
+    length, rc = episodes["route_length_m"].to_numpy(float), episodes["route_completion"].to_numpy(float)
+    outside = episodes["outside_route_lanes"].to_numpy(float) if "outside_route_lanes" in episodes else 0.0 * rc
+    values["outside_route_lanes"] = float(np.sum(outside / 100.0 * length * rc / 100.0)) / 1000.0  # [km]
+    return infractions_per_km(values, length.tolist(), rc.tolist())
 
 
 def check_columns(folder: Path, episodes: pd.DataFrame) -> None:
@@ -227,20 +284,69 @@ def run_facts(folder: Path, manifest: dict | None, episodes: pd.DataFrame) -> Ru
                              "(repair it, or delete it to report the tables alone)") from None  # fmt: skip
 
 
-def failed_routes(suite: Suite, episodes: pd.DataFrame) -> tuple[tuple[tuple[int, np.ndarray, int], ...], list[int]]:
-    """((route id, (N, 2) planned waypoints [m], failed episodes) of every route of ``suite`` with
-    a failed episode, planned as the episode planned it; route ids that ``suite`` lacks)."""
+def run_routes(suite: Suite, episodes: pd.DataFrame) -> tuple[tuple[MapRoute, ...], list[int]]:
+    """(every route of ``suite`` that ``episodes`` drove, planned as the episode planned it, with its
+    failed and total episodes; route ids that ``suite`` lacks)."""
     from sumodrive.harness.maps.mapinfo import plan_route
 
     routes, missing = [], []
-    for route_id, n in episodes[episodes["success"] == 0].groupby("route_id").size().items():
+    for route_id, g in episodes.groupby("route_id", sort=True):
         if not 0 <= int(route_id) < len(suite.routes):
             missing.append(int(route_id))
             continue
         spec = suite.routes[int(route_id)]
         route = plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m)
-        routes.append((int(route_id), route.xy, int(n)))
+        routes.append(MapRoute(int(route_id), route.xy, int((g["success"] == 0).sum()), len(g)))
     return tuple(routes), missing
+
+
+def driven(row) -> bool:
+    """An episode that was driven, so has a step log: not an error (which drove nothing)."""
+    return not is_error_status(str(row.status)) and int(getattr(row, "steps", 1)) > 0
+
+
+def run_drives(folder: Path, episodes: pd.DataFrame) -> tuple[tuple[Drive, ...], str]:
+    """(the trajectory of every driven episode of ``episodes`` from its step log, in row order, an
+    identical one (same route and ``trajectory_sha256``: a weather-blind agent's drive recorded for
+    each weather, a stationary agent's on every seed) once; what is missing, for the map and the
+    page: "" when every driven episode's trajectory is drawn, from its own log or an identical
+    one's)."""
+    journal = Journal(folder)
+    drives: dict[tuple, Drive] = {}
+    absent, damaged, n_driven = [], {}, 0  # by the drive they would have drawn
+    for row in episodes.itertuples(index=False):
+        if not driven(row):
+            continue
+        n_driven += 1
+        key = EpisodeKey(int(row.route_id), str(row.weather), int(row.seed))
+        sha = str(getattr(row, "trajectory_sha256", "") or "")
+        same = (key.route_id, sha) if sha else key
+        if same in drives:
+            failed = drives[same].failed or int(row.success) == 0
+            drives[same] = drives[same]._replace(failed=failed)
+            continue
+        path = journal.steps_path(key)
+        if not path.is_file():
+            absent.append(same)
+            continue
+        try:
+            frame = read_steps(path)
+        except SumodriveError:
+            damaged[path.name] = same
+            continue
+        drives[same] = Drive(key.route_id, frame[["x_m", "y_m"]].to_numpy(float), int(row.success) == 0)
+    # an episode without a (readable) log whose identical drive another episode's log gave is drawn
+    absent = [a for a in absent if a not in drives]
+    damaged = [name for name, same in damaged.items() if same not in drives]
+    parts = []
+    if absent:
+        where = "" if (folder / "steps").is_dir() else ", no steps/ folder"
+        what = "no trajectory" if len(absent) == n_driven else "their trajectories are not"
+        parts.append(f"no step log for {len(absent)} of {n_driven} driven episodes{where}: {what} drawn")
+    if damaged:
+        more = " ..." if len(damaged) > 3 else ""
+        parts.append(f"{len(damaged)} step log(s) damaged, not drawn: {', '.join(damaged[:3])}{more}")
+    return tuple(drives.values()), "; ".join(parts)
 
 
 def check_summary(folder: Path, summary: pd.DataFrame) -> None:
@@ -342,10 +448,18 @@ def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
 
 
-def _figure(png: bytes, alt: str, caption: str) -> str:
+def png_size(png: bytes) -> tuple[int, int]:
+    """(width, height) [px] of a PNG, from its header."""
+    return int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+
+
+def _figure(png: bytes, alt: str, caption: str, attrs: str = "") -> str:
+    """A figure shown at its own size (``width`` / ``height`` its pixels: never scaled down, so its
+    text stays as large as it was drawn), its caption no wider."""
     data = base64.b64encode(png).decode("ascii")
-    return (f'<figure><img alt="{_e(alt)}" src="data:image/png;base64,{data}">'
-            f"<figcaption>{_e(caption)}</figcaption></figure>")  # fmt: skip
+    w, h = png_size(png)
+    return (f'<figure{attrs} style="width:{w}px"><img alt="{_e(alt)}" width="{w}" height="{h}" '
+            f'src="data:image/png;base64,{data}"><figcaption>{_e(caption)}</figcaption></figure>')  # fmt: skip
 
 
 def runs_table(runs: Sequence[RunTables]) -> str:
@@ -374,67 +488,214 @@ def summary_table(runs: Sequence[RunTables]) -> str:
     return _table(("weather", "run", "seeds", "episodes", "SR", "DS", "RC", "IS"), rows)
 
 
-def per_km_table(runs: Sequence[RunTables], classes: Sequence[str]) -> str:
+#: Class names in the route table's header (short: one column each).
+SHORT_NAME = {
+    "collision_pedestrian": "collisions pedestrian", "collision_vehicle": "collisions vehicle",
+    "collision_layout": "collisions layout", "red_light": "red light", "stop_sign": "stop sign",
+    "outside_route_lanes": "outside route lanes %", "route_deviation": "route deviation", "timeout": "route timeout",
+    "agent_blocked": "agent blocked", "yield_emergency_vehicle": "yield emergency vehicle",
+    "scenario_timeout": "scenario timeout", "min_speed": "min speed",
+}  # fmt: skip
+
+
+def class_name(c: str) -> str:
     from sumodrive.harness.runs.report_figures import CLASS_STYLE
 
-    rows = [(CLASS_STYLE[c][0], *(f"{r.per_km[c]:.3f}" for r in runs)) for c in classes]
-    return _table(("infractions per km", *(r.label for r in runs)), rows)
+    return CLASS_STYLE[c][0] if c in CLASS_STYLE else c.replace("_", " ")
+
+
+def per_km_table(runs: Sequence[RunTables]) -> str:
+    """A row per class the Leaderboard counts (``LB_CLASSES``), a column per run: its count per km
+    driven (outside route lanes: km outside them per km), ``not measured`` for a class sumodrive
+    does not detect."""
+    from sumodrive.harness.runs.report_figures import PER_KM_NAME
+
+    rows = []
+    for c in LB_CLASSES:
+        measured = c in INFRACTION_CLASSES and (c not in NOT_MEASURED or any(r.per_km[c] > 0 for r in runs))
+        name = PER_KM_NAME.get(c, class_name(c))
+        rows.append((name, *((f"{r.per_km[c]:.3f}" if measured else "not measured") for r in runs)))
+    return _table(("per km driven", *(r.label for r in runs)), rows)
+
+
+def episode_counts(run: RunTables) -> pd.DataFrame:
+    """Events of each class of ``INFRACTION_CLASSES`` per episode: index (route_id, weather, seed)."""
+    inf = run.infractions[run.infractions["type"].isin(INFRACTION_CLASSES)]
+    if inf.empty:
+        return pd.DataFrame(columns=list(INFRACTION_CLASSES), index=pd.MultiIndex.from_tuples(
+            [], names=["route_id", "weather", "seed"]), dtype=int)  # fmt: skip
+    return inf.groupby(["route_id", "weather", "seed", "type"]).size().unstack("type", fill_value=0).reindex(
+        columns=list(INFRACTION_CLASSES), fill_value=0)  # fmt: skip
+
+
+def infraction_text(counts, outside_pct: float) -> str:
+    """``collision with a vehicle 2, outside route lanes 3.6 %``; ``none``."""
+    parts = [f"{class_name(c)} {int(counts.get(c, 0))}" for c in INFRACTION_CLASSES
+             if c != "outside_route_lanes" and counts.get(c, 0)]  # fmt: skip
+    if outside_pct > 0:
+        parts.insert(5, f"outside route lanes {outside_pct:.1f} %")
+    return ", ".join(parts) or "none"
+
+
+def route_classes(runs: Sequence[RunTables]) -> list[str]:
+    """The classes with an event in any run (outside route lanes: a % above 0 in any episode), in
+    ``INFRACTION_CLASSES`` order: the route table's columns."""
+    out = []
+    for c in INFRACTION_CLASSES:
+        if c == "outside_route_lanes":
+            hit = any((r.episodes.get("outside_route_lanes", pd.Series(dtype=float)) > 0).any() for r in runs)
+        else:
+            hit = any(len(r.infractions) and (r.infractions["type"] == c).any() for r in runs)
+        if hit:
+            out.append(c)
+    return out
+
+
+def status_text(statuses: Sequence[str]) -> str:
+    """The statuses of a route's episodes without ``Failed - `` and an error's message, most
+    frequent first: ``Timeout``; ``Collision ×2, Completed ×1``."""
+    short = [st.split(": ", 1)[0].removeprefix("Failed - ") for st in statuses]
+    if len(short) == 1:
+        return short[0]
+    return ", ".join(f"{st} ×{n}" for st, n in sorted(Counter(short).items(), key=lambda kv: (-kv[1], kv[0])))
+
+
+def route_table(runs: Sequence[RunTables]) -> str:
+    """A row per route and run (routes of the same suite side by side; a route another run of its
+    suite lacks: ``not run``): episodes, their statuses, mean RC and DS, and the events of each class
+    with any (``route_classes``) summed over the route's episodes (outside route lanes: the mean %)."""
+    classes = route_classes(runs)
+    suites = list(dict.fromkeys(r.suite for r in runs))
+    keys = sorted({(r.suite, int(i)) for r in runs for i in r.episodes["route_id"]},
+                  key=lambda k: (suites.index(k[0]), k[1]))  # fmt: skip
+    head = ["route", "run", "episodes", "status", "RC", "DS", *(SHORT_NAME[c] for c in classes)]
+    body = []
+    counts = {r.label: episode_counts(r) for r in runs}
+    for suite, route_id in keys:
+        name = f"r{route_id}" if len(suites) == 1 else f"{suite} r{route_id}"
+        for r in runs:
+            if r.suite != suite:
+                continue
+            g = r.episodes[r.episodes["route_id"] == route_id]
+            if g.empty:
+                body.append(f'<tr class="none"><td>{_e(name)}</td><td>{_e(r.label)}</td>'
+                            f'<td colspan="{len(head) - 2}">not run</td></tr>')  # fmt: skip
+                continue
+            c = counts[r.label]
+            idx = [k for k in zip(g["route_id"], g["weather"], g["seed"], strict=True) if k in c.index]
+            summed = c.loc[idx].sum() if idx else pd.Series(0, index=c.columns)
+            cells = [str(len(g)), status_text(list(g["status"])), f"{g['route_completion'].mean():.1f}",
+                     f"{g['driving_score'].mean():.1f}"]  # fmt: skip
+            for cls in classes:
+                if cls == "outside_route_lanes":
+                    cells.append(f"{g['outside_route_lanes'].mean():.1f}")
+                else:
+                    cells.append(str(int(summed.get(cls, 0))))
+            failed = bool((g["success"] == 0).any())
+            row = f"<td>{_e(name)}</td><td>{_e(r.label)}</td>" + "".join(_cell(x) for x in cells)
+            body.append(f'<tr class="failed">{row}</tr>' if failed else f"<tr>{row}</tr>")
+    header = "".join(f"<th>{_e(h)}</th>" for h in head)
+    return f'<table id="routes"><thead><tr>{header}</tr></thead><tbody>{"".join(body)}</tbody></table>'
 
 
 def details(run: RunTables) -> str:
-    """Per-seed figures and the failed episodes of one run, folded."""
+    """Per-seed figures and the failed episodes of one run (their infractions by class), folded."""
     ps = [(r.weather, str(r.seed), str(r.n_episodes), f"{r.sr:.1f}", f"{r.ds:.1f}", f"{r.rc:.1f}", f"{r['is']:.3f}")
           for _, r in run.per_seed.iterrows()]  # fmt: skip
-    n_events = run.infractions[run.infractions["type"].isin(INFRACTION_CLASSES)].groupby(
-        ["route_id", "weather", "seed"]).size() if len(run.infractions) else pd.Series(dtype=int)  # fmt: skip
-    failed = [(str(e.route_id), e.weather, str(e.seed), e.status, f"{e.route_completion:.1f}", f"{e.driving_score:.1f}",
-               str(int(n_events.get((e.route_id, e.weather, e.seed), 0))))
-              for e in run.episodes[run.episodes["success"] == 0].itertuples(index=False)]  # fmt: skip
+    counts = episode_counts(run)
+    failed = []
+    for e in run.episodes[run.episodes["success"] == 0].itertuples(index=False):
+        key = (e.route_id, e.weather, e.seed)
+        c = counts.loc[key] if key in counts.index else {}
+        failed.append((str(e.route_id), e.weather, str(e.seed), e.status, f"{e.route_completion:.1f}",
+                       f"{e.driving_score:.1f}", infraction_text(c, float(getattr(e, "outside_route_lanes", 0.0)))))
     return (f"<details><summary>{_e(run.label)}: per seed ({len(ps)} rows), failed episodes ({len(failed)})</summary>"
             + _table(("weather", "seed", "episodes", "SR", "DS", "RC", "IS"), ps)
             + _table(("route", "weather", "seed", "status", "RC", "DS", "infractions"), failed)
             + "</details>")  # fmt: skip
 
 
+def scoring_warning(runs: Sequence[RunTables]) -> str:
+    """A sentence when the runs were scored by different Leaderboard versions (``scoring`` of their
+    manifests: ``lb1``, ``lb2``, ``lb21``), else ""."""
+    by = {}
+    for r in runs:
+        by.setdefault(r.scoring or "?", []).append(r.label)
+    if len(by) < 2:
+        return ""
+    which = "; ".join(f"{v} ({LEADERBOARD_VERSION.get(v, 'unknown version')}): {', '.join(labels)}"
+                      for v, labels in by.items())  # fmt: skip
+    return (f"These runs were scored by different Leaderboard versions — {which}. Their IS and DS follow "
+            "different penalties, and each run was detected with its version's settings (lane margin, collision "
+            "suppression), so IS, DS and the infraction counts do not compare across them. sumodrive rescore "
+            "RUN --scoring V recomputes a run's IS and DS under another version.")  # fmt: skip
+
+
 CSS = """
 body{font-family:system-ui,sans-serif;margin:1.5em auto;max-width:1500px;padding:0 1em;color:#222;background:#fff}
 h1{font-size:1.5em}h2{font-size:1.2em;margin-top:1.6em;border-bottom:1px solid #ddd}
-table{border-collapse:collapse;margin:.6em 0;font-size:.85em}
+table{border-collapse:collapse;margin:.6em 0;font-size:.875em}
 th,td{border:1px solid #ddd;padding:.2em .5em;text-align:left}th{background:#f2f2f2}
-td.n{text-align:right}
-figure{margin:.6em 0}img{max-width:100%;height:auto}figcaption{font-size:.8em;color:#555}
-.maps{display:grid;grid-template-columns:repeat(auto-fit,minmax(420px,1fr));gap:1em}
-.note{color:#a00000;font-size:.85em}details{margin:.6em 0}
+td.n{text-align:right}tr.failed td:nth-child(4){color:#a00000}tr.none td{color:#777}
+figure{margin:.6em 0;max-width:100%;overflow-x:auto}img{display:block;max-width:none}
+figcaption{font-size:.8125em;color:#555}
+.maps{display:flex;flex-wrap:wrap;gap:1em;align-items:flex-start}.scroll{overflow-x:auto}
+.note{color:#a00000;font-size:.875em}details{margin:.6em 0}.caption{font-size:.8125em;color:#555;max-width:60em}
+#routes td:nth-child(-n+2){white-space:nowrap}
+.warning{background:#fff3cd;border:2px solid #c98a00;color:#5c4000;padding:.6em .9em;font-weight:600}
 """
-#: Sets ``data-figures-loaded`` (images decoded with a width) and ``data-figures-total`` on <body>.
+#: Sets on <body>: ``data-figures-loaded`` (images decoded with a width), ``data-figures-total``,
+#: ``data-min-image-scale`` (the smallest shown width / natural width of a decoded image) and
+#: ``data-min-font-px`` (the smallest computed font size of an element with text of its own).
 SCRIPT = """
 window.addEventListener("load", function () {
   var imgs = Array.prototype.slice.call(document.images);
-  var ok = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; }).length;
-  document.body.setAttribute("data-figures-loaded", String(ok));
+  var ok = imgs.filter(function (i) { return i.complete && i.naturalWidth > 0; });
+  var scale = ok.reduce(function (m, i) { return Math.min(m, i.getBoundingClientRect().width / i.naturalWidth); }, 1);
+  var font = Infinity;
+  Array.prototype.forEach.call(document.body.querySelectorAll("*"), function (el) {
+    if (el.tagName === "SCRIPT" || el.tagName === "STYLE") { return; }
+    var own = Array.prototype.some.call(el.childNodes, function (n) {
+      return n.nodeType === 3 && n.textContent.trim();
+    });
+    if (own) { font = Math.min(font, parseFloat(getComputedStyle(el).fontSize)); }
+  });
+  document.body.setAttribute("data-figures-loaded", String(ok.length));
   document.body.setAttribute("data-figures-total", String(imgs.length));
+  document.body.setAttribute("data-min-image-scale", scale.toFixed(3));
+  document.body.setAttribute("data-min-font-px", font.toFixed(1));
 });
 """
 
 
 SCORES_CAPTION = "Bars: the mean over seeds; whiskers: the sample std (none with one seed); dots: the seeds."
 PER_KM_CAPTION = ("Count of each class over the km driven (route length × RC / 100, at least 0.001 km), as the "
-                  "Leaderboard 2.x's simulation_results.json counts them.")  # fmt: skip
-MAP_CAPTION = ("the planned route of every route with a failed episode (r<id>×<failed episodes>; circle: start, "
-               "square: goal) and a marker where each infraction of any episode happened (outside route lanes: "
-               "once, where the episode ended).")  # fmt: skip
+                  "Leaderboard 2.x's simulation_results.json counts them; outside route lanes: the km driven "
+                  "outside them over the km driven (2.x's file holds the km alone).")  # fmt: skip
+ROUTES_CAPTION = ("A row per route and run (red: a failed episode): its episodes (weathers × seeds), their statuses "
+                  "(without 'Failed - '), the mean RC and DS over "
+                  "them, and the events of each class summed over them (outside route lanes: the mean % of the "
+                  "completed distance driven outside them); only classes with an event in some run have a column.")
+MAP_CAPTION = ("every route of the run: its planned route as a wide band (circle: start, square: goal; "
+               "r<id> ×<failed>/<episodes>; grey where no episode failed), the trajectory each episode drove as a "
+               "thin line of the same colour (its step log; a hollow circle where a failed drive ended), buildings "
+               "in beige, and a marker where each infraction happened (outside route lanes: once, where the episode "
+               "ended).")  # fmt: skip
+
+
+def map_title(r: RunTables) -> str:
+    return f"{r.label}: {r.suite} ({r.town}), {r.n_failed} of {len(r.episodes)} episodes failed"
+
+
+def map_note(r: RunTables) -> str:
+    """What the map of ``r`` cannot show: its routes (suite file) or trajectories (step logs)."""
+    return "; ".join(n for n in (*(n for n in r.notes if "routes" in n), r.map_note) if n)
 
 
 def figure_jobs(runs: Sequence[RunTables]) -> list[tuple[str, object]]:
     """(name, function drawing PNG bytes) of every figure of the page, in page order."""
     from sumodrive.harness.maps.mapinfo import load_map
-    from sumodrive.harness.runs.report_figures import (
-        FailedRoute,
-        RunScores,
-        infractions_figure,
-        map_figure,
-        scores_figure,
-    )
+    from sumodrive.harness.runs.report_figures import RunScores, infractions_figure, map_figure, scores_figure
 
     classes = active_classes(runs)
     jobs: list[tuple[str, object]] = [
@@ -445,11 +706,8 @@ def figure_jobs(runs: Sequence[RunTables]) -> list[tuple[str, object]]:
         if r.town is None:
             continue
         events = r.infractions[r.infractions["type"].isin(INFRACTION_CLASSES)]
-        routes = [FailedRoute(i, xy, n) for i, xy, n in r.routes]
-        title = f"{r.label}: {r.suite} ({r.town}), {r.n_failed} of {len(r.episodes)} episodes failed"
-        note = "; ".join(n for n in r.notes if "routes" in n)
-        jobs.append((f"map {r.label}", lambda r=r, e=events, rt=routes, t=title, n=note: map_figure(
-            load_map(r.town), rt, e, t, n)))  # fmt: skip
+        jobs.append((f"map {r.label}", lambda r=r, e=events: map_figure(load_map(r.town), r.routes, r.drives, e,
+                                                                         map_title(r), map_note(r))))  # fmt: skip
     return jobs
 
 
@@ -462,27 +720,36 @@ def render_page(runs: Sequence[RunTables], figures: dict[str, bytes], title: str
     """The HTML page (a string): tables, the figures in ``figures`` (name -> PNG) and notes."""
     classes = active_classes(runs)
     absent = [c for c in INFRACTION_CLASSES if c not in classes]
-    from sumodrive.harness.runs.report_figures import CLASS_STYLE
+    from sumodrive.harness.runs.report_figures import PER_KM_NAME
 
     parts = [
         "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">', f"<title>{_e(title)}</title>",
         f"<style>{CSS}</style></head><body>", f"<h1>{_e(title)}</h1>",
         f"<p>{len(runs)} evaluation run(s); made by <code>{_e(command)}</code>.</p>",
-        "<h2>Runs</h2>", runs_table(runs),
     ]  # fmt: skip
+    warning = scoring_warning(runs)
+    if warning:
+        parts.append(f'<p class="warning" id="scoring-warning">Warning: {_e(warning)}</p>')
+    parts += ["<h2>Runs</h2>", '<div class="scroll">' + runs_table(runs) + "</div>"]
     for r in runs:
         parts += [f'<p class="note">{_e(r.label)}: {_e(n)}</p>' for n in r.notes]
-    none_of = f" None of: {', '.join(CLASS_STYLE[c][0] for c in absent)}." if absent else ""
+    none_of = f" None of: {', '.join(PER_KM_NAME[c] for c in absent)}." if absent else ""
+    unmeasured = " ".join(f"Not measured: {class_name(c)} ({why})." for c, why in NOT_MEASURED.items())
     maps = [(r, figures[f"map {r.label}"]) for r in runs if f"map {r.label}" in figures]
     parts += [
-        "<h2>Summary: mean ± sample std over seeds</h2>", summary_table(runs),
+        "<h2>Summary: mean ± sample std over seeds</h2>", '<div class="scroll">' + summary_table(runs) + "</div>",
         "<h2>SR and DS per seed and weather</h2>",
         _figure(figures["scores"], "SR and DS per weather", SCORES_CAPTION),
-        "<h2>Infractions per km by class</h2>", per_km_table(runs, classes) if classes else "<p>none</p>",
+        "<h2>Infractions per km by class</h2>", per_km_table(runs), f'<p class="caption">{_e(unmeasured)}</p>',
         _figure(figures["infractions"], "infractions per km", PER_KM_CAPTION + none_of),
-        "<h2>Failed routes and where each infraction happened</h2>",
-        '<div class="maps">' + "".join(_figure(png, f"map of {r.label}", f"{r.label}: {MAP_CAPTION}")
-                                       for r, png in maps) + "</div>",
+        "<h2>Route by route</h2>", '<div class="scroll">' + route_table(runs) + "</div>",
+        f'<p class="caption">{_e(ROUTES_CAPTION)}</p>',
+        "<h2>Where each run drove: planned routes, trajectories and infractions</h2>",
+        '<div class="maps">' + "".join(
+            _figure(png, f"map of {r.label}", f"{r.label}: {MAP_CAPTION}" + (f" {map_note(r)}." if map_note(r) else ""),
+                    f' class="map" data-run="{_e(r.label)}" data-trajectories="{len(r.drives)}" '
+                    f'data-routes="{len(r.routes)}"')
+            for r, png in maps) + "</div>",
     ]  # fmt: skip
     parts += ["<h2>Per seed and failed episodes</h2>", *(details(r) for r in runs)]
     parts += [f"<script>{SCRIPT}</script>", "</body></html>", ""]
@@ -513,7 +780,9 @@ def write_report(
     marker = {
         "kind": REPORT_KIND, "report_version": REPORT_VERSION, "command": command, "page": PAGE,
         "figures": list(figures), "runs": [{"label": r.label, "folder": str(r.folder), "suite": r.suite,
-                                            "agent": r.agent, "episodes": len(r.episodes)} for r in runs],
+                                            "agent": r.agent, "scoring": r.scoring, "episodes": len(r.episodes),
+                                            "trajectories": len(r.drives)} for r in runs],
+        "warnings": [w for w in (scoring_warning(runs),) if w],
     }  # fmt: skip
     atomic_write_text(out / MARKER, json.dumps(marker, indent=2) + "\n")  # first: a rerun may then rewrite the page
     # a title, label or path of bytes that are no UTF-8 (a surrogate escape in argv) shows as \udcff
