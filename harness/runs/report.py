@@ -730,28 +730,30 @@ def render_page(runs: Sequence[RunTables], figures: dict[str, bytes], title: str
     warning = scoring_warning(runs)
     if warning:
         parts.append(f'<p class="warning" id="scoring-warning">Warning: {_e(warning)}</p>')
-    parts += ["<h2>Runs</h2>", '<div class="scroll">' + runs_table(runs) + "</div>"]
+    parts += ['<h2 id="runs">Runs</h2>', '<div class="scroll">' + runs_table(runs) + "</div>"]
     for r in runs:
         parts += [f'<p class="note">{_e(r.label)}: {_e(n)}</p>' for n in r.notes]
     none_of = f" None of: {', '.join(PER_KM_NAME[c] for c in absent)}." if absent else ""
     unmeasured = " ".join(f"Not measured: {class_name(c)} ({why})." for c, why in NOT_MEASURED.items())
     maps = [(r, figures[f"map {r.label}"]) for r in runs if f"map {r.label}" in figures]
     parts += [
-        "<h2>Summary: mean ± sample std over seeds</h2>", '<div class="scroll">' + summary_table(runs) + "</div>",
-        "<h2>SR and DS per seed and weather</h2>",
+        '<h2 id="summary">Summary: mean ± sample std over seeds</h2>',
+        '<div class="scroll">' + summary_table(runs) + "</div>",
+        '<h2 id="scores">SR and DS per seed and weather</h2>',
         _figure(figures["scores"], "SR and DS per weather", SCORES_CAPTION),
-        "<h2>Infractions per km by class</h2>", per_km_table(runs), f'<p class="caption">{_e(unmeasured)}</p>',
+        '<h2 id="per-km">Infractions per km by class</h2>', per_km_table(runs),
+        f'<p class="caption">{_e(unmeasured)}</p>',
         _figure(figures["infractions"], "infractions per km", PER_KM_CAPTION + none_of),
-        "<h2>Route by route</h2>", '<div class="scroll">' + route_table(runs) + "</div>",
+        '<h2 id="route-by-route">Route by route</h2>', '<div class="scroll">' + route_table(runs) + "</div>",
         f'<p class="caption">{_e(ROUTES_CAPTION)}</p>',
-        "<h2>Where each run drove: planned routes, trajectories and infractions</h2>",
+        '<h2 id="maps">Where each run drove: planned routes, trajectories and infractions</h2>',
         '<div class="maps">' + "".join(
             _figure(png, f"map of {r.label}", f"{r.label}: {MAP_CAPTION}" + (f" {map_note(r)}." if map_note(r) else ""),
                     f' class="map" data-run="{_e(r.label)}" data-trajectories="{len(r.drives)}" '
                     f'data-routes="{len(r.routes)}"')
             for r, png in maps) + "</div>",
     ]  # fmt: skip
-    parts += ["<h2>Per seed and failed episodes</h2>", *(details(r) for r in runs)]
+    parts += ['<h2 id="episodes">Per seed and failed episodes</h2>', *(details(r) for r in runs)]
     parts += [f"<script>{SCRIPT}</script>", "</body></html>", ""]
     return "\n".join(parts)
 

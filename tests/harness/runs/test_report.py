@@ -195,7 +195,7 @@ def test_runs_scored_by_different_leaderboard_versions_get_a_visible_warning(bro
     warning = re.search(r'<p class="warning" id="scoring-warning">(.*?)</p>', dom, re.S)
     assert warning, "no warning on the page"
     assert "lb1 (Leaderboard 1.0): expert; lb2 (Leaderboard 2.0): expert-lb2" in warning.group(1)
-    assert dom.index("scoring-warning") < dom.index("<h2>Runs</h2>")  # at the top, before any figure
+    assert dom.index("scoring-warning") < dom.index('<h2 id="runs">')  # at the top, before any figure
     assert json.loads((out / "report.json").read_text())["warnings"] == [scoring_warning(read_runs([expert,
                                                                                                     expert_lb2]))]
     # the same version twice: no warning
