@@ -169,7 +169,8 @@ class ClosedLoop:
     closes the world. Also a context manager (``start`` / ``close``).
 
     ``run_loop`` drives it with agents; the Gymnasium environment (``harness.gym_env``) drives it
-    with the caller's actions. The constructor does no I/O."""
+    with the caller's actions. ``backend``: how the world runs SUMO (``World``: ``libsumo`` or
+    ``traci``, the same simulation bit for bit). The constructor does no I/O."""
 
     def __init__(
         self,
@@ -182,8 +183,9 @@ class ClosedLoop:
         renderer=None,
         setup: Callable[[World], None] | None = None,
         scenarios: ScenarioDirector | None = None,
+        backend: str = "libsumo",
     ) -> None:
-        self.episode, self.checks = episode, checks
+        self.episode, self.checks, self.backend = episode, checks, backend
         self.injection, self.rig, self.renderer, self.setup, self.scenarios = injection, rig, renderer, setup, scenarios
         self.requests = _render_requests([s.cameras and (s.cameras, s.modalities) for s in sensors] + [
             rig and (rig.cameras, rig.modalities)])  # fmt: skip
@@ -205,8 +207,9 @@ class ClosedLoop:
             self.renderer = renderer_for(episode.town)
         self.weather = get_weather(episode.weather)
         start = route.xy[0]
+        keep_clear = (float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M)
         world = World(episode.town, episode.density, episode.seed, stream=episode.stream, step_s=STEP_S,
-                      keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
+                      keep_clear=keep_clear, backend=self.backend)  # fmt: skip
         self.world = world.start()
         try:
             self.snapshot = world.insert_ego(route, episode.start_lane, episode.start_pos_m)

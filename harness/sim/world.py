@@ -1,16 +1,27 @@
-"""The World: one SUMO simulation (through libsumo) seen and moved through plain arrays.
+"""The World: one SUMO simulation (through libsumo or TraCI) seen and moved through plain arrays.
 
-This is the only module that imports libsumo. A World is created without side effects; ``start()``
-launches SUMO for (town, density, seed), spawns background traffic, and ``step()`` advances it by
-``step_s`` and returns a ``Snapshot``. The ego vehicle is added with ``add_ego`` and moved from
-outside every step with ``set_ego_pose`` so that the traffic reacts to it. libsumo is a
-process-wide singleton: one running World per process.
+This is the only module that talks to SUMO (it imports libsumo and traci). A World is created without
+side effects; ``start()`` launches SUMO for (town, density, seed), spawns background traffic, and
+``step()`` advances it by ``step_s`` and returns a ``Snapshot``. The ego vehicle is added with
+``add_ego`` and moved from outside every step with ``set_ego_pose`` so that the traffic reacts to it.
+
+Two ways to run SUMO (``backend``), the same simulation bit for bit:
+
+* ``libsumo`` (the default): SUMO inside this process, the fastest; libsumo is a process-wide
+  singleton, so one running libsumo World per process (``libsumo_busy()`` says whether one runs).
+* ``traci``: a SUMO process of its own (the ``sumo`` binary of the ``eclipse-sumo`` package, the
+  same SUMO version as libsumo: checked at start) driven over a TraCI socket on localhost; any
+  number per process (a Gymnasium ``SyncVectorEnv``), each a few ms per step slower.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+import os
+import shutil
+import subprocess
+from importlib.metadata import PackageNotFoundError, version
 
 import numpy as np
 from sumodrive.harness.core.config import density_counts
@@ -26,12 +37,101 @@ log = logging.getLogger(__name__)
 
 EGO_LENGTH_M, EGO_WIDTH_M, EGO_HEIGHT_M = 4.9, 2.1, 1.5
 _ACTIVE: list[World] = []  # the World currently owning libsumo in this process
+BACKENDS = ("libsumo", "traci")
+TRACI_CONNECT_TRIES = 3  # [tries] a new free port each (another process may take the one picked)
+TRACI_CONNECT_WAIT_S = 0.02  # [s] between attempts to reach a starting SUMO's socket
+TRACI_CONNECT_TIMEOUT_S = 30.0  # [s] how long a starting SUMO may take to open its socket
 
 
 def _libsumo():
     import libsumo
 
     return libsumo
+
+
+def libsumo_busy() -> bool:
+    """Whether a World runs on libsumo in this process (the one libsumo simulation a process has)."""
+    return bool(_ACTIVE)
+
+
+def sumo_binary() -> str:
+    """The ``sumo`` binary the TraCI backend runs: the ``eclipse-sumo`` package's, else ``sumo`` on PATH."""
+    try:
+        import sumo as eclipse_sumo  # the eclipse-sumo package: its binaries under SUMO_HOME/bin
+    except ModuleNotFoundError:
+        eclipse_sumo = None
+    if eclipse_sumo is not None:
+        path = os.path.join(eclipse_sumo.SUMO_HOME, "bin", "sumo")
+        if os.path.isfile(path):
+            return path
+    path = shutil.which("sumo")
+    if path is None:
+        raise SumodriveError(f"the traci backend runs a SUMO binary and none is installed; "
+                             f"pip install eclipse-sumo=={_libsumo_version()} (or sumodrive[gym])")  # fmt: skip
+    return path
+
+
+def _libsumo_version() -> str:
+    try:
+        return version("libsumo")
+    except PackageNotFoundError:
+        return _libsumo().getVersion()[1].removeprefix("SUMO ").removeprefix("v")
+
+
+class TraciSumo:
+    """A SUMO process over TraCI with libsumo's interface (``vehicle``, ``simulation``, ...,
+    ``simulationStep``, ``TraCIException``): what the World and the traffic call, on a connection
+    of its own (traci's module-level default connection is never touched)."""
+
+    def __init__(self) -> None:
+        import traci
+
+        self.TraCIException = traci.TraCIException
+        self._conn = None
+
+    def start(self, args: list[str]) -> None:
+        import traci
+        from traci.main import getFreeSocketPort
+
+        binary = sumo_binary()
+        tries = max(1, round(TRACI_CONNECT_TIMEOUT_S / TRACI_CONNECT_WAIT_S))
+        for attempt in range(TRACI_CONNECT_TRIES):
+            port = getFreeSocketPort()
+            proc = subprocess.Popen([binary, *args[1:], "--remote-port", str(port)], stdout=subprocess.DEVNULL)
+            try:
+                self._conn = traci.connect(port, numRetries=tries, proc=proc, waitBetweenRetries=TRACI_CONNECT_WAIT_S)
+                break
+            except (traci.TraCIException, traci.FatalTraCIError, OSError) as exc:
+                proc.kill()
+                proc.wait()
+                if attempt == TRACI_CONNECT_TRIES - 1:
+                    raise SumodriveError(f"the SUMO binary {binary} did not answer over TraCI ({exc}); "
+                                         "run it by hand to see why, or use the libsumo backend") from exc  # fmt: skip
+        got = self._conn.getVersion()[1].removeprefix("SUMO ").removeprefix("v")
+        want = _libsumo_version()
+        if got != want:
+            self.close()
+            raise SumodriveError(f"the SUMO binary {binary} is SUMO {got}, libsumo is {want} (trajectories would "
+                                 f"differ); pip install eclipse-sumo=={want}")  # fmt: skip
+
+    def __getattr__(self, name: str):
+        conn = self.__dict__.get("_conn")
+        if conn is None:
+            raise AttributeError(name)
+        return getattr(conn, name)
+
+    def close(self) -> None:
+        """End the SUMO process (killed if it does not take the close command)."""
+        conn, self._conn = self._conn, None
+        if conn is None:
+            return
+        try:
+            conn.close()
+        except Exception:  # the socket or the process went already: make sure the process is gone
+            proc = getattr(conn, "_process", None)
+            if proc is not None and proc.poll() is None:
+                proc.kill()
+                proc.wait()
 
 
 class World:
@@ -44,6 +144,8 @@ class World:
         stream: a second seed component (the route id): traffic is seeded from (seed, stream).
         step_s: simulation step [s].
         keep_clear: (x, y, radius_m) where no background vehicle spawns (the ego's start).
+        backend: how SUMO runs, ``libsumo`` (in this process, one World at a time) or ``traci`` (a
+            SUMO process of its own; the same simulation bit for bit): see the module docstring.
     """
 
     def __init__(
@@ -54,7 +156,11 @@ class World:
         stream: int = 0,
         step_s: float = 0.1,
         keep_clear: tuple[float, float, float] | None = None,
+        backend: str = "libsumo",
     ):
+        if backend not in BACKENDS:
+            raise SumodriveError(f"unknown SUMO backend {backend!r}; valid: {', '.join(BACKENDS)}")
+        self.backend = backend
         self.town = town
         if isinstance(density, str):
             self.n_vehicles, self.n_pedestrians = density_counts(town, density)
@@ -81,9 +187,9 @@ class World:
         return load_map(self.town)
 
     def start(self) -> World:
-        if _ACTIVE:
-            raise SumodriveError("a World is already running in this process; close it first (one SUMO per process)")
-        sumo = _libsumo()
+        if self.backend == "libsumo" and _ACTIVE:
+            raise SumodriveError("a World is already running on libsumo in this process; close it first (libsumo "
+                                 "runs one simulation per process), or use backend='traci'")  # fmt: skip
         rng = np.random.default_rng([self.seed, self.stream])
         sumo_seed = int(rng.integers(0, 2**31 - 1))
         args = [
@@ -104,9 +210,14 @@ class World:
             "--threads", "1",
             "--duration-log.disable", "true",
         ]  # fmt: skip
-        sumo.start(args)
+        if self.backend == "libsumo":
+            sumo = _libsumo()
+            sumo.start(args)
+            _ACTIVE.append(self)
+        else:
+            sumo = TraciSumo()
+            sumo.start(args)
         self._sumo = sumo
-        _ACTIVE.append(self)
         self._read_lights()
         self._traffic = Traffic(sumo, self.map, rng, keep_clear=self.keep_clear)
         self._traffic.spawn(self.n_vehicles, self.n_pedestrians)
@@ -115,7 +226,7 @@ class World:
     def close(self) -> None:
         if self._sumo is not None:
             try:
-                if self._ego_added and EGO_ID in self._sumo.vehicle.getIDList():
+                if self.backend == "libsumo" and self._ego_added and EGO_ID in self._sumo.vehicle.getIDList():
                     # a pending moveToXY must not outlive the simulation (libsumo keeps it statically)
                     self._sumo.vehicle.remove(EGO_ID)
                 self._sumo.close()
@@ -137,8 +248,8 @@ class World:
 
     @property
     def sumo(self):
-        """The running libsumo module, for tools that talk to SUMO directly (``benchmarks/sumo_pace.py``
-        hands the ego back to SUMO's own driver)."""
+        """The running libsumo module (or its TraCI stand-in), for tools that talk to SUMO directly
+        (``benchmarks/sumo_pace.py`` hands the ego back to SUMO's own driver)."""
         return self._require()
 
     # ------------------------------------------------------------------ stepping

@@ -217,3 +217,55 @@ def test_snapshots_hold_what_sumo_reports_now_while_the_actors_change():
             want_lights = [states[n][k] for n, (_t, links) in enumerate(w._tls) for k, *_ in links]
             assert snap.light_state.tolist() == want_lights
         assert "extra_car" in snap.vehicle_ids and "extra_person" in snap.pedestrian_ids
+
+
+def _snapshot_arrays(s) -> list[np.ndarray]:
+    return [np.asarray(getattr(s, f)) for f in ("vehicle_ids", "vehicle_types", "vehicle_xyz", "vehicle_heading",
+            "vehicle_size", "vehicle_speed", "vehicle_color", "pedestrian_ids", "pedestrian_xyz", "pedestrian_heading",
+            "pedestrian_speed", "light_state")] + [np.asarray(s.collisions, dtype=object).ravel()]  # fmt: skip
+
+
+def test_traci_worlds_run_beside_the_libsumo_one_and_give_its_snapshots_bit_for_bit():
+    """town01 busy (vehicles, pedestrians, lights), 300 steps: two SUMO processes over TraCI and
+    libsumo in this process at the same time, stepped in turn; every snapshot array is equal."""
+    with World("town01", "busy", seed=5) as lib, World("town01", "busy", seed=5, backend="traci") as a:
+        with World("town01", "busy", seed=5, backend="traci") as b:
+            proc = a.sumo._process
+            assert proc.poll() is None and lib.backend == "libsumo"
+            for i in range(300):
+                want, got_a, got_b = lib.step(), a.step(), b.step()
+                assert got_a.time_s == want.time_s == got_b.time_s
+                for x, y, z in zip(_snapshot_arrays(want), _snapshot_arrays(got_a), _snapshot_arrays(got_b),
+                                   strict=True):  # fmt: skip
+                    assert x.dtype == y.dtype and np.array_equal(x, y) and np.array_equal(x, z), i
+            assert len(want.vehicle_ids) > 50 and len(want.pedestrian_ids) > 10 and want.vehicle_speed.max() > 2
+    assert proc.poll() is not None  # close() ended the SUMO process
+
+
+def test_a_second_libsumo_world_and_an_unknown_backend_are_refused():
+    from sumodrive.harness.core.errors import SumodriveError
+    from sumodrive.harness.sim.world import libsumo_busy
+
+    with pytest.raises(SumodriveError, match="unknown SUMO backend 'libtraci'; valid: libsumo, traci"):
+        World("town01", backend="libtraci")
+    with World("town01") as _w:
+        assert libsumo_busy()
+        with pytest.raises(SumodriveError, match="already running on libsumo in this process.*backend='traci'"):
+            World("town01").start()
+    assert not libsumo_busy()
+
+
+def test_a_sumo_binary_of_another_version_than_libsumo_is_refused_and_ended(monkeypatch):
+    import subprocess
+
+    from sumodrive.harness.core.errors import SumodriveError
+    from sumodrive.harness.sim import world as world_module
+
+    started = []
+    popen = subprocess.Popen
+    monkeypatch.setattr(world_module.subprocess, "Popen", lambda *a, **k: started.append(popen(*a, **k)) or started[-1])
+    monkeypatch.setattr(world_module, "_libsumo_version", lambda: "1.27.1")
+    want = r"is SUMO 1\.28\.0, libsumo is 1\.27\.1 .*pip install eclipse-sumo==1\.27\.1"
+    with pytest.raises(SumodriveError, match=want):
+        World("town01", backend="traci").start()
+    assert len(started) == 1 and started[0].wait(timeout=10) is not None
