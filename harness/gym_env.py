@@ -17,15 +17,23 @@ as the driver's control; the same seed and actions give the same trajectory, bit
   episode (traffic) seed is ``s``, or with no seed given the next draw
   ``np_random.integers(2**31 - 1)``. ``reset(seed=s)`` with a route and weather given is exactly
   ``run_episode``'s episode of that route and weather with seed ``s``. ``info`` names them.
-* action: ``Box(3)`` float32 ``[steer, throttle, brake]`` in ``[-1, 1] x [0, 1] x [0, 1]``
-  (``Control``; negative steer = left), clipped to those ranges like every agent's control.
+* action: ``Box(-1, 1, (2,))`` float32 ``[steer, acceleration]``, the symmetric, normalised box
+  Stable-Baselines3 asks for: ``steer`` is ``Control.steer`` (negative = left); ``acceleration``
+  > 0 is the throttle, < 0 the brake (``Control(steer, max(a, 0), max(-a, 0))``: full brake
+  -1 decelerates 8 m/s², full throttle +1 accelerates 3.5 m/s² at rest; 0 coasts). Values outside
+  [-1, 1] are clipped, like every agent's control. An agent's ``Control`` with at most one pedal
+  pressed (the expert's always) is the action ``[steer, throttle - brake]``, exactly.
 * observation (``Dict``), what a non-privileged agent sees: ``"{camera}_{modality}"`` per camera
   of the rig and modality asked for — ``rgb`` (H, W, 3) uint8, ``seg`` (H, W) uint8 label ids,
   ``depth`` (H, W) float32 metres (1000 where nothing is hit) — ``speed`` (1,) float32 m/s, and
-  ``command`` the route's CIL++ command code (``Discrete(n, start=1)``: 1 left, 2 right,
-  3 straight, 4 follow lane, 5/6 change lane left/right; n = 6 in multi-lane towns, else 4), the
-  code the policy one-hot encodes (``model.cilpp.command_onehot``). Default rig: the project's
-  three 60-degree cameras (left, central, right) at 96 x 96 px, the shipped policy's render size.
+  ``command`` the route's command from 0 (``Discrete(n)``: 0 left, 1 right, 2 straight, 3 follow
+  lane, 4/5 change lane left/right; n = 6 in multi-lane towns, else 4): the CIL++ command code
+  the policy one-hot encodes (``model.cilpp.command_onehot``, 1..n) less one, so
+  ``cilpp_code = obs["command"] + COMMAND_OFFSET``. Default rig: the project's three 60-degree
+  cameras (left, central, right) at 96 x 96 px, the shipped policy's render size. The spaces are
+  Stable-Baselines3's as they are: ``PPO("MultiInputPolicy", env)`` takes the env unwrapped (its
+  ``CombinedExtractor`` runs a CNN on each ``rgb`` entry, which needs 36 x 36 px or more, and
+  flattens the rest).
 * reward: the change of the episode's running driving score, ``RC_t * IS_t - RC_(t-1) * IS_(t-1)``
   (RC in %, IS from the events so far under the scoring version, outside-lanes share included),
   so the return of an episode is its driving score (0-100). Driving on pays ``IS * dRC``; an
@@ -39,16 +47,20 @@ as the driver's control; the same seed and actions give the same trajectory, bit
   ``scores``: what ``run_episode`` returns for it (status, success, RC, IS, DS, the counts per
   event type, steps, trajectory_sha256, ...).
 
-libsumo runs one simulation per process: an env's ``reset`` closes its previous episode's SUMO
-first, and ``close()`` closes it. When another ``DriveEnv`` of the same process resets, it ends this
-env's episode (a warning says so), and this env's next ``step`` raises until it is reset again.
-Several episodes at once run one env per process: ``gymnasium.vector.AsyncVectorEnv(...,
-context="spawn")``.
+How SUMO runs (``sumo``): libsumo runs one simulation per process, inside it and fastest; TraCI
+runs a SUMO process per env (the ``eclipse-sumo`` package's ``sumo`` binary, the same SUMO version,
+driven over a localhost socket), any number per process. Both give the same episode bit for bit.
+``sumo="auto"`` (the default) takes libsumo when no other simulation of this process holds it at
+``reset``, else TraCI, so several envs in one process (``gymnasium.vector.SyncVectorEnv``,
+``gym.make_vec(..., vectorization_mode="sync")``) just work; ``"libsumo"`` refuses to start beside
+another libsumo simulation, ``"traci"`` always runs SUMO in a process of its own. ``info["sumo"]``
+says which an episode got. An env's ``reset`` closes its previous episode's SUMO first and
+``close()`` closes it. ``AsyncVectorEnv`` (``context="spawn"``) runs one env per process, libsumo in
+each.
 """
 
 from __future__ import annotations
 
-import logging
 import math
 import time
 from collections.abc import Iterable, Sequence
@@ -72,10 +84,9 @@ from sumodrive.harness.eval.profiles import get_profile
 from sumodrive.harness.eval.scoring import STATUS_TIMEOUT, driving_score, infraction_score
 from sumodrive.harness.maps.towns import layout
 from sumodrive.harness.sim.dynamics import VehicleParams
+from sumodrive.harness.sim.world import libsumo_busy
 from sumodrive.render.labels import NUM_LABELS
 from sumodrive.render.shading import SKY_DEPTH_M
-
-log = logging.getLogger(__name__)
 
 ENV_ID = "sumodrive/Drive-v0"
 DEFAULT_IMAGE_SIZE_PX = 96  # [px] the shipped policy's render size (``model/policies/README.md``)
@@ -83,8 +94,8 @@ MAX_EPISODE_SEED = 2**31 - 1  # episode seeds drawn by a reset without a seed ar
 RESET_OPTIONS = ("route", "weather")
 #: The statuses that end an episode by a time limit (truncated) rather than by its outcome.
 TRUNCATING_STATUSES = (STATUS_TIMEOUT, "Running")
-
-_SUMO_HOLDER: list[DriveEnv] = []  # the env whose episode holds this process's SUMO
+SUMO_CHOICES = ("auto", "libsumo", "traci")  # how an env runs SUMO (the module docstring)
+COMMAND_OFFSET = 1  # the CIL++ command code is obs["command"] + COMMAND_OFFSET
 
 
 class DriveEnv(gym.Env):
@@ -100,6 +111,8 @@ class DriveEnv(gym.Env):
         max_steps: truncate an episode after this many 0.1 s steps (None: only the suite's rules end it).
         scoring: the scoring version of the checks, the scores and the reward (lb1 | lb2 | lb21).
         render_mode: None or ``"rgb_array"`` (the rig's RGB frames side by side).
+        sumo: how each episode runs SUMO: ``auto`` (libsumo if this process's is free, else TraCI),
+            ``libsumo`` or ``traci`` (a SUMO process per env); the same episode bit for bit.
 
     The constructor reads the suite (the spaces depend on its town) and validates the arguments;
     SUMO starts at ``reset``.
@@ -117,6 +130,7 @@ class DriveEnv(gym.Env):
         max_steps: int | None = None,
         scoring: str = "lb1",
         render_mode: str | None = None,
+        sumo: str = "auto",
     ) -> None:
         self.suite = suite if isinstance(suite, Suite) else load_suite(suite)
         self.weather = None if weather is None else get_weather(weather).name
@@ -131,11 +145,12 @@ class DriveEnv(gym.Env):
         if render_mode == "rgb_array" and not (self.cameras and "rgb" in self.modalities):
             raise SumodriveError("render_mode='rgb_array' shows the rig's RGB frames: give cameras and 'rgb'")
         self.render_mode = render_mode
+        if sumo not in SUMO_CHOICES:
+            raise SumodriveError(f"sumo must be one of {', '.join(SUMO_CHOICES)}; got {sumo!r}")
+        self.sumo = sumo
         self.n_commands = 6 if layout(self.suite.town).multi_lane else 4
         self.sensors = Sensors(cameras=self.cameras, modalities=self.modalities, privileged=False)
-        self.action_space = spaces.Box(
-            np.array([-1.0, 0.0, 0.0], np.float32), np.array([1.0, 1.0, 1.0], np.float32), dtype=np.float32
-        )
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)  # [steer, acceleration]
         self.observation_space = spaces.Dict(_observation_spaces(self.cameras, self.modalities, self.n_commands))
         self._run: PreparedEpisode | None = None
         self._loop: ClosedLoop | None = None
@@ -143,7 +158,7 @@ class DriveEnv(gym.Env):
         self._wall_start = 0.0
         self._ds = 0.0  # the running driving score after the last step
         self._obs: dict | None = None
-        self._lost = False  # another env of this process took SUMO from this one's episode
+        self.backend: str | None = None  # how the last episode ran SUMO (``info["sumo"]``); None before reset
 
     # ------------------------------------------------------------------ the Gymnasium API
     def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[dict, dict]:
@@ -168,12 +183,12 @@ class DriveEnv(gym.Env):
         episode_seed = int(seed) if seed is not None else int(self.np_random.integers(MAX_EPISODE_SEED))
 
         self._end_episode()
+        backend = self._backend()
         run = prepare_episode(self.suite, int(route_id), weather, episode_seed, self.scoring)
-        loop = ClosedLoop(run.episode, run.checks, sensors=[self.sensors], scenarios=run.scenarios)
-        _take_sumo(self)
+        loop = ClosedLoop(run.episode, run.checks, sensors=[self.sensors], scenarios=run.scenarios, backend=backend)
         self._wall_start = time.perf_counter()
         loop.start()
-        self._run, self._loop, self._recorder, self._ds, self._lost = run, loop, Recorder(), 0.0, False
+        self._run, self._loop, self._recorder, self._ds, self.backend = run, loop, Recorder(), 0.0, backend
         self._obs = self._observe()
         info = {
             "suite": self.suite.name,
@@ -182,6 +197,7 @@ class DriveEnv(gym.Env):
             "seed": episode_seed,
             "route_length_m": float(run.episode.route.length_m),
             "timeout_s": float(run.checks.timeout_s),
+            "sumo": backend,
         }
         return self._obs, info
 
@@ -229,40 +245,31 @@ class DriveEnv(gym.Env):
         obs = self._loop.observe().observation(self.sensors)
         out = {f"{cam.name}_{m}": obs.frames[cam.name][m] for cam in self.cameras for m in self.modalities}
         out["speed"] = np.array([obs.speed_mps], np.float32)
-        out["command"] = np.int64(obs.command)
+        out["command"] = np.int64(obs.command - COMMAND_OFFSET)
         return out
 
-    def _require_episode(self) -> tuple[ClosedLoop, PreparedEpisode]:
-        if self._lost:
+    def _backend(self) -> str:
+        """The SUMO backend of the next episode (``sumo``; ``auto``: libsumo while it is free)."""
+        if self.sumo == "auto":
+            return "traci" if libsumo_busy() else "libsumo"
+        if self.sumo == "libsumo" and libsumo_busy():
             raise SumodriveError(
-                "this DriveEnv's episode was closed when another DriveEnv of this process reset (libsumo runs one "
-                "simulation per process): reset() it again, or run one env per process (AsyncVectorEnv)"
+                "another simulation runs on libsumo in this process (libsumo runs one per process): make this env "
+                "with sumo='traci' or sumo='auto' (the default), or run one env per process (gymnasium's "
+                "AsyncVectorEnv)"
             )
+        return self.sumo
+
+    def _require_episode(self) -> tuple[ClosedLoop, PreparedEpisode]:
         if self._loop is None or self._loop.world is None:
             raise gym.error.ResetNeeded("no episode is running (not reset yet, or it ended): call reset()")
         return self._loop, self._run
 
     def _end_episode(self) -> None:
-        """Close this env's episode, if one runs, and give SUMO back."""
+        """Close this env's episode (its SUMO), if one runs."""
         loop, self._loop = self._loop, None
         if loop is not None:
             loop.close()
-        if self in _SUMO_HOLDER:
-            _SUMO_HOLDER.remove(self)
-
-    def _lose_episode(self) -> None:
-        """Another env of this process takes SUMO: close this one's episode."""
-        log.warning("a DriveEnv reset while another one's episode ran in this process; that episode is closed "
-                    "(libsumo runs one simulation per process)")  # fmt: skip
-        self._end_episode()
-        self._lost = True
-
-
-def _take_sumo(env: DriveEnv) -> None:
-    for other in list(_SUMO_HOLDER):
-        if other is not env:
-            other._lose_episode()
-    _SUMO_HOLDER[:] = [env]
 
 
 def episode_scores(result: EpisodeResult) -> dict:
@@ -288,15 +295,17 @@ def episode_scores(result: EpisodeResult) -> dict:
 
 
 def _control(action) -> Control:
-    """The action as a clipped ``Control``; a ``SumodriveError`` unless it is 3 finite numbers."""
+    """The action ``[steer, acceleration]`` as a clipped ``Control`` (acceleration > 0: throttle, < 0:
+    brake); a ``SumodriveError`` unless it is 2 finite numbers."""
     try:
         a = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError):
         a = None
-    if a is None or a.shape != (3,) or not all(math.isfinite(v) for v in a.tolist()):
-        raise SumodriveError(f"the action must be 3 finite numbers [steer, throttle, brake]; got {action!r}")
-    steer, throttle, brake = a.tolist()
-    return Control(steer, throttle, brake).clipped()
+    if a is None or a.shape != (2,) or not all(math.isfinite(v) for v in a.tolist()):
+        raise SumodriveError(f"the action must be 2 finite numbers [steer, acceleration] in [-1, 1]; got {action!r}")
+    steer, accel = a.tolist()
+    accel = min(max(accel, -1.0), 1.0)
+    return Control(steer, accel if accel > 0.0 else 0.0, -accel if accel < 0.0 else 0.0).clipped()
 
 
 def _rig(cameras: Sequence[CameraSpec] | None, image_size_px: int) -> tuple[CameraSpec, ...]:
@@ -337,7 +346,7 @@ def _observation_spaces(cameras: tuple[CameraSpec, ...], modalities: tuple[str, 
             else:
                 out[f"{cam.name}_depth"] = spaces.Box(0.0, SKY_DEPTH_M, hw, np.float32)
     out["speed"] = spaces.Box(0.0, VehicleParams().top_speed_mps, (1,), np.float32)
-    out["command"] = spaces.Discrete(n_commands, start=1)
+    out["command"] = spaces.Discrete(n_commands)  # from 0: the CIL++ code less COMMAND_OFFSET
     return out
 
 
