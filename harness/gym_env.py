@@ -84,7 +84,7 @@ from sumodrive.harness.eval.profiles import get_profile
 from sumodrive.harness.eval.scoring import STATUS_TIMEOUT, driving_score, infraction_score
 from sumodrive.harness.maps.towns import layout
 from sumodrive.harness.sim.dynamics import VehicleParams
-from sumodrive.harness.sim.world import libsumo_busy
+from sumodrive.harness.sim.world import libsumo_busy, sumo_binary
 from sumodrive.render.labels import NUM_LABELS
 from sumodrive.render.shading import SKY_DEPTH_M
 
@@ -251,7 +251,16 @@ class DriveEnv(gym.Env):
     def _backend(self) -> str:
         """The SUMO backend of the next episode (``sumo``; ``auto``: libsumo while it is free)."""
         if self.sumo == "auto":
-            return "traci" if libsumo_busy() else "libsumo"
+            if not libsumo_busy():
+                return "libsumo"
+            try:
+                sumo_binary()
+            except SumodriveError as exc:
+                raise SumodriveError(
+                    f"another simulation holds this process's libsumo, so this env runs SUMO over TraCI: {exc}; or "
+                    "run one env per process (gymnasium's AsyncVectorEnv)"
+                ) from exc
+            return "traci"
         if self.sumo == "libsumo" and libsumo_busy():
             raise SumodriveError(
                 "another simulation runs on libsumo in this process (libsumo runs one per process): make this env "

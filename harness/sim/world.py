@@ -16,6 +16,8 @@ Two ways to run SUMO (``backend``), the same simulation bit for bit:
 
 from __future__ import annotations
 
+import contextlib
+import io
 import logging
 import math
 import os
@@ -58,7 +60,7 @@ def sumo_binary() -> str:
     """The ``sumo`` binary the TraCI backend runs: the ``eclipse-sumo`` package's, else ``sumo`` on PATH."""
     try:
         import sumo as eclipse_sumo  # the eclipse-sumo package: its binaries under SUMO_HOME/bin
-    except ModuleNotFoundError:
+    except ImportError:
         eclipse_sumo = None
     if eclipse_sumo is not None:
         path = os.path.join(eclipse_sumo.SUMO_HOME, "bin", "sumo")
@@ -66,8 +68,8 @@ def sumo_binary() -> str:
             return path
     path = shutil.which("sumo")
     if path is None:
-        raise SumodriveError(f"the traci backend runs a SUMO binary and none is installed; "
-                             f"pip install eclipse-sumo=={_libsumo_version()} (or sumodrive[gym])")  # fmt: skip
+        raise SumodriveError(f"the traci backend runs SUMO's own binary and none is installed (no eclipse-sumo, "
+                             f"no sumo on PATH); pip install eclipse-sumo=={_libsumo_version()}")  # fmt: skip
     return path
 
 
@@ -99,7 +101,9 @@ class TraciSumo:
             port = getFreeSocketPort()
             proc = subprocess.Popen([binary, *args[1:], "--remote-port", str(port)], stdout=subprocess.DEVNULL)
             try:
-                self._conn = traci.connect(port, numRetries=tries, proc=proc, waitBetweenRetries=TRACI_CONNECT_WAIT_S)
+                with contextlib.redirect_stdout(io.StringIO()):  # traci prints every retry
+                    self._conn = traci.connect(port, numRetries=tries, proc=proc,
+                                               waitBetweenRetries=TRACI_CONNECT_WAIT_S)  # fmt: skip
                 break
             except (traci.TraCIException, traci.FatalTraCIError, OSError) as exc:
                 proc.kill()

@@ -5,6 +5,7 @@ workers, and bad input. Stable-Baselines3 on the env: ``test_gym_sb3.py``."""
 
 from __future__ import annotations
 
+import sys
 import warnings
 
 import gymnasium as gym
@@ -275,7 +276,7 @@ def test_two_envs_in_one_process_run_a_sync_vector_env_each_as_it_runs_alone():
         assert all(np.array_equal(got[i][26][k], again[k]) for k in again)  # the autoreset's episode, drawn alike
 
 
-def test_a_second_env_beside_a_libsumo_one_runs_over_traci_unless_it_insists_on_libsumo():
+def test_a_second_env_beside_a_libsumo_one_runs_over_traci_unless_it_insists_on_libsumo(monkeypatch):
     with DriveEnv(cameras=()) as a, DriveEnv(cameras=()) as b, DriveEnv(cameras=(), sumo="libsumo") as c:
         assert a.reset(seed=0)[1]["sumo"] == "libsumo" and libsumo_busy()
         assert b.reset(seed=0)[1]["sumo"] == "traci"
@@ -287,6 +288,13 @@ def test_a_second_env_beside_a_libsumo_one_runs_over_traci_unless_it_insists_on_
             ob, rb, *_ = b.step([0.0, 1.0])
             assert ra == rb and oa["speed"] == ob["speed"]  # one episode, two SUMOs
         assert ra > 0 and oa["speed"][0] > 1.0
+        monkeypatch.setitem(sys.modules, "sumo", None)  # no eclipse-sumo
+        monkeypatch.setenv("PATH", "")  # and no sumo on PATH: the TraCI backend has no binary
+        with pytest.raises(SumodriveError, match="another simulation holds this process's libsumo, so this env runs "
+                                                 r"SUMO over TraCI: .*pip install eclipse-sumo==1\.28\.0; or run one "
+                                                 "env per process"):  # fmt: skip
+            DriveEnv(cameras=()).reset(seed=0)
+        monkeypatch.undo()
         a.close()
         assert not libsumo_busy() and c.reset(seed=0)[1]["sumo"] == "libsumo"
     # all closed: the process's libsumo is free again
