@@ -72,3 +72,24 @@ def test_ppo_on_two_envs_in_one_process_sb3s_dummy_vec_env():
         envs.close()
     assert model.num_timesteps == 64 and model._n_updates == 2
     assert sorted(backends) == ["libsumo", "traci"] and len(model.ep_info_buffer) == 2  # each ended one episode
+
+
+def test_the_ppo_example_runs_and_reports(tmp_path):
+    """``examples/ppo_drive.py`` (the README's), cut to two 16-step updates on 36 px cameras, run as
+    a user runs it: it trains, evaluates and saves the model."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[2] / "examples" / "ppo_drive.py"
+    out = tmp_path / "ppo.zip"
+    args = ["--steps", "32", "--n-steps", "16", "--batch-size", "16", "--epochs", "1", "--max-steps", "20",
+            "--image-size", str(SB3_MIN_IMAGE_PX), "--out", str(out)]  # fmt: skip
+    res = subprocess.run([sys.executable, str(script), *args], capture_output=True, text=True, cwd=tmp_path,
+                         timeout=600, check=False)  # fmt: skip
+    assert res.returncode == 0, res.stderr[-3000:]
+    lines = res.stdout.splitlines()
+    assert lines[1].startswith("trained 32 steps in ") and "2 updates of 16 steps x 1 epochs" in lines[1]
+    assert "episodes ended while training: 1, returns" in res.stdout  # one 20-step episode
+    assert [ln.split(",")[0] for ln in lines[-3:-1]] == ["untrained policy", "trained   policy"]
+    assert "(20 steps, Running)" in lines[-3] and out.is_file() and lines[-1] == f"saved {out}"
