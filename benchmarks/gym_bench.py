@@ -92,6 +92,7 @@ def vector(mode: str, suite, route_id: int, weather: str, seed: int, actions: np
     """Seconds of the episode's steps in a vector env (``mode``: sync, one process, or async, two
     spawned workers) of two envs, both on the route with the same seed."""
     import gymnasium as gym
+
     from sumodrive.harness.gym_env import ENV_ID
 
     kw = {"vector_kwargs": {"context": "spawn"}} if mode == "async" else {}

@@ -11,6 +11,7 @@ import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.env_checker import check_env
+
 from sumodrive.harness.gym_env import ENV_ID
 
 SB3_MIN_IMAGE_PX = 36  # NatureCNN, the CNN of SB3's CombinedExtractor, needs 36 x 36 px or more
