@@ -221,7 +221,7 @@ def test_a_weather_blind_agent_runs_each_route_and_seed_once(tmp_path, monkeypat
 
     calls = []
     real = runner.run_task
-    monkeypatch.setattr(runner, "run_task", lambda task: (calls.append(task.key), real(task))[1])
+    monkeypatch.setattr(runner, "run_task", lambda task, *rest: (calls.append(task.key), real(task, *rest))[1])
     suite = write_suite(tmp_path / "one.yaml", seeds=(0,))
     weathers = ("ClearNoon", "WetSunset")
     report = evaluate(RunConfig(suite=str(suite), agent="brake", routes=(0,), weathers=weathers, out=tmp_path / "o",
