@@ -30,6 +30,11 @@ atomically (``.tmp-<episode>-<pid>`` renamed into place), under
 f(M) is most of the build time, so a cache holds it only once a noisy dataset asked for it; a
 cache with it also serves clean requests.
 
+An episode's cache lies in the dataset that holds the episode's files (``episode_home``): a
+dataset whose ``episodes/<name>`` is a symbolic link to an episode of another collection (a study
+cell's share of a shared expert collection, ``harness.study``) reads and builds that episode's
+cache in the collection it links to, so every dataset that links the episode shares one cache.
+
 The arrays are opened with ``np.load(mmap_mode="r")`` lazily in each process (DataLoader workers
 open their own maps). ``source="png"`` computes the same samples from the PNG files instead (the
 baseline of ``benchmarks/data_bench.py``, and a test that both agree).
@@ -58,6 +63,7 @@ from sumodrive.harness.core.dataformat import (
     EPISODES_DIR,
     FPS,
     FRAMES_TABLE,
+    episode_home,
     read_episode_meta,
     read_frame_images,
 )
@@ -249,6 +255,12 @@ def cache_root(data_dir: str | os.PathLike, image_size: tuple[int, int], grid: t
     return Path(data_dir) / "cache" / f"{image_size[0]}x{image_size[1]}_{grid[0]}x{grid[1]}"
 
 
+def episode_cache_dir(ep: EpisodeRef, image_size, grid) -> Path:
+    """The cache folder of one episode: under the dataset that holds its files
+    (``harness.core.dataformat.episode_home``)."""
+    return cache_root(episode_home(ep.folder), image_size, grid) / ep.name
+
+
 def _cache_key(ep: EpisodeRef, image_size, grid, noisy: bool = True) -> dict:
     digest = hashlib.sha256((ep.folder / FRAMES_TABLE).read_bytes()).hexdigest()
     return {
@@ -278,11 +290,11 @@ def _cache_valid(folder: Path, key: dict) -> bool:
     return stored == wanted and (has_noisy or not wants_noisy)
 
 
-def build_episode_cache(ep: EpisodeRef, data_dir, image_size, grid, on_frame=None, noisy: bool = True) -> Path:
-    """Build (or keep, if valid) one episode's cache folder; returns it. ``noisy``: also the f(M)
-    arrays (the slow part)."""
-    root = cache_root(data_dir, image_size, grid)
-    final = root / ep.name
+def build_episode_cache(ep: EpisodeRef, image_size, grid, on_frame=None, noisy: bool = True) -> Path:
+    """Build (or keep, if valid) one episode's cache folder (:func:`episode_cache_dir`); returns it.
+    ``noisy``: also the f(M) arrays (the slow part)."""
+    final = episode_cache_dir(ep, image_size, grid)
+    root = final.parent
     key = _cache_key(ep, image_size, grid, noisy)
     if _cache_valid(final, key):
         return final
@@ -351,40 +363,41 @@ def _remove_dead_builds(root: Path, name: str) -> None:
 
 
 def _build_one(args) -> str:
-    ep, data_dir, image_size, grid, noisy = args
-    return str(build_episode_cache(ep, data_dir, image_size, grid, noisy=noisy))
+    ep, image_size, grid, noisy = args
+    return str(build_episode_cache(ep, image_size, grid, noisy=noisy))
 
 
-def build_cache(data_dir, episodes: list[EpisodeRef], image_size: tuple[int, int], grid: tuple[int, int],
-                progress: bool = True, workers: int = 1, noisy: bool = True) -> Path:  # fmt: skip
-    """Build the caches of ``episodes`` that are missing or stale; ``workers`` > 1 builds episodes
-    in spawned processes. Returns the cache's root folder."""
+def build_cache(episodes: list[EpisodeRef], image_size: tuple[int, int], grid: tuple[int, int],
+                progress: bool = True, workers: int = 1, noisy: bool = True) -> list[Path]:  # fmt: skip
+    """Build the caches of ``episodes`` that are missing or stale, each in its
+    :func:`episode_cache_dir`; ``workers`` > 1 builds episodes in spawned processes. Returns the
+    episodes' cache folders, in order."""
     import sys
 
     from tqdm import tqdm
 
-    root = cache_root(data_dir, image_size, grid)
-    todo = [e for e in episodes if not _cache_valid(root / e.name, _cache_key(e, image_size, grid, noisy))]
+    folders = [episode_cache_dir(e, image_size, grid) for e in episodes]
+    todo = [e for e, f in zip(episodes, folders, strict=True)
+            if not _cache_valid(f, _cache_key(e, image_size, grid, noisy))]  # fmt: skip
     if not todo:
-        return root
-    root.mkdir(parents=True, exist_ok=True)
-    bar = tqdm(total=sum(e.frames for e in todo), unit="frame", desc=f"cache {root.name}", file=sys.stderr,
-               disable=not progress, dynamic_ncols=True)  # fmt: skip
+        return folders
+    bar = tqdm(total=sum(e.frames for e in todo), unit="frame", desc=f"cache {folders[0].parent.name}",
+               file=sys.stderr, disable=not progress, dynamic_ncols=True)  # fmt: skip
     try:
         if workers <= 1:
             for e in todo:
-                build_episode_cache(e, data_dir, image_size, grid, on_frame=bar.update, noisy=noisy)
+                build_episode_cache(e, image_size, grid, on_frame=bar.update, noisy=noisy)
         else:
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor
 
             with ProcessPoolExecutor(workers, mp_context=mp.get_context("spawn")) as pool:
-                jobs = [(e, str(data_dir), tuple(image_size), tuple(grid), noisy) for e in todo]
+                jobs = [(e, tuple(image_size), tuple(grid), noisy) for e in todo]
                 for e, _ in zip(todo, pool.map(_build_one, jobs), strict=True):
                     bar.update(e.frames)
     finally:
         bar.close()
-    return root
+    return folders
 
 
 # ------------------------------------------------------------------ the dataset
@@ -514,12 +527,12 @@ class DrivingDataset(Dataset):
         self.with_labels = bool(with_labels)
         self._load_measurements()
         if source == "cache":
-            self.cache_dir = build_cache(self.data_dir, self.episodes, self.image_size, self.grid, progress,
-                                         cache_workers, noisy=noisy)  # fmt: skip
+            self.cache_dirs = build_cache(self.episodes, self.image_size, self.grid, progress, cache_workers,
+                                          noisy=noisy)  # fmt: skip
         if self.with_labels:
             from sumodrive.model.dense import build_label_cache
 
-            self.label_dir = build_label_cache(self.data_dir, self.episodes, self.label_size, progress)
+            self.label_dirs = build_label_cache(self.episodes, self.label_size, progress)
         self._maps: dict[int, dict[str, np.ndarray]] = {}
         self._label_maps: dict[int, dict[str, np.ndarray]] = {}
         self.set_epoch(0)
@@ -584,7 +597,7 @@ class DrivingDataset(Dataset):
     def _map(self, episode: int) -> dict[str, np.ndarray]:
         m = self._maps.get(episode)
         if m is None:
-            folder = self.cache_dir / self.episodes[episode].name
+            folder = self.cache_dirs[episode]
             m = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in (CACHE_FILES if self.noisy else CLEAN_FILES)}
             self._maps[episode] = m
         return m
@@ -627,7 +640,7 @@ class DrivingDataset(Dataset):
             e, f = int(self._episode[row]), int(self._frame[row])
             lm = self._label_maps.get(e)
             if lm is None:
-                folder = self.label_dir / self.episodes[e].name
+                folder = self.label_dirs[e]
                 lm = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in ("seg", "depth")}
                 self._label_maps[e] = lm
             sample["seg"] = torch.from_numpy(np.asarray(lm["seg"][f], dtype=np.int64))

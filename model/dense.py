@@ -1,6 +1,7 @@
 """Dense labels and heads: the renderer's segmentation and depth as training targets.
 
-* the label cache (``DATA/cache/labels_<H>x<W>/<episode>/``: ``seg.npy`` (F, K, H, W) uint8,
+* the label cache (``DATA/cache/labels_<H>x<W>/<episode>/``, in the dataset that holds the
+  episode's files, ``harness.core.dataformat.episode_home``: ``seg.npy`` (F, K, H, W) uint8,
   nearest-neighbour from the recorded label PNGs; ``depth.npy`` (F, K, H, W) float16 log-metres of
   the depth PNGs clipped to [1, 200] m, area-averaged), built once per episode and atomically like
   the image cache of ``model.dataset``;
@@ -22,7 +23,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from sumodrive.harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, frame_file
+from sumodrive.harness.core.dataformat import CAMERAS, FRAMES_TABLE, decode_depth_cm, episode_home, frame_file
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.render.labels import NUM_LABELS
 
@@ -72,18 +73,20 @@ def _label_valid(folder: Path, key: dict) -> bool:
         return False
 
 
-def build_label_cache(data_dir, episodes, size: tuple[int, int], progress: bool = True) -> Path:
-    """Build the label caches of ``episodes`` that are missing or stale; returns the root folder."""
+def build_label_cache(episodes, size: tuple[int, int], progress: bool = True) -> list[Path]:
+    """Build the label caches of ``episodes`` that are missing or stale, each under the dataset that
+    holds the episode's files (``harness.core.dataformat.episode_home``); returns their folders, in order."""
     from sumodrive.harness.core.progress import progress_bar
 
-    root = label_root(data_dir, size)
-    todo = [e for e in episodes if not _label_valid(root / e.name, _label_key(e, size))]
+    folders = [label_root(episode_home(e.folder), size) / e.name for e in episodes]
+    todo = [(e, f) for e, f in zip(episodes, folders, strict=True) if not _label_valid(f, _label_key(e, size))]
     if not todo:
-        return root
-    root.mkdir(parents=True, exist_ok=True)
-    bar = progress_bar(sum(e.frames for e in todo), f"labels {root.name}", "frame", progress)
+        return folders
+    bar = progress_bar(sum(e.frames for e, _ in todo), f"labels {folders[0].parent.name}", "frame", progress)
     try:
-        for ep in todo:
+        for ep, final in todo:
+            root = final.parent
+            root.mkdir(parents=True, exist_ok=True)
             key = _label_key(ep, size)
             tmp = root / f".tmp-{ep.name}-{os.getpid()}"
             shutil.rmtree(tmp, ignore_errors=True)
@@ -102,7 +105,6 @@ def build_label_cache(data_dir, episodes, size: tuple[int, int], progress: bool 
             except BaseException:
                 shutil.rmtree(tmp, ignore_errors=True)
                 raise
-            final = root / ep.name
             if _label_valid(final, key):  # another process finished the same build meanwhile
                 shutil.rmtree(tmp, ignore_errors=True)
                 continue
@@ -111,7 +113,7 @@ def build_label_cache(data_dir, episodes, size: tuple[int, int], progress: bool 
             os.replace(tmp, final)
     finally:
         bar.close()
-    return root
+    return folders
 
 
 # ------------------------------------------------------------------ the heads

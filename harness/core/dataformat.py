@@ -22,11 +22,17 @@ reads the pre-decoded memory-mapped cache of ``model.dataset``.
 
 An episode is complete once its folder holds ``episode.json`` (it is written last, into a
 ``.tmp-<name>`` folder that is then renamed into place).
+
+An entry of ``episodes/`` may be a symbolic link to an episode folder of another collection (a
+``sumodrive study`` cell's share of the shared expert collection): it reads as an episode of this
+dataset, and its training caches lie in the collection that holds its files (:func:`episode_home`),
+shared by every dataset that links it.
 """
 
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -142,6 +148,12 @@ def read_frame_images(folder: Path, frame: int) -> tuple[np.ndarray, np.ndarray,
         seg.append(read(frame_file("seg", cam, frame), cv2.IMREAD_UNCHANGED))
         depth.append(decode_depth_cm(read(frame_file("depth", cam, frame), cv2.IMREAD_UNCHANGED)))
     return np.stack(rgb), np.stack(seg), np.stack(depth)
+
+
+def episode_home(folder: str | os.PathLike) -> Path:
+    """The dataset folder that holds the files of the episode at ``folder`` (``DATA/episodes/<name>``):
+    ``DATA`` itself, or, where the episode folder is a symbolic link, the collection it links to."""
+    return Path(os.path.realpath(folder)).parent.parent
 
 
 def read_episode_meta(folder: Path) -> dict | None:

@@ -126,6 +126,31 @@ def test_cache_layout_is_built_once_and_rebuilt_when_stale(data, cached):
     assert len(noisy) > 0
 
 
+def test_a_linked_episode_shares_the_cache_of_the_collection_it_links(data, cached, tmp_path):
+    """A dataset whose episodes/<name> links an episode of another collection (a study cell's share)
+    reads that episode as its own and its caches where the episode's files are: nothing is built
+    in the linking dataset for it, and its samples are the collection's."""
+    view = tmp_path / "VIEW"
+    (view / "episodes").mkdir(parents=True)
+    src = cached.episodes[3]
+    (view / "episodes" / src.name).symlink_to(src.folder.resolve(), target_is_directory=True)
+    eps = list_episodes(view)
+    assert [e.name for e in eps] == [src.name] and eps[0].folder == view / "episodes" / src.name
+    shared = cache_root(data, IMAGE, GRID) / src.name
+    stamp = (shared / "images.npy").stat().st_mtime_ns
+    ds = DrivingDataset(view, image_size=IMAGE, grid=GRID, with_masks=True, progress=False)
+    assert not (view / "cache").exists() and (shared / "images.npy").stat().st_mtime_ns == stamp
+    ref = DrivingDataset(data, episodes=[src], image_size=IMAGE, grid=GRID, with_masks=True, progress=False)
+    assert len(ds) == len(ref) == src.frames
+    for i in (0, src.frames // 2, src.frames - 1):
+        a, b = ds[i], ref[i]
+        assert all(torch.equal(a[k], b[k]) for k in a)
+    # the label cache (pretraining, auxiliary heads) goes to the collection too
+    labels = DrivingDataset(view, image_size=IMAGE, grid=GRID, with_labels=True, progress=False)
+    assert labels[0]["seg"].shape == (3, 8, 8) and not (view / "cache").exists()
+    assert (data / "cache" / "labels_8x8" / src.name / "seg.npy").is_file()
+
+
 def test_other_resolution_resizes_by_area(data):
     ds = DrivingDataset(data, image_size=(16, 16), grid=(4, 4), with_masks=True, progress=False)
     s = ds[3]
