@@ -355,7 +355,7 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                 raise
 
 
-def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+def check_reachable(address: str, timeout_s: float = 5.0) -> None:
     """A TCP connection to a ``--ray-address`` of the form ``[ray://]HOST:PORT`` within
     ``timeout_s``, else a one-line error (``ray.init`` waits for an unreachable head for ever)."""
     import socket
@@ -370,35 +370,43 @@ def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
                              "there or leave --ray-address out for a local cluster") from None  # fmt: skip
 
 
-def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
+def run_ray_tasks(fn: Callable, items: Sequence, on_result: Callable, workers: int, address: str | None = None,
+                  num_cpus: float = 1.0, num_gpus: float = 0.0, env_vars: dict | None = None,
+                  on_lost: Callable | None = None) -> None:  # fmt: skip
+    """``fn(item)`` for each of ``items`` as a Ray task (``num_cpus`` / ``num_gpus`` each, never
+    retried) on a local ``ray.init()`` of ``workers`` CPUs or on the cluster at ``address``;
+    ``on_result(item, result)`` in this process as each one finishes. A task whose process died or
+    that Ray failed calls ``on_lost(item, exc)`` (None: the error is raised). A local cluster
+    started here is shut down at the end; the tasks still pending when this raises are cancelled.
+    The episode backend of ``evaluate`` and the cells of ``sumodrive study`` run on it."""
     try:
         import ray
     except ImportError:
         raise SumodriveError("--backend ray needs the 'ray' package: pip install 'ray[default]'") from None
     started = not ray.is_initialized()
     if started:
-        kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(THREAD_ENV)}}
+        kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(env_vars or {})}}
         if address:
             ray.init(address=address, **kwargs)
         else:
             ray.init(num_cpus=max(workers, 1), **kwargs)
     # Ray hides the GPUs from a task that asks for none (CUDA_VISIBLE_DEVICES=""); a CUDA policy
     # asks for its share of one
-    remote = ray.remote(num_cpus=1, num_gpus=gpus, max_retries=0)(run_task)
-    refs = {remote.remote(t): t for t in tasks}
+    remote = ray.remote(num_cpus=num_cpus, num_gpus=num_gpus, max_retries=0)(fn)
+    refs = {remote.remote(item): item for item in items}
     pending = list(refs)
     try:
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
-            t = refs[ready[0]]
+            item = refs[ready[0]]
             try:
-                rec, steps = ray.get(ready[0])
+                result = ray.get(ready[0])
             except Exception as exc:  # the task's process died or Ray failed it
-                rec, steps = (
-                    _lost(t, f"Ray task failed ({type(exc).__name__}: {' '.join(str(exc).split())[:300]})"),
-                    None,
-                )
-            done(rec, steps)
+                if on_lost is None:
+                    raise
+                on_lost(item, exc)
+                continue
+            on_result(item, result)
     except BaseException:
         for ref in pending:
             ray.cancel(ref, force=True)
@@ -406,6 +414,14 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
     finally:
         if started:
             ray.shutdown()
+
+
+def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
+    def lost(t: EpisodeTask, exc: Exception) -> None:
+        done(_lost(t, f"Ray task failed ({type(exc).__name__}: {' '.join(str(exc).split())[:300]})"), None)
+
+    run_ray_tasks(run_task, tasks, lambda t, result: done(*result), workers, address, num_gpus=gpus,
+                  env_vars=dict(THREAD_ENV), on_lost=lost)  # fmt: skip
 
 
 def _lost(task: EpisodeTask, message: str) -> dict:
@@ -513,7 +529,7 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if cfg.backend not in BACKENDS:
         raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
     if cfg.backend == "ray" and cfg.ray_address:
-        _check_reachable(cfg.ray_address)
+        check_reachable(cfg.ray_address)
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
     limit = cfg.agent_timeout_s
