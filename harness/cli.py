@@ -18,6 +18,7 @@ from pathlib import Path
 from sumodrive.harness.core import argtypes as T
 from sumodrive.harness.core.argtypes import nonnegative_int
 from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import os_error_line
 
 
 def _towns(args) -> int:
@@ -335,6 +336,40 @@ def _attention(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    import logging
+    import shlex
+
+    from sumodrive.harness.study import plan_study, run_study
+
+    if args.plan:
+        rows = [("cell", "state")] + plan_study(args.spec)
+        print(_table(rows))
+        return 0
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    report = run_study(args.spec, workers=args.workers, backend=args.backend, ray_address=args.ray_address,
+                       progress=not args.no_progress, command=shlex.join(["sumodrive", *args.argv]))  # fmt: skip
+    s = report.summary
+    if not s.empty:
+        rows = [("evaluation", "method", "λ", "hours", "weathers", "recipe", "seeds", "SR", "DS", "RC", "IS")]
+        for r in s.to_dict("records"):
+            rows.append((r["suite"], r["method"], r["att_weight"], f"{r['hours']:g}", r["weathers"], r["recipe"],
+                         str(r["seeds"]), _pm(r["SR_mean"], r["SR_std"]), _pm(r["DS_mean"], r["DS_std"]),
+                         _pm(r["RC_mean"], r["RC_std"]), _pm(r["IS_mean"], r["IS_std"], 3)))  # fmt: skip
+        print(_table(rows))
+        print()
+    n_rows = len(report.table)
+    wrote = ", ".join(str(p) for p in report.wrote) or "nothing (every file was up to date)"
+    print(f"study {report.out}: {len(report.cells)} cells ({len(report.ran)} run now, {len(report.already_done)} done "
+          f"before), {n_rows} rows in {report.out / 'study.csv'}; wrote {wrote}")  # fmt: skip
+    if report.failed:
+        names = "; ".join(f"{c} {e} ({n})" for c, e, n in report.failed)
+        print(f"error: evaluations with failed episodes: {names}; the same study again runs them again",
+              file=sys.stderr)  # fmt: skip
+        return 1
+    return 0
+
+
 def _report(args) -> int:
     import shlex
 
@@ -605,6 +640,18 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--no-progress", action="store_true", help="no progress bar")
     tm.set_defaults(func=_train_masks)
 
+    sd = sub.add_parser("study", help="a grid of cells (method, hours, weathers, λ, seed, recipe), each collect -> "
+                        "train -> evaluate, then study.csv and the figures; re-running resumes")  # fmt: skip
+    sd.add_argument("spec", help="the study spec, a YAML file (README: sumodrive study)")
+    sd.add_argument("--workers", type=T.integer(0, 64, what="a non-negative integer (0: in this process)"), default=1,
+                    help="cells at once, each in a process of its own (0: in this process; default 1)")  # fmt: skip
+    sd.add_argument("--backend", choices=["local", "ray"], default="local", help="cells on local processes or as Ray "
+                    "tasks (default local)")  # fmt: skip
+    sd.add_argument("--ray-address", help="with --backend ray: the cluster's address (default: a local one)")
+    sd.add_argument("--plan", action="store_true", help="print the cells and what each has done; run nothing")
+    sd.add_argument("--no-progress", action="store_true", help="no progress bars")
+    sd.set_defaults(func=_study)
+
     at = sub.add_parser("attention", help="figure of a checkpoint's last-layer attention on the three cameras")
     at.add_argument("checkpoint", help="a checkpoint written by train")
     at.add_argument("--data", required=True, help="a dataset folder written by collect")
@@ -659,17 +706,6 @@ def main(argv: list[str] | None = None) -> int:
 def _refuse(message: str) -> int:
     print(f"error: {' '.join(message.split())}", file=sys.stderr)
     return 2
-
-
-def os_error_line(exc: OSError) -> str:
-    """The one-line message of an ``OSError``: the path(s), what went wrong, what to do."""
-    from sumodrive.harness.core.folders import fix_for
-
-    paths = " -> ".join(str(p) for p in (exc.filename, exc.filename2) if p is not None)
-    what = exc.strerror or type(exc).__name__
-    if len(paths) > 200:
-        paths = paths[:100] + "..." + paths[-60:]
-    return f"{paths + ': ' if paths else ''}{what}; {fix_for(exc)}"
 
 
 if __name__ == "__main__":

@@ -204,3 +204,15 @@ def get_preset(name: str, n_commands: int | None = None) -> TrainPreset:
         return preset
 
     return replace(preset, model=replace(preset.model, n_commands=n_commands))
+
+
+def preset_record(preset: TrainPreset) -> dict:
+    """Every field of ``preset`` as a JSON object (its architecture as ``CILppConfig.to_dict``): what
+    a study records of a recipe's preset, so that any change of it shows."""
+    from dataclasses import fields
+
+    record = {}
+    for f in fields(preset):
+        value = getattr(preset, f.name)
+        record[f.name] = value.to_dict() if f.name == "model" else list(value) if isinstance(value, tuple) else value
+    return record

@@ -435,3 +435,14 @@ def _read_yaml(path: Path):
         mark = getattr(exc, "problem_mark", None)
         line = f" (line {mark.line + 1})" if mark else ""
         raise SumodriveError(f"{path}: not valid YAML{line}: {getattr(exc, 'problem', exc)}") from None
+
+
+# ------------------------------------------------------------------ the schema machinery, for other files
+# Other YAML files of the project (``harness.study``'s spec) are checked the same way: a mapping of
+# exactly the model's fields, every problem one ``SumodriveError`` line naming its place, a key
+# given twice refused.
+
+FileSchema = _Schema
+validate_file = _validate
+read_yaml_file = _read_yaml
+known_weather = _known_weather

@@ -1,7 +1,8 @@
 """Output folders: what a folder holds, and making one ready for a command's output.
 
 Every command that writes a folder (``evaluate``'s run folder, ``collect``'s dataset, ``train``'s,
-``pretrain``'s and ``train-masks``' runs, ``report``'s page, ``render``'s images) goes through
+``pretrain``'s and ``train-masks``' runs, ``report``'s page, ``render``'s images, ``study``'s
+folder and its cells' folder) goes through
 ``prepare_out`` first, so that a wrong ``--out`` is refused in one line before anything is
 written. ``--out`` must be missing, empty, or a folder this tool wrote of the same kind (then the
 command resumes or rewrites its own files): a path that is a file or cannot be created or
@@ -17,6 +18,7 @@ from __future__ import annotations
 import json
 import os
 import re
+from collections.abc import Collection
 from pathlib import Path
 
 from sumodrive.harness.core.errors import SumodriveError
@@ -24,6 +26,7 @@ from sumodrive.harness.core.lock import LOCK_NAME
 
 RUN, DATASET = "run", "dataset"
 TRAINING, PRETRAINING, REPORT, RENDER = "training", "pretraining", "report", "renders"
+STUDY, STUDY_CELLS = "study", "study-cells"
 _NAMES = {
     RUN: "an evaluation run (sumodrive evaluate)",
     DATASET: "a dataset (sumodrive collect)",
@@ -31,7 +34,11 @@ _NAMES = {
     PRETRAINING: "a pretraining run (sumodrive pretrain)",
     REPORT: "a report (sumodrive report)",
     RENDER: "rendered frames (sumodrive render)",
+    STUDY: "a study (sumodrive study)",
+    STUDY_CELLS: "a study's cells (sumodrive study)",
 }
+#: The marker file of each kind recognised by its ``{"kind": ...}`` (``_kind_marker``).
+KIND_MARKERS = {REPORT: "report.json", STUDY: "study.json", STUDY_CELLS: "cells.json"}
 #: What ``sumodrive render`` writes into its folder.
 _RENDER_FILE = re.compile(r"(rgb|seg|depth)_\w+\.png|sheet\.png|scene\.npz|.*\.glb|\..*\.tmp")
 
@@ -51,9 +58,10 @@ def _manifest_kind(path: Path) -> str | None:
     return None
 
 
-def _report_marker(path: Path) -> bool:
+def _kind_marker(folder: Path, kind: str) -> bool:
+    """``folder`` holds ``KIND_MARKERS[kind]``, a JSON object whose ``kind`` is ``kind``."""
     try:
-        return json.loads(path.read_text()).get("kind") == REPORT
+        return json.loads((folder / KIND_MARKERS[kind]).read_text()).get("kind") == kind
     except (OSError, UnicodeDecodeError, ValueError, AttributeError):
         return False
 
@@ -65,7 +73,7 @@ def _ours_in_passing(name: str) -> bool:
 
 def folder_kind(folder: Path) -> str | None:
     """Which of this tool's outputs ``folder`` holds (``RUN``, ``DATASET``, ``TRAINING``,
-    ``PRETRAINING``, ``REPORT``, ``RENDER``), or ``None`` (missing, empty, or not ours); a
+    ``PRETRAINING``, ``REPORT``, ``RENDER``, ``STUDY``, ``STUDY_CELLS``), or ``None`` (missing, empty, or not ours); a
     ``manifest.json`` that is not a JSON object is refused, naming it."""
     folder = Path(folder)
     if not folder.is_dir():
@@ -74,8 +82,9 @@ def folder_kind(folder: Path) -> str | None:
         return _manifest_kind(folder / "manifest.json")
     if (folder / "pretrain.json").is_file():
         return PRETRAINING
-    if _report_marker(folder / "report.json"):
-        return REPORT
+    for kind in KIND_MARKERS:  # report.json, study.json, cells.json
+        if _kind_marker(folder, kind):
+            return kind
     if any((folder / name).is_file() for name in ("last.pt", "best.pt", "metrics.csv")) \
             or any((folder / "tb").glob("events.out.tfevents.*")):  # fmt: skip
         return TRAINING
@@ -95,10 +104,12 @@ def describe(kind: str) -> str:
     return _NAMES.get(kind, kind)
 
 
-def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign_ok: bool = False) -> Path:
+def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign_ok: bool = False,
+              keep: Collection[str] = ()) -> Path:  # fmt: skip
     """``folder`` as a ``Path`` if it may take output of ``kind`` (one of the kinds above), else a
     one-line ``SumodriveError``: it must be missing, empty or ``kind``'s own (``foreign_ok``: or
-    any folder that holds none of this tool's outputs, ``report --force``). Creates nothing."""
+    any folder that holds none of this tool's outputs, ``report --force``; ``keep``: names of the
+    user's files that may lie in it, a study's spec in the study's own folder). Creates nothing."""
     if not str(folder).strip():
         raise SumodriveError(f"{flag} is an empty string; name a folder, e.g. {flag} results/my_output")
     folder = Path(folder)
@@ -112,7 +123,7 @@ def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign
         if found is not None and found != kind:
             raise SumodriveError(f"{flag} {folder} holds {describe(found)}, not {describe(kind)}; use another {flag}")
         if found is None and not foreign_ok:
-            names = sorted(p.name for p in folder.iterdir() if not _ours_in_passing(p.name))
+            names = sorted(p.name for p in folder.iterdir() if not _ours_in_passing(p.name) and p.name not in keep)
             if names:
                 shown = ", ".join(names[:3]) + (", ..." if len(names) > 3 else "")
                 raise SumodriveError(f"{flag} {folder} is not empty ({shown}) and holds nothing sumodrive wrote; "
@@ -124,9 +135,10 @@ def check_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign
     return folder
 
 
-def prepare_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign_ok: bool = False) -> Path:
+def prepare_out(folder: str | os.PathLike, kind: str, flag: str = "--out", foreign_ok: bool = False,
+                keep: Collection[str] = ()) -> Path:  # fmt: skip
     """``check_out``, then create ``folder`` (and its parents)."""
-    folder = check_out(folder, kind, flag, foreign_ok)
+    folder = check_out(folder, kind, flag, foreign_ok, keep)
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -180,3 +192,13 @@ def fix_for(exc: OSError) -> str:
         errno.EEXIST: "remove it or pass another path",
         errno.EMFILE: "too many open files: raise the limit (ulimit -n) or use fewer --workers",
     }.get(exc.errno, "check the path and the disk, then run the same command again")
+
+
+def os_error_line(exc: OSError) -> str:
+    """The one-line message of an ``OSError``: the path(s), what went wrong, what to do (the CLI's
+    ``error:`` line for it, in this process or a worker's)."""
+    paths = " -> ".join(str(p) for p in (exc.filename, exc.filename2) if p is not None)
+    what = exc.strerror or type(exc).__name__
+    if len(paths) > 200:
+        paths = paths[:100] + "..." + paths[-60:]
+    return f"{paths + ': ' if paths else ''}{what}; {fix_for(exc)}"
