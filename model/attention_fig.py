@@ -14,6 +14,7 @@ right), ``GAP_PX`` apart, with a ``LABEL_PX`` column of row titles on the left.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 
 import cv2
@@ -86,11 +87,12 @@ def attention_figure_array(
     return canvas
 
 
-def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike, frame: str,
-                     out: str | os.PathLike, progress: bool = False) -> Path:  # fmt: skip
-    """Write the figure for ``frame`` (``EPISODE:FRAME``) of ``data_dir`` to ``out`` (PNG); returns it.
-    The episode's training cache is built first where it is missing (the long part): ``progress``
-    shows that build's bar on stderr."""
+def attention_maps(checkpoint: str | os.PathLike, data_dir: str | os.PathLike, frame: str,
+                   progress: bool = False) -> dict:  # fmt: skip
+    """A checkpoint's last-layer attention on ``frame`` (``EPISODE:FRAME``) of ``data_dir``: a dict of
+    ``rgb`` (K, H, W, 3) uint8 at the network's size, ``attention`` and ``target`` (K, h, w) maps (the
+    target from M), the checkpoint's ``meta`` and ``config``. The episode's training cache is built
+    first where it is missing (the long part): ``progress`` shows that build's bar on stderr."""
     name, index = parse_frame(frame)
     ep = find_episode(data_dir, name)
     if index >= ep.frames:
@@ -117,17 +119,78 @@ def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike,
     with torch.no_grad():
         _, attentions = model(sample["images"][None], sample["speed"][None], sample["command"][None], masks)
     keys = key_distribution(attentions[-1][0].numpy())
-    att_maps = camera_maps(keys, cfg.n_cameras, grid)
-    target_maps = camera_maps(sample["target"].numpy(), cfg.n_cameras, grid)
-    rgb = ds.arrays(index)["images"]  # (K, H, W, 3) uint8 at the network's size
-    title = f"{Path(checkpoint).name} ({meta.get('method', '?')})  {name}:{index}"
-    canvas = attention_figure_array(rgb, att_maps, target_maps, title)
+    target = camera_maps(sample["target"].numpy(), cfg.n_cameras, grid)
+    return {"rgb": ds.arrays(index)["images"], "attention": camera_maps(keys, cfg.n_cameras, grid), "target": target,
+            "meta": meta, "config": cfg}  # fmt: skip
+
+
+def attention_figure(checkpoint: str | os.PathLike, data_dir: str | os.PathLike, frame: str,
+                     out: str | os.PathLike, progress: bool = False) -> Path:  # fmt: skip
+    """Write the figure for ``frame`` (``EPISODE:FRAME``) of ``data_dir`` to ``out`` (PNG); returns it.
+    The episode's training cache is built first where it is missing (the long part): ``progress``
+    shows that build's bar on stderr."""
+    maps = attention_maps(checkpoint, data_dir, frame, progress)
+    name, index = parse_frame(frame)
+    title = f"{Path(checkpoint).name} ({maps['meta'].get('method', '?')})  {name}:{index}"
+    canvas = attention_figure_array(maps["rgb"], maps["attention"], maps["target"], title)
     out = Path(out)
-    ok, png = cv2.imencode(".png", np.ascontiguousarray(canvas[:, :, ::-1]))
-    if not ok:
-        raise SumodriveError(f"cannot encode the figure for {out}")
     try:
-        atomic_write_bytes(out, png.tobytes())
+        atomic_write_bytes(out, png_bytes(canvas))
     except OSError as exc:
         raise SumodriveError(f"cannot write {out} ({exc.strerror}); give a path in a writable folder") from None
     return out
+
+
+def png_bytes(canvas: np.ndarray) -> bytes:
+    """An (H, W, 3) uint8 RGB figure as PNG bytes."""
+    ok, png = cv2.imencode(".png", np.ascontiguousarray(canvas[:, :, ::-1]))
+    if not ok:
+        raise SumodriveError(f"cannot encode a figure of shape {canvas.shape} as PNG")
+    return png.tobytes()
+
+
+def comparison_figure_array(checkpoints: Sequence[tuple[str, str | os.PathLike]], data_dir: str | os.PathLike,
+                            frames: Sequence[str], progress: bool = False) -> np.ndarray:  # fmt: skip
+    """The attention of several checkpoints on the same frames (``sumodrive study``'s figure): per
+    frame a header, then a row per checkpoint (``(label, path)``) and the target from M of the first
+    one's token grid, over the three cameras; each row on its own colour scale (its largest cell)."""
+    if not checkpoints or not frames:
+        raise SumodriveError("a comparison figure needs at least one checkpoint and one frame")
+    blocks = []
+    for frame in frames:
+        maps = [attention_maps(path, data_dir, frame, progress) for _, path in checkpoints]
+        rows = [(label, m["attention"]) for (label, _), m in zip(checkpoints, maps, strict=True)]
+        rows.append(("target from M", maps[0]["target"]))
+        blocks.append(_rows_array(maps[0]["rgb"], rows, f"{frame}"))
+    width = max(b.shape[1] for b in blocks)
+    return np.concatenate([np.pad(b, ((0, 0), (0, width - b.shape[1]), (0, 0)), constant_values=255) for b in blocks])
+
+
+def _rows_array(rgb: np.ndarray, rows: Sequence[tuple[str, np.ndarray]], title: str) -> np.ndarray:
+    """A header and one row of ``CELL_PX`` cells per (label, (K, h, w) maps) over ``rgb``'s cameras."""
+    k = rgb.shape[0]
+    height = HEADER_PX + len(rows) * (CELL_PX + GAP_PX) + GAP_PX
+    width = LABEL_PX + k * CELL_PX + (k + 1) * GAP_PX
+    canvas = np.full((height, width, 3), 255, np.uint8)
+    cv2.putText(canvas, title, (GAP_PX, 26), cv2.FONT_HERSHEY_SIMPLEX, 0.6, (20, 20, 20), 1, cv2.LINE_AA)
+    for r, (label, maps) in enumerate(rows):
+        y = HEADER_PX + GAP_PX + r * (CELL_PX + GAP_PX)
+        for j, part in enumerate(_wrap(label, 18)[:3]):
+            cv2.putText(canvas, part, (GAP_PX, y + CELL_PX // 2 - 10 + 18 * j), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
+                        (20, 20, 20), 1, cv2.LINE_AA)  # fmt: skip
+        scale = float(np.max(maps))
+        for c in range(k):
+            x = LABEL_PX + GAP_PX + c * (CELL_PX + GAP_PX)
+            canvas[y : y + CELL_PX, x : x + CELL_PX] = overlay(rgb[c], maps[c], scale)
+    return canvas
+
+
+def _wrap(text: str, width: int) -> list[str]:
+    lines, line = [], ""
+    for word in text.split():
+        if line and len(line) + 1 + len(word) > width:
+            lines.append(line)
+            line = word
+        else:
+            line = f"{line} {word}".strip()
+    return lines + ([line] if line else [])
