@@ -109,8 +109,13 @@ def build_label_cache(episodes, size: tuple[int, int], progress: bool = True) ->
                 shutil.rmtree(tmp, ignore_errors=True)
                 continue
             if final.exists():
-                shutil.rmtree(final, ignore_errors=True)
-            os.replace(tmp, final)
+                shutil.rmtree(final, ignore_errors=True)  # stale
+            try:
+                os.replace(tmp, final)
+            except OSError:  # another process's build took the place first (study cells share episodes)
+                if not _label_valid(final, key):
+                    raise
+                shutil.rmtree(tmp, ignore_errors=True)
     finally:
         bar.close()
     return folders
