@@ -14,6 +14,7 @@ Layers, from the bottom (``docs/architecture.md``)::
     6 harness.runs, harness.data   runner, results, replay, video, agent specs; collection
     6 harness.gym_env              the Gymnasium environment
     7 harness.cli, harness.suitegen  the entry points
+    7 harness.study                ``sumodrive study``: a grid of collect -> train -> evaluate cells
     8 sumodrive                    the installed package's own modules (version, Python API, ``python -m``)
 
 Everything is imported under the one installed name: ``harness/`` is ``sumodrive.harness``, ``model/``
@@ -45,6 +46,7 @@ LAYERS = {
     "harness.gym_env": 6,
     "harness.cli": 7,
     "harness.suitegen": 7,
+    "harness.study": 7,
     "harness": 7,  # the package's own __init__
     OWN: 8,
 }

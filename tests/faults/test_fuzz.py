@@ -52,8 +52,10 @@ HEALTH = [HealthCheck.function_scoped_fixture, HealthCheck.too_slow, HealthCheck
 #: The exit statuses each subcommand may end with (README.md, Usage).
 SIGNALS = {130, 143}
 ALLOWED = {cmd: {0, 2} | SIGNALS for cmd in ("towns", "suites", "render", "evaluate", "replay", "rescore", "report",
-                                             "collect", "masks", "pretrain", "train", "train-masks", "attention")}
+                                             "collect", "masks", "pretrain", "train", "train-masks", "attention",
+                                             "study")}
 ALLOWED["evaluate"] = ALLOWED["evaluate"] | {1}
+ALLOWED["study"] = ALLOWED["study"] | {1}
 USER_FILES = ("file.txt", "kept/summary.csv", "suite.yaml")  # never changed, whatever the exit status
 
 # ------------------------------------------------------------------ hostile values
@@ -140,6 +142,10 @@ SPECS: dict[str, tuple[list[str], dict[str, list | None]]] = {
     "attention": (["attention", "{ckpt}", "--data", "{data}", "--frame", "{ep}:0", "--out", "{NEW}.png",
                    "--no-progress"],
                   {"@1": PATHS, "--data": PATHS, "--frame": TEXT, "--out": FILES}),
+    # --plan: a valid case reads the spec and the cells' records, and runs nothing
+    "study": (["study", "{W}/study.yaml", "--plan", "--no-progress"],
+              {"@1": PATHS + ["{W}/study.yaml"], "--workers": SAFE_NUMBERS, "--backend": TEXT,
+               "--ray-address": TEXT}),
 }  # fmt: skip
 #: a real town name would rebuild the repository's towns: only names that are none
 TOWN_ARGS = st.one_of(
@@ -186,6 +192,7 @@ def ws(tmp_path_factory, request) -> Path:
     build_tiny_workspace(w)
     for folder in ("dir.yaml", "video.mp4", "readonly"):
         (w / folder).mkdir()
+    _study_spec(w)
     (w / "readonly").chmod(0o555)
     yield w
     (w / "readonly").chmod(0o755)
@@ -199,6 +206,18 @@ def ws(tmp_path_factory, request) -> Path:
                 statuses = ", ".join(f"{k.rsplit(':', 1)[1]}: {v}" for k, v in sorted(EXITS.items())
                                      if k.rsplit(':', 1)[0] == kind)  # fmt: skip
                 reporter.write_line(f"  {kind:<24} {n:>4}  (exit {statuses})")
+
+
+def _study_spec(w: Path) -> None:
+    """A valid study spec of the workspace: its dataset as the expert collection, its suite."""
+    spec = yaml.safe_load((REPO / "tests" / "harness" / "study" / "tiny_study.yaml").read_text())
+    spec.update(out=str(w / "study"), cells=str(w / "cells"))
+    spec["expert"].update(data=str(w / "data"), density="empty", seed=0, hours=0.0005, image_size=32,
+                          max_episode_s=2.0)
+    spec["grid"]["hours"] = [0.0005]
+    spec["recipes"]["tiny"]["rounds"] = []
+    spec["evaluate"]["suites"] = [{"name": "one", "suite": str(w / "suite.yaml")}]
+    (w / "study.yaml").write_text(yaml.safe_dump(spec))
 
 
 def _episode(w: Path) -> str:
@@ -317,7 +336,8 @@ def _allowed(argv: list[str]) -> set[int]:
 
 # ------------------------------------------------------------------ class 1: generated flag values
 
-CHEAP = ("towns", "suites", "evaluate", "replay", "rescore", "report", "masks", "attention", "render", "collect")
+CHEAP = ("towns", "suites", "evaluate", "replay", "rescore", "report", "masks", "attention", "render", "collect",
+         "study")
 COSTLY = ("pretrain", "train", "train-masks")  # a valid case trains (seconds): fewer examples
 
 
