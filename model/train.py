@@ -552,12 +552,14 @@ def train(cfg: TrainConfig) -> TrainResult:
                 else:
                     extra_last = extra
                 meta = {**run_meta, "epoch": epoch, "val_objective": val_obj, "best_val_objective": best_val}
+                # last.pt is the commit point, written last: a kill before it repeats the epoch, and the
+                # resume keeps the metrics rows of the epochs before it (the epoch's row was written first)
+                write_metrics(metrics_path, rows)
                 if improved:
                     save_checkpoint(best_path, model, model_cfg, meta, extra)
                 opt_flat, groups = optimizer_tensors(optimizer)
                 save_checkpoint(last_path, model, model_cfg, {**meta, "optimizer_param_groups": groups},
                                 {**extra_last, "optimizer": opt_flat})  # fmt: skip
-                write_metrics(metrics_path, rows)
                 for k, v in row.items():
                     if k != "epoch":
                         writer.add_scalar(f"epoch/{k}", v, epoch)
