@@ -113,6 +113,13 @@ def run_study(spec: str | Path, workers: int = 1, backend: str = "local", ray_ad
     if workers < 0 or (workers == 0 and backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {workers}")
     study = load_spec(spec)
+    from sumodrive.model.device import resolve_device
+
+    try:
+        resolve_device(study.resources["device"])  # a device this machine lacks: now, not in the first training
+    except SumodriveError as exc:
+        raise SumodriveError(f"{study.path}: field 'resources.device': {str(exc).replace('--device ', '')}") \
+            from None  # fmt: skip
     try:
         import matplotlib  # noqa: F401  (the figures)
         import PIL  # noqa: F401

@@ -19,10 +19,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 import yaml
 from PIL import Image
 
 from sumodrive.harness.cli import main
+from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.study import load_spec
 from sumodrive.harness.study.run import expert_share
 from sumodrive.harness.study.spec import settings_sha256
@@ -200,6 +202,9 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
         _kill(proc)
         assert read_checkpoint(first / "train-0" / "last.pt").meta["epoch"] < 5  # killed inside it
         assert not (first / "steps" / "train-0.json").exists()
+        plan = study(w, "--plan")
+        states = {ln.split()[0]: " ".join(ln.split()[1:]) for ln in plan.stdout.splitlines()[2:]}
+        assert plan.returncode == 0 and states == {CILPP: "2/6 steps, next train-0", ATT: "not started"}
         # again, and kill -9 between the cells: the first one done, the second not
         proc = subprocess.Popen(command(), **popen)
         _wait(proc, lambda: (first / "steps" / "eval-tiny.json").exists())
@@ -225,6 +230,52 @@ def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     res = study(w, "--backend", "ray", "--workers", "2")
     assert res.returncode == 0, res.stderr[-3000:]
     assert (w / "study" / "study.csv").read_bytes() == (grid[0] / "study" / "study.csv").read_bytes()
+
+
+def test_a_checkpoint_changed_since_its_step_is_one_line_from_the_cells_process(grid, tmp_path):
+    w = tmp_path / "w"
+    shutil.copytree(grid[0], w, symlinks=True)
+    cell = w / "cells" / CILPP
+    shutil.copy(cell / "train-0" / "best.pt", cell / "train-1" / "best.pt")  # not what train-1 made
+    (cell / "steps" / "eval-tiny.json").unlink()  # so that the cell runs again, in a process of its own
+    before = snapshot(w)
+    res = study(w)
+    lines = [ln for ln in res.stderr.splitlines() if ln.startswith("error:")]
+    assert res.returncode == 2 and "Traceback" not in res.stderr, res.stderr[-3000:]
+    assert len(lines) == 1 and f"cell {CILPP}: cells/{CILPP}/train-1/best.pt is missing or changed since train-1 " \
+        "recorded it" in lines[0]  # fmt: skip
+    assert snapshot(w) == before
+
+
+def test_a_cell_of_another_expert_share_is_refused(grid, monkeypatch):
+    from sumodrive.harness.study.cell import CellJob, EvalJob, check_record
+
+    w = grid[0]
+    monkeypatch.chdir(w)
+    s = load_spec(SPEC)
+    cell = next(c for c in s.cells if c.id == CILPP)
+    record = json.loads((w / "cells" / CILPP / "cell.json").read_text())
+    evals = tuple(EvalJob(ev, (0,), s.scoring) for ev in s.evaluations)
+
+    def job(episodes):
+        return CellJob(cell, Path("cells") / CILPP, s.expert, tuple(episodes), evals, s.resources)
+
+    assert check_record(job(record["expert_episodes"]), SPEC) == record
+    with pytest.raises(SumodriveError, match="made from other expert episodes .2 stored, 1 now"):
+        check_record(job(record["expert_episodes"][:1]), SPEC)
+    assert check_record(job([]), SPEC, episodes=False) == record
+
+
+@pytest.mark.skipif(torch.cuda.is_available(), reason="this machine has the device")
+def test_a_device_the_machine_lacks_is_one_line_before_any_work(tmp_path, monkeypatch, capsys):
+    w = workspace(tmp_path / "w")
+    _edit(w / SPEC, lambda r: r["resources"].update(device="cuda"))
+    monkeypatch.chdir(w)
+    before = snapshot(w)
+    assert main(["study", SPEC, "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and "field 'resources.device': cuda: CUDA is not available" in err, err
+    assert snapshot(w) == before
 
 
 def _edit(spec: Path, change) -> None:
