@@ -14,6 +14,8 @@ A cell's folder (``<cells>/<cell id>/``)::
                         rounds 1..k (from the pretrained backbone, or warm-started from the last
                         checkpoint with ``warm_start``)
     eval/<name>/        ``sumodrive evaluate`` of the last checkpoint on each of the spec's suites
+                        (with ``resources.keep_caches: false``, data/cache/, the training caches of
+                        its rounds, is removed once its last training is done)
     steps/<step>.json   the marker of each finished step: what it made (paths, sha256s, counts)
 
 Every step is skipped when its marker is there; a step without one runs its command, which
@@ -29,6 +31,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -248,6 +251,8 @@ class _Cell:
             epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
             self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start))
             ckpt = self._checked(f"train-{k}")
+        if not self.res["keep_caches"]:  # the training caches of its own rounds (the shared ones stay)
+            shutil.rmtree(data / "cache", ignore_errors=True)
         for ev in self.job.evaluations:
             name = f"eval-{ev.evaluation.name}"
             if self.marker(name) is None:

@@ -215,6 +215,7 @@ class _Resources(FileSchema):
     loader_workers: Annotated[StrictInt, Field(ge=0, le=64)] = 0
     device: StrictStr = "cpu"
     cpus_per_cell: Annotated[StrictFloat, Field(gt=0, le=256, allow_inf_nan=False)] = 1.0
+    keep_caches: StrictBool = True
 
 
 class _Figures(FileSchema):

@@ -1,5 +1,6 @@
 # The study of issue 28: CIL++ with and without the Attention Loss against the expert hours, as the
-# paper's Fig. 3 and Table II (Porres et al., IV 2024), on two CPU cores.
+# paper's low-data regime (its figure of SR, DS, RC and IS against 2-14 h, and its attention maps;
+# Porres et al., IV 2024), on two CPU cores.
 #
 #   sumodrive study results/study/study.yaml [--workers 2] [--backend ray]
 #
@@ -7,11 +8,12 @@
 # collection (4 h of town01 busy in the four training weathers, 96 px) into data/study-expert, then
 # runs 12 cells: {cilpp, att-loss} x {2, 4} h x training seeds {0, 1, 2}, each one's own expert
 # share (the same hours for both methods and every seed), the backbone pretrained on it, trained,
-# two DAgger rounds of its own (its last checkpoint drives, the expert labels, beta 0.25), trained
-# again after each on its expert hours and its rounds, and evaluated with evaluation seed = training
-# seed on the three suites below. The cells (datasets, checkpoints, run folders; tens of GB) go to
-# results/runs/study (git-ignored); study.csv, metrics_vs_hours.png and attention.png to this
-# folder. About 60 core-hours; a killed study goes on where it stopped.
+# two DAgger rounds of 0.5 h of its own (its last checkpoint drives, the expert labels, beta 0.25),
+# trained again after each on its expert hours and its rounds, and evaluated with evaluation seed =
+# training seed on the three suites below. The cells (datasets, checkpoints, run folders; tens of
+# GB: the expert collection and its caches alone about 20 GB) go to results/runs/study
+# (git-ignored); study.csv, metrics_vs_hours.png and attention.png to this folder. About 60
+# core-hours; a killed study goes on where it stopped.
 description: CIL++ and CIL++ with the Attention Loss against the expert hours (issue 28)
 out: results/study
 cells: results/runs/study
@@ -37,8 +39,8 @@ recipes:
     pretrain: {epochs: 8}
     # sumodrive collect ... --driver <the cell's last checkpoint> --beta 0.25 --round k, then train again
     rounds:
-      - {hours: 1, beta: 0.25}
-      - {hours: 1, beta: 0.25}
+      - {hours: 0.5, beta: 0.25}
+      - {hours: 0.5, beta: 0.25}
     checkpoint: best
 grid:
   method: [cilpp, att-loss]
@@ -59,3 +61,4 @@ resources:
   collect_workers: 2
   eval_workers: 2
   loader_workers: 1
+  keep_caches: false   # a cell's round caches (~4 GB per hour at 96 px) go once it is trained

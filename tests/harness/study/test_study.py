@@ -227,9 +227,12 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
 def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     pytest.importorskip("ray")
     w = workspace(tmp_path / "w")
+    _edit(w / SPEC, lambda r: r["resources"].update(keep_caches=False))  # not part of a cell's identity
     res = study(w, "--backend", "ray", "--workers", "2")
     assert res.returncode == 0, res.stderr[-3000:]
     assert (w / "study" / "study.csv").read_bytes() == (grid[0] / "study" / "study.csv").read_bytes()
+    # the cells' own caches went once their last training was done; the shared ones stay
+    assert not list((w / "cells").glob("*/data/cache")) and list((w / "expert" / "cache").glob("*/*"))
 
 
 def test_a_checkpoint_changed_since_its_step_is_one_line_from_the_cells_process(grid, tmp_path):
