@@ -6,6 +6,7 @@ whose settings changed refused in one line, and bad specs refused in one line wi
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -248,6 +249,29 @@ def test_a_checkpoint_changed_since_its_step_is_one_line_from_the_cells_process(
     assert len(lines) == 1 and f"cell {CILPP}: cells/{CILPP}/train-1/best.pt is missing or changed since train-1 " \
         "recorded it" in lines[0]  # fmt: skip
     assert snapshot(w) == before
+
+
+def test_a_full_disk_in_a_cell_is_one_line_and_keeps_what_was_written(grid, tmp_path, monkeypatch, capsys):
+    import errno
+
+    from sumodrive.harness.core import atomic
+
+    def full(path, mode="wb"):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        yield  # pragma: no cover
+
+    w = tmp_path / "w"
+    shutil.copytree(grid[0], w, symlinks=True)
+    (w / "cells" / ATT / "steps" / "eval-tiny.json").unlink()  # its evaluation runs again: its manifest's write
+    monkeypatch.chdir(w)
+    before = snapshot(w)
+    monkeypatch.setattr(atomic, "atomic_file", contextlib.contextmanager(full))
+    assert main(["study", SPEC, "--no-progress", "--workers", "0"]) == 2
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    assert f"cell {ATT}: cells/{ATT}/eval/tiny/manifest.json: No space left on device; free disk space" in lines[0]
+    assert snapshot(w) == before and not list(w.rglob("*.tmp"))
 
 
 def test_a_cell_of_another_expert_share_is_refused(grid, monkeypatch):
