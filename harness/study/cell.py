@@ -296,8 +296,9 @@ class _Cell:
                 tmp.symlink_to(target, target_is_directory=True)
                 os.replace(tmp, link)
             manifest = write_manifest(data)
+        expert = manifest["by_round"].get("0", {"frames": 0, "hours": 0.0})  # (its rounds, if any, are not these)
         return {"data": str(data), "expert_data": str(self.job.expert.data), "episodes": len(self.job.expert_episodes),
-                "frames": manifest["frames"], "hours": manifest["hours"],
+                "frames": expert["frames"], "hours": expert["hours"],
                 "manifest_sha256": _sha_of(data / MANIFEST)}  # fmt: skip
 
     def _pretrain(self, data: Path) -> dict:
