@@ -21,7 +21,7 @@ def main() -> None:
 
     import libsumo
 
-    from harness.sim.world import World
+    from sumodrive.harness.sim.world import World
 
     timings = {}
     for mode in ("bare", "world"):

@@ -15,13 +15,14 @@ import dataclasses
 import sys
 from pathlib import Path
 
-from harness.core import argtypes as T
-from harness.core.argtypes import nonnegative_int
-from harness.core.errors import SumodriveError
+from sumodrive.harness.core import argtypes as T
+from sumodrive.harness.core.argtypes import nonnegative_int
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import os_error_line
 
 
 def _towns(args) -> int:
-    from harness.maps.towns import TOWN_NAMES, build_town
+    from sumodrive.harness.maps.towns import TOWN_NAMES, build_town
 
     if args.action == "build":
         names = [args.name] if args.name is not None else list(TOWN_NAMES)  # '' is no town, not all
@@ -32,14 +33,14 @@ def _towns(args) -> int:
             path = build_town(n)
             print(f"built {n}: {path}")
         return 0
-    from harness.maps.towninfo import town_table
+    from sumodrive.harness.maps.towninfo import town_table
 
     print(town_table())
     return 0
 
 
 def _suites(args) -> int:
-    from harness.core.config import load_suite, suite_names
+    from sumodrive.harness.core.config import load_suite, suite_names
 
     rows = [("suite", "town", "protocol", "routes", "density", "weathers")]
     for name in suite_names():
@@ -50,15 +51,15 @@ def _suites(args) -> int:
 
 
 def _render(args) -> int:
-    from harness.core.config import density_counts, get_weather, load_weathers
-    from harness.maps.towns import TOWN_NAMES
+    from sumodrive.harness.core.config import density_counts, get_weather, load_weathers
+    from sumodrive.harness.maps.towns import TOWN_NAMES
 
     if args.town not in TOWN_NAMES:
         raise SumodriveError(f"unknown town {args.town!r}; valid towns: {', '.join(TOWN_NAMES)}")
     density_counts(args.town, args.density)  # an unknown density is refused before --out is made
     if args.weather not in load_weathers():
         get_weather(args.weather)  # raises with the list of valid names
-    from harness.runs.render_tool import render_to_folder
+    from sumodrive.harness.runs.render_tool import render_to_folder
 
     paths = render_to_folder(
         args.town,
@@ -88,8 +89,8 @@ def name_list(text: str | None, flag: str) -> tuple[str, ...] | None:
 
 
 def _evaluate(args) -> int:
-    from harness.runs.agents import DEFAULT_AGENT
-    from harness.runs.runner import RunConfig, evaluate
+    from sumodrive.harness.runs.agents import DEFAULT_AGENT
+    from sumodrive.harness.runs.runner import RunConfig, evaluate
 
     cfg = RunConfig(
         suite=args.suite,
@@ -106,6 +107,7 @@ def _evaluate(args) -> int:
         progress=not args.no_progress,
         device=args.device,
         agent_timeout_s=args.agent_timeout,
+        sensor_rules=not args.no_sensor_rules,
     )
     report = evaluate(cfg)
     ep = report.episodes
@@ -143,10 +145,10 @@ def _pm(mean: float, std: float, digits: int = 1) -> str:
 
 
 def _replay(args) -> int:
-    from harness.runs.replay import replay
+    from sumodrive.harness.runs.replay import replay
 
     try:
-        from harness.runs.results import EpisodeKey
+        from sumodrive.harness.runs.results import EpisodeKey
 
         key = EpisodeKey.parse(args.episode)
     except ValueError:
@@ -157,7 +159,7 @@ def _replay(args) -> int:
         raise SumodriveError(f"--video writes MP4: give a .mp4 file name, got {args.video}")
     if args.fcd and Path(args.fcd).suffix.lower() != ".xml":
         raise SumodriveError(f"--fcd writes SUMO FCD XML: give a .xml file name, got {args.fcd}")
-    from harness.core.folders import check_file_out
+    from sumodrive.harness.core.folders import check_file_out
 
     for flag, path in (("--video", args.video), ("--fcd", args.fcd)):
         if path:
@@ -189,10 +191,10 @@ def _replay(args) -> int:
 
 
 def _rescore(args) -> int:
-    from harness.core.lock import folder_lock
-    from harness.runs.replay import read_manifest
-    from harness.runs.results import rescore
-    from harness.runs.schemas import TablesManifest
+    from sumodrive.harness.core.lock import folder_lock
+    from sumodrive.harness.runs.replay import read_manifest
+    from sumodrive.harness.runs.results import rescore
+    from sumodrive.harness.runs.schemas import TablesManifest
 
     manifest = read_manifest(args.run_dir, TablesManifest)
     with folder_lock(args.run_dir, fix="wait for it, then rescore"):  # rescore writes tables into the folder
@@ -207,7 +209,7 @@ def _rescore(args) -> int:
 def _collect(args) -> int:
     from pathlib import Path
 
-    from harness.data.collect import CollectConfig, collect
+    from sumodrive.harness.data.collect import CollectConfig, collect
 
     weathers = name_list(args.weathers, "--weathers")
     config = CollectConfig(
@@ -224,8 +226,8 @@ def _collect(args) -> int:
 
 
 def _masks(args) -> int:
-    from harness.core.folders import check_file_out
-    from model.maskfig import mask_figure
+    from sumodrive.harness.core.folders import check_file_out
+    from sumodrive.model.maskfig import mask_figure
 
     check_file_out(args.out, "--out")
     path = mask_figure(args.data, args.frame, args.out, n_frames=args.n_frames, step=args.step,
@@ -239,8 +241,8 @@ def _train(args) -> int:
     import os
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.train import TrainConfig, train
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.train import TrainConfig, train
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     weathers = name_list(args.weathers, "--weathers") if args.weathers else None
@@ -289,8 +291,8 @@ def _pretrain(args) -> int:
     import logging
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.pretrain import PretrainConfig, pretrain
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.pretrain import PretrainConfig, pretrain
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     data = tuple(Path(d) for d in name_list(args.data, "--data"))
@@ -310,9 +312,9 @@ def _train_masks(args) -> int:
     import logging
     from pathlib import Path
 
-    from model.presets import get_preset
-    from model.train_masks import MaskTrainConfig, train_masks
-    from model.u2net import U2NetConfig
+    from sumodrive.model.presets import get_preset
+    from sumodrive.model.train_masks import MaskTrainConfig, train_masks
+    from sumodrive.model.u2net import U2NetConfig
 
     logging.basicConfig(level=logging.INFO, format="%(message)s")
     cfg = MaskTrainConfig(data=Path(args.data), out=Path(args.out), preset=get_preset(args.preset), epochs=args.epochs,
@@ -325,8 +327,8 @@ def _train_masks(args) -> int:
 
 
 def _attention(args) -> int:
-    from harness.core.folders import check_file_out
-    from model.attention_fig import attention_figure
+    from sumodrive.harness.core.folders import check_file_out
+    from sumodrive.model.attention_fig import attention_figure
 
     check_file_out(args.out, "--out")
     if Path(args.out).suffix.lower() != ".png":  # not after the cache is built, and no user's other file
@@ -335,15 +337,51 @@ def _attention(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    import logging
+    import shlex
+
+    from sumodrive.harness.study import plan_study, run_study
+
+    if args.plan:
+        rows = [("cell", "state")] + plan_study(args.spec)
+        print(_table(rows))
+        return 0
+    logging.basicConfig(level=logging.INFO, format="%(message)s")
+    report = run_study(args.spec, workers=args.workers, backend=args.backend, ray_address=args.ray_address,
+                       progress=not args.no_progress, command=shlex.join(["sumodrive", *args.argv]))  # fmt: skip
+    s = report.summary
+    if not s.empty:
+        rows = [("evaluation", "method", "λ", "hours", "weathers", "recipe", "seeds", "SR", "DS", "RC", "IS")]
+        for r in s.to_dict("records"):
+            rows.append((r["suite"], r["method"], r["att_weight"], f"{r['hours']:g}", r["weathers"], r["recipe"],
+                         str(r["seeds"]), _pm(r["SR_mean"], r["SR_std"]), _pm(r["DS_mean"], r["DS_std"]),
+                         _pm(r["RC_mean"], r["RC_std"]), _pm(r["IS_mean"], r["IS_std"], 3)))  # fmt: skip
+        print(_table(rows))
+        print()
+    n_rows = len(report.table)
+    wrote = ", ".join(str(p) for p in report.wrote) or "nothing (every file was up to date)"
+    print(f"study {report.out}: {len(report.cells)} cells ({len(report.ran)} run now, {len(report.already_done)} done "
+          f"before), {n_rows} rows in {report.out / 'study.csv'}; wrote {wrote}")  # fmt: skip
+    if report.failed:
+        names = "; ".join(f"{c} {e} ({n})" for c, e, n in report.failed)
+        print(f"error: evaluations with failed episodes: {names}; the same study again runs them again",
+              file=sys.stderr)  # fmt: skip
+        return 1
+    return 0
+
+
 def _report(args) -> int:
     import shlex
 
-    from harness.runs.report import read_runs, write_report
+    from sumodrive.harness.runs.report import read_runs, scoring_warning, write_report
 
     labels = [x.strip() for x in args.labels.split(",")] if args.labels is not None else None
     runs = read_runs(args.run_dirs, labels)
     res = write_report(runs, args.out, title=args.title, command=shlex.join(["sumodrive", *args.argv]),
                        force=args.force, progress=not args.no_progress)  # fmt: skip
+    if scoring_warning(runs):
+        print(f"warning: {scoring_warning(runs)}")
     for r in runs:
         for note in r.notes:
             print(f"note: {r.label}: {note}")
@@ -395,14 +433,25 @@ class Parser(argparse.ArgumentParser):
 DEVICE_HELP = "where a checkpoint agent's network runs: cpu, cuda, cuda:N or auto (cuda if available)"
 
 
+def installed_version() -> str:
+    """The installed distribution's version (pyproject.toml's), or ``0+unknown`` from a bare source tree."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("sumodrive")
+    except PackageNotFoundError:
+        return "0+unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
-    from harness.eval.profiles import SCORING_VERSIONS
+    from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
+    from sumodrive.harness.eval.profiles import SCORING_VERSIONS
 
     p = Parser(
         prog="sumodrive",
         description="Closed-loop evaluation of vision-based driving policies on SUMO.",
     )
+    p.add_argument("--version", action="version", version=f"sumodrive {installed_version()}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     t = sub.add_parser("towns", help="list the towns, or rebuild their networks and scenery")
@@ -447,6 +496,9 @@ def build_parser() -> argparse.ArgumentParser:
                    default=DEFAULT_AGENT_TIMEOUT_S, metavar="SECONDS",
                    help="wall-clock limit of one agent call: an agent that overruns it ends its episode as 'Failed - "
                         f"Agent call timed out' and the run goes on (default {DEFAULT_AGENT_TIMEOUT_S:g}; 0: none)")
+    e.add_argument("--no-sensor-rules", action="store_true",
+                   help="run a Leaderboard agent whose sensors() break the Leaderboard's sensor rules (types per "
+                        "track, count per type, mounts within 3 m); manifest.json records it")
     e.add_argument("--no-progress", action="store_true", help="no progress bar")
     e.set_defaults(func=_evaluate)
 
@@ -594,6 +646,18 @@ def build_parser() -> argparse.ArgumentParser:
     tm.add_argument("--no-progress", action="store_true", help="no progress bar")
     tm.set_defaults(func=_train_masks)
 
+    sd = sub.add_parser("study", help="a grid of cells (method, hours, weathers, λ, seed, recipe), each collect -> "
+                        "train -> evaluate, then study.csv and the figures; re-running resumes")  # fmt: skip
+    sd.add_argument("spec", help="the study spec, a YAML file (README: sumodrive study)")
+    sd.add_argument("--workers", type=T.integer(0, 64, what="a non-negative integer (0: in this process)"), default=1,
+                    help="cells at once, each in a process of its own (0: in this process; default 1)")  # fmt: skip
+    sd.add_argument("--backend", choices=["local", "ray"], default="local", help="cells on local processes or as Ray "
+                    "tasks (default local)")  # fmt: skip
+    sd.add_argument("--ray-address", help="with --backend ray: the cluster's address (default: a local one)")
+    sd.add_argument("--plan", action="store_true", help="print the cells and what each has done; run nothing")
+    sd.add_argument("--no-progress", action="store_true", help="no progress bars")
+    sd.set_defaults(func=_study)
+
     at = sub.add_parser("attention", help="figure of a checkpoint's last-layer attention on the three cameras")
     at.add_argument("checkpoint", help="a checkpoint written by train")
     at.add_argument("--data", required=True, help="a dataset folder written by collect")
@@ -619,7 +683,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
-    from harness.core.workers import Terminated, terminate_on_sigterm
+    from sumodrive.harness.core.workers import Terminated, terminate_on_sigterm
 
     try:
         with terminate_on_sigterm():
@@ -648,17 +712,6 @@ def main(argv: list[str] | None = None) -> int:
 def _refuse(message: str) -> int:
     print(f"error: {' '.join(message.split())}", file=sys.stderr)
     return 2
-
-
-def os_error_line(exc: OSError) -> str:
-    """The one-line message of an ``OSError``: the path(s), what went wrong, what to do."""
-    from harness.core.folders import fix_for
-
-    paths = " -> ".join(str(p) for p in (exc.filename, exc.filename2) if p is not None)
-    what = exc.strerror or type(exc).__name__
-    if len(paths) > 200:
-        paths = paths[:100] + "..." + paths[-60:]
-    return f"{paths + ': ' if paths else ''}{what}; {fix_for(exc)}"
 
 
 if __name__ == "__main__":

@@ -41,7 +41,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from model.cilpp import CILpp
+from sumodrive.model.cilpp import CILpp
 
 log = logging.getLogger(__name__)
 

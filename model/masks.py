@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from render.labels import (
+from sumodrive.render.labels import (
     PEDESTRIAN,
     ROAD,
     ROAD_LINE,

@@ -30,8 +30,8 @@ import cv2
 import numpy as np
 from numba import njit, prange
 
-from harness.core.config import Weather
-from render.jit import cached_first
+from sumodrive.harness.core.config import Weather
+from sumodrive.render.jit import cached_first
 
 SKY_DEPTH_M = 1000.0
 
@@ -511,7 +511,7 @@ def shade(fidx: np.ndarray, depth: np.ndarray, records: np.ndarray, camera_to_wo
     args = (fidx, depth, records, texture_atlas(), cloud_tile(), rot, pos, np.float32(K[0, 0]), np.float32(K[1, 1]),
             np.float32(K[0, 2]), np.float32(K[1, 2]), lighting.params, planes)  # fmt: skip
     if not _CACHED_FIRST:  # run the cached build, as every other process does (``render.jit``)
-        cached_first(_shade_kernel, args, "from render.shading import warm_up; warm_up()")
+        cached_first(_shade_kernel, args, "from sumodrive.render.shading import warm_up; warm_up()")
         _CACHED_FIRST = True
     _shade_kernel(*args)
     return cv2.merge((planes[0], planes[1], planes[2]), dst=out)
@@ -522,7 +522,7 @@ _CACHED_FIRST = False
 
 def warm_up() -> None:
     """Compile (and cache) the shading kernel for the argument types ``shade`` passes it."""
-    from harness.core.config import get_weather
+    from sumodrive.harness.core.config import get_weather
 
     fidx = np.zeros((2, 2), np.int32)
     records = np.zeros((1, N_REC), np.uint32)

@@ -1,7 +1,9 @@
 """The agent interface and the simplest built-in agent.
 
 An agent declares what it wants to see (``sensors``), is told about each new episode (``reset``)
-and turns each ``Observation`` into a ``Control`` (``act``). An agent may also have ``close()``,
+and turns each ``Observation`` into a ``Control`` (``act``). An agent built per episode, whose
+sensors are known only once it is built (a Leaderboard agent), may have ``prepare(info)``: the
+loop hands it the episode before it reads ``sensors()``. An agent may also have ``close()``,
 its clean-up once it has driven (a Leaderboard agent's ``destroy``): whoever builds an agent calls
 ``close_agent`` when done with it. What ``--agent`` accepts is resolved by
 ``harness.runs.agents.resolve_agent``.
@@ -12,8 +14,8 @@ from __future__ import annotations
 import logging
 from typing import Protocol, runtime_checkable
 
-from harness.core.types import Control, EpisodeInfo, Observation, Sensors
-from harness.core.workers import Terminated
+from sumodrive.harness.core.types import Control, EpisodeInfo, Observation, Sensors
+from sumodrive.harness.core.workers import Terminated
 
 log = logging.getLogger(__name__)
 
@@ -70,6 +72,21 @@ class BrakeAgent:
     def act(self, obs: Observation) -> Control:
         del obs
         return Control(steer=0.0, throttle=0.0, brake=1.0)
+
+
+def missing_methods(agent: object) -> list[str]:
+    """The ``Agent`` protocol's methods that ``agent`` lacks (not callable)."""
+    return [m for m in ("sensors", "reset", "act") if not callable(getattr(agent, m, None))]
+
+
+def check_agent(agent: object) -> None:
+    """A one-line ``SumodriveError`` unless ``agent`` has the ``Agent`` protocol's methods."""
+    from sumodrive.harness.core.errors import SumodriveError
+
+    missing = missing_methods(agent)
+    if missing:
+        raise SumodriveError(f"{type(agent).__name__} is no agent: it lacks {', '.join(m + '()' for m in missing)}; an "
+                             "agent has sensors(), reset(info) and act(obs) (sumodrive.Agent)")  # fmt: skip
 
 
 def agent_name(agent: object) -> str:

@@ -27,8 +27,8 @@ from pydantic import (
     model_validator,
 )
 
-from harness.core.errors import SumodriveError
-from sumo_scenarios import SUITES_DIR, WEATHERS_FILE
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.sumo_scenarios import SUITES_DIR, WEATHERS_FILE
 
 STEP_S = 0.1  # [s] the simulation step of every closed loop (10 Hz); datasets record one frame per step
 TRAINING_WEATHERS = ("ClearNoon", "WetNoon", "HardRainNoon", "ClearSunset")
@@ -435,3 +435,14 @@ def _read_yaml(path: Path):
         mark = getattr(exc, "problem_mark", None)
         line = f" (line {mark.line + 1})" if mark else ""
         raise SumodriveError(f"{path}: not valid YAML{line}: {getattr(exc, 'problem', exc)}") from None
+
+
+# ------------------------------------------------------------------ the schema machinery, for other files
+# Other YAML files of the project (``harness.study``'s spec) are checked the same way: a mapping of
+# exactly the model's fields, every problem one ``SumodriveError`` line naming its place, a key
+# given twice refused.
+
+FileSchema = _Schema
+validate_file = _validate
+read_yaml_file = _read_yaml
+known_weather = _known_weather

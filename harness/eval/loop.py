@@ -35,13 +35,22 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from harness.agents.base import INTERRUPTS, Agent, AgentError, AgentTimeout, exc_text
-from harness.core.config import STEP_S, get_weather
-from harness.core.types import CameraSpec, Control, EgoFacts, EpisodeInfo, NextLink, Observation, Sensors, Snapshot
-from harness.eval.scenarios import ScenarioDirector
-from harness.maps.mapinfo import Route
-from harness.sim import dynamics
-from harness.sim.world import World
+from sumodrive.harness.agents.base import INTERRUPTS, Agent, AgentError, AgentTimeout, exc_text
+from sumodrive.harness.core.config import STEP_S, get_weather
+from sumodrive.harness.core.types import (
+    CameraSpec,
+    Control,
+    EgoFacts,
+    EpisodeInfo,
+    NextLink,
+    Observation,
+    Sensors,
+    Snapshot,
+)
+from sumodrive.harness.eval.scenarios import ScenarioDirector
+from sumodrive.harness.maps.mapinfo import Route
+from sumodrive.harness.sim import dynamics
+from sumodrive.harness.sim.world import World
 
 KEEP_CLEAR_RADIUS_M = 15.0  # [m] no background vehicle spawns this close to the ego's start
 
@@ -160,7 +169,8 @@ class ClosedLoop:
     closes the world. Also a context manager (``start`` / ``close``).
 
     ``run_loop`` drives it with agents; the Gymnasium environment (``harness.gym_env``) drives it
-    with the caller's actions. The constructor does no I/O."""
+    with the caller's actions. ``backend``: how the world runs SUMO (``World``: ``libsumo`` or
+    ``traci``, the same simulation bit for bit). The constructor does no I/O."""
 
     def __init__(
         self,
@@ -173,8 +183,9 @@ class ClosedLoop:
         renderer=None,
         setup: Callable[[World], None] | None = None,
         scenarios: ScenarioDirector | None = None,
+        backend: str = "libsumo",
     ) -> None:
-        self.episode, self.checks = episode, checks
+        self.episode, self.checks, self.backend = episode, checks, backend
         self.injection, self.rig, self.renderer, self.setup, self.scenarios = injection, rig, renderer, setup, scenarios
         self.requests = _render_requests([s.cameras and (s.cameras, s.modalities) for s in sensors] + [
             rig and (rig.cameras, rig.modalities)])  # fmt: skip
@@ -191,13 +202,14 @@ class ClosedLoop:
         """Load the renderer (when something is rendered), open the world, place the ego, run ``setup``."""
         episode, route = self.episode, self.episode.route
         if self.requests and self.renderer is None:
-            from render.renderer import renderer_for  # heavy: only when something is rendered
+            from sumodrive.render.renderer import renderer_for  # heavy: only when something is rendered
 
             self.renderer = renderer_for(episode.town)
         self.weather = get_weather(episode.weather)
         start = route.xy[0]
+        keep_clear = (float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M)
         world = World(episode.town, episode.density, episode.seed, stream=episode.stream, step_s=STEP_S,
-                      keep_clear=(float(start[0]), float(start[1]), KEEP_CLEAR_RADIUS_M))  # fmt: skip
+                      keep_clear=keep_clear, backend=self.backend)  # fmt: skip
         self.world = world.start()
         try:
             self.snapshot = world.insert_ego(route, episode.start_lane, episode.start_pos_m)
@@ -295,7 +307,11 @@ def run_loop(
     calls run on this thread, unlimited. ``setup(world)`` runs once the ego is in the world,
     before the first observation (scripted scenes). ``scenarios`` (a route's
     ``ScenarioDirector``) may perturb the executed control and, after each step, starts, scripts
-    and ends the route's scenarios; their events go to the checks (``checks.add``)."""
+    and ends the route's scenarios; their events go to the checks (``checks.add``). An agent that
+    has ``prepare(info)`` is handed the episode before its ``sensors()`` are read (``agent_prepare``)."""
+    for agent in (driver, labeller):
+        if agent is not None:
+            agent_prepare(agent, episode.info)
     roles = [(driver, agent_sensors(driver))]
     if labeller is not None:
         roles.append((labeller, agent_sensors(labeller)))
@@ -390,6 +406,15 @@ def _call(fn, *args, limit: CallLimit | None = None, when: str = ""):
     except BaseException as exc:  # any exception, or a BaseException of the agent's own
         raise AgentError(f"agent {getattr(fn, '__qualname__', fn)} raised {type(exc).__name__}: {exc_text(exc)}") \
             from exc  # fmt: skip
+
+
+def agent_prepare(agent: Agent, info: EpisodeInfo) -> None:
+    """``agent.prepare(info)`` for an agent that has it -- one that is built per episode and knows
+    its sensors only then (a Leaderboard agent, built for its route as the Leaderboard builds it);
+    an ``AgentError`` when it raises. Not under the agent-call limit (building an agent is not)."""
+    prepare = getattr(agent, "prepare", None)
+    if callable(prepare):
+        _call(prepare, info)
 
 
 def agent_sensors(agent: Agent) -> Sensors:

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from tabulate import tabulate
 
-from harness.maps.mapinfo import load_map
-from harness.maps.towns import TOWN_NAMES, layout
+from sumodrive.harness.maps.mapinfo import load_map
+from sumodrive.harness.maps.towns import TOWN_NAMES, layout
 
 
 @dataclass(frozen=True)

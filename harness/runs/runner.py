@@ -19,7 +19,16 @@ rebuilds the result tables (``harness.runs.results``) after every finished episo
   enters the renderer: each (route, seed) is run once and its record is written for every
   weather (same trajectory_sha256; duration_system_s is that one run's).
 * **Identity.** A run folder belongs to one suite file (sha256), one agent and one scoring
-  version; anything else under the same folder is refused.
+  version; anything else under the same folder is refused (and, for a Leaderboard agent, a run
+  with the Leaderboard's sensor rules on or off: ``--no-sensor-rules``).
+* **Agent objects.** ``RunConfig.agent`` may also be an agent object (the Python API,
+  ``sumodrive.evaluate``): it drives every episode in this process (``workers=0``), ``reset``
+  before each; it is the caller's, so it is never closed here. Its identity is its class
+  (``kind`` ``object``).
+* **Leaderboard agents.** Their ``sensors()`` are read before the run in a throw-away process
+  (``harness.runs.agents.probe_leaderboard_agent``: built for the first planned episode's route as
+  the Leaderboard builds it, checked against its sensor rules); each episode's worker then builds
+  the agent for its own route (``LeaderboardAgent.prepare``) and reads them again.
 * **Device.** A checkpoint agent's network runs on ``RunConfig.device`` (``cpu`` by default,
   ``cuda``, ``cuda:N`` or ``auto``), resolved once in this process (``auto`` becomes ``cuda:0``
   or ``cpu``) and handed to every worker, which keeps its policy there. The manifest records it
@@ -47,17 +56,17 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
-from harness.core.config import Suite, load_suite, load_weathers
-from harness.core.errors import SumodriveError
-from harness.core.folders import RUN, prepare_out
-from harness.core.threads import THREAD_ENV, single_thread, thread_vars
-from harness.core.versions import git_state, package_version
-from harness.core.workers import worker_guard
-from harness.eval.profiles import get_profile
-from harness.runs import results as R
-from harness.runs.leaderboard import sensor_icons
-from harness.runs.results import EpisodeKey
+from sumodrive.harness.agents.base import DEFAULT_AGENT_TIMEOUT_S
+from sumodrive.harness.core.config import Suite, load_suite, load_weathers
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.folders import RUN, prepare_out
+from sumodrive.harness.core.threads import THREAD_ENV, single_thread, thread_vars
+from sumodrive.harness.core.versions import git_state, package_version
+from sumodrive.harness.core.workers import worker_guard
+from sumodrive.harness.eval.profiles import get_profile
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs.leaderboard import sensor_icons
+from sumodrive.harness.runs.results import EpisodeKey
 
 log = logging.getLogger(__name__)
 
@@ -72,7 +81,7 @@ class RunConfig:
     process (local backend only)."""
 
     suite: str = "quickstart"
-    agent: str = "expert"
+    agent: object = "expert"  # a spec (see harness.runs.agents) or an agent object (workers=0)
     seeds: tuple[int, ...] | None = None
     routes: tuple[int, ...] | None = None
     weathers: tuple[str, ...] | None = None
@@ -85,13 +94,15 @@ class RunConfig:
     progress: bool = False
     device: str = "cpu"
     agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S  # 0: no limit
+    sensor_rules: bool = True  # a Leaderboard agent's sensors() held to the Leaderboard's rules
 
 
 @dataclass(frozen=True)
 class EpisodeTask:
     """What a worker needs to run one episode (picklable, no handles). ``device``: where a
     checkpoint agent's network runs (resolved: ``cpu`` or ``cuda:N``); ``agent_timeout_s``: the
-    limit of each agent call (0: none)."""
+    limit of each agent call (0: none); ``sensor_rules``: a Leaderboard agent's sensors checked
+    against the Leaderboard's rules."""
 
     suite_path: str
     key: EpisodeKey
@@ -99,6 +110,7 @@ class EpisodeTask:
     scoring: str
     device: str = "cpu"
     agent_timeout_s: float = DEFAULT_AGENT_TIMEOUT_S
+    sensor_rules: bool = True
 
 
 @dataclass(frozen=True)
@@ -118,14 +130,24 @@ class RunReport:
 # ------------------------------------------------------------------ planning
 
 
-def agent_identity(spec: str) -> dict:
-    """Who drives: ``kind`` (builtin | checkpoint | class | leaderboard), ``name`` (used in the
-    default folder) and, for a checkpoint or a Leaderboard agent, the ``sha256`` of its file (a
-    Leaderboard agent's ``file`` too)."""
+def is_agent_object(agent: object) -> bool:
+    """An agent given as an object (the Python API) rather than as a spec string or path."""
+    return not isinstance(agent, (str, os.PathLike))
+
+
+def agent_identity(spec: object) -> dict:
+    """Who drives: ``kind`` (builtin | checkpoint | class | leaderboard | object), ``name`` (used in
+    the default folder) and, for a checkpoint or a Leaderboard agent, the ``sha256`` of its file (a
+    Leaderboard agent's ``file`` too); an agent object is named by its class."""
+    if is_agent_object(spec):
+        from sumodrive.harness.agents.base import agent_name
+
+        cls = type(spec)
+        return {"kind": "object", "spec": f"{cls.__module__}:{cls.__qualname__}", "name": agent_name(spec)}
     spec = str(spec).strip()
     if spec in ("expert", "brake"):
         return {"kind": "builtin", "spec": spec, "name": spec}
-    from harness.agents.leaderboard import file_sha256, is_leaderboard_spec, parse_spec
+    from sumodrive.harness.agents.leaderboard import file_sha256, is_leaderboard_spec, parse_spec
 
     if is_leaderboard_spec(spec):
         lb = parse_spec(spec)
@@ -170,26 +192,29 @@ def default_out(suite: Suite, agent: dict) -> Path:
 # ------------------------------------------------------------------ the worker side
 
 
-def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
+def run_task(task: EpisodeTask, agent_object: object | None = None) -> tuple[dict, np.ndarray | None]:
     """Run one episode: (journal record, (T, 10) step array or ``None`` when it raised).
 
     Never raises for an agent or simulation error: the error becomes the episode's status; an
     agent call over ``task.agent_timeout_s`` ends it as ``Failed - Agent call timed out`` (the
-    agent is then not closed: its hung call may still hold it)."""
-    from harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
-    from harness.eval.episode import run_episode
-    from harness.eval.loop import agent_sensors
-    from harness.runs.agents import resolve_agent
-    from render.renderer import renderer_for
+    agent is then not closed: its hung call may still hold it). ``agent_object``: the caller's
+    agent, which drives instead of one built from ``task.agent`` and is not closed."""
+    from sumodrive.harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
+    from sumodrive.harness.eval.episode import prepare_episode, run_episode
+    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors
+    from sumodrive.harness.runs.agents import resolve_agent
+    from sumodrive.render.renderer import renderer_for
 
     single_thread()
     wall = time.perf_counter()
     suite = load_suite(task.suite_path)
     key = task.key
-    agent_label = agent_identity(task.agent)["name"]
+    agent_label = agent_identity(task.agent if agent_object is None else agent_object)["name"]
+    own = agent_object is None  # built here, so closed here
     try:
         try:
-            agent = resolve_agent(task.agent, device=task.device)
+            agent = resolve_agent(task.agent, device=task.device, sensor_rules=task.sensor_rules) if own \
+                else agent_object  # fmt: skip
         except INTERRUPTS:
             raise
         except BaseException as exc:  # a user constructor or checkpoint loader can raise anything
@@ -197,15 +222,19 @@ def run_task(task: EpisodeTask) -> tuple[dict, np.ndarray | None]:
         agent_label = agent_name(agent)
         try:
             single_thread()  # the agent may have imported torch or numba
+            # an agent built per episode (a Leaderboard agent) is built for this route before its sensors are read
+            agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, task.scoring).episode.info)
             renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
             result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
                                  renderer=renderer, agent_timeout_s=task.agent_timeout_s or None)  # fmt: skip
         except AgentTimeout:
             raise
         except BaseException:
-            close_agent(agent, quiet=True)
+            if own:
+                close_agent(agent, quiet=True)
             raise
-        close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
+        if own:
+            close_agent(agent)  # the agent's clean-up (a Leaderboard agent's destroy()); raising is its error
     except AgentTimeout as exc:
         return _failed(suite, task, agent_label, R.AGENT_TIMEOUT, exc, wall), None
     except AgentError as exc:
@@ -228,7 +257,7 @@ def _failed(suite: Suite, task: EpisodeTask, agent: str, kind: str, exc: BaseExc
 def _route_length(suite: Suite, route_id: int) -> float:
     """Planned length of a route [m] (NaN if it cannot be planned)."""
     try:
-        from harness.maps.mapinfo import plan_route
+        from sumodrive.harness.maps.mapinfo import plan_route
 
         spec = suite.routes[route_id]
         return plan_route(suite.town, spec.start_lane, spec.start_pos_m, spec.goal_lane, spec.goal_pos_m).length_m
@@ -269,9 +298,9 @@ def _thread_env() -> Iterator[None]:
 Done = Callable[[dict, "np.ndarray | None"], None]
 
 
-def _run_inline(tasks: Sequence[EpisodeTask], done: Done) -> None:
+def _run_inline(tasks: Sequence[EpisodeTask], done: Done, agent_object: object | None = None) -> None:
     for t in tasks:
-        done(*run_task(t))
+        done(*run_task(t, agent_object))
 
 
 def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
@@ -337,7 +366,7 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                 raise
 
 
-def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
+def check_reachable(address: str, timeout_s: float = 5.0) -> None:
     """A TCP connection to a ``--ray-address`` of the form ``[ray://]HOST:PORT`` within
     ``timeout_s``, else a one-line error (``ray.init`` waits for an unreachable head for ever)."""
     import socket
@@ -352,35 +381,43 @@ def _check_reachable(address: str, timeout_s: float = 5.0) -> None:
                              "there or leave --ray-address out for a local cluster") from None  # fmt: skip
 
 
-def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
+def run_ray_tasks(fn: Callable, items: Sequence, on_result: Callable, workers: int, address: str | None = None,
+                  num_cpus: float = 1.0, num_gpus: float = 0.0, env_vars: dict | None = None,
+                  on_lost: Callable | None = None) -> None:  # fmt: skip
+    """``fn(item)`` for each of ``items`` as a Ray task (``num_cpus`` / ``num_gpus`` each, never
+    retried) on a local ``ray.init()`` of ``workers`` CPUs or on the cluster at ``address``;
+    ``on_result(item, result)`` in this process as each one finishes. A task whose process died or
+    that Ray failed calls ``on_lost(item, exc)`` (None: the error is raised). A local cluster
+    started here is shut down at the end; the tasks still pending when this raises are cancelled.
+    The episode backend of ``evaluate`` and the cells of ``sumodrive study`` run on it."""
     try:
         import ray
     except ImportError:
         raise SumodriveError("--backend ray needs the 'ray' package: pip install 'ray[default]'") from None
     started = not ray.is_initialized()
     if started:
-        kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(THREAD_ENV)}}
+        kwargs = {"include_dashboard": False, "log_to_driver": False, "runtime_env": {"env_vars": dict(env_vars or {})}}
         if address:
             ray.init(address=address, **kwargs)
         else:
             ray.init(num_cpus=max(workers, 1), **kwargs)
     # Ray hides the GPUs from a task that asks for none (CUDA_VISIBLE_DEVICES=""); a CUDA policy
     # asks for its share of one
-    remote = ray.remote(num_cpus=1, num_gpus=gpus, max_retries=0)(run_task)
-    refs = {remote.remote(t): t for t in tasks}
+    remote = ray.remote(num_cpus=num_cpus, num_gpus=num_gpus, max_retries=0)(fn)
+    refs = {remote.remote(item): item for item in items}
     pending = list(refs)
     try:
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
-            t = refs[ready[0]]
+            item = refs[ready[0]]
             try:
-                rec, steps = ray.get(ready[0])
+                result = ray.get(ready[0])
             except Exception as exc:  # the task's process died or Ray failed it
-                rec, steps = (
-                    _lost(t, f"Ray task failed ({type(exc).__name__}: {' '.join(str(exc).split())[:300]})"),
-                    None,
-                )
-            done(rec, steps)
+                if on_lost is None:
+                    raise
+                on_lost(item, exc)
+                continue
+            on_result(item, result)
     except BaseException:
         for ref in pending:
             ray.cancel(ref, force=True)
@@ -388,6 +425,14 @@ def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, do
     finally:
         if started:
             ray.shutdown()
+
+
+def _run_ray(tasks: Sequence[EpisodeTask], workers: int, address: str | None, done: Done, gpus: float = 0.0) -> None:
+    def lost(t: EpisodeTask, exc: Exception) -> None:
+        done(_lost(t, f"Ray task failed ({type(exc).__name__}: {' '.join(str(exc).split())[:300]})"), None)
+
+    run_ray_tasks(run_task, tasks, lambda t, result: done(*result), workers, address, num_gpus=gpus,
+                  env_vars=dict(THREAD_ENV), on_lost=lost)  # fmt: skip
 
 
 def _lost(task: EpisodeTask, message: str) -> dict:
@@ -446,7 +491,7 @@ def _check_manifest(folder: Path, new: dict) -> dict:
     (the selection is the union of both runs)."""
     if not (folder / "manifest.json").exists():
         return new
-    from harness.runs.schemas import read_manifest
+    from sumodrive.harness.runs.schemas import read_manifest
 
     old = read_manifest(folder)
     if old["suite"]["sha256"] != new["suite"]["sha256"]:
@@ -461,6 +506,11 @@ def _check_manifest(folder: Path, new: dict) -> dict:
             f"{folder} holds a run of agent {old['agent']['spec']!r}{_sha(old['agent'])}, not "
             f"{new['agent']['spec']!r}{_sha(new['agent'])}; use another --out or delete that folder"
         )
+    rules_old, rules_new = old["agent"].get("sensor_rules"), new["agent"].get("sensor_rules")
+    if rules_old is not None and rules_new is not None and rules_old != rules_new:
+        said, fix = ("with", "without") if rules_old else ("without", "with")
+        raise SumodriveError(f"{folder} holds a run made {said} the Leaderboard's sensor rules; run {fix} "
+                             "--no-sensor-rules, or use another --out")  # fmt: skip
     if old["scoring"] != new["scoring"]:
         raise SumodriveError(
             f"{folder} was scored with {old['scoring']}, not {new['scoring']}; use `sumodrive rescore {folder} "
@@ -495,47 +545,70 @@ def evaluate(cfg: RunConfig) -> RunReport:
     if cfg.backend not in BACKENDS:
         raise SumodriveError(f"--backend must be one of {', '.join(BACKENDS)}; got {cfg.backend!r}")
     if cfg.backend == "ray" and cfg.ray_address:
-        _check_reachable(cfg.ray_address)
+        check_reachable(cfg.ray_address)
     if cfg.workers < 0 or (cfg.workers == 0 and cfg.backend != "local"):
         raise SumodriveError(f"--workers must be >= 1 (0 = in this process, local backend); got {cfg.workers}")
     limit = cfg.agent_timeout_s
     if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not (math.isfinite(limit) and limit >= 0):
         raise SumodriveError(f"--agent-timeout must be a number of seconds > 0 (0: no limit); got {limit!r}")
     get_profile(cfg.scoring)  # a SumodriveError naming the valid versions
+    obj = cfg.agent if is_agent_object(cfg.agent) else None
+    if obj is not None and (cfg.workers != 0 or cfg.backend != "local"):
+        raise SumodriveError(f"an agent object ({type(obj).__name__}) drives in this process: use workers=0, "
+                             "or give a checkpoint path or a 'pkg.module:Class' spec for worker processes")  # fmt: skip
+    if obj is not None:
+        from sumodrive.harness.agents.base import check_agent
+
+        check_agent(obj)
     suite = load_suite(cfg.suite)
-    from harness.maps.mapinfo import check_suite_routes
+    from sumodrive.harness.maps.mapinfo import check_suite_routes
 
     check_suite_routes(suite)
     agent = agent_identity(cfg.agent)
-    from harness.runs.agents import check_device, resolve_agent
+    from sumodrive.harness.runs.agents import check_device
 
     check_device(cfg.device)
-    # fails early, with the CLI's message, on a bad --agent or a --device this machine lacks
-    probe = resolve_agent(cfg.agent, device=cfg.device)
-    device = str(getattr(probe, "device", "cpu")) if agent["kind"] == "checkpoint" else None  # resolved once, here
-    from harness.agents.base import AgentError, close_agent
-    from harness.eval.loop import agent_sensors
-
-    try:
-        probe_sensors = agent_sensors(probe)
-        own_icons = getattr(probe, "sensor_icons", None)  # a Leaderboard agent's own sensor list
-        if callable(own_icons):
-            icons = own_icons()
-        else:
-            icons = sensor_icons(len(probe_sensors.cameras), probe_sensors.privileged)
-    except AgentError as exc:
-        raise SumodriveError(f"--agent {cfg.agent}: {exc}; fix the agent's sensors()") from None
-    finally:
-        close_agent(probe, quiet=True)
-    probe_cameras = probe_sensors.cameras
-    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_cameras
-    del probe  # (a CUDA policy's memory)
     keys = plan(suite, cfg.seeds, cfg.routes, cfg.weathers)
+    if agent["kind"] == "leaderboard":
+        # its sensors() as the Leaderboard reads them: built for the first route (plan before setup
+        # under 2.x), in a throw-away process; fails early, one line, on a bad file or sensors
+        from sumodrive.harness.runs.agents import probe_leaderboard_agent
+
+        first = keys[0]
+        lb = probe_leaderboard_agent(cfg.agent, str(suite.path), first.route_id, first.weather, first.seed,
+                                     cfg.scoring, cfg.sensor_rules)  # fmt: skip
+        agent = {**agent, "leaderboard": lb.style, "track": lb.track, "sensor_rules": bool(cfg.sensor_rules)}
+        device, icons, weather_blind = None, list(lb.icons), False
+    else:
+        device, icons, weather_blind = _probe_agent(cfg)
     out = prepare_out(cfg.out if cfg.out is not None else default_out(suite, agent), RUN)
-    from harness.core.lock import folder_lock
+    from sumodrive.harness.core.lock import folder_lock
 
     with folder_lock(out):  # one writer per run folder
         return _evaluate_in(out, cfg, suite, agent, keys, device, icons, weather_blind)
+
+
+def _probe_agent(cfg: RunConfig) -> tuple[str | None, list[str], bool]:
+    """(the device a checkpoint agent's network runs on, resolved once here, or None; the agent's
+    Leaderboard sensor icons; whether it is weather-blind), from an agent built in this process;
+    fails early, with the CLI's message, on a bad --agent or a --device this machine lacks."""
+    from sumodrive.harness.agents.base import AgentError, close_agent
+    from sumodrive.harness.eval.loop import agent_sensors
+    from sumodrive.harness.runs.agents import resolve_agent
+
+    obj = cfg.agent if is_agent_object(cfg.agent) else None  # the caller's: used as it is, never closed here
+    probe = obj if obj is not None else resolve_agent(cfg.agent, device=cfg.device)
+    device = str(getattr(probe, "device", "cpu")) if agent_identity(cfg.agent)["kind"] == "checkpoint" else None
+    try:
+        probe_sensors = agent_sensors(probe)
+    except AgentError as exc:
+        raise SumodriveError(f"--agent {agent_identity(cfg.agent)['spec']}: {exc}; fix the agent's sensors()") from None
+    finally:
+        if obj is None:
+            close_agent(probe, quiet=True)
+    icons = sensor_icons(len(probe_sensors.cameras), probe_sensors.privileged)
+    weather_blind = bool(getattr(probe, "weather_independent", False)) and not probe_sensors.cameras
+    return device, icons, weather_blind
 
 
 def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Sequence[EpisodeKey], device: str | None,
@@ -576,8 +649,9 @@ def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Seq
     for k in keys:
         if k in todo or k in lacking:
             copies.setdefault(drive(k), []).append(k)
-    tasks = [EpisodeTask(str(suite.path), ks[0], cfg.agent, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s))
-             for ks in copies.values()]  # fmt: skip
+    spec = agent["spec"] if is_agent_object(cfg.agent) else cfg.agent
+    tasks = [EpisodeTask(str(suite.path), ks[0], spec, cfg.scoring, device or "cpu", float(cfg.agent_timeout_s),
+                         bool(cfg.sensor_rules)) for ks in copies.values()]  # fmt: skip
     ran: list[EpisodeKey] = []
     rebuilt: list[EpisodeKey] = []
     bar = _progress(len(keys), len(skipped), cfg.progress)
@@ -607,7 +681,7 @@ def _evaluate_in(out: Path, cfg: RunConfig, suite: Suite, agent: dict, keys: Seq
                 tasks = [dataclasses.replace(t, device="cuda") for t in tasks]
             _run_ray(tasks, cfg.workers, cfg.ray_address, done, gpus=1.0 / max(cfg.workers, 1) if cuda else 0.0)
         elif cfg.workers == 0:
-            _run_inline(tasks, done)
+            _run_inline(tasks, done, cfg.agent if is_agent_object(cfg.agent) else None)
         else:
             _run_local(tasks, min(cfg.workers, len(tasks)), done)
     finally:
@@ -645,7 +719,7 @@ def _rebuild_log(journal: R.Journal, key: EpisodeKey, old: dict, new: dict, step
 def _progress(total: int, initial: int, enabled: bool):
     if not enabled:
         return None
-    from harness.core.progress import progress_bar
+    from sumodrive.harness.core.progress import progress_bar
 
     return progress_bar(total, "episodes", "ep", initial=initial)
 

@@ -38,9 +38,9 @@ import yaml
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from harness.cli import main
-from harness.core.errors import SumodriveError
-from harness.runs.agents import SHIPPED_POLICY
+from sumodrive.harness.cli import main
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.runs.agents import SHIPPED_POLICY
 from tests.faults.workspace import REPO, build_tiny_workspace, tree
 
 LONG = "n" * 300
@@ -52,8 +52,10 @@ HEALTH = [HealthCheck.function_scoped_fixture, HealthCheck.too_slow, HealthCheck
 #: The exit statuses each subcommand may end with (README.md, Usage).
 SIGNALS = {130, 143}
 ALLOWED = {cmd: {0, 2} | SIGNALS for cmd in ("towns", "suites", "render", "evaluate", "replay", "rescore", "report",
-                                             "collect", "masks", "pretrain", "train", "train-masks", "attention")}
+                                             "collect", "masks", "pretrain", "train", "train-masks", "attention",
+                                             "study")}
 ALLOWED["evaluate"] = ALLOWED["evaluate"] | {1}
+ALLOWED["study"] = ALLOWED["study"] | {1}
 USER_FILES = ("file.txt", "kept/summary.csv", "suite.yaml")  # never changed, whatever the exit status
 
 # ------------------------------------------------------------------ hostile values
@@ -140,6 +142,10 @@ SPECS: dict[str, tuple[list[str], dict[str, list | None]]] = {
     "attention": (["attention", "{ckpt}", "--data", "{data}", "--frame", "{ep}:0", "--out", "{NEW}.png",
                    "--no-progress"],
                   {"@1": PATHS, "--data": PATHS, "--frame": TEXT, "--out": FILES}),
+    # --plan: a valid case reads the spec and the cells' records, and runs nothing
+    "study": (["study", "{W}/study.yaml", "--plan", "--no-progress"],
+              {"@1": PATHS + ["{W}/study.yaml"], "--workers": SAFE_NUMBERS, "--backend": TEXT,
+               "--ray-address": TEXT}),
 }  # fmt: skip
 #: a real town name would rebuild the repository's towns: only names that are none
 TOWN_ARGS = st.one_of(
@@ -186,6 +192,7 @@ def ws(tmp_path_factory, request) -> Path:
     build_tiny_workspace(w)
     for folder in ("dir.yaml", "video.mp4", "readonly"):
         (w / folder).mkdir()
+    _study_spec(w)
     (w / "readonly").chmod(0o555)
     yield w
     (w / "readonly").chmod(0o755)
@@ -199,6 +206,18 @@ def ws(tmp_path_factory, request) -> Path:
                 statuses = ", ".join(f"{k.rsplit(':', 1)[1]}: {v}" for k, v in sorted(EXITS.items())
                                      if k.rsplit(':', 1)[0] == kind)  # fmt: skip
                 reporter.write_line(f"  {kind:<24} {n:>4}  (exit {statuses})")
+
+
+def _study_spec(w: Path) -> None:
+    """A valid study spec of the workspace: its dataset as the expert collection, its suite."""
+    spec = yaml.safe_load((REPO / "tests" / "harness" / "study" / "tiny_study.yaml").read_text())
+    spec.update(out=str(w / "study"), cells=str(w / "cells"))
+    spec["expert"].update(data=str(w / "data"), density="empty", seed=0, hours=0.0005, image_size=32,
+                          max_episode_s=2.0)
+    spec["grid"]["hours"] = [0.0005]
+    spec["recipes"]["tiny"]["rounds"] = []
+    spec["evaluate"]["suites"] = [{"name": "one", "suite": str(w / "suite.yaml")}]
+    (w / "study.yaml").write_text(yaml.safe_dump(spec))
 
 
 def _episode(w: Path) -> str:
@@ -317,7 +336,8 @@ def _allowed(argv: list[str]) -> set[int]:
 
 # ------------------------------------------------------------------ class 1: generated flag values
 
-CHEAP = ("towns", "suites", "evaluate", "replay", "rescore", "report", "masks", "attention", "render", "collect")
+CHEAP = ("towns", "suites", "evaluate", "replay", "rescore", "report", "masks", "attention", "render", "collect",
+         "study")
 COSTLY = ("pretrain", "train", "train-masks")  # a valid case trains (seconds): fewer examples
 
 
@@ -358,7 +378,7 @@ def test_found_flag_cases(argv, in_ws, capfd):
 
 def test_every_subcommand_is_fuzzed():
     """The fuzzed subcommands are exactly those of ``sumodrive --help``."""
-    from harness.cli import build_parser
+    from sumodrive.harness.cli import build_parser
 
     parser = build_parser()
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
@@ -474,8 +494,8 @@ WEATHER_VALUES = VALUES + [255, 256, [0, 0, 0], [0, 0], [0, 0, 0, 0], [1.5, 0, 0
 def test_generated_weather_files(preset, edits, rename, top, text, at, tmp_path):
     """``load_weathers(path)`` of a mutated ``weathers.yaml``: it loads, every name a string and
     every preset a ``Weather``, or it raises one line of ``SumodriveError`` naming the file."""
-    from harness.core.config import Weather, load_weathers
-    from sumo_scenarios import WEATHERS_FILE
+    from sumodrive.harness.core.config import Weather, load_weathers
+    from sumodrive.sumo_scenarios import WEATHERS_FILE
 
     COUNTS["weather files"] += 1
     doc = yaml.safe_load(WEATHERS_FILE.read_text())
@@ -579,8 +599,8 @@ AGENT = '''\
 import sys
 import time
 
-from harness.core.errors import SumodriveError
-from harness.core.types import Control, Sensors
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.core.types import Control, Sensors
 
 
 class BadStr(Exception):
@@ -684,7 +704,7 @@ SUBPROCESS_COMMANDS = ("towns", "suites", "evaluate", "replay", "rescore", "repo
 
 def _cli(argv: list[str], cwd: Path) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONDONTWRITEBYTECODE": "1"}
-    return subprocess.run([sys.executable, "-m", "harness.cli", *argv], cwd=cwd, env=env, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "sumodrive", *argv], cwd=cwd, env=env, capture_output=True,
                           encoding="utf-8", errors="backslashreplace", timeout=300)  # fmt: skip
 
 

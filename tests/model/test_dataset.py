@@ -10,10 +10,10 @@ import pandas as pd
 import pytest
 import torch
 
-from harness.core.errors import SumodriveError
-from harness.data.collect import CollectConfig, collect
-from model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
-from model.dataset import (
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.data.collect import CollectConfig, collect
+from sumodrive.model.cilpp import IMAGENET_MEAN, IMAGENET_STD, normalise_images
+from sumodrive.model.dataset import (
     N_BALANCE_BINS,
     STANDSTILL_MPS,
     DrivingDataset,
@@ -25,7 +25,7 @@ from model.dataset import (
     split_episodes,
     total_hours,
 )
-from model.masks import attention_target
+from sumodrive.model.masks import attention_target
 
 # 180 frames, 90 per weather in episodes of 18 frames (5 per weather), 32 px cameras
 IMAGE, GRID = (32, 32), (2, 2)
@@ -124,6 +124,31 @@ def test_cache_layout_is_built_once_and_rebuilt_when_stale(data, cached):
     DrivingDataset(data, episodes=[ep], image_size=IMAGE, grid=GRID, progress=False)
     assert (folder / "images.npy").stat().st_mtime_ns == stamp
     assert len(noisy) > 0
+
+
+def test_a_linked_episode_shares_the_cache_of_the_collection_it_links(data, cached, tmp_path):
+    """A dataset whose episodes/<name> links an episode of another collection (a study cell's share)
+    reads that episode as its own and its caches where the episode's files are: nothing is built
+    in the linking dataset for it, and its samples are the collection's."""
+    view = tmp_path / "VIEW"
+    (view / "episodes").mkdir(parents=True)
+    src = cached.episodes[3]
+    (view / "episodes" / src.name).symlink_to(src.folder.resolve(), target_is_directory=True)
+    eps = list_episodes(view)
+    assert [e.name for e in eps] == [src.name] and eps[0].folder == view / "episodes" / src.name
+    shared = cache_root(data, IMAGE, GRID) / src.name
+    stamp = (shared / "images.npy").stat().st_mtime_ns
+    ds = DrivingDataset(view, image_size=IMAGE, grid=GRID, with_masks=True, progress=False)
+    assert not (view / "cache").exists() and (shared / "images.npy").stat().st_mtime_ns == stamp
+    ref = DrivingDataset(data, episodes=[src], image_size=IMAGE, grid=GRID, with_masks=True, progress=False)
+    assert len(ds) == len(ref) == src.frames
+    for i in (0, src.frames // 2, src.frames - 1):
+        a, b = ds[i], ref[i]
+        assert all(torch.equal(a[k], b[k]) for k in a)
+    # the label cache (pretraining, auxiliary heads) goes to the collection too
+    labels = DrivingDataset(view, image_size=IMAGE, grid=GRID, with_labels=True, progress=False)
+    assert labels[0]["seg"].shape == (3, 8, 8) and not (view / "cache").exists()
+    assert (data / "cache" / "labels_8x8" / src.name / "seg.npy").is_file()
 
 
 def test_other_resolution_resizes_by_area(data):
@@ -227,11 +252,11 @@ def test_masks_figure_command(data, tmp_path):
 
     import cv2
 
-    from model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
+    from sumodrive.model.maskfig import CELL_PX, GAP_PX, HEADER_PX, LABEL_PX
 
     ep = list_episodes(data)[0]
     out = tmp_path / "fig.png"
-    cli = [sys.executable, "-m", "harness.cli", "masks", str(data)]
+    cli = [sys.executable, "-m", "sumodrive", "masks", str(data)]
     r = subprocess.run(
         [*cli, "--frame", f"{ep.name}:2", "--out", str(out), "--step", "5"], capture_output=True, text=True
     )
@@ -293,7 +318,7 @@ def test_a_damaged_frames_table_is_refused_naming_the_file_and_line(data, tmp_pa
     (and ``train``, in one error line, writing nothing) refuses, naming the file and line."""
     import shutil
 
-    from harness.cli import main
+    from sumodrive.harness.cli import main
 
     copy = tmp_path / "data"
     shutil.copytree(data, copy)

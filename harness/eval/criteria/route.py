@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from harness.eval.criteria.events import Event, StepState
+from sumodrive.harness.eval.criteria.events import Event, StepState
 
 
 def route_forward(waypoints: np.ndarray) -> np.ndarray:

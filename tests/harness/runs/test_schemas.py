@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from harness.core.errors import SumodriveError
-from harness.runs import results as R
-from harness.runs import schemas
+from sumodrive.harness.core.errors import SumodriveError
+from sumodrive.harness.runs import results as R
+from sumodrive.harness.runs import schemas
 
 REPO = Path(__file__).resolve().parents[3]
 FOLDERS = sorted(p.parent for p in (REPO / "results").rglob("manifest.json"))
@@ -41,9 +41,9 @@ def test_a_committed_run_folder_loads_through_the_schemas_and_rescores(folder, t
         shutil.copy(folder / name, copy / name)
     for version in ("lb1", "lb2", "lb21"):
         ep_path, _sum, _lb = R.rescore(copy, version, manifest["weathers"])
-        assert len(R._read_table(ep_path, {"weather": str}, ())) == len(episodes)
+        assert len(R._read_table(ep_path, R.EPISODE_DTYPES)) == len(episodes)
     if manifest["scoring"] in ("lb1", "lb2", "lb21"):  # its own version reproduces the recorded figures
-        again = R._read_table(copy / f"episodes_{manifest['scoring']}.csv", {"weather": str}, ())
+        again = R._read_table(copy / f"episodes_{manifest['scoring']}.csv", R.EPISODE_DTYPES)
         assert again.driving_score.tolist() == pytest.approx(episodes.driving_score.tolist(), abs=1e-9)
 
 
@@ -55,7 +55,7 @@ def test_a_committed_run_folder_with_step_logs_replays(folder):
     """Its shortest episode replays from the committed files (the suite and checkpoint found by
     their sha256 in this checkout) and is compared step by step with its log. (Whether it is
     bit-identical depends on the code changes since the run, which the replay names.)"""
-    from harness.runs.replay import replay
+    from sumodrive.harness.runs.replay import replay
 
     episodes = R.read_episodes(folder)
     row = episodes.sort_values("steps", kind="stable").iloc[0]
@@ -91,8 +91,8 @@ def test_the_schemas_name_the_file_and_the_field(tmp_path):
 
 
 def test_a_run_file_that_moved_with_the_checkout_is_found_by_its_sha256():
-    from harness.core.config import load_suite
-    from harness.runs.replay import run_file
+    from sumodrive.harness.core.config import load_suite
+    from sumodrive.harness.runs.replay import run_file
 
     suite = load_suite("quickstart")
     moved = f"/elsewhere/checkout/sumo_scenarios/suites/{suite.path.name}"

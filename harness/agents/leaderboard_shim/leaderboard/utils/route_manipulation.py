@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from agents.navigation.local_planner import RoadOption
 
-from harness.agents.carla_sensors import location_to_gps
+from sumodrive.harness.agents.carla_sensors import location_to_gps
 
 _LANE_CHANGES = (RoadOption.CHANGELANELEFT, RoadOption.CHANGELANERIGHT)
 
