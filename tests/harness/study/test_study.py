@@ -69,6 +69,17 @@ def snapshot(folder: Path) -> dict[str, tuple]:
             out[str(p.relative_to(folder))] = ("dir",)
     return out
 
+def assert_refused_in_one_line(w, capsys, words: str, label: str = "") -> None:
+    """``study`` (and ``study --plan``) in workspace ``w``: exit 2, one ``error:`` line holding
+    ``words``, no traceback, and nothing in ``w`` changed."""
+    before = snapshot(w)
+    for extra in ([], ["--plan"]):
+        assert main(["study", SPEC, "--no-progress", *extra]) == 2
+        err = capsys.readouterr().err
+        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
+        assert len(lines) == 1 and words in lines[0] and "Traceback" not in err, (label, err)
+        assert snapshot(w) == before
+
 
 def sha(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
@@ -324,13 +335,7 @@ def test_a_cell_made_with_other_settings_is_refused_in_one_line(grid, tmp_path, 
     shutil.copytree(grid[0], w, symlinks=True)
     _edit(w / SPEC, change)
     monkeypatch.chdir(w)
-    before = snapshot(w)
-    for extra in ([], ["--plan"]):
-        assert main(["study", SPEC, "--no-progress", *extra]) == 2
-        err = capsys.readouterr().err
-        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
-        assert len(lines) == 1 and words in lines[0] and "Traceback" not in err, err
-        assert snapshot(w) == before
+    assert_refused_in_one_line(w, capsys, words)
 
 
 def test_a_share_is_drawn_per_weather_and_a_larger_one_holds_a_smaller(tmp_path, monkeypatch):
@@ -395,13 +400,7 @@ def test_a_bad_spec_is_one_line_and_writes_nothing(what, change, words, tmp_path
     w = workspace(tmp_path / "w")
     _edit(w / SPEC, change)
     monkeypatch.chdir(w)
-    before = snapshot(w)
-    for extra in ([], ["--plan"]):
-        assert main(["study", SPEC, "--no-progress", *extra]) == 2
-        err = capsys.readouterr().err
-        lines = [ln for ln in err.splitlines() if ln.startswith("error:")]
-        assert len(lines) == 1 and words in lines[0] and "Traceback" not in err, (what, err)
-        assert snapshot(w) == before
+    assert_refused_in_one_line(w, capsys, words, what)
 
 
 @pytest.mark.parametrize(("spec", "flags", "words"), [
