@@ -408,13 +408,17 @@ def _call(fn, *args, limit: CallLimit | None = None, when: str = ""):
             from exc  # fmt: skip
 
 
+def needs_prepare(agent: Agent) -> bool:
+    """Whether ``agent`` has ``prepare(info)``: it is built per episode and knows its sensors only
+    then (a Leaderboard agent, built for its route as the Leaderboard builds it)."""
+    return callable(getattr(agent, "prepare", None))
+
+
 def agent_prepare(agent: Agent, info: EpisodeInfo) -> None:
-    """``agent.prepare(info)`` for an agent that has it -- one that is built per episode and knows
-    its sensors only then (a Leaderboard agent, built for its route as the Leaderboard builds it);
-    an ``AgentError`` when it raises. Not under the agent-call limit (building an agent is not)."""
-    prepare = getattr(agent, "prepare", None)
-    if callable(prepare):
-        _call(prepare, info)
+    """``agent.prepare(info)`` for an agent that has it (``needs_prepare``); an ``AgentError`` when
+    it raises. Not under the agent-call limit (building an agent is not)."""
+    if needs_prepare(agent):
+        _call(agent.prepare, info)
 
 
 def agent_sensors(agent: Agent) -> Sensors:

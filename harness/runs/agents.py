@@ -173,8 +173,6 @@ def probe_leaderboard_agent(spec: str, suite_path: str, route_id: int, weather: 
     wrong (the rule broken, what the agent raised)."""
     import multiprocessing
 
-    from sumodrive.harness.core.errors import SumodriveError
-
     ctx = multiprocessing.get_context("spawn")
     recv, send = ctx.Pipe(duplex=False)
     proc = ctx.Process(target=_probe_main, args=(send, spec, suite_path, route_id, weather, seed, scoring,
@@ -216,11 +214,9 @@ def _probe_main(conn, spec: str, suite_path: str, route_id: int, weather: str, s
                 sensor_rules: bool) -> None:  # fmt: skip
     """The throw-away process of ``probe_leaderboard_agent``: sends ``(kind, value)`` and exits at
     once (no clean-up of the agent: it is never stepped, so the Leaderboard would not destroy it)."""
-    from sumodrive.harness.agents.base import INTERRUPTS
     from sumodrive.harness.agents.carla_sensors import SensorRuleError
     from sumodrive.harness.agents.leaderboard import LeaderboardAgent, LeaderboardAgentError, parse_spec
     from sumodrive.harness.core.config import load_suite
-    from sumodrive.harness.core.errors import SumodriveError
     from sumodrive.harness.core.threads import single_thread
     from sumodrive.harness.eval.episode import prepare_episode
 

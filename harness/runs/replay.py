@@ -152,7 +152,7 @@ def replay(
     from sumodrive.harness.core.progress import progress_bar
     from sumodrive.harness.core.threads import single_thread
     from sumodrive.harness.eval.episode import prepare_episode, run_episode, trajectory_sha256
-    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors
+    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors, needs_prepare
     from sumodrive.harness.runs.agents import check_device, resolve_agent
     from sumodrive.render.renderer import renderer_for
 
@@ -204,9 +204,9 @@ def replay(
     limit = manifest.get("agent_timeout_s", DEFAULT_AGENT_TIMEOUT_S) or None  # the run's; 0: none
     capture = None
     try:
-        # an agent built per episode (a Leaderboard agent) is built for this route before its sensors are read
-        agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, manifest["scoring"])
-                      .episode.info)  # fmt: skip
+        if needs_prepare(agent):  # built per episode (a Leaderboard agent): for this route, before its sensors
+            agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, manifest["scoring"])
+                          .episode.info)  # fmt: skip
         capture = CaptureAgent(agent) if (video or fcd) else None
         driver = capture or agent
         renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None

@@ -201,7 +201,7 @@ def run_task(task: EpisodeTask, agent_object: object | None = None) -> tuple[dic
     agent, which drives instead of one built from ``task.agent`` and is not closed."""
     from sumodrive.harness.agents.base import INTERRUPTS, AgentError, AgentTimeout, agent_name, close_agent, exc_text
     from sumodrive.harness.eval.episode import prepare_episode, run_episode
-    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors
+    from sumodrive.harness.eval.loop import agent_prepare, agent_sensors, needs_prepare
     from sumodrive.harness.runs.agents import resolve_agent
     from sumodrive.render.renderer import renderer_for
 
@@ -222,8 +222,9 @@ def run_task(task: EpisodeTask, agent_object: object | None = None) -> tuple[dic
         agent_label = agent_name(agent)
         try:
             single_thread()  # the agent may have imported torch or numba
-            # an agent built per episode (a Leaderboard agent) is built for this route before its sensors are read
-            agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, task.scoring).episode.info)
+            if needs_prepare(agent):  # built per episode (a Leaderboard agent): for this route, before its sensors
+                agent_prepare(agent, prepare_episode(suite, key.route_id, key.weather, key.seed, task.scoring)
+                              .episode.info)  # fmt: skip
             renderer = renderer_for(suite.town) if agent_sensors(agent).cameras else None
             result = run_episode(suite, key.route_id, key.weather, key.seed, agent, scoring=task.scoring,
                                  renderer=renderer, agent_timeout_s=task.agent_timeout_s or None)  # fmt: skip
