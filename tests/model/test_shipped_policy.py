@@ -23,7 +23,9 @@ def test_the_shipped_attention_loss_policy_is_the_default_agent():
     meta = agent.meta
     assert meta["method"] == "att-loss" and meta["att_weight"] == 10.0 and meta["preset"]["name"] == "cpu"
     assert meta["appearance_version"] == APPEARANCE_VERSION and meta["towns_used"] == ["town01"]
-    assert set(meta["rounds_used"]) == {"0", "1", "2"}  # the expert data and two on-policy rounds
+    assert set(meta["rounds_used"]) == {"0", "1", "2", "3", "4", "5"}  # the expert data and five on-policy rounds
+    assert meta["augment"]["library"] == "albumentations" and meta["backbone_weights_sha256"]  # the issue-25 recipe
+    assert meta["weathers_used"] == ["ClearNoon", "ClearSunset", "HardRainNoon", "WetNoon"] and not meta["allow_test_weather"]
 
 
 def test_the_shipped_policy_drives_off_and_follows_the_route():
