@@ -33,9 +33,9 @@ from sumodrive.harness.agents.base import INTERRUPTS, Agent, BrakeAgent, exc_tex
 from sumodrive.harness.core.errors import SumodriveError
 
 #: The learned policy shipped with sumodrive: CIL++ trained with the Attention Loss (cpu preset) on
-#: 2 h of town01 busy expert data and five rounds of its own DAgger data, 6.5 h in all, in the four
-#: training weathers (report: ``model/policies/README.md``). It is the default agent when present;
-#: ``expert`` otherwise.
+#: 2 h of town01 busy expert data and five DAgger rounds (earlier policies drive, the expert labels),
+#: 6.5 h in all, in the four training weathers (report: ``model/policies/README.md``). It is the
+#: default agent when present; ``expert`` otherwise.
 SHIPPED_POLICY = Path(__file__).resolve().parents[2] / "model" / "policies" / "cilpp-att-loss_town01-busy-dagger5.pt"
 DEFAULT_AGENT = str(SHIPPED_POLICY) if SHIPPED_POLICY.is_file() else "expert"
 AGENT_FORMS = "'expert', 'brake', a checkpoint file path, 'pkg.module:Class', or 'leaderboard:PATH/agent.py[:CONFIG]'"

@@ -25,7 +25,8 @@ def test_the_shipped_attention_loss_policy_is_the_default_agent():
     assert meta["appearance_version"] == APPEARANCE_VERSION and meta["towns_used"] == ["town01"]
     assert set(meta["rounds_used"]) == {"0", "1", "2", "3", "4", "5"}  # the expert data and five on-policy rounds
     assert meta["augment"]["library"] == "albumentations" and meta["backbone_weights_sha256"]  # the issue-25 recipe
-    assert meta["weathers_used"] == ["ClearNoon", "ClearSunset", "HardRainNoon", "WetNoon"] and not meta["allow_test_weather"]
+    assert meta["weathers_used"] == ["ClearNoon", "ClearSunset", "HardRainNoon", "WetNoon"]
+    assert not meta["allow_test_weather"]
 
 
 def test_the_shipped_policy_drives_off_and_follows_the_route():
