@@ -90,9 +90,8 @@ BOUNDARY = [
                                       "{W}/{LONG}.mp4"], "shorter name"),
     ("replay --fcd under a file", ["replay", "{run}", "--episode", "0:ClearNoon:0", "--fcd", "{W}/file.txt/f.xml"],
      "is a file"),
-    pytest.param("replay --video in a read-only folder", ["replay", "{run}", "--episode", "0:ClearNoon:0", "--video",
-                                                          "{W}/readonly/v.mp4"], "not writable",
-                 marks=pytest.mark.skipif(ROOT, reason="root may write into a read-only folder")),
+    ("replay --video in a read-only folder", ["replay", "{run}", "--episode", "0:ClearNoon:0", "--video",
+                                              "{W}/readonly/v.mp4"], "not writable"),
     ("masks --out under a file", ["masks", "{data}", "--frame", "x:0", "--out", "{W}/file.txt/m.png"], "is a file"),
     ("evaluate --out under a file", ["evaluate", "--suite", "{suite}", "--agent", "brake", "--out",
                                      "{W}/file.txt/run"], "is a file"),
@@ -100,7 +99,21 @@ BOUNDARY = [
 
 
 @pytest.mark.parametrize(("name", "argv", "words"), BOUNDARY, ids=[getattr(c, "values", c)[0] for c in BOUNDARY])
-def test_os_errors_are_one_line(name, argv, words, workspace, capsys):
+def test_os_errors_are_one_line(name, argv, words, workspace, capsys, monkeypatch):
+    if ROOT and "read-only" in name:
+        # root's access(2) ignores the mode bits (CI runs as root): the OS is made to answer as it
+        # does for any other user, from the bits, so that the refusal path runs here too
+        from sumodrive.harness.core import folders
+
+        real_access = os.access
+
+        def access_by_mode(path, mode, *args, **kwargs):
+            bits = os.stat(path).st_mode
+            if mode & os.W_OK and not bits & 0o222:
+                return False
+            return real_access(path, mode, *args, **kwargs)
+
+        monkeypatch.setattr(folders.os, "access", access_by_mode)
     _refused(argv, words, workspace, capsys)
 
 
