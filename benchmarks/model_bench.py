@@ -278,14 +278,16 @@ def print_policy(res: dict, threads: int) -> None:
           f"frozen = not frozen bit for bit: {res['_jit_same_bits']}")  # fmt: skip
 
 
-#: Training paths compared by ``--train-paths``: (precision, channels_last); the first (the fp32
-#: path that was the default before) is the baseline, the cpu preset's own path is the value.
-#: The third field: every layer's attention weights materialised (the step before the fused kernel
-#: ran the layers the Attention Loss does not read), else only the supervised layer's.
-TRAIN_PATHS = {"fp32": ("fp32", False, False), "fp32, all weights (before)": ("fp32", False, True),
-               "fp32 channels_last": ("fp32", True, False), "bf16": ("bf16", False, False),
-               "bf16 channels_last, all weights (before)": ("bf16", True, True),
-               "bf16 channels_last (the preset's)": ("bf16", True, False)}  # fmt: skip
+#: Training paths compared by ``--train-paths``: (precision, channels_last, all attention weights,
+#: attention_fp32); the first (the fp32 path) is the baseline, the cpu preset's own path is the
+#: value. The third field: every layer's attention weights materialised (the step before the fused
+#: kernel ran the layers the Attention Loss does not read), else only the supervised layer's. The
+#: fourth: under bf16, the whole attention block in fp32 (``block``) or only its core (``core``).
+TRAIN_PATHS = {"fp32": ("fp32", False, False, "block"), "fp32, all weights (before)": ("fp32", False, True, "block"),
+               "fp32 channels_last": ("fp32", True, False, "block"), "bf16": ("bf16", False, False, "block"),
+               "bf16 channels_last, all weights": ("bf16", True, True, "block"),
+               "bf16 channels_last, attention block fp32 (before)": ("bf16", True, False, "block"),
+               "bf16 channels_last, attention core fp32": ("bf16", True, False, "core")}  # fmt: skip
 
 
 def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str, list[float]]:
@@ -306,8 +308,8 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     loader_batch = {"images": d["images"], "speed": d["speed"], "command": d["command_onehot"],
                     "action": d["actions"], "target": d["att_target"]}  # fmt: skip
     jobs = {}
-    for name, (precision, channels_last, all_attention) in TRAIN_PATHS.items():
-        preset = replace(base, precision=precision, channels_last=channels_last)
+    for name, (precision, channels_last, all_attention, attention_fp32) in TRAIN_PATHS.items():
+        preset = replace(base, precision=precision, channels_last=channels_last, attention_fp32=attention_fp32)
         torch.manual_seed(0)
         model = prepare_for_training(CILpp(cfg).train(), preset)
         opt = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
@@ -350,9 +352,10 @@ def main() -> None:
         base = sps["fp32"]
         print(f"cpu preset training step, batch {batch}, {args.train_threads} thread(s), {args.steps} timed steps each")
         for name, v in sps.items():
-            print(f"  {name:<42} {v:7.1f} samples/s  x{v / base:.2f}")
+            print(f"  {name:<50} {v:7.1f} samples/s  x{v / base:.2f}")
         cpu = PRESETS["cpu"]
-        adopted = next(n for n, path in TRAIN_PATHS.items() if path == (cpu.precision, cpu.channels_last, False))
+        adopted = next(n for n, path in TRAIN_PATHS.items()
+                       if path == (cpu.precision, cpu.channels_last, False, cpu.attention_fp32))  # fmt: skip
         old_fp32 = sps["fp32, all weights (before)"]
         print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[adopted], 2), "unit": "samples/s",
                           "path": adopted, "baseline": round(base, 2),

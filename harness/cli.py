@@ -262,7 +262,8 @@ def _train(args) -> int:
     overrides = {k: v for k, v in (("frame_stride", args.frame_stride), ("standstill_keep", args.standstill_keep),
                                    ("precision", args.precision), ("speed_loss_weight", args.speed_weight),
                                    ("balance_bins", args.balance_bins or None), ("augment", args.augment),
-                                   ("aux_weight", args.aux_weight)) if v is not None}  # fmt: skip
+                                   ("aux_weight", args.aux_weight), ("attention_fp32", args.attention_fp32))
+                 if v is not None}  # fmt: skip
     if overrides:
         try:
             preset = dataclasses.replace(preset, **overrides)
@@ -588,6 +589,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "(speed, accelerating) bins instead of thinning the waits alone")  # fmt: skip
     tr.add_argument("--precision", choices=["fp32", "bf16"], help="the training forward's precision (bf16: autocast; "
                     "default: the preset's)")  # fmt: skip
+    tr.add_argument("--attention-fp32", choices=["block", "core"], help="under bf16: what of each attention block "
+                    "stays fp32, the whole block or only its scores/softmax/weighted sum (default: the preset's)")
     tr.add_argument("--augment", action="store_true", default=None, help="photometric augmentation of the training "
                     "images (model/augment.py; default: the preset's)")  # fmt: skip
     tr.add_argument("--aux-weight", type=T.weight, help="weight of auxiliary segmentation + depth losses on the "

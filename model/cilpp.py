@@ -15,6 +15,7 @@ tensors whose rows (queries) sum to 1 over the keys (last axis).
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from dataclasses import asdict, dataclass, fields
 
 import torch
@@ -173,6 +174,11 @@ def flatten_camera_major(features: torch.Tensor) -> torch.Tensor:
 class SelfAttention(nn.Module):
     """Multi-head self-attention that also returns its head-averaged attention weights."""
 
+    #: Under autocast, also the q/k/v and output projections in fp32 (``TrainPreset.attention_fp32``
+    #: ``block``, set by ``model.train.prepare_for_training``), else only the attention core. No
+    #: effect without autocast (inference, fp32 training): everything is fp32 there.
+    fp32_projections: bool = True
+
     def __init__(self, d_model: int, n_heads: int) -> None:
         super().__init__()
         self.n_heads = n_heads
@@ -180,24 +186,28 @@ class SelfAttention(nn.Module):
         self.out = nn.Linear(d_model, d_model)
 
     def forward(self, x: torch.Tensor, need_weights: bool = True) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """x (B, N, d) -> (output (B, N, d), attention (B, N, N) averaged over heads), in fp32 also
-        under training's bf16 autocast: the attention weights are what the Attention Loss compares
-        with the masks, and of the bf16 variants measured (``model.presets``) only this one kept a
-        short training's validation loss within 2 % of fp32's. ``need_weights=False`` computes the
-        same fp32 attention with PyTorch's fused ``scaled_dot_product_attention`` (the weights are
-        never materialised; the output agrees to float rounding) and returns None for them."""
-        with torch.autocast(x.device.type, enabled=False):
-            x = x.float()
+        """x (B, N, d) -> (output (B, N, d), attention (B, N, N) averaged over heads). The scores,
+        softmax and weighted sum run in fp32 also under training's bf16 autocast: the attention
+        weights are what the Attention Loss compares with the masks (``model.presets`` has the bf16
+        variants measured); with ``fp32_projections`` the q/k/v and output projections too.
+        ``need_weights=False`` computes the same fp32 attention with PyTorch's fused
+        ``scaled_dot_product_attention`` (the weights are never materialised; the output agrees to
+        float rounding) and returns None for them."""
+        keep_all = self.fp32_projections and torch.is_autocast_enabled(x.device.type)
+        with torch.autocast(x.device.type, enabled=False) if keep_all else nullcontext():
+            x = x.float() if keep_all else x
             b, n, d = x.shape
             head_dim = d // self.n_heads
             qkv = self.qkv(x).reshape(b, n, 3, self.n_heads, head_dim).permute(2, 0, 3, 1, 4)  # (3, B, H, N, hd)
-            q, k, v = qkv[0], qkv[1], qkv[2]
-            if not need_weights:
-                out = nn.functional.scaled_dot_product_attention(q, k, v)  # (B, H, N, hd)
-                return self.out(out.transpose(1, 2).reshape(b, n, d)), None
-            weights = torch.softmax(q @ k.transpose(-2, -1) * head_dim**-0.5, dim=-1)  # (B, H, N, N)
-            out = (weights @ v).transpose(1, 2).reshape(b, n, d)  # (B, N, d)
-            return self.out(out), weights.mean(dim=1)
+            with torch.autocast(x.device.type, enabled=False):
+                q, k, v = qkv[0].float(), qkv[1].float(), qkv[2].float()
+                if not need_weights:
+                    out, weights = nn.functional.scaled_dot_product_attention(q, k, v), None  # (B, H, N, hd)
+                else:
+                    weights = torch.softmax(q @ k.transpose(-2, -1) * head_dim**-0.5, dim=-1)  # (B, H, N, N)
+                    out = weights @ v
+            out = self.out(out.transpose(1, 2).reshape(b, n, d))  # (B, N, d)
+            return out, None if weights is None else weights.mean(dim=1)
 
 
 class EncoderLayer(nn.Module):

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 from sumodrive.model.cilpp import CILppConfig, token_grid
 
 PRECISIONS = ("fp32", "bf16")
+ATTENTION_FP32 = ("block", "core")
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,9 @@ class TrainPreset:
     precision: ``fp32``, or ``bf16``: the training forward under bf16 autocast (fp32 master
       weights, losses and optimiser; validation in fp32).
     channels_last: the network's weights (and so its convolutions) in channels-last memory format.
+    attention_fp32: what of each self-attention block stays in fp32 under bf16 autocast:
+      ``block`` (the q/k/v and output projections too, as before) or ``core`` (only the scores,
+      softmax and weighted sum; the projections run in bf16 like every other linear layer).
     """
 
     name: str
@@ -68,6 +72,7 @@ class TrainPreset:
     balance_bins: bool = False
     augment: bool = False
     aux_weight: float = 0.0
+    attention_fp32: str = "block"
 
     def __post_init__(self) -> None:
         if self.epochs < 1 or self.batch_size < 1 or self.frame_stride < 1:
@@ -78,6 +83,8 @@ class TrainPreset:
             raise ValueError(f"aux_weight must be >= 0, got {self.aux_weight}")
         if self.speed_loss_weight < 0:
             raise ValueError(f"speed_loss_weight must be >= 0, got {self.speed_loss_weight}")
+        if self.attention_fp32 not in ATTENTION_FP32:
+            raise ValueError(f"attention_fp32 must be one of {ATTENTION_FP32}, got {self.attention_fp32!r}")
         if self.precision not in PRECISIONS:
             raise ValueError(f"precision must be one of {PRECISIONS}, got {self.precision!r}")
         if self.lr <= 0 or self.lr_floor < 0 or not 0 < self.lr_gamma <= 1:

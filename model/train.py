@@ -65,6 +65,7 @@ from sumodrive.model.cilpp import (
     SPEED_SCALE_MPS,
     CILpp,
     CILppConfig,
+    SelfAttention,
 )
 from sumodrive.model.dataset import DrivingDataset, list_episodes, select_episodes, split_episodes
 from sumodrive.model.losses import action_loss, attention_loss
@@ -579,7 +580,7 @@ def train(cfg: TrainConfig) -> TrainResult:
 #: Preset fields added after runs were stored: left out of the run's record at their defaults, so
 #: that those runs still resume.
 _NEW_PRESET_FIELDS = {"precision": "fp32", "channels_last": False, "speed_loss_weight": 0.0, "balance_bins": False,
-                      "augment": False, "aux_weight": 0.0}
+                      "augment": False, "aux_weight": 0.0, "attention_fp32": "block"}
 
 
 def _preset_dict(preset: TrainPreset) -> dict:
@@ -630,7 +631,11 @@ def _batch_inputs(batch: dict, device: torch.device, with_masks: bool):
 
 
 def prepare_for_training(model: CILpp, preset: TrainPreset) -> CILpp:
-    """The preset's memory format for the weights (channels-last)."""
+    """The preset's memory format for the weights (channels-last) and the part of each attention
+    block kept in fp32 under autocast."""
+    for module in model.modules():
+        if isinstance(module, SelfAttention):
+            module.fp32_projections = preset.attention_fp32 == "block"
     if preset.channels_last:
         model.to(memory_format=torch.channels_last)
     return model

@@ -262,3 +262,29 @@ def test_attention_weights_stay_fp32_under_bf16_autocast(small):
         assert b.dtype == torch.float32 and torch.equal(a, c)
         assert torch.allclose(b.sum(-1), torch.ones_like(b.sum(-1)), atol=1e-5)
         assert (b - a).abs().max() < 0.05 * a.max()
+
+
+def test_attention_core_only_in_fp32_runs_the_projections_in_bf16(small):
+    """``fp32_projections`` off (``TrainPreset.attention_fp32 = "core"``): under bf16 autocast the
+    q/k/v and output projections run in bf16 (so the weights differ from the whole-block-fp32
+    ones), the scores and softmax still in fp32 (fp32 weights, rows summing to one, close to the
+    fp32 network's); outside autocast both settings are the fp32 arithmetic, bit for bit."""
+    from sumodrive.model.cilpp import SelfAttention
+
+    torch.manual_seed(0)
+    model = CILpp(small).eval()
+    inputs = make_inputs(small, batch=2)
+    attns = [m for m in model.modules() if isinstance(m, SelfAttention)]
+    with torch.no_grad():
+        _, fp32 = model(*inputs)
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            _, block = model(*inputs)
+        for m in attns:
+            m.fp32_projections = False
+        _, fp32_core = model(*inputs)
+        with torch.autocast("cpu", dtype=torch.bfloat16):
+            _, core = model(*inputs)
+    for a, b, c, d in zip(fp32, fp32_core, block, core, strict=True):
+        assert torch.equal(a, b) and d.dtype == torch.float32 and not torch.equal(c, d)
+        assert torch.allclose(d.sum(-1), torch.ones_like(d.sum(-1)), atol=1e-5)
+        assert (d - a).abs().max() < 0.05 * a.max()

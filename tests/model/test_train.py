@@ -191,6 +191,24 @@ def test_bf16_channels_last_path_trains_like_fp32_and_is_recorded(data, tmp_path
     assert agent.config.n_commands >= 4
     with pytest.raises(ValueError, match="precision"):
         replace(tiny_preset, precision="fp16")
+    assert "attention_fp32" not in meta["preset"]  # the default, the whole block: runs stored before resume
+
+
+def test_attention_core_fp32_is_an_option_recorded_and_set_on_the_network(data, tmp_path, cfg, tiny_preset):
+    """``attention_fp32="core"``: the run records it, the network it trains has the projections out
+    of fp32, its losses fall like the whole-block run's, and a bad value is refused."""
+    from sumodrive.model.cilpp import CILpp, SelfAttention
+    from sumodrive.model.train import prepare_for_training
+
+    preset = replace(tiny_preset, precision="bf16", channels_last=True, attention_fp32="core")
+    net = prepare_for_training(CILpp(preset.model), preset)
+    assert all(not m.fp32_projections for m in net.modules() if isinstance(m, SelfAttention))
+    res = train(cfg(data, tmp_path / "core", preset=preset, epochs=2))
+    rows = _rows(res.metrics)
+    assert float(rows[-1]["train_action_loss"]) < float(rows[0]["train_action_loss"])
+    assert read_checkpoint(res.best).meta["preset"]["attention_fp32"] == "core"
+    with pytest.raises(ValueError, match="attention_fp32"):
+        replace(tiny_preset, attention_fp32="half")
 
 
 def test_speed_head_and_balanced_bins_train_record_and_drive(data, tmp_path, cfg, tiny_preset):
