@@ -166,13 +166,25 @@ PAPER = TrainPreset(
 #: the 1 h data, training seeds 0/1/2 (two runs side by side), final objective (val action L1 +
 #: 10 x attention KL; the seeds themselves spread 20 %):
 #:   fp32                                        2.297 / 1.870 / 1.980   mean 2.049
-#:   bf16, attention block in fp32 (adopted)     2.393 / 1.872 / 1.925   mean 2.064  (+0.7 %)
+#:   bf16, attention block in fp32 (adopted then) 2.393 / 1.872 / 1.925   mean 2.064  (+0.7 %)
 #:   bf16, attention matmuls bf16, softmax fp32  2.508 / 1.814 / 2.094   mean 2.138  (+4.3 %)
 #:   the same, the supervised layer's in fp32    2.566 / 1.847 / 2.048   mean 2.154  (+5.1 %)
 #: (seed 0 with the whole attention in bf16: +12 %). Only the first stays within 2 %, so the cpu
 #: preset trains under bf16 autocast with channels-last weights and ``SelfAttention`` in fp32;
 #: that costs speed (the attention is ~30 % of the bf16 step): 1.5-1.8x fp32 in runs on a loaded
 #: machine against 2.0-2.2x for the bf16-matmul variants. ``--precision fp32`` gives the old path.
+#: The fp32 block was then mostly its projections: per step, q/k/v and output projections in fp32
+#: ~60 ms of ~250 (torch profiler), the scores/softmax/weighted sum ~50 ms. ``attention_fp32="core"``
+#: (adopted) keeps only the latter in fp32 and runs the projections in bf16 like every other linear
+#: layer: 163.5 samples/s against fp32's 79.0 (2.07x; the whole block in fp32 131.7, 1.67x; quiet
+#: core, the other running an evaluation). Quality: 2-epoch runs of the shipped recipe (att-loss,
+#: augmentation, the pretrained encoder; ``--hours 1`` of the 6.5 h data, seeds 0/1/2, one core),
+#: objective val action L1 + 10 x attention KL:
+#:   fp32                                       0.786 / 1.038 / 0.945   mean 0.923
+#:   bf16, attention block in fp32 (before)     0.792 / 1.070 / 0.935   mean 0.933  (+1.0 %)
+#:   bf16, attention core in fp32 (adopted)     0.796 / 1.001 / 0.924   mean 0.907  (-1.7 %)
+#: (``sumodrive train --data D --preset cpu --method att-loss --seed S --augment --backbone-weights
+#: results/unseen-weather/pretrain --hours 1 --epochs 2 [--precision fp32 | --attention-fp32 X]``).
 CPU = TrainPreset(
     name="cpu",
     model=CILppConfig(
@@ -197,6 +209,7 @@ CPU = TrainPreset(
     standstill_keep=0.05,
     precision="bf16",
     channels_last=True,
+    attention_fp32="core",
 )
 
 PRESETS: dict[str, TrainPreset] = {p.name: p for p in (PAPER, CPU)}

@@ -191,7 +191,12 @@ def test_bf16_channels_last_path_trains_like_fp32_and_is_recorded(data, tmp_path
     assert agent.config.n_commands >= 4
     with pytest.raises(ValueError, match="precision"):
         replace(tiny_preset, precision="fp16")
-    assert "attention_fp32" not in meta["preset"]  # the default, the whole block: runs stored before resume
+    # the cpu preset's (and so the tiny one's) attention core in fp32 is recorded; the whole block,
+    # the setting of every run stored before the option, is left out, so that those runs resume
+    from sumodrive.model.train import _preset_dict
+
+    assert meta["preset"]["attention_fp32"] == "core"
+    assert "attention_fp32" not in _preset_dict(replace(preset, attention_fp32="block"))
 
 
 def test_attention_core_fp32_is_an_option_recorded_and_set_on_the_network(data, tmp_path, cfg, tiny_preset):
