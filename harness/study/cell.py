@@ -247,7 +247,7 @@ class _Cell:
                 rnd = recipe.rounds[k - 1]
                 driver = self._checked(f"train-{k - 1}")
                 self.step(f"round-{k}", lambda k=k, rnd=rnd, driver=driver: self._round(data, k, rnd, driver))
-            start = {"backbone": backbone} if (k == 0 or not recipe.warm_start) else {"init_from": ckpt}
+            start = {"backbone": backbone} if (k == 0 or not recipe.rounds[k - 1].warm_start) else {"init_from": ckpt}
             epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
             self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start))
             ckpt = self._checked(f"train-{k}")

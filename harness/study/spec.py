@@ -122,6 +122,8 @@ class _Round(FileSchema):
     hours: _Hours = Field(description="simulated hours of the round, over the cell's weathers")
     beta: _Unit = Field(description="probability that the expert drives a segment, 0-1")
     epochs: _Epochs | None = None
+    warm_start: StrictBool | None = Field(None, description="train after the round from the last checkpoint "
+                                          "(true) or afresh (false); default: the recipe's warm_start")
 
 
 class _Model(FileSchema):
@@ -151,6 +153,7 @@ class _Train(FileSchema):
     standstill_keep: _Fraction | None = None
     attention_layer: StrictInt | None = None
     precision: Literal["fp32", "bf16"] | None = None
+    attention_fp32: Literal["block", "core"] | None = None
     channels_last: StrictBool | None = None
     speed_loss_weight: _Weight | None = None
     balance_bins: StrictBool | None = None
@@ -233,10 +236,18 @@ class _SpecFile(FileSchema):
     expert: _Expert = Field(description="the shared expert collection {data: ..., weathers: ..., hours: ...}")
     weather_sets: dict[_Name, _Weathers] = {}
     recipes: Annotated[dict[_Name, _Recipe], Field(min_length=1)] = Field(description="named recipes {NAME: {...}}")
-    grid: _Grid = Field(description="{method: [...], hours: [...], seed: [...], recipe: [...]}")
+    grid: _Grid = Field(description="{method: [...], hours: [...], seed: [...], recipe: [...]}, or a list of such "
+                                    "grids (the union of their cells)")
     evaluate: _Evaluate = Field(description="{seeds: train, suites: [{name: ..., suite: ...}]}")
     resources: _Resources = _Resources()
     figures: _Figures = _Figures()
+
+
+class _SpecFileGrids(_SpecFile):
+    """A study spec whose grid is a list of grids (their cells' union, in their order)."""
+
+    grid: Annotated[list[_Grid], Field(min_length=1)] = Field(description="a list of {method: [...], hours: [...], "
+                                                                          "seed: [...], recipe: [...]}")
 
 
 # ------------------------------------------------------------------ what a spec resolves to
@@ -267,6 +278,7 @@ class Round:
     hours: float
     beta: float
     epochs: int
+    warm_start: bool
 
 
 @dataclass(frozen=True)
@@ -380,7 +392,7 @@ def load_spec(path: str | Path) -> Study:
     raw = read_yaml_file(path)
     if not isinstance(raw, dict):
         raise SumodriveError(f"{path}: expected a mapping with fields {', '.join(_SpecFile.model_fields)}")
-    f = validate_file(_SpecFile, raw, str(path))
+    f = validate_file(_SpecFileGrids if isinstance(raw.get("grid"), list) else _SpecFile, raw, str(path))
     where = str(path)
 
     def bad(field: str, text: str) -> SumodriveError:
@@ -391,51 +403,54 @@ def load_spec(path: str | Path) -> Study:
                     float(e.noise_injection), e.image_size, float(e.max_episode_s), e.subset_seed)  # fmt: skip
     _training_only(expert.weathers, "expert.weathers", bad)
     sets = {name: tuple(ws) for name, ws in f.weather_sets.items()}
-    if f.grid.weathers is None:
-        grid_weathers = [("expert", expert.weathers)]
-    else:
-        unknown = [n for n in f.grid.weathers if n not in sets]
-        if unknown:
-            have = ", ".join(sets) or "none"
-            raise bad("grid.weathers", f"names weather set {unknown[0]!r}, which weather_sets lacks (the spec's "
-                                       f"sets: {have}); add it to weather_sets or drop it")  # fmt: skip
-        grid_weathers = [(n, sets[n]) for n in f.grid.weathers]
-    for name, ws in grid_weathers:
-        place = f"weather_sets.{name}" if name != "expert" else "expert.weathers"
-        _training_only(ws, place, bad)
-        outside = [w for w in ws if w not in expert.weathers]
-        if outside:
-            raise bad(place, f"{', '.join(outside)} is not among expert.weathers ({', '.join(expert.weathers)}): "
-                             "a cell's hours come from the expert collection; add it there or drop it")  # fmt: skip
-
-    recipes = {}
-    for name in f.grid.recipe:
-        if name not in f.recipes:
-            raise bad("grid.recipe", f"names recipe {name!r}, which recipes lacks (the spec's recipes: "
-                                     f"{', '.join(f.recipes)}); add it or drop it")  # fmt: skip
-        recipes[name] = _resolve_recipe(name, f.recipes[name], f"{where}: field 'recipes.{name}'")
-    per_weather_have = _frames(expert.hours / len(expert.weathers))
-    for h in f.grid.hours:
-        for name, ws in grid_weathers:
-            if _frames(h / len(ws)) > per_weather_have:
-                raise bad("grid.hours", f"{h:g} h over {len(ws)} weather(s) ({name}) takes {h / len(ws):g} h of "
-                                        f"each, but the expert collection holds {expert.hours / len(expert.weathers):g}"
-                                        " h per weather; raise expert.hours or ask for fewer hours")  # fmt: skip
-
+    grids = f.grid if isinstance(f.grid, list) else [f.grid]
+    recipes: dict = {}
     cells: dict[str, Cell] = {}
-    for seed in f.grid.seed:
-        for h in f.grid.hours:
-            for method in f.grid.method:
-                for lam in f.grid.att_weight or [None]:
-                    for wname, ws in grid_weathers:
-                        for rname in f.grid.recipe:
-                            recipe = recipes[rname]
-                            if method == "att-loss":
-                                lam_v = float(lam if lam is not None else recipe.preset.attention_loss_weight)
-                            else:
-                                lam_v = None
-                            cid = cell_id(method, lam_v, float(h), wname, rname, seed)
-                            cells.setdefault(cid, Cell(cid, method, lam_v, float(h), wname, ws, seed, recipe))
+    for gi, g in enumerate(grids):
+        gname = f"grid[{gi}]" if isinstance(f.grid, list) else "grid"
+        if g.weathers is None:
+            grid_weathers = [("expert", expert.weathers)]
+        else:
+            unknown = [n for n in g.weathers if n not in sets]
+            if unknown:
+                have = ", ".join(sets) or "none"
+                raise bad(f"{gname}.weathers", f"names weather set {unknown[0]!r}, which weather_sets lacks (the "
+                                               f"spec's sets: {have}); add it to weather_sets or drop it")  # fmt: skip
+            grid_weathers = [(n, sets[n]) for n in g.weathers]
+        for name, ws in grid_weathers:
+            place = f"weather_sets.{name}" if name != "expert" else "expert.weathers"
+            _training_only(ws, place, bad)
+            outside = [w for w in ws if w not in expert.weathers]
+            if outside:
+                raise bad(place, f"{', '.join(outside)} is not among expert.weathers ({', '.join(expert.weathers)}): "
+                                 "a cell's hours come from the expert collection; add it there or drop it")  # fmt: skip
+        for name in g.recipe:
+            if name not in f.recipes:
+                raise bad(f"{gname}.recipe", f"names recipe {name!r}, which recipes lacks (the spec's recipes: "
+                                             f"{', '.join(f.recipes)}); add it or drop it")  # fmt: skip
+            recipes[name] = _resolve_recipe(name, f.recipes[name], f"{where}: field 'recipes.{name}'")
+        per_weather_have = _frames(expert.hours / len(expert.weathers))
+        for h in g.hours:
+            for name, ws in grid_weathers:
+                if _frames(h / len(ws)) > per_weather_have:
+                    have_h = expert.hours / len(expert.weathers)
+                    raise bad(f"{gname}.hours", f"{h:g} h over {len(ws)} weather(s) ({name}) takes {h / len(ws):g} "
+                                                f"h of each, but the expert collection holds {have_h:g} h per "
+                                                "weather; raise expert.hours or ask for fewer hours")  # fmt: skip
+
+        for seed in g.seed:
+            for h in g.hours:
+                for method in g.method:
+                    for lam in g.att_weight or [None]:
+                        for wname, ws in grid_weathers:
+                            for rname in g.recipe:
+                                recipe = recipes[rname]
+                                if method == "att-loss":
+                                    lam_v = float(lam if lam is not None else recipe.preset.attention_loss_weight)
+                                else:
+                                    lam_v = None
+                                cid = cell_id(method, lam_v, float(h), wname, rname, seed)
+                                cells.setdefault(cid, Cell(cid, method, lam_v, float(h), wname, ws, seed, recipe))
     if len(cells) > MAX_CELLS:
         raise bad("grid", f"makes {len(cells)} cells, more than {MAX_CELLS}; a smaller grid")
 
@@ -474,7 +489,7 @@ def load_spec(path: str | Path) -> Study:
                  cells_dir=cells_dir, expert=expert, cells=tuple(cells.values()), evaluations=evaluations,
                  eval_seeds=None if f.evaluate.seeds == "train" else tuple(f.evaluate.seeds),
                  scoring=f.evaluate.scoring, resources=resources, attention_frames=frames,
-                 methods=tuple(f.grid.method))  # fmt: skip
+                 methods=tuple(dict.fromkeys(m for g in grids for m in g.method)))  # fmt: skip
 
 
 def cell_id(method: str, att_weight: float | None, hours: float, weathers: str, recipe: str, seed: int) -> str:
@@ -536,8 +551,8 @@ def _resolve_recipe(name: str, r: _Recipe, where: str) -> Recipe:
         raise SumodriveError(f"{where}: {exc}; fix that value") from None
     epochs = r.epochs if r.epochs is not None else preset.epochs
     pretrain = r.pretrain.model_dump() if r.pretrain is not None else None
-    rounds = tuple(Round(float(x.hours), float(x.beta), x.epochs if x.epochs is not None else epochs)
-                   for x in r.rounds)  # fmt: skip
+    rounds = tuple(Round(float(x.hours), float(x.beta), x.epochs if x.epochs is not None else epochs,
+                         r.warm_start if x.warm_start is None else x.warm_start) for x in r.rounds)  # fmt: skip
     return Recipe(name, preset, epochs, pretrain, rounds, r.warm_start, r.checkpoint, float(r.segment_s))
 
 

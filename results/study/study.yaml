@@ -6,14 +6,21 @@
 #
 # run from the repository's root (paths are relative to it). It collects the shared expert
 # collection (4 h of town01 busy in the four training weathers, 96 px) into data/study-expert, then
-# runs 12 cells: {cilpp, att-loss} x {2, 4} h x training seeds {0, 1, 2}, each one's own expert
-# share (the same hours for both methods and every seed), the backbone pretrained on it, trained,
-# two DAgger rounds of 0.5 h of its own (its last checkpoint drives, the expert labels, beta 0.25),
-# trained again after each on its expert hours and its rounds, and evaluated with evaluation seed =
-# training seed on the three suites below. The cells (datasets, checkpoints, run folders; tens of
-# GB: the expert collection and its caches alone about 20 GB) go to results/runs/study
-# (git-ignored); study.csv, metrics_vs_hours.png and attention.png to this folder. About 60
-# core-hours; a killed study goes on where it stopped.
+# runs 14 cells: {cilpp, att-loss} x {2, 4} h x training seeds {0, 1, 2}, and seed 0 of both 2 h
+# cells without the pretrained encoder. Each cell: its own expert share (the same hours for both
+# methods and every seed), the backbone pretrained on it, trained, then the recipe issue 25
+# shipped (results/unseen-weather/README.md, policy A5): five DAgger rounds of its own (1, 0.5, 1,
+# 1 and 1 h; its last checkpoint drives, the expert labels, beta 0.25), 6 epochs warm-started from
+# the last checkpoint after each of the first four, and after the fifth 12 epochs afresh from the
+# pretrained encoder on all its hours; evaluated with evaluation seed = training seed on the three
+# suites below. The cells (datasets, checkpoints, run folders; tens of GB: the expert collection
+# and its caches alone about 20 GB) go to results/runs/study (git-ignored); study.csv,
+# metrics_vs_hours.png and attention.png to this folder. A killed study goes on where it stopped.
+#
+# The grids run in the order listed, so that a budget cut takes the last first: the 4 h cells'
+# seeds 1 and 2 (the issue's order of cuts). Estimated from issue 25's runs (2.07x step; two
+# trainings side by side): a 2 h cell ~5.5 core-hours (trainings ~4 h, rounds ~0.7 h, pretraining
+# 0.2 h, evaluation 0.75 h), a 4 h cell ~7; all 14 ~87 core-hours, without the last grid ~59.
 description: CIL++ and CIL++ with the Attention Loss against the expert hours (issue 28)
 out: results/study
 cells: results/runs/study
@@ -31,7 +38,7 @@ expert:
 weather_sets:
   training: [ClearNoon, WetNoon, HardRainNoon, ClearSunset]
 recipes:
-  dagger:
+  dagger5:
     # sumodrive train --preset cpu --method M --seed S --augment --backbone-weights <the cell's pretraining>
     preset: cpu
     epochs: 12
@@ -39,16 +46,30 @@ recipes:
     pretrain: {epochs: 8}
     # sumodrive collect ... --driver <the cell's last checkpoint> --beta 0.25 --round k, then train again
     rounds:
-      - {hours: 0.5, beta: 0.25}
-      - {hours: 0.5, beta: 0.25}
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 0.5, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 12, warm_start: false}
+    checkpoint: best
+  dagger5-scratch:
+    # the same without the pretrained encoder: does the encoder change the Attention Loss's effect?
+    preset: cpu
+    epochs: 12
+    augment: true
+    rounds:
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 0.5, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 6, warm_start: true}
+      - {hours: 1.0, beta: 0.25, epochs: 12, warm_start: false}
     checkpoint: best
 grid:
-  method: [cilpp, att-loss]
-  hours: [2, 4]
-  weathers: [training]
-  att_weight: [10]
-  seed: [0, 1, 2]
-  recipe: [dagger]
+  - {method: [cilpp, att-loss], hours: [2, 4], weathers: [training], att_weight: [10], seed: [0], recipe: [dagger5]}
+  - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [1, 2], recipe: [dagger5]}
+  - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [0],
+     recipe: [dagger5-scratch]}
+  - {method: [cilpp, att-loss], hours: [4], weathers: [training], att_weight: [10], seed: [1, 2], recipe: [dagger5]}
 evaluate:
   seeds: train
   scoring: lb1

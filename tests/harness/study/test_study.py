@@ -361,6 +361,26 @@ def test_a_share_is_drawn_per_weather_and_a_larger_one_holds_a_smaller(tmp_path,
     assert set(half) < set(one) < set(two)
 
 
+def test_a_list_of_grids_is_the_union_of_their_cells_and_a_round_may_set_its_own_start(tmp_path, monkeypatch,
+                                                                                        capsys):  # fmt: skip
+    monkeypatch.chdir(workspace(tmp_path))
+    spec = tmp_path / SPEC
+
+    def two_grids(r):
+        r["recipes"]["tiny"]["rounds"] = [{"hours": 0.001, "beta": 0.5, "warm_start": True},
+                                          {"hours": 0.001, "beta": 0.5, "epochs": 3}]  # fmt: skip
+        r["recipes"]["tiny"]["warm_start"] = False
+        r["grid"] = [dict(r["grid"]), {**r["grid"], "method": ["att-loss"], "seed": [0, 1]}]
+
+    _edit(spec, two_grids)
+    s = load_spec(spec)
+    assert [c.id for c in s.cells] == [CILPP, ATT, ATT.replace("_s0", "_s1")]  # the one cell both grids make, once
+    rounds = s.cells[0].recipe.rounds
+    assert [(r.epochs, r.warm_start) for r in rounds] == [(6, True), (3, False)]
+    _edit(spec, lambda r: r["grid"][1].update(recipe=["nope"]))
+    assert_refused_in_one_line(tmp_path, capsys, "field 'grid[1].recipe'")
+
+
 BAD_SPECS = [
     ("unknown field", lambda r: r.update(colour="red"), "unknown field(s) colour"),
     ("a mask method", lambda r: r["grid"].update(method=["soft-mask"]), "field 'grid.method[0]'"),
@@ -447,9 +467,17 @@ def test_a_spec_in_its_own_out_folder_is_accepted(tmp_path, monkeypatch, capsys)
     s = load_spec(Path("study") / SPEC)
     assert check_out(s.out, STUDY, keep=(SPEC,)) == Path("study")
     real = load_spec(REPO / "results" / "study" / "study.yaml")
-    assert len(real.cells) == 12 and {c.method for c in real.cells} == {"cilpp", "att-loss"}
+    assert len(real.cells) == 14 and {c.method for c in real.cells} == {"cilpp", "att-loss"}
     assert sorted({c.hours for c in real.cells}) == [2.0, 4.0] and sorted({c.seed for c in real.cells}) == [0, 1, 2]
+    pretrained = [c for c in real.cells if c.recipe.pretrain is not None]
+    assert len(pretrained) == 12 and {(c.hours, c.seed) for c in real.cells if c.recipe.pretrain is None} == {(2, 0)}
+    # the 4 h cells' seeds 1 and 2, the first a budget cut takes, run last
+    assert {(c.hours, c.seed) for c in real.cells[-4:]} == {(4.0, 1), (4.0, 2)}
+    # issue 25's recipe: five own rounds, warm-started 6 epochs after the first four, 12 afresh after the last
+    rounds = real.cells[0].recipe.rounds
+    assert [r.hours for r in rounds] == [1.0, 0.5, 1.0, 1.0, 1.0] and {r.beta for r in rounds} == {0.25}
+    assert [(r.epochs, r.warm_start) for r in rounds] == [(6, True)] * 4 + [(12, False)]
     assert [e.suite for e in real.evaluations] == ["nocrash-town02-busy-newweather", "nocrash-town02-busy",
                                                    "nocrash-town01-busy-newweather"]  # fmt: skip
     assert real.evaluations[1].weathers == ("ClearNoon", "HardRainNoon") and real.eval_seeds is None
-    assert all(c.recipe.pretrain is not None and c.recipe.preset.augment for c in real.cells)
+    assert all(c.recipe.preset.augment for c in real.cells)
