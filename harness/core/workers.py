@@ -7,8 +7,10 @@ traceback), and it asks the kernel to SIGKILL it when the process that spawned i
 (``prctl(PR_SET_PDEATHSIG)``, Linux): a ``kill -9`` of the main process no longer leaves workers
 running for ever, nor multiprocessing's resource tracker, which exits once nobody holds its pipe.
 The main process turns SIGTERM into ``Terminated`` (``terminate_on_sigterm``), so that a plain
-``kill`` unwinds through the same clean-up as Ctrl-C. Whatever was recorded stays: episodes and
-dataset files are written atomically, and the same command again resumes.
+``kill`` unwinds through the same clean-up as Ctrl-C, and that clean-up (``end_pool``) kills the
+workers rather than waiting for the episodes they are driving: a run told to stop stops now, not
+after its longest episode in flight. Whatever was recorded stays: episodes and dataset files are
+written atomically (an episode in flight is not), and the same command again resumes.
 """
 
 from __future__ import annotations
@@ -38,6 +40,20 @@ def worker_guard(parent_pid: int | None = None) -> None:
             pass
     if parent_pid is not None and os.getppid() != parent_pid:  # the parent died before prctl
         os._exit(1)
+
+
+def end_pool(pool) -> None:
+    """Stop a ``ProcessPoolExecutor`` at once: nothing queued starts and its worker processes are
+    killed, so the pool's own exit (``with``) has no episode to wait for. For a run that is ending
+    on a signal or an error; what the workers had not returned is lost, as it would be on ``kill -9``."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())  # shutdown() drops this table
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        with contextlib.suppress(OSError, ValueError):  # already gone, or already closed
+            proc.kill()
+    for proc in procs:
+        with contextlib.suppress(OSError, ValueError, AssertionError):
+            proc.join(timeout=5.0)
 
 
 @contextlib.contextmanager

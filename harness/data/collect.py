@@ -81,7 +81,7 @@ from sumodrive.harness.core.lock import folder_lock
 from sumodrive.harness.core.threads import single_thread
 from sumodrive.harness.core.types import Control, EpisodeInfo, default_rig
 from sumodrive.harness.core.versions import git_commit_label, sumodrive_version
-from sumodrive.harness.core.workers import worker_guard
+from sumodrive.harness.core.workers import end_pool, worker_guard
 from sumodrive.harness.eval.criteria import RouteProgress
 from sumodrive.harness.eval.criteria.events import StepState
 from sumodrive.harness.eval.criteria.route import RouteDeviationRule
@@ -762,32 +762,36 @@ def _collect_parallel(config, planners, data_dir, versions, bar, on_episode) -> 
                                  initargs=(queue, os.getpid())) as pool:  # fmt: skip
             running: dict = {}
             ready: Iterator = iter(())
-            while True:
-                while len(running) < 2 * config.workers:  # submitted as workers free up, not all at once
-                    nxt = next(ready, None)
-                    if nxt is None:  # this pass is over: a fresh one (a finished round starts the next)
-                        ready = _ready_plans(planners, data_dir, bar)
+            try:
+                while True:
+                    while len(running) < 2 * config.workers:  # submitted as workers free up, not all at once
                         nxt = next(ready, None)
-                        if nxt is None:
-                            break
-                    pl, plan = nxt
-                    running[pool.submit(_worker_run, plan, str(data_dir), versions)] = (pl, plan)
-                if not running:
-                    return
-                finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    pl, plan = running.pop(fut)
-                    try:
-                        meta = fut.result()
-                    except BrokenProcessPool:
-                        raise SumodriveError(
-                            f"a collection worker died (killed, out of memory or crashed) during {plan.name}; the "
-                            "episodes recorded so far are kept: run the same collect again to resume"
-                        ) from None
-                    pl.done(plan, meta["frames"])
-                    write_manifest(data_dir)
-                    if on_episode is not None:
-                        on_episode(meta)
+                        if nxt is None:  # this pass is over: a fresh one (a finished round starts the next)
+                            ready = _ready_plans(planners, data_dir, bar)
+                            nxt = next(ready, None)
+                            if nxt is None:
+                                break
+                        pl, plan = nxt
+                        running[pool.submit(_worker_run, plan, str(data_dir), versions)] = (pl, plan)
+                    if not running:
+                        return
+                    finished, _ = wait(list(running), return_when=FIRST_COMPLETED)
+                    for fut in finished:
+                        pl, plan = running.pop(fut)
+                        try:
+                            meta = fut.result()
+                        except BrokenProcessPool:
+                            raise SumodriveError(
+                                f"a collection worker died (killed, out of memory or crashed) during {plan.name}; the "
+                                "episodes recorded so far are kept: run the same collect again to resume"
+                            ) from None
+                        pl.done(plan, meta["frames"])
+                        write_manifest(data_dir)
+                        if on_episode is not None:
+                            on_episode(meta)
+            except BaseException:  # a signal or an error: stop now, not after the episodes in flight
+                end_pool(pool)
+                raise
     finally:
         stop.set()
         thread.join(timeout=2.0)

@@ -62,7 +62,7 @@ from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.folders import RUN, prepare_out
 from sumodrive.harness.core.threads import THREAD_ENV, single_thread, thread_vars
 from sumodrive.harness.core.versions import git_state, package_version
-from sumodrive.harness.core.workers import worker_guard
+from sumodrive.harness.core.workers import end_pool, worker_guard
 from sumodrive.harness.eval.profiles import get_profile
 from sumodrive.harness.runs import results as R
 from sumodrive.harness.runs.leaderboard import sensor_icons
@@ -362,8 +362,8 @@ def _run_local(tasks: Sequence[EpisodeTask], workers: int, done: Done) -> None:
                         inflight.clear()
                         log.warning("a worker process died; %d episodes left for a fresh pool", len(queue))
                         break
-            except BaseException:
-                pool.shutdown(wait=False, cancel_futures=True)
+            except BaseException:  # a signal or an error: the run stops now, not after its episodes in flight
+                end_pool(pool)
                 raise
 
 

@@ -296,6 +296,8 @@ def _run_local(jobs: list[CellJob], workers: int, done) -> None:
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
+    from sumodrive.harness.core.workers import end_pool
+
     ctx = mp.get_context("spawn")
     queue = list(jobs)
     running: dict = {}
@@ -320,9 +322,7 @@ def _run_local(jobs: list[CellJob], workers: int, done) -> None:
                 done(job, result)
     finally:
         for pool, _ in running.values():
-            for proc in list(getattr(pool, "_processes", {}).values()):
-                proc.kill()
-            pool.shutdown(wait=False, cancel_futures=True)
+            end_pool(pool)
 
 
 # ------------------------------------------------------------------ outputs

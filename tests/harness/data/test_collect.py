@@ -277,6 +277,39 @@ def test_kill_9_of_a_two_worker_collection_leaves_no_process_and_resumes_identic
     assert _files(out) == _files(data)
 
 
+def test_sigterm_of_a_two_worker_collection_stops_now_and_resumes_identically(data, tmp_path):
+    """``kill`` (SIGTERM) of ``collect --workers 2``: exit 143 with one line and no traceback, its
+    workers killed rather than left to finish the episodes they were recording (no episode is
+    finished after the signal, but one that ends in the instant it lands), nothing left behind,
+    and the same command again gives the uninterrupted collection's files byte for byte."""
+    out = tmp_path / "DATA"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[3])}
+    proc = subprocess.Popen([sys.executable, "-m", "sumodrive", *CLI_ARGS, "--workers", "2", "--out", str(out)],
+                            env=env, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            text=True)  # fmt: skip
+
+    def finished() -> int:
+        return len([p for p in (out / "episodes").glob("town01_*") if (p / "episode.json").is_file()])
+
+    deadline = time.monotonic() + 120
+    try:
+        while not finished():
+            assert proc.poll() is None, proc.stderr.read()
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
+        at_signal = finished()
+        os.kill(proc.pid, signal.SIGTERM)
+        _out, err = proc.communicate(timeout=60)
+        assert proc.returncode == 143, err
+        assert err.count("\n") == 1 and "resumes" in err and "Traceback" not in err, err
+        assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
+    finally:
+        kill_group(proc.pid)
+    assert finished() <= at_signal + 1, "the workers recorded their episodes to the end after the signal"
+    collect(_config(out))
+    assert _files(out) == _files(data)
+
+
 def test_kill_9_of_a_collection_worker_is_one_line_and_resumes_identically(data, tmp_path):
     """A worker of ``collect --workers 2`` killed mid-episode: the collection stops with one error
     line (no traceback) saying the same command resumes, and it does, to the same files."""

@@ -79,15 +79,29 @@ class ExitOnRoute1(CrashOnRoute1):
 
 
 class SlowExpert(ExpertAgent):
-    """The expert, 10 ms slower per step (same trajectory): a run that a signal can land in."""
+    """The expert, 10 ms slower per step (same trajectory): a run that a signal can land in. With
+    ``SUMODRIVE_TEST_ENDS`` set to a folder, each episode it drives to its end leaves a file there."""
 
     name = "slow_expert"
+    _route_id = None
+
+    def reset(self, info) -> None:
+        self._route_id = info.route_id
+        super().reset(info)
 
     def act(self, obs):
         import time
 
         time.sleep(0.01)
         return super().act(obs)
+
+    def close(self) -> None:
+        import os
+        import uuid
+
+        ends = os.environ.get("SUMODRIVE_TEST_ENDS")
+        if ends and self._route_id is not None:  # not the runner's probe, which drives nothing
+            open(os.path.join(ends, f"{self._route_id}-{os.getpid()}-{uuid.uuid4().hex}"), "w").close()
 
 
 #: The route of every ``ClosingExpert.close()`` in this process, in order (None: an agent that was

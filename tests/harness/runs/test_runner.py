@@ -355,14 +355,22 @@ def test_a_suite_route_off_its_lanes_is_refused_when_the_run_starts(edit, words,
 def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc, reference, suite_file, tmp_path):
     """Ctrl-C (SIGINT to the group), ``kill`` and ``kill -9`` of the main process of a two-worker
     evaluate: exit 130 / 143 with one line and no traceback from any process, no worker or
-    resource tracker left behind, and the same command again gives the uninterrupted run's rows."""
+    resource tracker left behind, the episodes in flight abandoned rather than driven to their end
+    (the run stops now), and the same command again gives the uninterrupted run's rows."""
+    import os as os_mod
+
     agent = "tests.harness.runs.crashing_agent:SlowExpert"  # the expert's trajectory, slower: the signal lands mid-run
     cmd = [sys.executable, "-m", "sumodrive", "evaluate", "--suite", str(suite_file), "--agent", agent,
-           "--out", str(tmp_path), "--workers", "2", "--no-progress"]  # fmt: skip
+           "--out", str(tmp_path / "run"), "--workers", "2", "--no-progress"]  # fmt: skip
+    ends = tmp_path / "ends"  # SlowExpert leaves a file here for each episode it drives to its end
+    ends.mkdir()
+    env = {**os_mod.environ, "SUMODRIVE_TEST_ENDS": str(ends)}
     # as from a terminal: a shell that starts a job in the background (as CI may run the tests) makes it
     # ignore SIGINT, and Python keeps an ignored SIGINT ignored
     proc = subprocess.Popen(cmd, cwd=REPO, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # fmt: skip
+                            text=True, env=env,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # fmt: skip
+    tmp_path = tmp_path / "run"
     deadline = time.monotonic() + 120
     try:
         while not (len(process_group(proc.pid)) >= 3 and list((tmp_path / "episodes").glob("*.json"))):
@@ -380,7 +388,11 @@ def test_a_signal_mid_run_leaves_no_process_and_resumes_to_the_same_rows(how, rc
         assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
     finally:
         kill_group(proc.pid)
-    assert len(list((tmp_path / "episodes").glob("*.json"))) < 4, "the run ended before the signal"
+    recorded = len(list((tmp_path / "episodes").glob("*.json")))
+    assert recorded < 4, "the run ended before the signal"
+    # two episodes were in flight; waiting for them would end both. One may end in the instant the
+    # signal lands (driven, not yet recorded), never two
+    assert len(list(ends.iterdir())) <= recorded + 1, "the workers drove their episodes on after the signal"
     assert main(["evaluate", "--suite", str(suite_file), "--agent", agent, "--out", str(tmp_path), "--workers", "1",
                  "--no-progress"]) == 0  # fmt: skip
     got, ref = driving_columns(tmp_path), driving_columns(reference)
