@@ -691,25 +691,40 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with terminate_on_sigterm():
             return int(args.func(args) or 0)
-    except SumodriveError as exc:
-        return _refuse(str(exc))
-    except OSError as exc:  # a full disk, a read-only folder, a name too long, ...: here or in a worker
-        return _refuse(os_error_line(exc))
-    except KeyboardInterrupt:
-        print("interrupted (what was recorded is kept; the same command again resumes)", file=sys.stderr)
-        return 130
-    except Terminated:
-        print("terminated (what was recorded is kept; the same command again resumes)", file=sys.stderr)
-        return 143
-    except Exception as exc:
-        from pydantic import ValidationError
+    except BaseException as exc:  # noqa: BLE001 - every way out is named below, the rest re-raised
+        stop = _stopped_by(exc, (KeyboardInterrupt, Terminated))
+        if isinstance(stop, KeyboardInterrupt):
+            print("interrupted (what was recorded is kept; the same command again resumes)", file=sys.stderr)
+            return 130
+        if isinstance(stop, Terminated):
+            print("terminated (what was recorded is kept; the same command again resumes)", file=sys.stderr)
+            return 143
+        if isinstance(exc, SumodriveError):
+            return _refuse(str(exc))
+        if isinstance(exc, OSError):  # a full disk, a read-only folder, a name too long, ...: here or in a worker
+            return _refuse(os_error_line(exc))
+        if isinstance(exc, Exception):
+            from pydantic import ValidationError
 
-        if isinstance(exc, ValidationError):
-            errors = exc.errors(include_url=False)
-            first = errors[0]
-            place = ".".join(str(p) for p in first["loc"]) or exc.title
-            return _refuse(f"{exc.title}: {place}: {first['msg']}; fix that value")
+            if isinstance(exc, ValidationError):
+                errors = exc.errors(include_url=False)
+                first = errors[0]
+                place = ".".join(str(p) for p in first["loc"]) or exc.title
+                return _refuse(f"{exc.title}: {place}: {first['msg']}; fix that value")
         raise
+
+
+def _stopped_by(exc: BaseException, signals: tuple[type[BaseException], ...]) -> BaseException | None:
+    """The signal's exception (Ctrl-C, ``kill``) that ``exc`` is or was raised while handling: an
+    error that a library raises while a signal unwinds it (a half-written zip's ``__exit__``, a data
+    loader that sees its worker die of the same signal) is the stop, not an error of its own."""
+    seen: set[int] = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, signals):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__context__
+    return None
 
 
 def _refuse(message: str) -> int:

@@ -11,6 +11,10 @@ The main process turns SIGTERM into ``Terminated`` (``terminate_on_sigterm``), s
 workers rather than waiting for the episodes they are driving: a run told to stop stops now, not
 after its longest episode in flight. Whatever was recorded stays: episodes and dataset files are
 written atomically (an episode in flight is not), and the same command again resumes.
+A signal sent to the whole group (a closed terminal, the end of a session) also reaches the
+training's data-loader workers, and PyTorch's SIGCHLD handler reports their death by that signal
+as an error of its own; once the run is stopping, ``terminate_on_sigterm`` puts SIGCHLD back to
+a handler that does nothing, so the stop stays one line.
 """
 
 from __future__ import annotations
@@ -56,11 +60,21 @@ def end_pool(pool) -> None:
             proc.join(timeout=5.0)
 
 
+def _ignore(signum, frame) -> None:
+    return None
+
+
 @contextlib.contextmanager
 def terminate_on_sigterm() -> Iterator[None]:
     """While inside, SIGTERM raises ``Terminated`` in the main thread (then the old handler is back)."""
 
     def handler(signum, frame):
+        # the run is ending: a child that dies of the same signal is no separate error (a data
+        # loader's SIGCHLD handler would raise one while Terminated unwinds; see the module doc)
+        # (a Python handler that does nothing, not SIG_DFL: a SIGCHLD already pending would then be
+        # reported as "ignored due to race condition")
+        with contextlib.suppress(ValueError, AttributeError):
+            signal.signal(signal.SIGCHLD, _ignore)
         raise Terminated()
 
     try:

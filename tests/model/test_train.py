@@ -248,3 +248,50 @@ def test_init_from_warm_starts_the_whole_network_and_is_recorded(run3, data, tmp
     with pytest.raises(SumodriveError, match="--init-from and --backbone-weights"):
         cfg(data, tmp_path / "both", init_from=run3.best, backbone_weights=run3.best)
     assert not (tmp_path / "wide" / "last.pt").exists()
+
+
+@pytest.mark.parametrize("delay_s", [0.0, 0.3, 1.0])
+def test_sigterm_to_the_group_mid_epoch_is_one_line_and_resumes(delay_s, data, tmp_path):
+    """``kill`` of the whole process group (as a terminal's close or a session's end does) while a
+    loader worker feeds the epoch: exit 143, one line and no traceback (the worker's death by the
+    same signal is no error of its own), no process left behind, and what was written (``last.pt``,
+    ``metrics.csv``) is whole, so the same command resumes after the last finished epoch."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from tests.harness.procs import kill_group, left_behind, process_group
+
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "sumodrive", "train", "--data", str(data), "--preset", "cpu", "--epochs", "60",
+           "--frame-stride", "1", "--loader-workers", "1", "--threads", "1", "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(cmd, cwd=Path(__file__).resolve().parents[2], start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    deadline = time.monotonic() + 300
+    try:
+        # an epoch is done and the next one's loader worker is up: the signal lands mid-epoch
+        while not ((out / "metrics.csv").is_file() and len(_rows(out / "metrics.csv")) >= 1
+                   and len(process_group(proc.pid)) >= 2):  # fmt: skip
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "no epoch finished"
+            time.sleep(0.05)
+        time.sleep(delay_s)
+        os.killpg(proc.pid, signal.SIGTERM)
+        _out, err = proc.communicate(timeout=60)
+        assert proc.returncode == 143, err
+        assert "Traceback" not in err and "Exception ignored" not in err and "Error" not in err, err
+        assert err.strip().splitlines()[-1].startswith("terminated") and "resumes" in err, err
+        assert not left_behind(proc.pid), f"left behind: {process_group(proc.pid)}"
+    finally:
+        kill_group(proc.pid)
+    # last.pt is the commit point, written after the epoch's metrics row: the row of an epoch whose
+    # last.pt the signal cut off is there too, and the resume repeats that epoch
+    done = len(_rows(out / "metrics.csv"))
+    last = read_checkpoint(out / "last.pt").meta["epoch"]
+    assert 1 <= done < 60 and last in (done - 1, done - 2)
+    from sumodrive.harness.cli import main
+
+    assert main(cmd[3:] + ["--epochs", str(last + 2)]) == 0
+    assert [int(r["epoch"]) for r in _rows(out / "metrics.csv")] == list(range(last + 2))
