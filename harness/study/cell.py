@@ -15,7 +15,10 @@ A cell's folder (``<cells>/<cell id>/``)::
                         checkpoint with ``warm_start``)
     eval/<name>/        ``sumodrive evaluate`` of the last checkpoint on each of the spec's suites
                         (with ``resources.keep_caches: false``, data/cache/, the training caches of
-                        its rounds, is removed once its last training is done)
+                        its rounds, is removed once its last training is done; with
+                        ``resources.keep_round_images: false``, so are the image files of its
+                        own rounds, whose episode.json and frames.csv stay: seeded, and driven
+                        by the checkpoints kept here, a round's collect makes them again)
     steps/<step>.json   the marker of each finished step: what it made (paths, sha256s, counts)
 
 Every step is skipped when its marker is there; a step without one runs its command, which
@@ -253,6 +256,8 @@ class _Cell:
             ckpt = self._checked(f"train-{k}")
         if not self.res["keep_caches"]:  # the training caches of its own rounds (the shared ones stay)
             shutil.rmtree(data / "cache", ignore_errors=True)
+        if not self.res["keep_round_images"]:  # no step reads them again (each is marked done)
+            _drop_round_images(data)
         for ev in self.job.evaluations:
             name = f"eval-{ev.evaluation.name}"
             if self.marker(name) is None:
@@ -365,6 +370,16 @@ class _Cell:
         agent = read_manifest(out)["agent"]
         return {"run": str(out), "checkpoint": str(ckpt), "checkpoint_sha256": agent["sha256"],
                 "episodes": len(report.planned)}  # fmt: skip
+
+
+def _drop_round_images(data: Path) -> None:
+    """Remove the image files of the cell's own rounds (the real folders of ``data/episodes/``;
+    its links, the shared expert episodes, are left alone), keeping each episode's record."""
+    for episode in sorted((data / EPISODES_DIR).iterdir()):
+        if episode.is_symlink() or not episode.is_dir():
+            continue
+        for image in episode.glob("*.png"):
+            image.unlink()
 
 
 def _sha_of(path: Path) -> str:

@@ -219,6 +219,7 @@ class _Resources(FileSchema):
     device: StrictStr = "cpu"
     cpus_per_cell: Annotated[StrictFloat, Field(gt=0, le=256, allow_inf_nan=False)] = 1.0
     keep_caches: StrictBool = True
+    keep_round_images: StrictBool = True
 
 
 class _Figures(FileSchema):

@@ -83,3 +83,4 @@ resources:
   eval_workers: 2
   loader_workers: 1
   keep_caches: false   # a cell's round caches (~4 GB per hour at 96 px) go once it is trained
+  keep_round_images: false   # and its rounds' images (~2.8 GB per hour): 14 cells x 4.5 h would not fit on disk

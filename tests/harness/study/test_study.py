@@ -239,12 +239,21 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
 def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     pytest.importorskip("ray")
     w = workspace(tmp_path / "w")
-    _edit(w / SPEC, lambda r: r["resources"].update(keep_caches=False))  # not part of a cell's identity
+    _edit(w / SPEC, lambda r: r["resources"].update(keep_caches=False, keep_round_images=False))  # not identity
     res = study(w, "--backend", "ray", "--workers", "2")
     assert res.returncode == 0, res.stderr[-3000:]
     assert (w / "study" / "study.csv").read_bytes() == (grid[0] / "study" / "study.csv").read_bytes()
     # the cells' own caches went once their last training was done; the shared ones stay
     assert not list((w / "cells").glob("*/data/cache")) and list((w / "expert" / "cache").glob("*/*"))
+    # and so did the images of their own rounds, each episode's record kept; the expert's are all there
+    for cell in (CILPP, ATT):
+        own = [e for e in (w / "cells" / cell / "data" / "episodes").iterdir() if not e.is_symlink()]
+        assert own and all((e / "frames.csv").is_file() and (e / "episode.json").is_file() for e in own)
+        assert not [p for e in own for p in e.glob("*.png")]
+    def images(expert: Path) -> dict[str, int]:
+        return {e.name: len(list(e.glob("*.png"))) for e in (expert / "episodes").iterdir()}
+
+    assert images(w / "expert") == images(grid[0] / "expert") and min(images(w / "expert").values()) > 0
 
 
 def test_a_checkpoint_changed_since_its_step_is_one_line_from_the_cells_process(grid, tmp_path):
