@@ -69,10 +69,9 @@ def terminate_on_sigterm() -> Iterator[None]:
     """While inside, SIGTERM raises ``Terminated`` in the main thread (then the old handler is back)."""
 
     def handler(signum, frame):
-        # the run is ending: a child that dies of the same signal is no separate error (a data
-        # loader's SIGCHLD handler would raise one while Terminated unwinds; see the module doc)
-        # (a Python handler that does nothing, not SIG_DFL: a SIGCHLD already pending would then be
-        # reported as "ignored due to race condition")
+        # the run is ending: a child that dies of the same signal is no separate error (see the
+        # module doc). A handler that does nothing, not SIG_DFL, under which a SIGCHLD already
+        # pending would be reported as "ignored due to race condition"
         with contextlib.suppress(ValueError, AttributeError):
             signal.signal(signal.SIGCHLD, _ignore)
         raise Terminated()

@@ -250,6 +250,7 @@ def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
         own = [e for e in (w / "cells" / cell / "data" / "episodes").iterdir() if not e.is_symlink()]
         assert own and all((e / "frames.csv").is_file() and (e / "episode.json").is_file() for e in own)
         assert not [p for e in own for p in e.glob("*.png")]
+
     def images(expert: Path) -> dict[str, int]:
         return {e.name: len(list(e.glob("*.png"))) for e in (expert / "episodes").iterdir()}
 
