@@ -16,9 +16,11 @@ The order of work:
    in a fresh spawned process each, ``workers`` at a time (a process that dies with the study, even
    by ``kill -9``), or as Ray tasks (``backend`` ``ray``); after each finished cell the table is
    rewritten;
-5. ``study.csv`` (``harness.study.table``), ``metrics_vs_hours.png`` and ``attention.png``
-   (``harness.study.figures``) are written into the study's folder, each atomically and only when
-   its bytes change, so that the same study again, once finished, changes no file.
+5. ``study.csv`` and ``summary.csv`` (``harness.study.table``), a copy of each finished cell's
+   checkpoint (``checkpoints/<cell>.pt``, a few MB: the study's folder is what gets committed, the
+   cells are not), ``metrics_vs_hours.png`` and ``attention.png`` (``harness.study.figures``) are
+   written into the study's folder, each atomically and only when its bytes change, so that the
+   same study again, once finished, changes no file.
 
 A cell's error stops the study (the other cells in flight are ended; everything recorded is kept)
 and is its one line; an evaluation with failed episodes leaves its cell unfinished (the same study
@@ -28,6 +30,7 @@ again runs them again) and the study's status 1.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import logging
 import os
@@ -48,7 +51,8 @@ from sumodrive.harness.study.table import csv_bytes, study_frame, summary, write
 log = logging.getLogger(__name__)
 
 STUDY_RECORD, CELLS_RECORD = "study.json", "cells.json"
-TABLE, METRICS_PNG, ATTENTION_PNG = "study.csv", "metrics_vs_hours.png", "attention.png"
+TABLE, SUMMARY, METRICS_PNG, ATTENTION_PNG = "study.csv", "summary.csv", "metrics_vs_hours.png", "attention.png"
+CHECKPOINTS = "checkpoints"  # <out>/checkpoints/<cell>.pt: the checkpoint each finished cell's rows ran
 BACKENDS = ("local", "ray")
 
 
@@ -209,8 +213,6 @@ def _write_json(path: Path, obj: dict) -> None:
 
 
 def _sha(path: Path) -> str:
-    import hashlib
-
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
@@ -332,8 +334,30 @@ def _write_table(study: Study, jobs: list[CellJob], out: Path, report: StudyRepo
     frame = study_frame(jobs, [e.name for e in study.evaluations], list(study.methods))
     report.table = frame
     report.summary = summary(frame)
-    if write_if_changed(out / TABLE, csv_bytes(frame)) and out / TABLE not in report.wrote:
-        report.wrote.append(out / TABLE)
+    for name, table in ((TABLE, frame), (SUMMARY, report.summary)):
+        if write_if_changed(out / name, csv_bytes(table)) and out / name not in report.wrote:
+            report.wrote.append(out / name)
+    _copy_checkpoints(frame, out, report)
+
+
+def _copy_checkpoints(frame: pd.DataFrame, out: Path, report: StudyReport) -> None:
+    """``<out>/checkpoints/<cell>.pt``: the checkpoint that each cell's rows name, copied when its
+    sha256 (the one its evaluations recorded) is not the copy's; a checkpoint changed since then is
+    left alone (the cell's own check refuses it)."""
+    from sumodrive.harness.core.atomic import atomic_write_bytes
+
+    if frame.empty:
+        return
+    for cell, g in frame.groupby("cell", sort=False):
+        path, want = out / CHECKPOINTS / f"{cell}.pt", g["checkpoint_sha256"].iloc[0]
+        if path.is_file() and _sha(path) == want:
+            continue
+        data = Path(g["checkpoint"].iloc[0]).read_bytes()
+        if hashlib.sha256(data).hexdigest() != want:
+            continue
+        path.parent.mkdir(exist_ok=True)
+        atomic_write_bytes(path, data)
+        report.wrote.append(path)
 
 
 def _representatives(study: Study, jobs: list[CellJob]) -> list[tuple[str, str]]:

@@ -134,6 +134,14 @@ def test_the_tiny_grid_runs_end_to_end(grid):
         assert record["settings_sha256"] == row["cell_sha256"] == settings_sha256(record["settings"])
         assert record["settings"]["recipe"]["name"] == row["recipe"] == "tiny"
         assert record["settings"]["recipe"]["preset"]["model"]["image_size"] == [48, 48]
+        # the study's folder holds a copy of the checkpoint (what gets committed; the cells are not)
+        assert sha(w / "study" / "checkpoints" / f"{row['cell']}.pt") == row["checkpoint_sha256"]
+    assert sorted(p.name for p in (w / "study" / "checkpoints").iterdir()) == sorted(f"{c}.pt" for c in (CILPP, ATT))
+    # the summary: per evaluation and method, the mean over training seeds (one here: no std)
+    summ = pd.read_csv(w / "study" / "summary.csv", keep_default_na=False)
+    assert summ["method"].tolist() == ["cilpp", "att-loss"] and (summ["seeds"] == 1).all()
+    for m in ("SR", "DS", "RC", "IS"):
+        assert summ[f"{m}_mean"].tolist() == pytest.approx(table[m].tolist()) and (summ[f"{m}_std"] == "").all()
 
 
 def test_each_cell_has_its_own_data_drawn_from_the_one_expert_collection(grid):
@@ -232,7 +240,8 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     assert "2 cells (1 run now, 1 done before)" in out
     assert snapshot(first) == done  # the finished cell is not touched again
     # the same rows, to the byte (checkpoints' sha256 included), as the uninterrupted grid's
-    assert (w / "study" / "study.csv").read_bytes() == (grid[0] / "study" / "study.csv").read_bytes()
+    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+        assert (w / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     assert pd.read_csv(first / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
 
 
@@ -242,7 +251,8 @@ def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     _edit(w / SPEC, lambda r: r["resources"].update(keep_caches=False, keep_round_images=False))  # not identity
     res = study(w, "--backend", "ray", "--workers", "2")
     assert res.returncode == 0, res.stderr[-3000:]
-    assert (w / "study" / "study.csv").read_bytes() == (grid[0] / "study" / "study.csv").read_bytes()
+    for name in ("study.csv", "summary.csv"):
+        assert (w / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     # the cells' own caches went once their last training was done; the shared ones stay
     assert not list((w / "cells").glob("*/data/cache")) and list((w / "expert" / "cache").glob("*/*"))
     # and so did the images of their own rounds, each episode's record kept; the expert's are all there
