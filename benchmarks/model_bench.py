@@ -14,9 +14,10 @@ steps (``--paper-steps``). Figures are medians over the timed steps.
 
 compares the cpu preset's training step (``model.train.train_step``, batch 32) along the paths of
 ``TRAIN_PATHS`` -- today's fp32 as the baseline, bf16 autocast, channels-last weights, with every layer's
-attention weights materialised (the step before) or only the supervised layer's -- interleaved
-in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the cpu preset's path),
-baseline = fp32 and their ratio.
+attention weights materialised (the step before) or only the supervised layer's -- and the levers
+that change the network (``LEVERS``: the auxiliary heads, 128 px) on the preset's own path,
+interleaved in one run; last line a JSON object with metric ``cpu_train_samples_per_s`` (the cpu
+preset's path), baseline = fp32, their ratio, and each lever's samples/s and ratio to the path.
 Last line: a JSON object with metric ``cpu_preset_train_samples_per_s`` and baseline = the paper
 preset's samples/s measured in the same run.
 
@@ -290,39 +291,71 @@ TRAIN_PATHS = {"fp32": ("fp32", False, False, "block"), "fp32, all weights (befo
                "bf16 channels_last, attention core fp32": ("bf16", True, False, "core")}  # fmt: skip
 
 
+#: Levers that change the network, each timed on the cpu preset's own path beside it (issue 25:
+#: "levers that change the network report their own cost"): the auxiliary segmentation and depth
+#: heads of ``train --aux-weight 0.5`` (their labels in the batch, their losses in the step), and
+#: 128 px cameras instead of 96 (an 8 x 8 token grid instead of 6 x 6).
+LEVERS = {"cpu preset + auxiliary heads (--aux-weight 0.5)": {"aux_weight": 0.5},
+          "cpu preset at 128 px": {"image_size": (128, 128)}}  # fmt: skip
+
+
+def _loader_batch(cfg: CILppConfig, batch: int, device: torch.device, labels: bool = False) -> dict:
+    """A fixed random batch shaped as the training loader gives it (``labels``: with the
+    segmentation and depth labels the auxiliary heads learn from, at 4x the token grid)."""
+    from sumodrive.model.dense import SEG_CLASSES
+
+    d = _batch(cfg, batch, device)
+    out = {"images": d["images"], "speed": d["speed"], "command": d["command_onehot"], "action": d["actions"],
+           "target": d["att_target"]}  # fmt: skip
+    if labels:
+        g = torch.Generator().manual_seed(1)
+        gh, gw = token_grid(cfg)
+        shape = (batch, cfg.n_cameras, 4 * gh, 4 * gw)
+        out["seg"] = torch.randint(SEG_CLASSES, shape, generator=g).to(device)
+        out["depth"] = torch.rand(shape, generator=g).to(device)
+    return out
+
+
 def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str, list[float]]:
     """Seconds per training step of the cpu preset through ``model.train.train_step`` (the real
     step of ``sumodrive train``: forward in the path's precision, fp32 losses, backward, clip,
-    AdamW) for each of ``TRAIN_PATHS``, on one fixed random batch of loader-shaped tensors, each
-    path its own identically initialised model; timed interleaved (a rotating order per round),
-    after 2 untimed steps each."""
+    AdamW) for each of ``TRAIN_PATHS`` and then ``LEVERS`` (on the preset's own path), on one fixed
+    random batch of loader-shaped tensors per network, each path its own identically initialised
+    model; timed interleaved (a rotating order per round), after 2 untimed steps each."""
     from dataclasses import replace
 
-    from sumodrive.model.train import prepare_for_training, train_step
+    from sumodrive.model.train import aux_heads, prepare_for_training, train_step
 
     torch.set_num_threads(threads)
     base = PRESETS["cpu"]
-    cfg = base.model
     device = torch.device("cpu")
-    d = _batch(cfg, batch, device)
-    loader_batch = {"images": d["images"], "speed": d["speed"], "command": d["command_onehot"],
-                    "action": d["actions"], "target": d["att_target"]}  # fmt: skip
+    plans = {name: (replace(base, precision=precision, channels_last=channels_last, attention_fp32=attention_fp32),
+                    all_attention)
+             for name, (precision, channels_last, all_attention, attention_fp32) in TRAIN_PATHS.items()}  # fmt: skip
+    for name, change in LEVERS.items():
+        model_change = {k: v for k, v in change.items() if k == "image_size"}
+        preset = replace(base, model=replace(base.model, **model_change),
+                         **{k: v for k, v in change.items() if k not in model_change})  # fmt: skip
+        plans[name] = (preset, False)
     jobs = {}
-    for name, (precision, channels_last, all_attention, attention_fp32) in TRAIN_PATHS.items():
-        preset = replace(base, precision=precision, channels_last=channels_last, attention_fp32=attention_fp32)
+    for name, (preset, all_attention) in plans.items():
         torch.manual_seed(0)
-        model = prepare_for_training(CILpp(cfg).train(), preset)
-        opt = torch.optim.AdamW(model.parameters(), lr=preset.lr, weight_decay=preset.weight_decay)
-        jobs[name] = (model, opt, preset, all_attention)
+        model = CILpp(preset.model).train()
+        heads = aux_heads(model, preset, device)
+        model = prepare_for_training(model, preset)
+        params = list(model.parameters()) + (list(heads.parameters()) if heads is not None else [])
+        opt = torch.optim.AdamW(params, lr=preset.lr, weight_decay=preset.weight_decay)
+        data = _loader_batch(preset.model, batch, device, labels=heads is not None)
+        jobs[name] = (model, opt, preset, all_attention, heads, data)
         for _ in range(2):
-            train_step(model, opt, loader_batch, preset, 10.0, device, False, all_attention=all_attention)
+            train_step(model, opt, data, preset, 10.0, device, False, heads=heads, all_attention=all_attention)
     times: dict[str, list[float]] = {name: [] for name in jobs}
     names = list(jobs)
     for i in range(steps):
         for name in names[i % len(names) :] + names[: i % len(names)]:
-            model, opt, preset, all_attention = jobs[name]
+            model, opt, preset, all_attention, heads, data = jobs[name]
             t0 = time.perf_counter()
-            train_step(model, opt, loader_batch, preset, 10.0, device, False, all_attention=all_attention)
+            train_step(model, opt, data, preset, 10.0, device, False, heads=heads, all_attention=all_attention)
             times[name].append(time.perf_counter() - t0)
     return times
 
@@ -351,18 +384,21 @@ def main() -> None:
         sps = {name: batch / statistics.median(v) for name, v in times.items()}
         base = sps["fp32"]
         print(f"cpu preset training step, batch {batch}, {args.train_threads} thread(s), {args.steps} timed steps each")
-        for name, v in sps.items():
-            print(f"  {name:<50} {v:7.1f} samples/s  x{v / base:.2f}")
         cpu = PRESETS["cpu"]
         adopted = next(n for n, path in TRAIN_PATHS.items()
                        if path == (cpu.precision, cpu.channels_last, False, cpu.attention_fp32))  # fmt: skip
+        for name, v in sps.items():
+            of_path = f"  ({v / sps[adopted]:.2f} of the preset's path)" if name in LEVERS else ""
+            print(f"  {name:<50} {v:7.1f} samples/s  x{v / base:.2f}{of_path}")
         old_fp32 = sps["fp32, all weights (before)"]
         print(json.dumps({"metric": "cpu_train_samples_per_s", "value": round(sps[adopted], 2), "unit": "samples/s",
                           "path": adopted, "baseline": round(base, 2),
                           "baseline_path": "fp32 eager, the same step (fused attention where no weights are read)",
                           "ratio": round(sps[adopted] / base, 3),
                           "ratio_to_fp32_all_weights": round(sps[adopted] / old_fp32, 3),
-                          "paths": {k: round(v, 2) for k, v in sps.items()}}))  # fmt: skip
+                          "paths": {k: round(v, 2) for k, v in sps.items() if k not in LEVERS},
+                          "levers": {k: {"samples_per_s": round(v, 2), "ratio_to_path": round(v / sps[adopted], 3)}
+                                     for k, v in sps.items() if k in LEVERS}}))  # fmt: skip
         return
     if args.policy_only:
         res = policy_ms_per_step(str(SHIPPED_POLICY), args.policy_steps, args.policy_reps, args.policy_threads)

@@ -446,15 +446,7 @@ def train(cfg: TrainConfig) -> TrainResult:
                                  "start from a checkpoint of the same preset and method")  # fmt: skip
         model.load_state_dict(start.state_dict)
         run_meta["init_from"] = {"path": str(cfg.init_from), "epoch": start.meta.get("epoch")}
-    heads = None
-    if preset.aux_weight > 0:  # auxiliary segmentation + depth heads on the backbone's feature map
-        from sumodrive.model.dense import DenseHeads
-
-        heads = DenseHeads(model.backbone.out_channels)
-        model.backbone.register_forward_hook(_keep_features)
-        heads.to(device)
-        if preset.channels_last:
-            heads.to(memory_format=torch.channels_last)
+    heads = aux_heads(model, preset, device)
     model.to(device)
     prepare_for_training(model, preset)
     params = list(model.parameters()) + (list(heads.parameters()) if heads is not None else [])
@@ -652,6 +644,21 @@ _FEATURES: dict = {}
 def _keep_features(module, inputs, output) -> None:
     """Forward hook on the backbone: its feature map, for the auxiliary heads."""
     _FEATURES["backbone"] = output
+
+
+def aux_heads(model, preset: TrainPreset, device):
+    """``preset.aux_weight`` > 0: the auxiliary segmentation and depth heads (``model.dense.DenseHeads``)
+    on ``model``'s backbone feature map, which a forward hook hands to :func:`train_step`; else None."""
+    if preset.aux_weight <= 0:
+        return None
+    from sumodrive.model.dense import DenseHeads
+
+    heads = DenseHeads(model.backbone.out_channels)
+    model.backbone.register_forward_hook(_keep_features)
+    heads.to(device)
+    if preset.channels_last:
+        heads.to(memory_format=torch.channels_last)
+    return heads
 
 
 def train_step(model, optimizer, batch: dict, preset: TrainPreset, lam: float, device, with_masks: bool,
