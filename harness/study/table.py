@@ -109,9 +109,10 @@ def write_if_changed(path: Path, data: bytes) -> bool:
 def summary(frame: pd.DataFrame) -> pd.DataFrame:
     """Per evaluation, method, λ, hours, weathers and recipe: mean and sample std over training
     seeds of each metric (each training seed's value the mean over its evaluation seeds)."""
-    if frame.empty:
-        return pd.DataFrame()
     keys = ["suite", "method", "att_weight", "hours", "weathers", "recipe"]
+    columns = [*keys, "seeds", *(f"{m}_{s}" for m in METRICS for s in ("mean", "std"))]
+    if frame.empty:
+        return pd.DataFrame(columns=columns)
     f = frame.assign(att_weight=frame["att_weight"].map(lambda x: "" if x is None or _nan(x) else f"{x:g}"))
     per_seed = f.groupby([*keys, "train_seed"], sort=False)[list(METRICS)].mean().reset_index()
     rows = []
@@ -122,4 +123,4 @@ def summary(frame: pd.DataFrame) -> pd.DataFrame:
             row[f"{m}_mean"] = float(g[m].mean())
             row[f"{m}_std"] = float(g[m].std(ddof=1)) if len(g) > 1 else math.nan
         rows.append(row)
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows, columns=columns)
