@@ -295,8 +295,9 @@ TRAIN_PATHS = {"fp32": ("fp32", False, False, "block"), "fp32, all weights (befo
 #: "levers that change the network report their own cost"): the auxiliary segmentation and depth
 #: heads of ``train --aux-weight 0.5`` (their labels in the batch, their losses in the step), and
 #: 128 px cameras instead of 96 (an 8 x 8 token grid instead of 6 x 6).
-LEVERS = {"cpu preset + auxiliary heads (--aux-weight 0.5)": {"aux_weight": 0.5},
-          "cpu preset at 128 px": {"image_size": (128, 128)}}  # fmt: skip
+#: Each lever: (fields of the preset, fields of its model) that it changes.
+LEVERS = {"cpu preset + auxiliary heads (--aux-weight 0.5)": ({"aux_weight": 0.5}, {}),
+          "cpu preset at 128 px": ({}, {"image_size": (128, 128)})}  # fmt: skip
 
 
 def _loader_batch(cfg: CILppConfig, batch: int, device: torch.device, labels: bool = False) -> dict:
@@ -332,11 +333,8 @@ def train_paths_samples_per_s(batch: int, steps: int, threads: int) -> dict[str,
     plans = {name: (replace(base, precision=precision, channels_last=channels_last, attention_fp32=attention_fp32),
                     all_attention)
              for name, (precision, channels_last, all_attention, attention_fp32) in TRAIN_PATHS.items()}  # fmt: skip
-    for name, change in LEVERS.items():
-        model_change = {k: v for k, v in change.items() if k == "image_size"}
-        preset = replace(base, model=replace(base.model, **model_change),
-                         **{k: v for k, v in change.items() if k not in model_change})  # fmt: skip
-        plans[name] = (preset, False)
+    for name, (preset_change, model_change) in LEVERS.items():
+        plans[name] = (replace(base, model=replace(base.model, **model_change), **preset_change), False)
     jobs = {}
     for name, (preset, all_attention) in plans.items():
         torch.manual_seed(0)
