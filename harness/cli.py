@@ -362,8 +362,10 @@ def _study(args) -> int:
         print()
     n_rows = len(report.table)
     wrote = ", ".join(str(p) for p in report.wrote) or "nothing (every file was up to date)"
-    print(f"study {report.out}: {len(report.cells)} cells ({len(report.ran)} run now, {len(report.already_done)} done "
-          f"before), {n_rows} rows in {report.out / 'study.csv'}; wrote {wrote}")  # fmt: skip
+    restored = f", {len(report.restored)} restored from its ledger" if report.restored else ""
+    print(f"study {report.out}: {len(report.cells)} cells ({len(report.ran)} run now{restored}, "
+          f"{len(report.already_done)} done before), {n_rows} rows in {report.out / 'study.csv'}; "
+          f"wrote {wrote}")  # fmt: skip
     if report.failed:
         names = "; ".join(f"{c} {e} ({n})" for c, e, n in report.failed)
         print(f"error: evaluations with failed episodes: {names}; the same study again runs them again",

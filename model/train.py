@@ -44,6 +44,7 @@ import math
 import os
 import sys
 import time
+from collections.abc import Callable
 from contextlib import nullcontext
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -123,6 +124,8 @@ class TrainConfig:
       spin against other jobs.
     progress: show tqdm bars.
     device: ``cpu``, ``cuda``, ``cuda:N`` or ``auto`` (see the module docstring).
+    after_epoch: called (no arguments) after each epoch's ``last.pt`` is written, in the process
+      that writes it: a study keeps the training's state in progress with it.
     """
 
     data: Path
@@ -146,6 +149,7 @@ class TrainConfig:
     progress: bool = True
     device: str = "cpu"
     allow_test_weather: bool = False
+    after_epoch: Callable[[], None] | None = None
 
     def __post_init__(self) -> None:
         from sumodrive.model.device import check_device_spec
@@ -206,15 +210,26 @@ def file_sha256(path: str | os.PathLike) -> str:
 
 
 def read_manifest(data: Path) -> tuple[dict, str]:
-    """The collection's manifest and the sha256 of its bytes."""
+    """The collection's manifest and the dataset's identity: :func:`dataset_sha256` of it."""
     path = Path(data) / MANIFEST
     if not path.is_file():
         raise SumodriveError(f"{data} is not a collection (no {MANIFEST}); run `sumodrive collect --out {data}`")
     raw = path.read_bytes()
     try:
-        return json.loads(raw), hashlib.sha256(raw).hexdigest()
+        manifest = json.loads(raw)
     except json.JSONDecodeError as exc:
         raise SumodriveError(f"{path} is not valid JSON ({exc}); re-run `sumodrive collect`") from None
+    if not isinstance(manifest, dict):
+        raise SumodriveError(f"{path} is not a collection's manifest (not a JSON object); re-run `sumodrive collect`")
+    return manifest, dataset_sha256(manifest)
+
+
+def dataset_sha256(manifest: dict) -> str:
+    """A dataset's identity: the sha256 of its manifest in canonical JSON, less ``code_versions``
+    (the commits that collected it), so that the same seeded collection made again at another
+    commit (a study going on on another machine) is the same dataset to a resumed training."""
+    rest = {k: v for k, v in manifest.items() if k != "code_versions"}
+    return hashlib.sha256(json.dumps(rest, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 
 def check_appearance(manifest: dict, data: Path, allow_mismatch: bool) -> int | str:
@@ -553,6 +568,8 @@ def train(cfg: TrainConfig) -> TrainResult:
                 opt_flat, groups = optimizer_tensors(optimizer)
                 save_checkpoint(last_path, model, model_cfg, {**meta, "optimizer_param_groups": groups},
                                 {**extra_last, "optimizer": opt_flat})  # fmt: skip
+                if cfg.after_epoch is not None:
+                    cfg.after_epoch()
                 for k, v in row.items():
                     if k != "epoch":
                         writer.add_scalar(f"epoch/{k}", v, epoch)
@@ -752,6 +769,7 @@ def _evaluate(model: CILpp, dataset: DrivingDataset, batch: int, preset: TrainPr
 
 def config_summary(cfg: TrainConfig) -> dict:
     """The run's options as a JSON-friendly dict (for logs)."""
-    d = {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items() if k != "preset"}
+    d = {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
+         if k not in ("preset", "after_epoch")}
     d["preset"] = cfg.preset.name
     return d

@@ -21,6 +21,11 @@ A cell's folder (``<cells>/<cell id>/``)::
                         by the checkpoints kept here, a round's collect makes them again)
     steps/<step>.json   the marker of each finished step: what it made (paths, sha256s, counts)
 
+With a ledger (``harness.study.ledger``: ``<out>/ledger/<cell id>/`` in the study's folder), each
+finished step is kept there too (its marker and its small files), and a step whose marker this
+folder lacks and the ledger holds is restored from it instead of run: the same cell on another
+machine goes on from what the ledger holds.
+
 Every step is skipped when its marker is there; a step without one runs its command, which
 resumes what a killed run left (a dataset keeps its complete episodes, a training goes on from
 ``last.pt``, an evaluation from its journal) or, when its output is already complete (a training
@@ -43,6 +48,7 @@ from sumodrive.harness.core.dataformat import EPISODES_DIR, MANIFEST
 from sumodrive.harness.core.errors import SumodriveError
 from sumodrive.harness.core.folders import DATASET, os_error_line, prepare_out
 from sumodrive.harness.core.lock import folder_lock
+from sumodrive.harness.study.ledger import Ledger, content_sha256, round_episodes
 from sumodrive.harness.study.spec import Cell, Evaluation, Expert, first_difference, settings_sha256
 
 log = logging.getLogger(__name__)
@@ -81,6 +87,7 @@ class CellJob:
     progress: bool = False
     command: str = ""
     workdir: str | None = None
+    ledger: Path | None = None  # <out>/ledger/<cell id>: where its finished steps are kept (None: nowhere)
 
     def record(self) -> dict:
         settings = self.cell.settings(self.expert)
@@ -96,6 +103,7 @@ class CellResult:
 
     cell: str
     ran: list[str] = field(default_factory=list)
+    restored: list[str] = field(default_factory=list)  # the steps restored from the ledger
     failed: list[tuple[str, int]] = field(default_factory=list)
     error: str | None = None
 
@@ -122,25 +130,28 @@ def read_record(folder: Path) -> dict | None:
     return record
 
 
-def check_record(job: CellJob, spec_path: str | Path, episodes: bool = True) -> dict | None:
-    """The cell's stored record, refused in one line where it was made with other settings, other
-    expert episodes (``episodes``) or another evaluation of the same name; None for a new cell."""
-    stored = read_record(job.folder)
+def check_record(job: CellJob, spec_path: str | Path, episodes: bool = True, folder: Path | None = None) -> dict | None:
+    """The cell's stored record (in its folder, or in ``folder``: its ledger), refused in one line
+    where it was made with other settings, other expert episodes (``episodes``) or another
+    evaluation of the same name; None for a new cell."""
+    stored = read_record(job.folder if folder is None else folder)
     if stored is None:
         return None
     now = job.record()
     cid = job.cell.id
+    where = job.folder.parent if folder is None else folder.parent
     diff = first_difference(stored["settings"], now["settings"])
     if diff is not None:
         place, a, b = diff
-        raise SumodriveError(f"cell {cid} in {job.folder.parent} was made with other settings ({place}: stored "
+        raise SumodriveError(f"cell {cid} in {where} was made with other settings ({place}: stored "
                              f"{_short(a)}, now {_short(b)}); restore them in {spec_path}, or give the study another "
-                             "cells folder (or delete that cell's folder to make it again)")  # fmt: skip
+                             f"{'cells' if folder is None else 'out'} folder (or delete "
+                             f"{job.folder if folder is None else folder} to make the cell again)")  # fmt: skip
     if episodes and stored.get("expert_episodes") != now["expert_episodes"]:
         n, m = len(stored.get("expert_episodes") or []), len(now["expert_episodes"])
         raise SumodriveError(f"cell {cid} was made from other expert episodes ({n} stored, {m} now: the expert "
                              f"collection {job.expert.data} changed since); restore that collection, or give the "
-                             "study another cells folder")  # fmt: skip
+                             f"study another {'cells' if folder is None else 'out'} folder")  # fmt: skip
     for name, ev in now["evaluations"].items():
         old = (stored.get("evaluations") or {}).get(name)
         if old is not None and old != ev:
@@ -202,6 +213,7 @@ class _Cell:
         self.job, self.result = job, result
         self.cell, self.folder = job.cell, Path(job.folder)
         self.res = job.resources
+        self.ledger = Ledger(job.ledger) if job.ledger is not None else None
 
     def say(self, text: str) -> None:
         log.info("cell %s: %s", self.cell.id, text)
@@ -211,11 +223,16 @@ class _Cell:
         with folder_lock(self.folder, fix="another sumodrive study runs this cell: wait for it, or give this one "
                                           "another cells folder"):  # fmt: skip
             stored = check_record(self.job, self.job.spec_path)
+            kept = None if self.ledger is None else \
+                check_record(self.job, self.job.spec_path, folder=self.ledger.folder)  # fmt: skip
             record = self.job.record()
             # an evaluation the spec no longer lists stays recorded (its folder is still there)
-            record["evaluations"] = {**(stored or {}).get("evaluations", {}), **record["evaluations"]}
+            record["evaluations"] = {**(kept or {}).get("evaluations", {}), **(stored or {}).get("evaluations", {}),
+                                     **record["evaluations"]}  # fmt: skip
             if record != stored:
                 atomic_write_text(self.folder / CELL_RECORD, json.dumps(record, indent=1, sort_keys=True) + "\n")
+            if self.ledger is not None:
+                self.ledger.put(CELL_RECORD, self.folder / CELL_RECORD)
             self._steps()
 
     # -------------------------------------------------------------- markers
@@ -223,36 +240,151 @@ class _Cell:
     def marker(self, step: str) -> dict | None:
         return read_marker(self.folder, step)
 
-    def mark(self, step: str, what: dict) -> dict:
+    def mark(self, step: str, what: dict, restored: bool = False) -> dict:
         atomic_write_text(self.folder / STEPS / f"{step}.json", json.dumps(what, indent=1, sort_keys=True) + "\n")
-        self.result.ran.append(step)
+        (self.result.restored if restored else self.result.ran).append(step)
         return what
 
-    def step(self, name: str, make) -> dict:
+    def kept(self, step: str) -> dict | None:
+        """The ledger's marker of ``step`` (None: no ledger, or not kept there)."""
+        return None if self.ledger is None else self.ledger.marker(step)
+
+    def step(self, name: str, make, restore=None) -> dict:
+        """Step ``name``: its marker here; else restored from the ledger (``restore(kept marker)``
+        gives the marker to write here); else made (``make()``). Then kept in the ledger."""
         done = self.marker(name)
-        if done is not None:
-            return done
-        self.say(name)
-        return self.mark(name, make())
+        if done is None:
+            kept = self.kept(name) if restore is not None else None
+            if kept is not None:
+                self.say(f"{name}: from the ledger {self.ledger.folder}")
+                done = self.mark(name, restore(kept), restored=True)
+            else:
+                self.say(name)
+                done = self.mark(name, make())
+        self.keep(name, done)
+        return done
+
+    def pending_training(self, after: int) -> bool:
+        """Whether a training from ``train-<after>`` on (the pretraining with ``after`` -1) is
+        neither finished here nor kept in the ledger: one that reads the data."""
+        names = [f"train-{k}" for k in range(max(after, 0), len(self.cell.recipe.rounds) + 1)]
+        if after < 0 and self.cell.recipe.pretrain is not None:
+            names.insert(0, "pretrain")
+        return any(self.marker(n) is None and self.kept(n) is None for n in names)
+
+    # -------------------------------------------------------------- the ledger
+
+    def keep(self, step: str, marker: dict) -> None:
+        """Keep a finished step in the ledger, once: its files, then its marker (the commit point)."""
+        if self.ledger is None or self.ledger.marker(step) is not None:
+            return
+        kind = step.split("-", 1)[0]
+        if kind in ("data", "round") and "content_sha256" not in marker:
+            marker = {**marker, "content_sha256": self._content(step)}
+        elif kind == "pretrain":
+            for name in ("backbone.pt", "pretrain.json"):
+                self.ledger.put(f"pretrain/{name}", self.folder / "pretrain" / name)
+        elif kind == "train":
+            name = Path(marker["checkpoint"]).name
+            self.ledger.put(f"{step}/{name}", self.folder / step / name)
+            self.ledger.put(f"{step}/metrics.csv", self.folder / step / "metrics.csv")
+            for other in ("best.pt", "last.pt"):  # the training's state in progress, no longer needed
+                if other != name:
+                    self.ledger.drop(f"{step}/{other}")
+        elif kind == "eval":
+            run = Path(marker["run"])
+            for path in sorted(run.iterdir()):
+                if path.is_file() and not path.name.startswith("."):
+                    self.ledger.put(f"eval/{step[5:]}/{path.name}", path)
+        self.ledger.put_marker(step, marker)
+
+    def _content(self, step: str) -> str:
+        data = self.folder / "data"
+        if step == "data":
+            return content_sha256(data, self.job.expert_episodes)
+        return content_sha256(data, round_episodes(data, int(step.split("-")[1])))
+
+    def keep_epoch(self, k: int) -> None:
+        """After each epoch of ``train-<k>``: its state in progress, so that it resumes from that epoch."""
+        out = self.folder / f"train-{k}"
+        for name in ("best.pt", "metrics.csv", "last.pt"):  # last.pt, the commit point, last
+            if (out / name).is_file():
+                self.ledger.put(f"train-{k}/{name}", out / name)
+
+    def _restore_collected(self, step: str, kept: dict, collect, after: int) -> dict:
+        """A collected step from the ledger: collected again where a training still to run (from
+        ``train-<after>`` on) reads it, its content checked against the kept one's; else the kept
+        marker as it is."""
+        if not self.pending_training(after):
+            return kept
+        made = collect()
+        made["content_sha256"] = self._content(step)
+        want = kept.get("content_sha256")
+        if want is not None and made["content_sha256"] != want:
+            raise SumodriveError(f"cell {self.cell.id}: {step} collected again does not give the episodes its "
+                                 f"ledger {self.ledger.folder} recorded (content sha256 {made['content_sha256'][:12]}, "
+                                 f"recorded {want[:12]}): the collection is not reproducible on this machine; "
+                                 f"delete {self.ledger.folder} and {self.folder} to make the cell again")  # fmt: skip
+        return made
+
+    def _restore_file(self, step: str, kept: dict, rel: str, sha_key: str, local: Path) -> None:
+        sha = self.ledger.get(rel, local) if self.ledger.has(rel) else None
+        if sha != kept[sha_key]:
+            raise SumodriveError(f"cell {self.cell.id}: the ledger's {self.ledger.path(rel)} is missing or is not "
+                                 f"what {step} recorded (sha256 {kept[sha_key][:12]}); restore it from git, or delete "
+                                 f"{self.ledger.folder} to make the cell again")  # fmt: skip
+
+    def _restore_pretrain(self, kept: dict) -> dict:
+        local = self.folder / "pretrain" / "backbone.pt"
+        self._restore_file("pretrain", kept, "pretrain/backbone.pt", "sha256", local)
+        if self.ledger.has("pretrain/pretrain.json"):
+            self.ledger.get("pretrain/pretrain.json", self.folder / "pretrain" / "pretrain.json")
+        return {**kept, "backbone": str(local)}
+
+    def _restore_train(self, k: int, kept: dict) -> dict:
+        name = Path(kept["checkpoint"]).name
+        local = self.folder / f"train-{k}" / name
+        self._restore_file(f"train-{k}", kept, f"train-{k}/{name}", "sha256", local)
+        if self.ledger.has(f"train-{k}/metrics.csv"):
+            self.ledger.get(f"train-{k}/metrics.csv", local.parent / "metrics.csv")
+        return {**kept, "checkpoint": str(local)}
+
+    def _restore_eval(self, name: str, kept: dict) -> dict:
+        out = self.folder / "eval" / name
+        files = self.ledger.files(f"eval/{name}")
+        if "episodes.csv" not in files or "manifest.json" not in files:
+            raise SumodriveError(f"cell {self.cell.id}: the ledger's {self.ledger.path(f'eval/{name}')} lacks the "
+                                 "evaluation's tables; restore them from git, or delete its eval-" + name + " marker "
+                                 f"in {self.ledger.path('steps')} to evaluate again")  # fmt: skip
+        for f in files:
+            self.ledger.get(f"eval/{name}/{f}", out / f)
+        return {**kept, "run": str(out)}
 
     # -------------------------------------------------------------- the steps
 
     def _steps(self) -> None:
         recipe = self.cell.recipe
         data = self.folder / "data"
-        self.step("data", lambda: self._data(data))
+        self.step("data", lambda: self._data(data),
+                  lambda kept: self._restore_collected("data", kept, lambda: self._data(data), -1))
         backbone = None
         if recipe.pretrain is not None:
-            backbone = Path(self.step("pretrain", lambda: self._pretrain(data))["backbone"])
+            backbone = Path(self.step("pretrain", lambda: self._pretrain(data), self._restore_pretrain)["backbone"])
         ckpt = None
         for k in range(len(recipe.rounds) + 1):
             if k > 0:
                 rnd = recipe.rounds[k - 1]
                 driver = self._checked(f"train-{k - 1}")
-                self.step(f"round-{k}", lambda k=k, rnd=rnd, driver=driver: self._round(data, k, rnd, driver))
+
+                def collect(k=k, rnd=rnd, driver=driver):
+                    return self._round(data, k, rnd, driver)
+
+                self.step(f"round-{k}", collect,
+                          lambda kept, k=k, collect=collect: self._restore_collected(f"round-{k}", kept, collect, k))
             start = {"backbone": backbone} if (k == 0 or not recipe.rounds[k - 1].warm_start) else {"init_from": ckpt}
             epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
-            self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start))
+            self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start),
+                      lambda kept, k=k: self._restore_train(k, kept))
             ckpt = self._checked(f"train-{k}")
         if not self.res["keep_caches"]:  # the training caches of its own rounds (the shared ones stay)
             shutil.rmtree(data / "cache", ignore_errors=True)
@@ -260,11 +392,15 @@ class _Cell:
             _drop_round_images(data)
         for ev in self.job.evaluations:
             name = f"eval-{ev.evaluation.name}"
-            if self.marker(name) is None:
+            if self.marker(name) is None and self.kept(name) is not None:
+                self.step(name, None, lambda kept, n=ev.evaluation.name: self._restore_eval(n, kept))
+            elif self.marker(name) is None:
                 self.say(name)
                 made = self._evaluate(ev, ckpt)
                 if made is not None:
-                    self.mark(name, made)
+                    self.keep(name, self.mark(name, made))
+            else:
+                self.keep(name, self.marker(name))
 
     def _checked(self, step: str) -> Path:
         """A training step's checkpoint, as its marker recorded it (refused where it changed since)."""
@@ -304,7 +440,8 @@ class _Cell:
         expert = manifest["by_round"].get("0", {"frames": 0, "hours": 0.0})  # (its rounds, if any, are not these)
         return {"data": str(data), "expert_data": str(self.job.expert.data), "episodes": len(self.job.expert_episodes),
                 "frames": expert["frames"], "hours": expert["hours"],
-                "manifest_sha256": _sha_of(data / MANIFEST)}  # fmt: skip
+                "manifest_sha256": _sha_of(data / MANIFEST),
+                "content_sha256": content_sha256(data, self.job.expert_episodes)}  # fmt: skip
 
     def _pretrain(self, data: Path) -> dict:
         from sumodrive.model.pretrain import PretrainConfig, pretrain
@@ -333,24 +470,40 @@ class _Cell:
                                          segment_s=self.cell.recipe.segment_s))  # fmt: skip
         mine = manifest["by_round"].get(str(k), {"frames": 0, "episodes": 0})
         return {"round": k, "driver": str(driver), "beta": rnd.beta, "episodes": mine["episodes"],
-                "frames": mine["frames"], "manifest_sha256": _sha_of(data / MANIFEST)}  # fmt: skip
+                "frames": mine["frames"], "manifest_sha256": _sha_of(data / MANIFEST),
+                "content_sha256": content_sha256(data, round_episodes(data, k))}  # fmt: skip
 
     def _train(self, data: Path, k: int, epochs: int, backbone: Path | None = None, init_from: Path | None = None):
         from sumodrive.model.checkpoint import read_checkpoint
-        from sumodrive.model.train import TrainConfig, file_sha256, train
+        from sumodrive.model.train import TrainConfig, file_sha256, read_manifest, train
 
         out = self.folder / f"train-{k}"
-        if not _trained(out, epochs, _sha_of(data / MANIFEST)):
+        if not _trained(out, epochs, read_manifest(data)[1]):
+            self._resume_from_ledger(k)
+            after = None if self.ledger is None else (lambda k=k: self.keep_epoch(k))
             train(TrainConfig(data=data, out=out, preset=self.cell.recipe.preset, method=self.cell.method,
                               att_weight=self.cell.att_weight, epochs=epochs, seed=self.cell.seed,
                               backbone_weights=backbone, init_from=init_from, threads=self.res["threads"],
                               loader_workers=self.res["loader_workers"], progress=self.job.progress,
-                              device=self.res["device"]))  # fmt: skip
+                              device=self.res["device"], after_epoch=after))  # fmt: skip
         ckpt = out / f"{self.cell.recipe.checkpoint}.pt"
         meta = read_checkpoint(ckpt).meta
         return {"checkpoint": str(ckpt), "sha256": file_sha256(ckpt), "epochs": epochs, "epoch": meta["epoch"],
                 "dataset_sha256": meta["dataset_sha256"], "hours_used": meta["hours_used"],
                 "rounds_used": meta["rounds_used"], "val_objective": meta["val_objective"]}  # fmt: skip
+
+    def _resume_from_ledger(self, k: int) -> None:
+        """A training the ledger holds in progress, further on than this folder's: its state copied
+        here, so that the training resumes after the ledger's last epoch."""
+        if self.ledger is None or not self.ledger.has(f"train-{k}/last.pt"):
+            return
+        out = self.folder / f"train-{k}"
+        if _epoch_of(self.ledger.path(f"train-{k}/last.pt")) <= _epoch_of(out / "last.pt"):
+            return
+        self.say(f"train-{k}: resuming from the ledger's {self.ledger.path(f'train-{k}/last.pt')}")
+        for name in ("metrics.csv", "best.pt", "last.pt"):  # last.pt, the commit point, last
+            if self.ledger.has(f"train-{k}/{name}"):
+                self.ledger.get(f"train-{k}/{name}", out / name)
 
     def _evaluate(self, ev: EvalJob, ckpt: Path) -> dict | None:
         from sumodrive.harness.runs.runner import RunConfig, evaluate
@@ -397,6 +550,18 @@ def _pretrained(out: Path, epochs: int) -> bool:
         return meta.get("epochs_done") == epochs and meta.get("backbone_sha256") == file_sha256(out / "backbone.pt")
     except (OSError, ValueError):
         return False
+
+
+def _epoch_of(last: Path) -> int:
+    """The last finished epoch a training's ``last.pt`` holds (-1: none, or unreadable)."""
+    from sumodrive.model.checkpoint import CheckpointError, read_checkpoint
+
+    if not Path(last).is_file():
+        return -1
+    try:
+        return int(read_checkpoint(last).meta.get("epoch", -1))
+    except (CheckpointError, OSError, TypeError, ValueError):
+        return -1
 
 
 def _trained(out: Path, epochs: int, dataset_sha256: str) -> bool:

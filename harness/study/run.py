@@ -20,7 +20,13 @@ The order of work:
    checkpoint (``checkpoints/<cell>.pt``, a few MB: the study's folder is what gets committed, the
    cells are not), ``metrics_vs_hours.png`` and ``attention.png`` (``harness.study.figures``) are
    written into the study's folder, each atomically and only when its bytes change, so that the
-   same study again, once finished, changes no file.
+   same study again, once finished, changes no file;
+6. all along, each cell keeps what it finishes in the study's folder too, in its ledger
+   (``<out>/ledger/<cell>/``, ``harness.study.ledger``: its markers, checkpoints, the state of the
+   training in progress after each epoch, its evaluations' tables): committed with ``study.csv``,
+   it lets the same study on another machine, whose cells folder is gone, go on where the ledger
+   stops (the expert collection and the rounds that a training still to run reads are collected
+   again, seeded, and checked to be the same episodes).
 
 A cell's error stops the study (the other cells in flight are ended; everything recorded is kept)
 and is its one line; an evaluation with failed episodes leaves its cell unfinished (the same study
@@ -45,6 +51,7 @@ from sumodrive.harness.core.folders import STUDY, STUDY_CELLS, check_out, prepar
 from sumodrive.harness.core.lock import folder_lock
 from sumodrive.harness.study.cell import CellJob, CellResult, EvalJob, check_record, done_steps, read_marker, run_cell
 from sumodrive.harness.study.cell import step_names as cell_steps
+from sumodrive.harness.study.ledger import LEDGER
 from sumodrive.harness.study.spec import Study, load_spec
 from sumodrive.harness.study.table import csv_bytes, study_frame, summary, write_if_changed
 
@@ -66,6 +73,7 @@ class StudyReport:
     cells: list[str]
     already_done: list[str]
     ran: list[str] = field(default_factory=list)
+    restored: list[str] = field(default_factory=list)  # cells with steps restored from the ledger
     failed: list[tuple[str, str, int]] = field(default_factory=list)
     table: pd.DataFrame = field(default_factory=pd.DataFrame)
     summary: pd.DataFrame = field(default_factory=pd.DataFrame)
@@ -79,7 +87,8 @@ def _jobs(study: Study, shares: dict[str, tuple[str, ...]] | None, progress: boo
     return [CellJob(cell=c, folder=study.cells_dir / c.id, expert=study.expert,
                     expert_episodes=shares[c.id] if shares is not None else (),
                     evaluations=tuple(EvalJob(ev, study.seeds_of(c), study.scoring) for ev in study.evaluations),
-                    resources=study.resources, spec_path=str(study.path), progress=progress, command=command)
+                    resources=study.resources, spec_path=str(study.path), progress=progress, command=command,
+                    ledger=study.out / LEDGER / c.id)
             for c in study.cells]  # fmt: skip
 
 
@@ -94,14 +103,17 @@ def plan_study(spec: str | Path) -> list[tuple[str, str]]:
     states = []
     for job in _jobs(study, None, False, ""):
         stored = check_record(job, study.path, episodes=False)
+        kept = check_record(job, study.path, episodes=False, folder=job.ledger)
         steps, done = cell_steps(job), done_steps(job)
-        if stored is None:
+        in_ledger = [s for s in steps if s not in done and read_marker(job.ledger, s) is not None]
+        if stored is None and kept is None:
             state = "not started"
         elif done == steps:
             state = "done"
         else:
-            nxt = next(s for s in steps if s not in done)
-            state = f"{len(done)}/{len(steps)} steps, next {nxt}"
+            nxt = next((s for s in steps if s not in done and s not in in_ledger), None)
+            state = f"{len(done)}/{len(steps)} steps" + (f" ({len(in_ledger)} more in the ledger)" if in_ledger else "")
+            state += f", next {nxt}" if nxt is not None else ", all in the ledger"
         states.append((job.cell.id, state))
     return states
 
@@ -145,6 +157,7 @@ def run_study(spec: str | Path, workers: int = 1, backend: str = "local", ray_ad
     inner = progress and workers <= 1
     for job in _jobs(study, None, inner, command):  # before any work: a cell made with other settings
         check_record(job, study.path, episodes=False)
+        check_record(job, study.path, episodes=False, folder=job.ledger)
     out = prepare_out(study.out, STUDY, flag=f"{where}: out", keep=keep)
     with folder_lock(out, fix="wait for it, or give the study another out folder"):
         return _run_locked(study, out, workers, backend, ray_address, progress, inner, command)
@@ -166,6 +179,7 @@ def _run_locked(study: Study, out: Path, workers: int, backend: str, ray_address
     jobs = _jobs(study, shares, inner, command)
     for job in jobs:
         check_record(job, study.path)
+        check_record(job, study.path, folder=job.ledger)
     frames = _attention_frames(study, jobs, episodes)  # refused now, not after the training, if wrong
 
     already = [j.cell.id for j in jobs if _done(j)]
@@ -183,6 +197,8 @@ def _run_locked(study: Study, out: Path, workers: int, backend: str, ray_address
             raise SumodriveError(text)
         if result.ran:
             report.ran.append(job.cell.id)
+        if result.restored:
+            report.restored.append(job.cell.id)
         report.failed += [(job.cell.id, name, n) for name, n in result.failed]
         _write_table(study, jobs, out, report)
         bar.update(1)

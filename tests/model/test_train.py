@@ -77,7 +77,12 @@ def test_checkpoint_meta_records_the_run(run3, data):
     assert meta["weathers_used"] == ["ClearNoon"] and meta["hours_used"] == pytest.approx(0.003)
     import hashlib
 
-    assert meta["dataset_sha256"] == hashlib.sha256((data / "manifest.json").read_bytes()).hexdigest()
+    # the dataset's identity: its manifest less the commits that collected it
+    manifest = json.loads((data / "manifest.json").read_text())
+    assert manifest["code_versions"]
+    rest = {k: v for k, v in manifest.items() if k != "code_versions"}
+    assert meta["dataset_sha256"] == hashlib.sha256(json.dumps(rest, sort_keys=True, separators=(",", ":")).encode()
+                                                    ).hexdigest()  # fmt: skip
     assert meta["git_commit"] and meta["device"] == "cpu"
     assert contents.config.image_size == (48, 48) and contents.config.mask_mode == "none"
     assert "optimizer" in read_checkpoint(run3.last).extra_state  # last.pt can resume

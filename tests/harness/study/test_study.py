@@ -85,6 +85,17 @@ def sha(path: Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def record_of(cell: Path) -> dict:
+    return json.loads((cell / "cell.json").read_text())
+
+
+def manifest_identity(data: Path) -> str:
+    """A dataset's identity: its manifest less the commits that collected it, in canonical JSON."""
+    manifest = json.loads((data / "manifest.json").read_text())
+    rest = {k: v for k, v in manifest.items() if k != "code_versions"}
+    return hashlib.sha256(json.dumps(rest, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
+
+
 @pytest.fixture(scope="module")
 def grid(tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess, float]:
     """The tiny grid, run once to the end by the command (each cell in a process of its own)."""
@@ -119,7 +130,7 @@ def test_the_tiny_grid_runs_end_to_end(grid):
         meta = read_checkpoint(w / row["checkpoint"]).meta
         # the data: the cell's own dataset, as its last training read it (expert hours and its round)
         assert row["data"] == f"cells/{row['cell']}/data" and row["expert_data"] == "expert"
-        assert row["data_sha256"] == meta["dataset_sha256"] == sha(cell / "data" / "manifest.json")
+        assert row["data_sha256"] == meta["dataset_sha256"] == manifest_identity(cell / "data")
         assert meta["rounds_used"] == {"0": 72, "1": 36} and row["expert_hours"] == 0.002
         assert row["round_hours"] == pytest.approx(0.001)
         assert meta["method"] == row["method"] and meta["seed"] == 0
@@ -137,6 +148,29 @@ def test_the_tiny_grid_runs_end_to_end(grid):
         # the study's folder holds a copy of the checkpoint (what gets committed; the cells are not)
         assert sha(w / "study" / "checkpoints" / f"{row['cell']}.pt") == row["checkpoint_sha256"]
     assert sorted(p.name for p in (w / "study" / "checkpoints").iterdir()) == sorted(f"{c}.pt" for c in (CILPP, ATT))
+    # the ledger: what each cell finished, in the study's folder (committed; the cells are not)
+    for cell in (CILPP, ATT):
+        here, kept = w / "cells" / cell, w / "study" / "ledger" / cell
+        assert (kept / "cell.json").read_bytes() == (here / "cell.json").read_bytes()
+        steps = ["data", "pretrain", "train-0", "round-1", "train-1", "eval-tiny"]
+        assert sorted(p.stem for p in (kept / "steps").iterdir()) == sorted(steps)
+        for step in steps:
+            mine, theirs = (json.loads((f / "steps" / f"{step}.json").read_text()) for f in (here, kept))
+            assert mine == theirs, step
+        for k in (0, 1):  # each training's kept checkpoint and its metrics; its state in progress gone
+            marker = json.loads((kept / "steps" / f"train-{k}.json").read_text())
+            assert sha(kept / f"train-{k}" / "best.pt") == marker["sha256"] == sha(here / f"train-{k}" / "best.pt")
+            assert sorted(p.name for p in (kept / f"train-{k}").iterdir()) == ["best.pt", "metrics.csv"]
+        assert sha(kept / "pretrain" / "backbone.pt") == sha(here / "pretrain" / "backbone.pt")
+        for name in ("episodes.csv", "per_seed.csv", "manifest.json"):
+            assert (kept / "eval" / "tiny" / name).read_bytes() == (here / "eval" / "tiny" / name).read_bytes()
+        # the content of what was collected: each episode's name and frames
+        data = json.loads((kept / "steps" / "data.json").read_text())
+        own = sorted(p.name for p in (here / "data" / "episodes").iterdir() if "_r1_" in p.name)
+        rnd = json.loads((kept / "steps" / "round-1.json").read_text())
+        for marker, names in ((data, record_of(here)["expert_episodes"]), (rnd, own)):
+            lines = "".join(f"{n} {sha(here / 'data' / 'episodes' / n / 'frames.csv')}\n" for n in sorted(names))
+            assert marker["content_sha256"] == hashlib.sha256(lines.encode()).hexdigest()
     # the summary: per evaluation and method, the mean over training seeds (one here: no std)
     summ = pd.read_csv(w / "study" / "summary.csv", keep_default_na=False)
     assert summ["method"].tolist() == ["cilpp", "att-loss"] and (summ["seeds"] == 1).all()
@@ -245,6 +279,91 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     assert pd.read_csv(first / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
 
 
+def elsewhere(source: Path, w: Path) -> Path:
+    """Workspace ``w`` on "another machine": the specs and the study's folder of ``source`` (what git
+    holds), without its cells or its expert collection."""
+    workspace(w)
+    shutil.copytree(source / "study", w / "study")
+    return w
+
+
+def _same_rows_as(w: Path, grid_dir: Path) -> None:
+    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+        assert (w / "study" / name).read_bytes() == (grid_dir / "study" / name).read_bytes(), name
+
+
+def test_a_finished_study_on_another_machine_is_restored_from_its_ledger(grid, tmp_path):
+    w = elsewhere(grid[0], tmp_path / "w")
+    ledger = snapshot(w / "study" / "ledger")
+    res = study(w)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "2 cells (0 run now, 2 restored from its ledger, 0 done before)" in res.stdout
+    _same_rows_as(w, grid[0])
+    assert snapshot(w / "study" / "ledger") == ledger  # the ledger is read, not written
+    for cell in (CILPP, ATT):
+        here = w / "cells" / cell
+        # nothing trained or evaluated again, and no data made again (no training reads it)
+        assert not list(here.glob("train-*/last.pt")) and not list(here.glob("eval/tiny/episodes/*"))
+        assert not (here / "data").exists()
+        assert (here / "eval" / "tiny" / "episodes.csv").read_bytes() == \
+            (grid[0] / "cells" / cell / "eval" / "tiny" / "episodes.csv").read_bytes()  # fmt: skip
+    again = study(w)
+    assert again.returncode == 0 and "2 cells (0 run now, 2 done before)" in again.stdout
+
+
+def test_kill_9_inside_a_training_goes_on_from_the_ledger_on_another_machine(grid, tmp_path):
+    a = workspace(tmp_path / "a")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    proc = subprocess.Popen(command(), cwd=a, env=env, start_new_session=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    kept = a / "study" / "ledger" / CILPP / "train-0"
+    try:
+        _wait(proc, lambda: (kept / "last.pt").exists())
+        _kill(proc)
+    finally:
+        kill_group(proc.pid)
+    epoch = read_checkpoint(kept / "last.pt").meta["epoch"]
+    assert epoch < 5 and not (a / "study" / "ledger" / CILPP / "steps" / "train-0.json").exists()
+    # the machine is gone: only the study's folder (the ledger) goes on, elsewhere
+    b = elsewhere(a, tmp_path / "b")
+    shutil.rmtree(a)
+    plan = study(b, "--plan")
+    assert plan.returncode == 0 and f"{CILPP} 0/6 steps (2 more in the ledger), next train-0" in \
+        " ".join(plan.stdout.split()), plan.stdout  # fmt: skip
+    res = study(b)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert f"train-0: resuming from the ledger's study/ledger/{CILPP}/train-0/last.pt" in res.stderr
+    assert f"resuming cells/{CILPP}/train-0 after epoch {epoch}" in res.stderr
+    _same_rows_as(b, grid[0])  # the same bytes as the uninterrupted grid's
+    assert pd.read_csv(b / "cells" / CILPP / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
+
+
+def test_a_round_collected_again_from_the_ledger_must_be_the_recorded_one(grid, tmp_path):
+    w = elsewhere(grid[0], tmp_path / "w")
+    kept = w / "study" / "ledger" / CILPP
+    for name in ("train-1", "eval-tiny"):  # the last training and its evaluation are still to run
+        (kept / "steps" / f"{name}.json").unlink()
+    shutil.rmtree(kept / "train-1")
+    shutil.rmtree(kept / "eval")
+    marker = json.loads((kept / "steps" / "round-1.json").read_text())
+    wrong = {**marker, "content_sha256": "0" * 64}
+    (kept / "steps" / "round-1.json").write_text(json.dumps(wrong))
+    res = study(w)
+    lines = [ln for ln in res.stderr.splitlines() if ln.startswith("error:")]
+    assert res.returncode == 2 and "Traceback" not in res.stderr, res.stderr[-3000:]
+    assert len(lines) == 1 and f"cell {CILPP}: round-1 collected again does not give the episodes its ledger" \
+        in lines[0] and "recorded 000000000000" in lines[0], lines  # fmt: skip
+    assert not (w / "cells" / CILPP / "steps" / "round-1.json").exists()
+    # the recorded content: collected again (driven by the restored train-0), it is the same
+    (kept / "steps" / "round-1.json").write_text(json.dumps(marker))
+    res = study(w)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "2 cells (1 run now, 2 restored from its ledger, 0 done before)" in res.stdout
+    _same_rows_as(w, grid[0])  # the last training again, on the same data: the same checkpoint
+    assert json.loads((kept / "steps" / "train-1.json").read_text())["sha256"] == \
+        sha(grid[0] / "cells" / CILPP / "train-1" / "best.pt")  # fmt: skip
+
+
 def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     pytest.importorskip("ray")
     w = workspace(tmp_path / "w")
@@ -293,7 +412,8 @@ def test_a_full_disk_in_a_cell_is_one_line_and_keeps_what_was_written(grid, tmp_
 
     w = tmp_path / "w"
     shutil.copytree(grid[0], w, symlinks=True)
-    (w / "cells" / ATT / "steps" / "eval-tiny.json").unlink()  # its evaluation runs again: its manifest's write
+    for folder in (w / "cells" / ATT, w / "study" / "ledger" / ATT):  # its evaluation runs again: its manifest's write
+        (folder / "steps" / "eval-tiny.json").unlink()
     monkeypatch.chdir(w)
     before = snapshot(w)
     monkeypatch.setattr(atomic, "atomic_file", contextlib.contextmanager(full))
