@@ -17,8 +17,9 @@ A cell's folder (``<cells>/<cell id>/``)::
                         (with ``resources.keep_caches: false``, data/cache/, the training caches of
                         its rounds, is removed once its last training is done; with
                         ``resources.keep_round_images: false``, so are the image files of its
-                        own rounds, whose episode.json and frames.csv stay: seeded, and driven
-                        by the checkpoints kept here, a round's collect makes them again)
+                        own rounds, as soon as a training has built their caches, whose
+                        episode.json and frames.csv stay: seeded, and driven by the checkpoints
+                        kept here, a round's collect makes them again)
     steps/<step>.json   the marker of each finished step: what it made (paths, sha256s, counts)
 
 With a ledger (``harness.study.ledger``: ``<out>/ledger/<cell id>/`` in the study's folder), each
@@ -386,6 +387,10 @@ class _Cell:
             self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start),
                       lambda kept, k=k: self._restore_train(k, kept))
             ckpt = self._checked(f"train-{k}")
+            if k > 0 and f"train-{k}" in self.result.ran and not self.res["keep_round_images"]:
+                # the training just made built the caches of rounds 1..k, which the later trainings
+                # read; their images are not read again (a restored training built none: kept)
+                _drop_round_images(data)
         if not self.res["keep_caches"]:  # the training caches of its own rounds (the shared ones stay)
             shutil.rmtree(data / "cache", ignore_errors=True)
         if not self.res["keep_round_images"]:  # no step reads them again (each is marked done)

@@ -386,6 +386,40 @@ def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     assert images(w / "expert") == images(grid[0] / "expert") and min(images(w / "expert").values()) > 0
 
 
+def test_a_rounds_images_go_once_a_training_has_cached_them(tmp_path):
+    """``keep_round_images: false``: after the training that follows a round (it built the round's
+    caches, which the later trainings read), the round's images go; the next round's stay until a
+    training has cached them too."""
+    w = workspace(tmp_path / "w")
+
+    def two_rounds(r):
+        r["resources"].update(keep_round_images=False)
+        r["recipes"]["tiny"]["rounds"] = [{"hours": 0.001, "beta": 0.5, "epochs": 2},
+                                          {"hours": 0.001, "beta": 0.5, "epochs": 2}]  # fmt: skip
+        r["grid"]["method"] = ["cilpp"]
+
+    _edit(w / SPEC, two_rounds)
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    proc = subprocess.Popen(command(), cwd=w, env=env, start_new_session=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)  # fmt: skip
+    cell = w / "cells" / CILPP
+    try:
+        _wait(proc, lambda: (cell / "steps" / "round-2.json").exists())  # train-2, the last, still to come
+        _kill(proc)
+    finally:
+        kill_group(proc.pid)
+    own = {k: [e for e in (cell / "data" / "episodes").iterdir() if f"_r{k}_" in e.name] for k in (1, 2)}
+    assert own[1] and own[2]
+    assert all((e / "frames.csv").is_file() and not list(e.glob("*.png")) for e in own[1])  # cached by train-1
+    assert all(list(e.glob("*.png")) for e in own[2])  # not cached yet
+    cached = {p.name for p in (cell / "data" / "cache").glob("*/*")}
+    assert {e.name for e in own[1]} <= cached and not {e.name for e in own[2]} & cached
+    res = study(w)  # train-2 reads round 1 from its caches, and caches round 2
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert not [p for k in (1, 2) for e in own[k] for p in e.glob("*.png")]
+    assert read_checkpoint(cell / "train-2" / "best.pt").meta["rounds_used"].keys() == {"0", "1", "2"}
+
+
 def test_a_checkpoint_changed_since_its_step_is_one_line_from_the_cells_process(grid, tmp_path):
     w = tmp_path / "w"
     shutil.copytree(grid[0], w, symlinks=True)
