@@ -14,8 +14,10 @@
 # the last checkpoint after each of the first four, and after the fifth 12 epochs afresh from the
 # pretrained encoder on all its hours; evaluated with evaluation seed = training seed on the three
 # suites below. The cells (datasets, checkpoints, run folders; tens of GB: the expert collection
-# and its caches alone about 20 GB) go to results/runs/study (git-ignored); study.csv,
-# metrics_vs_hours.png and attention.png to this folder. A killed study goes on where it stopped.
+# and its caches alone about 20 GB) go to results/runs/study (git-ignored); study.csv, summary.csv,
+# checkpoints/, metrics_vs_hours.png, attention.png and the cells' ledger (ledger/: each finished step's
+# marker and checkpoint, the training in progress after each epoch) to this folder. A killed study goes
+# on where it stopped; on another machine, from this folder as git holds it (the ledger).
 #
 # The grids run in the order listed, so that a budget cut takes the last first: the 4 h cells'
 # seeds 1 and 2 (the issue's order of cuts). Estimated from issue 25's runs (2.07x step; two
