@@ -1,8 +1,11 @@
 """``sumodrive study`` on a real tiny grid (``tiny_study.yaml``: two cells, cilpp and att-loss, on
 real SUMO, the real renderer and a real tiny training): end to end through the command, the rows
 and where they come from, a re-run of the finished study that changes no file, ``kill -9`` inside
-a training and between cells resumed to the same bytes of ``study.csv``, the cells on Ray, a cell
-whose settings changed refused in one line, and bad specs refused in one line with nothing written."""
+a training and between cells resumed to the same bytes of ``study.csv``, the ledger (a finished
+study and one killed inside a training, each going on on "another machine" from its study folder
+alone, to the same bytes; a round collected again that is not the recorded one refused), the cells
+on Ray, a cell whose settings changed refused in one line, and bad specs refused in one line with
+nothing written."""
 
 from __future__ import annotations
 
@@ -251,14 +254,18 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     popen = dict(cwd=w, env=env, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     proc = subprocess.Popen(command(), **popen)
     try:
-        # kill -9 inside the first cell's first training, once its first epoch is in last.pt
-        _wait(proc, lambda: (first / "train-0" / "last.pt").exists())
+        # kill -9 inside the first cell's first training, once its first epoch is in last.pt (and the ledger's)
+        _wait(proc, lambda: (w / "study" / "ledger" / CILPP / "train-0" / "last.pt").exists())
         _kill(proc)
         assert read_checkpoint(first / "train-0" / "last.pt").meta["epoch"] < 5  # killed inside it
         assert not (first / "steps" / "train-0.json").exists()
         plan = study(w, "--plan")
         states = {ln.split()[0]: " ".join(ln.split()[1:]) for ln in plan.stdout.splitlines()[2:]}
         assert plan.returncode == 0 and states == {CILPP: "2/6 steps, next train-0", ATT: "not started"}
+        # this machine's study folder as git would hold it now, for another machine (below)
+        ledger_epoch = read_checkpoint(w / "study" / "ledger" / CILPP / "train-0" / "last.pt").meta["epoch"]
+        assert not (w / "study" / "ledger" / CILPP / "steps" / "train-0.json").exists()
+        other = elsewhere(w, tmp_path / "other")
         # again, and kill -9 between the cells: the first one done, the second not
         proc = subprocess.Popen(command(), **popen)
         _wait(proc, lambda: (first / "steps" / "eval-tiny.json").exists())
@@ -277,6 +284,19 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
         assert (w / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     assert pd.read_csv(first / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
+    # on another machine, with only the study's folder as it was at the first kill: the data made
+    # again, the pretraining restored, the training resumed after the ledger's last epoch, the same bytes
+    plan = study(other, "--plan")
+    assert plan.returncode == 0 and f"{CILPP} 0/6 steps (2 more in the ledger), next train-0" in \
+        " ".join(plan.stdout.split()), plan.stdout  # fmt: skip
+    res = study(other)
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert f"train-0: resuming from the ledger's study/ledger/{CILPP}/train-0/last.pt" in res.stderr
+    assert f"resuming cells/{CILPP}/train-0 after epoch {ledger_epoch}" in res.stderr
+    assert "2 cells (2 run now, 1 restored from its ledger, 0 done before)" in res.stdout
+    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+        assert (other / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
+    assert pd.read_csv(other / "cells" / CILPP / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
 
 
 def elsewhere(source: Path, w: Path) -> Path:
@@ -309,33 +329,6 @@ def test_a_finished_study_on_another_machine_is_restored_from_its_ledger(grid, t
             (grid[0] / "cells" / cell / "eval" / "tiny" / "episodes.csv").read_bytes()  # fmt: skip
     again = study(w)
     assert again.returncode == 0 and "2 cells (0 run now, 2 done before)" in again.stdout
-
-
-def test_kill_9_inside_a_training_goes_on_from_the_ledger_on_another_machine(grid, tmp_path):
-    a = workspace(tmp_path / "a")
-    env = {**os.environ, "PYTHONPATH": str(REPO)}
-    proc = subprocess.Popen(command(), cwd=a, env=env, start_new_session=True, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)  # fmt: skip
-    kept = a / "study" / "ledger" / CILPP / "train-0"
-    try:
-        _wait(proc, lambda: (kept / "last.pt").exists())
-        _kill(proc)
-    finally:
-        kill_group(proc.pid)
-    epoch = read_checkpoint(kept / "last.pt").meta["epoch"]
-    assert epoch < 5 and not (a / "study" / "ledger" / CILPP / "steps" / "train-0.json").exists()
-    # the machine is gone: only the study's folder (the ledger) goes on, elsewhere
-    b = elsewhere(a, tmp_path / "b")
-    shutil.rmtree(a)
-    plan = study(b, "--plan")
-    assert plan.returncode == 0 and f"{CILPP} 0/6 steps (2 more in the ledger), next train-0" in \
-        " ".join(plan.stdout.split()), plan.stdout  # fmt: skip
-    res = study(b)
-    assert res.returncode == 0, res.stderr[-3000:]
-    assert f"train-0: resuming from the ledger's study/ledger/{CILPP}/train-0/last.pt" in res.stderr
-    assert f"resuming cells/{CILPP}/train-0 after epoch {epoch}" in res.stderr
-    _same_rows_as(b, grid[0])  # the same bytes as the uninterrupted grid's
-    assert pd.read_csv(b / "cells" / CILPP / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
 
 
 def test_a_round_collected_again_from_the_ledger_must_be_the_recorded_one(grid, tmp_path):
