@@ -14,8 +14,8 @@ The order of work:
    differs (the collection changed) is refused;
 4. the cells that are not finished run (``harness.study.cell``), in this process (``workers`` 0),
    in a fresh spawned process each, ``workers`` at a time (a process that dies with the study, even
-   by ``kill -9``), or as Ray tasks (``backend`` ``ray``); after each finished cell the table is
-   rewritten;
+   by ``kill -9``), or as Ray tasks (``backend`` ``ray``); after each finished cell the table and the
+   figures are rewritten;
 5. ``study.csv`` and ``summary.csv`` (``harness.study.table``), a copy of each finished cell's
    checkpoint (``checkpoints/<cell>.pt``, a few MB: the study's folder is what gets committed, the
    cells are not), ``metrics_vs_hours.png`` and ``attention.png`` (``harness.study.figures``) are
@@ -201,6 +201,7 @@ def _run_locked(study: Study, out: Path, workers: int, backend: str, ray_address
             report.restored.append(job.cell.id)
         report.failed += [(job.cell.id, name, n) for name, n in result.failed]
         _write_table(study, jobs, out, report)
+        _write_figures(study, jobs, out, report, frames)  # as cells land: a study outlasts a working stretch
         bar.update(1)
 
     try:
@@ -421,10 +422,10 @@ def _write_figures(study: Study, jobs: list[CellJob], out: Path, report: StudyRe
 
     if not report.table.empty:
         png = metrics_figure(report.table, [e.name for e in study.evaluations], list(study.methods))
-        if write_if_changed(out / METRICS_PNG, png):
+        if write_if_changed(out / METRICS_PNG, png) and out / METRICS_PNG not in report.wrote:
             report.wrote.append(out / METRICS_PNG)
     checkpoints = _representatives(study, jobs)
     if checkpoints and frames:
         png = attention_png(checkpoints, study.expert.data, frames)
-        if write_if_changed(out / ATTENTION_PNG, png):
+        if write_if_changed(out / ATTENTION_PNG, png) and out / ATTENTION_PNG not in report.wrote:
             report.wrote.append(out / ATTENTION_PNG)

@@ -266,12 +266,17 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
         ledger_epoch = read_checkpoint(w / "study" / "ledger" / CILPP / "train-0" / "last.pt").meta["epoch"]
         assert not (w / "study" / "ledger" / CILPP / "steps" / "train-0.json").exists()
         other = elsewhere(w, tmp_path / "other")
-        # again, and kill -9 between the cells: the first one done, the second not
+        # again, and kill -9 between the cells: the first one done (its rows and figures written as it
+        # landed), the second not
+        assert not list((w / "study").glob("*.png"))
         proc = subprocess.Popen(command(), **popen)
-        _wait(proc, lambda: (first / "steps" / "eval-tiny.json").exists())
+        _wait(proc, lambda: (w / "study" / "attention.png").exists())
         err = _kill(proc)
         assert f"resuming cells/{CILPP}/train-0 after epoch" in err
+        assert (first / "steps" / "eval-tiny.json").exists()
         assert not (w / "cells" / ATT / "steps" / "eval-tiny.json").exists()
+        assert pd.read_csv(w / "study" / "study.csv")["cell"].tolist() == [CILPP]
+        assert (w / "study" / "metrics_vs_hours.png").is_file()
         done = snapshot(first)
         proc = subprocess.Popen(command(), **popen)
         out, err = proc.communicate(timeout=600)
