@@ -6,8 +6,8 @@
 #
 # run from the repository's root (paths are relative to it). It collects the shared expert
 # collection (4 h of town01 busy in the four training weathers, 96 px) into data/study-expert, then
-# runs 14 cells: {cilpp, att-loss} x {2, 4} h x training seeds {0, 1, 2}, and seed 0 of both 2 h
-# cells without the pretrained encoder. Each cell: its own expert share (the same hours for both
+# runs 10 cells: {cilpp, att-loss} x 2 h x training seeds {0, 1, 2}, the same at 4 h with seed 0
+# (the budget's cut, below), and seed 0 of both 2 h cells without the pretrained encoder. Each cell: its own expert share (the same hours for both
 # methods and every seed), the backbone pretrained on it, trained, then the recipe issue 25
 # shipped (results/unseen-weather/README.md, policy A5): five DAgger rounds of its own (1, 0.5, 1,
 # 1 and 1 h; its last checkpoint drives, the expert labels, beta 0.25), 6 epochs warm-started from
@@ -19,10 +19,16 @@
 # marker and checkpoint, the training in progress after each epoch) to this folder. A killed study goes
 # on where it stopped; on another machine, from this folder as git holds it (the ledger).
 #
-# The grids run in the order listed, so that a budget cut takes the last first: the 4 h cells'
-# seeds 1 and 2 (the issue's order of cuts). Estimated from issue 25's runs (2.07x step; two
-# trainings side by side): a 2 h cell ~5.5 core-hours (trainings ~4 h, rounds ~0.7 h, pretraining
-# 0.2 h, evaluation 0.75 h), a 4 h cell ~7; all 14 ~87 core-hours, without the last grid ~59.
+# The budget (issue 28: the 12 trainings in about 60 core-hours, else cut the 4 h cells' seeds
+# first). Measured on the first two cells, side by side on the two cores: pretraining 29 min (with
+# the caches of the 2 h share), a training epoch 99 s per hour of data (200 s on 2.02 h, 75
+# samples/s). With the recipe's epochs on its growing data (12 x 2 h, 6 x 3, 3.5, 4.5 and 5.5 h, 12 x
+# 6.5 h), its rounds (4.5 h driven, ~0.75 core-hours) and its 150 evaluation episodes (~1.2), a 2 h
+# cell is ~8.0 core-hours and a 4 h cell ~11.1: the 12 trainings ~115 core-hours, twice the budget.
+# So the 4 h cells' seeds 1 and 2 are cut (the issue's order): 8 trainings ~70 core-hours, and the
+# encoder question's two cells ~15 more. The cut grid, for whoever has the cores:
+#   - {method: [cilpp, att-loss], hours: [4], weathers: [training], att_weight: [10], seed: [1, 2],
+#      recipe: [dagger5]}
 description: CIL++ and CIL++ with the Attention Loss against the expert hours (issue 28)
 out: results/study
 cells: results/runs/study
@@ -71,7 +77,6 @@ grid:
   - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [1, 2], recipe: [dagger5]}
   - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [0],
      recipe: [dagger5-scratch]}
-  - {method: [cilpp, att-loss], hours: [4], weathers: [training], att_weight: [10], seed: [1, 2], recipe: [dagger5]}
 evaluate:
   seeds: train
   scoring: lb1

@@ -639,12 +639,13 @@ def test_a_spec_in_its_own_out_folder_is_accepted(tmp_path, monkeypatch, capsys)
     s = load_spec(Path("study") / SPEC)
     assert check_out(s.out, STUDY, keep=(SPEC,)) == Path("study")
     real = load_spec(REPO / "results" / "study" / "study.yaml")
-    assert len(real.cells) == 14 and {c.method for c in real.cells} == {"cilpp", "att-loss"}
+    assert len(real.cells) == 10 and {c.method for c in real.cells} == {"cilpp", "att-loss"}
     assert sorted({c.hours for c in real.cells}) == [2.0, 4.0] and sorted({c.seed for c in real.cells}) == [0, 1, 2]
     pretrained = [c for c in real.cells if c.recipe.pretrain is not None]
-    assert len(pretrained) == 12 and {(c.hours, c.seed) for c in real.cells if c.recipe.pretrain is None} == {(2, 0)}
-    # the 4 h cells' seeds 1 and 2, the first a budget cut takes, run last
-    assert {(c.hours, c.seed) for c in real.cells[-4:]} == {(4.0, 1), (4.0, 2)}
+    assert len(pretrained) == 8 and {(c.hours, c.seed) for c in real.cells if c.recipe.pretrain is None} == {(2, 0)}
+    # the budget's cut (the spec's header): the 4 h cells' seeds 1 and 2; the 2 h cells keep all three
+    assert {c.seed for c in real.cells if c.hours == 4.0} == {0}
+    assert sorted(c.seed for c in pretrained if c.hours == 2.0) == [0, 0, 1, 1, 2, 2]
     # issue 25's recipe: five own rounds, warm-started 6 epochs after the first four, 12 afresh after the last
     rounds = real.cells[0].recipe.rounds
     assert [r.hours for r in rounds] == [1.0, 0.5, 1.0, 1.0, 1.0] and {r.beta for r in rounds} == {0.25}
