@@ -318,8 +318,7 @@ class _Cell:
         marker as it is."""
         if not self.pending_training(after):
             return kept
-        made = collect()
-        made["content_sha256"] = self._content(step)
+        made = collect()  # its marker names its content
         want = kept.get("content_sha256")
         if want is not None and made["content_sha256"] != want:
             raise SumodriveError(f"cell {self.cell.id}: {step} collected again does not give the episodes its "
@@ -446,7 +445,7 @@ class _Cell:
         return {"data": str(data), "expert_data": str(self.job.expert.data), "episodes": len(self.job.expert_episodes),
                 "frames": expert["frames"], "hours": expert["hours"],
                 "manifest_sha256": _sha_of(data / MANIFEST),
-                "content_sha256": content_sha256(data, self.job.expert_episodes)}  # fmt: skip
+                "content_sha256": self._content("data")}  # fmt: skip
 
     def _pretrain(self, data: Path) -> dict:
         from sumodrive.model.pretrain import PretrainConfig, pretrain
@@ -476,7 +475,7 @@ class _Cell:
         mine = manifest["by_round"].get(str(k), {"frames": 0, "episodes": 0})
         return {"round": k, "driver": str(driver), "beta": rnd.beta, "episodes": mine["episodes"],
                 "frames": mine["frames"], "manifest_sha256": _sha_of(data / MANIFEST),
-                "content_sha256": content_sha256(data, round_episodes(data, k))}  # fmt: skip
+                "content_sha256": self._content(f"round-{k}")}  # fmt: skip
 
     def _train(self, data: Path, k: int, epochs: int, backbone: Path | None = None, init_from: Path | None = None):
         from sumodrive.model.checkpoint import read_checkpoint
