@@ -16,7 +16,9 @@ The order of work:
    in a fresh spawned process each, ``workers`` at a time (a process that dies with the study, even
    by ``kill -9``), or as Ray tasks (``backend`` ``ray``); after each finished cell the table and the
    figures are rewritten;
-5. ``study.csv`` and ``summary.csv`` (``harness.study.table``), a copy of each finished cell's
+5. ``study.csv`` and ``summary.csv`` (``harness.study.table``), ``claims.csv`` and ``claims.md``
+   (the paper's Fig. 3 beside ours and each of its claims that the rows can test, with a verdict:
+   ``harness.study.claims``), a copy of each finished cell's
    checkpoint (``checkpoints/<cell>.pt``, a few MB: the study's folder is what gets committed, the
    cells are not), ``metrics_vs_hours.png`` and ``attention.png`` (``harness.study.figures``) are
    written into the study's folder, each atomically and only when its bytes change, so that the
@@ -51,6 +53,7 @@ from sumodrive.harness.core.folders import STUDY, STUDY_CELLS, check_out, prepar
 from sumodrive.harness.core.lock import folder_lock
 from sumodrive.harness.study.cell import CellJob, CellResult, EvalJob, check_record, done_steps, read_marker, run_cell
 from sumodrive.harness.study.cell import step_names as cell_steps
+from sumodrive.harness.study.claims import claims_frame, claims_markdown
 from sumodrive.harness.study.ledger import LEDGER
 from sumodrive.harness.study.spec import Study, load_spec
 from sumodrive.harness.study.table import csv_bytes, study_frame, summary, write_if_changed
@@ -59,6 +62,7 @@ log = logging.getLogger(__name__)
 
 STUDY_RECORD, CELLS_RECORD = "study.json", "cells.json"
 TABLE, SUMMARY, METRICS_PNG, ATTENTION_PNG = "study.csv", "summary.csv", "metrics_vs_hours.png", "attention.png"
+CLAIMS_CSV, CLAIMS_MD = "claims.csv", "claims.md"  # the study against the paper (harness.study.claims)
 CHECKPOINTS = "checkpoints"  # <out>/checkpoints/<cell>.pt: the checkpoint each finished cell's rows ran
 BACKENDS = ("local", "ray")
 
@@ -351,8 +355,11 @@ def _write_table(study: Study, jobs: list[CellJob], out: Path, report: StudyRepo
     frame = study_frame(jobs, [e.name for e in study.evaluations], list(study.methods))
     report.table = frame
     report.summary = summary(frame)
-    for name, table in ((TABLE, frame), (SUMMARY, report.summary)):
-        if write_if_changed(out / name, csv_bytes(table)) and out / name not in report.wrote:
+    claims = claims_frame(frame, {c.recipe.name: c.recipe.pretrain is not None for c in study.cells})
+    outputs = ((TABLE, csv_bytes(frame)), (SUMMARY, csv_bytes(report.summary)), (CLAIMS_CSV, csv_bytes(claims)),
+               (CLAIMS_MD, claims_markdown(frame, claims, study.path.name).encode()))  # fmt: skip
+    for name, data in outputs:
+        if write_if_changed(out / name, data) and out / name not in report.wrote:
             report.wrote.append(out / name)
     _copy_checkpoints(frame, out, report)
 

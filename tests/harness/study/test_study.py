@@ -41,6 +41,7 @@ HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[2]
 SPEC, SUITE = "tiny_study.yaml", "tiny_suite.yaml"
 CILPP, ATT = "cilpp_0.002h_expert_tiny_s0", "att-loss-lam10_0.002h_expert_tiny_s0"
+OUTPUTS = ("study.csv", "summary.csv", "claims.csv", "claims.md")  # the tables a study writes
 
 
 def workspace(folder: Path) -> Path:
@@ -179,6 +180,18 @@ def test_the_tiny_grid_runs_end_to_end(grid):
     assert summ["method"].tolist() == ["cilpp", "att-loss"] and (summ["seeds"] == 1).all()
     for m in ("SR", "DS", "RC", "IS"):
         assert summ[f"{m}_mean"].tolist() == pytest.approx(table[m].tolist()) and (summ[f"{m}_std"] == "").all()
+    # against the paper: the gains this grid can test (one size, one run each), none at its condition
+    claims = pd.read_csv(w / "study" / "claims.csv", keep_default_na=False)
+    assert claims["kind"].tolist() == ["gain"] * 3 and claims["metric"].tolist() == ["SR", "DS", "RC"]
+    assert (claims["suite"] == "tiny").all() and not claims["paper_condition"].any()
+    by_method = table.set_index("method")
+    for c in claims.to_dict("records"):
+        assert c["a_mean"] == pytest.approx(by_method.loc["att-loss", c["metric"]])
+        assert c["b_mean"] == pytest.approx(by_method.loc["cilpp", c["metric"]])
+        assert c["verdict"] == "unclear (one training run: direction only)" and c["paper"] == ""
+    md = (w / "study" / "claims.md").read_text()
+    assert md.startswith("# tiny_study.yaml: against the paper") and "No cell has finished an evaluation" in md
+    assert md.count("unclear (one training run") == 3
 
 
 def test_each_cell_has_its_own_data_drawn_from_the_one_expert_collection(grid):
@@ -286,7 +299,7 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     assert "2 cells (1 run now, 1 done before)" in out
     assert snapshot(first) == done  # the finished cell is not touched again
     # the same rows, to the byte (checkpoints' sha256 included), as the uninterrupted grid's
-    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+    for name in (*OUTPUTS, f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
         assert (w / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     assert pd.read_csv(first / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
     # on another machine, with only the study's folder as it was at the first kill: the data made
@@ -299,7 +312,7 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     assert f"train-0: resuming from the ledger's study/ledger/{CILPP}/train-0/last.pt" in res.stderr
     assert f"resuming cells/{CILPP}/train-0 after epoch {ledger_epoch}" in res.stderr
     assert "2 cells (2 run now, 1 restored from its ledger, 0 done before)" in res.stdout
-    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+    for name in (*OUTPUTS, f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
         assert (other / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     assert pd.read_csv(other / "cells" / CILPP / "train-0" / "metrics.csv")["epoch"].tolist() == list(range(6))
 
@@ -313,7 +326,7 @@ def elsewhere(source: Path, w: Path) -> Path:
 
 
 def _same_rows_as(w: Path, grid_dir: Path) -> None:
-    for name in ("study.csv", "summary.csv", f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
+    for name in (*OUTPUTS, f"checkpoints/{CILPP}.pt", f"checkpoints/{ATT}.pt"):
         assert (w / "study" / name).read_bytes() == (grid_dir / "study" / name).read_bytes(), name
 
 
@@ -368,7 +381,7 @@ def test_the_cells_on_ray_give_the_same_rows(grid, tmp_path):
     _edit(w / SPEC, lambda r: r["resources"].update(keep_caches=False, keep_round_images=False))  # not identity
     res = study(w, "--backend", "ray", "--workers", "2")
     assert res.returncode == 0, res.stderr[-3000:]
-    for name in ("study.csv", "summary.csv"):
+    for name in OUTPUTS:
         assert (w / "study" / name).read_bytes() == (grid[0] / "study" / name).read_bytes(), name
     # the cells' own caches went once their last training was done; the shared ones stay
     assert not list((w / "cells").glob("*/data/cache")) and list((w / "expert" / "cache").glob("*/*"))
