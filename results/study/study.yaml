@@ -6,8 +6,9 @@
 #
 # run from the repository's root (paths are relative to it). It collects the shared expert
 # collection (4 h of town01 busy in the four training weathers, 96 px) into data/study-expert, then
-# runs 10 cells: {cilpp, att-loss} x 2 h x training seeds {0, 1, 2}, the same at 4 h with seed 0
-# (the budget's cut, below), and seed 0 of both 2 h cells without the pretrained encoder. Each cell: its own expert share (the same hours for both
+# runs 10 cells, in this order: {cilpp, att-loss} x 2 h x training seeds {0, 1, 2} (the 2 h claims
+# with three runs each come first), the same at 4 h with seed 0 (the budget's cut, below), and seed 0
+# of both 2 h cells without the pretrained encoder. Each cell: its own expert share (the same hours for both
 # methods and every seed), the backbone pretrained on it, trained, then the recipe issue 25
 # shipped (results/unseen-weather/README.md, policy A5): five DAgger rounds of its own (1, 0.5, 1,
 # 1 and 1 h; its last checkpoint drives, the expert labels, beta 0.25), 6 epochs warm-started from
@@ -73,8 +74,9 @@ recipes:
       - {hours: 1.0, beta: 0.25, epochs: 12, warm_start: false}
     checkpoint: best
 grid:
-  - {method: [cilpp, att-loss], hours: [2, 4], weathers: [training], att_weight: [10], seed: [0], recipe: [dagger5]}
+  - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [0], recipe: [dagger5]}
   - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [1, 2], recipe: [dagger5]}
+  - {method: [cilpp, att-loss], hours: [4], weathers: [training], att_weight: [10], seed: [0], recipe: [dagger5]}
   - {method: [cilpp, att-loss], hours: [2], weathers: [training], att_weight: [10], seed: [0],
      recipe: [dagger5-scratch]}
 evaluate:
