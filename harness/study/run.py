@@ -118,8 +118,28 @@ def plan_study(spec: str | Path) -> list[tuple[str, str]]:
             nxt = next((s for s in steps if s not in done and s not in in_ledger), None)
             state = f"{len(done)}/{len(steps)} steps" + (f" ({len(in_ledger)} more in the ledger)" if in_ledger else "")
             state += f", next {nxt}" if nxt is not None else ", all in the ledger"
+            if nxt is not None and nxt.startswith("train-"):
+                state += _epochs_done(job, int(nxt.split("-")[1]))
         states.append((job.cell.id, state))
     return states
+
+
+def _epochs_done(job: CellJob, k: int) -> str:
+    """`` (E/N epochs done)`` of training ``k`` in progress: the epochs its ``last.pt`` holds, in
+    the cells folder or the ledger, whichever has more (where it resumes); empty when none."""
+    from sumodrive.model.checkpoint import CheckpointError, read_checkpoint
+
+    recipe = job.cell.recipe
+    epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
+    done = 0
+    for folder in (Path(job.folder), Path(job.ledger)):
+        last = folder / f"train-{k}" / "last.pt"
+        if last.is_file():
+            try:
+                done = max(done, int(read_checkpoint(last).meta["epoch"]) + 1)
+            except (CheckpointError, KeyError, TypeError, ValueError):  # damaged: its training says so when it runs
+                continue
+    return f" ({done}/{epochs} epochs done)" if done else ""
 
 
 # ------------------------------------------------------------------ the study

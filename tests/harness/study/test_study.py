@@ -274,7 +274,9 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
         assert not (first / "steps" / "train-0.json").exists()
         plan = study(w, "--plan")
         states = {ln.split()[0]: " ".join(ln.split()[1:]) for ln in plan.stdout.splitlines()[2:]}
-        assert plan.returncode == 0 and states == {CILPP: "2/6 steps, next train-0", ATT: "not started"}
+        epochs = read_checkpoint(first / "train-0" / "last.pt").meta["epoch"] + 1
+        assert plan.returncode == 0
+        assert states == {CILPP: f"2/6 steps, next train-0 ({epochs}/6 epochs done)", ATT: "not started"}
         # this machine's study folder as git would hold it now, for another machine (below)
         ledger_epoch = read_checkpoint(w / "study" / "ledger" / CILPP / "train-0" / "last.pt").meta["epoch"]
         assert not (w / "study" / "ledger" / CILPP / "steps" / "train-0.json").exists()
@@ -305,8 +307,8 @@ def test_kill_9_inside_a_training_and_between_cells_resumes_with_the_same_rows(g
     # on another machine, with only the study's folder as it was at the first kill: the data made
     # again, the pretraining restored, the training resumed after the ledger's last epoch, the same bytes
     plan = study(other, "--plan")
-    assert plan.returncode == 0 and f"{CILPP} 0/6 steps (2 more in the ledger), next train-0" in \
-        " ".join(plan.stdout.split()), plan.stdout  # fmt: skip
+    assert plan.returncode == 0 and f"{CILPP} 0/6 steps (2 more in the ledger), next train-0 " \
+        f"({ledger_epoch + 1}/6 epochs done)" in " ".join(plan.stdout.split()), plan.stdout  # fmt: skip
     res = study(other)
     assert res.returncode == 0, res.stderr[-3000:]
     assert f"train-0: resuming from the ledger's study/ledger/{CILPP}/train-0/last.pt" in res.stderr
