@@ -382,7 +382,7 @@ class _Cell:
                 self.step(f"round-{k}", collect,
                           lambda kept, k=k, collect=collect: self._restore_collected(f"round-{k}", kept, collect, k))
             start = {"backbone": backbone} if (k == 0 or not recipe.rounds[k - 1].warm_start) else {"init_from": ckpt}
-            epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
+            epochs = recipe.training_epochs(k)
             self.step(f"train-{k}", lambda k=k, start=start, epochs=epochs: self._train(data, k, epochs, **start),
                       lambda kept, k=k: self._restore_train(k, kept))
             ckpt = self._checked(f"train-{k}")

@@ -129,8 +129,7 @@ def _epochs_done(job: CellJob, k: int) -> str:
     the cells folder or the ledger, whichever has more (where it resumes); empty when none."""
     from sumodrive.model.checkpoint import CheckpointError, read_checkpoint
 
-    recipe = job.cell.recipe
-    epochs = recipe.epochs if k == 0 else recipe.rounds[k - 1].epochs
+    epochs = job.cell.recipe.training_epochs(k)
     done = 0
     for folder in (Path(job.folder), Path(job.ledger)):
         last = folder / f"train-{k}" / "last.pt"

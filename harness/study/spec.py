@@ -293,6 +293,10 @@ class Recipe:
     checkpoint: str  # best | last
     segment_s: float
 
+    def training_epochs(self, k: int) -> int:
+        """The epochs of training ``k``: the recipe's for ``train-0``, round ``k``'s after it."""
+        return self.epochs if k == 0 else self.rounds[k - 1].epochs
+
     def settings(self) -> dict:
         from sumodrive.model.presets import preset_record
 
