@@ -35,9 +35,14 @@ dataset whose ``episodes/<name>`` is a symbolic link to an episode of another co
 cell's share of a shared expert collection, ``harness.study``) reads and builds that episode's
 cache in the collection it links to, so every dataset that links the episode shares one cache.
 
-The arrays are opened with ``np.load(mmap_mode="r")`` lazily in each process (DataLoader workers
-open their own maps). ``source="png"`` computes the same samples from the PNG files instead (the
-baseline of ``benchmarks/data_bench.py``, and a test that both agree).
+A sample's rows are read with ``os.preadv`` straight into a fresh array, on a descriptor told
+``POSIX_FADV_RANDOM`` (``NpyRows``). An epoch's samples lie scattered over hundreds of caches, and a
+memory map's page fault reads the block device's whole readahead window around the row (8 MB on
+our machines: ~10x the bytes of the rows read cold, ``benchmarks/cache_read_bench.py``), which
+fills the page cache with frames nobody asked for once a study's caches outgrow the memory. Each
+read opens and closes its file, so no process holds descriptors between samples (DataLoader
+workers, thousands of episodes). ``source="png"`` computes the same samples from the PNG files
+instead (the baseline of ``benchmarks/data_bench.py``, and a test that both agree).
 
 M is computed at the recorded resolution with the town's depth threshold (``episode.json``), and
 f(M) with the per-camera seed ``frame_seed(seed, stream, frame, camera)``.
@@ -46,6 +51,7 @@ f(M) with the per-camera seed ``frame_seed(seed, stream, frame, camera)``.
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
 import shutil
@@ -75,6 +81,59 @@ CACHE_VERSION = 1  # bump when the cached arrays' recipe changes
 CLEAN_FILES = ("images", "target", "masks")
 NOISY_FILES = ("noisy_target", "noisy_masks")  # built only for datasets that ask for f(M): it is the slow part
 CACHE_FILES = CLEAN_FILES + NOISY_FILES
+
+
+# ------------------------------------------------------------------ reading rows
+
+
+class NpyRows:
+    """Row ``i`` of a C-ordered ``.npy`` file (``arr[i]``, a fresh writable array), read by one
+    ``os.preadv`` with readahead off; the header is parsed once, the file opened for each read."""
+
+    def __init__(self, path: str | os.PathLike) -> None:
+        self.path = os.fspath(path)
+        head = 4096  # the header, read without readahead too: a worker reads every episode's headers
+        while True:
+            f = io.BytesIO(self._pread(head, 0))
+            try:
+                version = np.lib.format.read_magic(f)
+                read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                               else np.lib.format.read_array_header_2_0)  # fmt: skip
+                shape, fortran, dtype = read_header(f)
+                break
+            except ValueError:
+                if len(f.getvalue()) < head:  # the whole file is there and it is no .npy
+                    raise SumodriveError(f"{self.path}: not a .npy file; delete it to rebuild the cache") from None
+                head *= 16
+        self.offset = f.tell()
+        if fortran or dtype.hasobject or not shape:
+            raise SumodriveError(f"{self.path}: not a C-ordered numeric array with rows; "
+                                 "delete it to rebuild the cache")  # fmt: skip
+        self.shape, self.dtype = tuple(shape), np.dtype(dtype)
+        self.row_bytes = self.dtype.itemsize * int(np.prod(self.shape[1:], dtype=np.int64))
+
+    def __len__(self) -> int:
+        return self.shape[0]
+
+    def __getitem__(self, i: int) -> np.ndarray:
+        i = int(i)
+        if not 0 <= i < self.shape[0]:
+            raise IndexError(f"row {i} of {self.shape[0]} in {self.path}")
+        out = np.empty(self.shape[1:], dtype=self.dtype)
+        got = self._pread(memoryview(out).cast("B"), self.offset + i * self.row_bytes)
+        if got != self.row_bytes:
+            raise SumodriveError(f"{self.path}: row {i} is cut short ({got} of {self.row_bytes} bytes); "
+                                 "delete the file's cache folder to rebuild it")  # fmt: skip
+        return out
+
+    def _pread(self, into: int | memoryview, offset: int) -> bytes | int:
+        """``into`` bytes at ``offset`` (bytes, shorter at the end), or read into a buffer (the count)."""
+        fd = os.open(self.path, os.O_RDONLY)
+        try:
+            os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_RANDOM)
+            return os.pread(fd, into, offset) if isinstance(into, int) else os.preadv(fd, [into], offset)
+        finally:
+            os.close(fd)
 
 
 # ------------------------------------------------------------------ episodes
@@ -533,8 +592,8 @@ class DrivingDataset(Dataset):
             from sumodrive.model.dense import build_label_cache
 
             self.label_dirs = build_label_cache(self.episodes, self.label_size, progress)
-        self._maps: dict[int, dict[str, np.ndarray]] = {}
-        self._label_maps: dict[int, dict[str, np.ndarray]] = {}
+        self._maps: dict[int, dict[str, NpyRows]] = {}
+        self._label_maps: dict[int, dict[str, NpyRows]] = {}
         self.set_epoch(0)
 
     @property
@@ -590,15 +649,15 @@ class DrivingDataset(Dataset):
 
     def __getstate__(self) -> dict:
         state = dict(self.__dict__)
-        state["_maps"] = {}  # each process opens its own memory maps
+        state["_maps"] = {}  # each process reads its own headers
         state["_label_maps"] = {}
         return state
 
-    def _map(self, episode: int) -> dict[str, np.ndarray]:
+    def _map(self, episode: int) -> dict[str, NpyRows]:
         m = self._maps.get(episode)
         if m is None:
             folder = self.cache_dirs[episode]
-            m = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in (CACHE_FILES if self.noisy else CLEAN_FILES)}
+            m = {n: NpyRows(folder / f"{n}.npy") for n in (CACHE_FILES if self.noisy else CLEAN_FILES)}
             self._maps[episode] = m
         return m
 
@@ -612,7 +671,7 @@ class DrivingDataset(Dataset):
         names = ("images", "noisy_target" if self.noisy else "target")
         if self.with_masks:
             names += ("noisy_masks" if self.noisy else "masks",)
-        return {n: np.array(m[n][f]) for n in names}  # a copy: memory maps are read-only
+        return {n: m[n][f] for n in names}
 
     def __getitem__(self, index: int) -> dict[str, torch.Tensor]:
         if not 0 <= index < len(self):
@@ -641,7 +700,7 @@ class DrivingDataset(Dataset):
             lm = self._label_maps.get(e)
             if lm is None:
                 folder = self.label_dirs[e]
-                lm = {n: np.load(folder / f"{n}.npy", mmap_mode="r") for n in ("seg", "depth")}
+                lm = {n: NpyRows(folder / f"{n}.npy") for n in ("seg", "depth")}
                 self._label_maps[e] = lm
             sample["seg"] = torch.from_numpy(np.asarray(lm["seg"][f], dtype=np.int64))
             sample["depth"] = torch.from_numpy(np.asarray(lm["depth"][f], dtype=np.float32))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ from sumodrive.model.dataset import (
     N_BALANCE_BINS,
     STANDSTILL_MPS,
     DrivingDataset,
+    NpyRows,
     balance_bin,
     cache_root,
     frame_masks,
@@ -226,6 +228,50 @@ def test_standstill_frames_are_thinned_per_epoch_and_start_offs_are_kept(data):
     assert tuple(again._rows) == picks[1]  # seeded by (seed, epoch): the same draw when resumed
     with pytest.raises(SumodriveError, match="standstill_keep"):
         DrivingDataset(data, image_size=IMAGE, grid=GRID, standstill_keep=0.0, progress=False)
+
+
+def _storage_read_bytes() -> int:
+    line = next(x for x in Path("/proc/self/io").read_text().splitlines() if x.startswith("read_bytes:"))
+    return int(line.split()[1])
+
+
+def test_rows_are_read_without_readahead_and_agree_with_numpy(data, cached, tmp_path):
+    ep = 3
+    m = cached._map(ep)
+    assert set(m) == {"images", "target", "masks"} and all(isinstance(r, NpyRows) for r in m.values())
+    for name, rows in m.items():
+        ref = np.load(cached.cache_dirs[ep] / f"{name}.npy")
+        assert len(rows) == len(ref)
+        for f in (0, len(ref) // 2, len(ref) - 1):
+            got = rows[f]
+            assert got.dtype == ref.dtype and got.shape == ref.shape[1:] and np.array_equal(got, ref[f])
+            got[...] = 0  # a fresh writable array, not a view of anything shared
+        assert np.array_equal(rows[1], ref[1])
+        with pytest.raises(IndexError):
+            rows[len(ref)]
+    # one row read cold pulls that row from storage and not the readahead window around it
+    big = tmp_path / "big.npy"
+    np.save(big, np.arange(64 * 82944, dtype=np.uint8).reshape(64, 82944))
+    fd = os.open(big, os.O_RDONLY)
+    os.fsync(fd)
+    os.posix_fadvise(fd, 0, 0, os.POSIX_FADV_DONTNEED)
+    os.close(fd)
+    before = _storage_read_bytes()
+    rows = NpyRows(big)  # its header too
+    assert np.array_equal(rows[30], np.arange(30 * 82944, 31 * 82944, dtype=np.int64).astype(np.uint8))
+    assert _storage_read_bytes() - before <= 82944 + 4 * 4096
+    # a damaged cache file is refused naming it and the fix
+    cut = tmp_path / "cut.npy"
+    cut.write_bytes(big.read_bytes()[:-1000])
+    with pytest.raises(SumodriveError, match=r"cut\.npy: row 63 is cut short .*delete"):
+        NpyRows(cut)[63]
+    assert np.array_equal(NpyRows(cut)[62], rows[62])
+    (tmp_path / "x.npy").write_text("no array")
+    with pytest.raises(SumodriveError, match="not a .npy file"):
+        NpyRows(tmp_path / "x.npy")
+    np.save(tmp_path / "f.npy", np.asfortranarray(np.zeros((4, 3))))
+    with pytest.raises(SumodriveError, match="C-ordered"):
+        NpyRows(tmp_path / "f.npy")
 
 
 def test_loader_workers_give_the_same_batches(cached):
